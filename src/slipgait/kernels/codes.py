@@ -1,0 +1,72 @@
+"""Integer codes shared by the kernels and the Python API: step outcomes, phases, events.
+
+Plain ``IntEnum`` classes, usable as constants inside numba code. The integer values are stable:
+they are stored in return maps on disk, so never renumber a member, only add new ones.
+"""
+
+from enum import IntEnum
+
+
+class Outcome(IntEnum):
+    """Result of one step of the map P_alpha on the section S (DESIGN.md §1).
+
+    Gaits are positive and below 10; failures are 10 and above.
+    """
+
+    WALK = 1
+    """Double stance entered with the body descending (v_y < 0 at touchdown)."""
+    GROUNDED_RUN = 2
+    """Double stance entered with the body rising (v_y > 0 at touchdown)."""
+    RUN = 3
+    """The stance leg lifted off before the swing leg touched down: a flight phase."""
+    FALL = 10
+    """The body reached the ground (y <= 0), or never came down to the touchdown height."""
+    BACKWARDS = 11
+    """The forward speed became negative."""
+    NO_LOAD_TOUCHDOWN = 12
+    """``first-crossing`` rule only: the swing leg reached the ground while it could not load."""
+    FRONT_LIFTOFF = 13
+    """In double stance the front leg reached its rest length first."""
+    DOUBLE_TO_FLIGHT = 14
+    """In double stance both legs reached their rest length at once."""
+    LIFTOFF_BEFORE_MIDSTANCE = 15
+    """The new stance leg reached its rest length before the body was above its foot."""
+    TIMEOUT = 16
+    """The step did not finish within ``SolverOptions.max_time_s``."""
+    INFEASIBLE = 17
+    """The start state is outside the feasible region of S at this energy (not computed)."""
+
+    @property
+    def is_gait(self) -> bool:
+        """True for WALK, GROUNDED_RUN and RUN."""
+        return self < 10
+
+    @property
+    def label(self) -> str:
+        """Lower-case name with spaces, for tables and legends (e.g. ``"grounded run"``)."""
+        return self.name.lower().replace("_", " ")
+
+
+class Phase(IntEnum):
+    """Contact phase of the body at a trajectory sample."""
+
+    FLIGHT = 0
+    SINGLE_STANCE = 1
+    DOUBLE_STANCE = 2
+
+
+class EventKind(IntEnum):
+    """Kinds of event recorded in a trajectory's events table."""
+
+    MIDSTANCE = 0
+    """The body is above the stance foot: a state on S (also the start of each step)."""
+    TOUCHDOWN = 1
+    """The swing leg touches down from single stance: double stance begins."""
+    LIFTOFF = 2
+    """The stance leg lifts off from single stance: flight begins."""
+    FLIGHT_TOUCHDOWN = 3
+    """A leg touches down from flight: single stance begins."""
+    REAR_LIFTOFF = 4
+    """The rear leg lifts off from double stance: single stance on the front leg begins."""
+    FAILURE = 5
+    """The step failed; the outcome says how."""

@@ -1,0 +1,217 @@
+"""Equations of motion of the bipedal SLIP and its guards and resets (numba, SI units, radians).
+
+Cartesian state ``s = (x, y, vx, vy)`` of the body [m, m, m/s, m/s]; feet are points on the
+ground (y = 0) at horizontal positions ``feet[i]`` [m]. ``model = (m, k, r0, g)``.
+Nothing here knows of phases' order, outcomes or recording: that is ``stepmap.py``.
+"""
+
+import math
+
+from numba import njit
+
+STATE_SIZE = 4
+
+
+@njit(cache=True)
+def leg_length(x, y, foot):
+    """Distance from the foot at ``(foot, 0)`` to the body at ``(x, y)`` [m]."""
+    return math.sqrt((x - foot) ** 2 + y * y)
+
+
+@njit(cache=True)
+def leg_force(x, y, foot, k, r0):
+    """Force of a stance leg on the body [N], as ``(fx, fy)``.
+
+    A massless linear spring along the leg, magnitude ``k·(r0 − L)``. That it only pushes is
+    enforced by the lift-off guard, which ends the contact at ``L = r0``; the force is not
+    clipped to zero beyond ``r0`` because a kink would make the error estimate of every step
+    that straddles the lift-off reject it down to tiny steps. Trial stages past ``r0`` see the
+    smooth continuation, and the located event lies at ``L = r0`` where both agree.
+    """
+    length = leg_length(x, y, foot)
+    scale = k * (r0 - length) / length
+    return scale * (x - foot), scale * y
+
+
+@njit(cache=True)
+def rhs(s, feet, n_legs, model, out):
+    """Time derivative of the state in stance on the first ``n_legs`` feet (1 or 2).
+
+    ``out`` receives ``(vx, vy, ax, ay)`` [m/s, m/s, m/s², m/s²].
+    """
+    m, k, r0, g = model[0], model[1], model[2], model[3]
+    fx_total = 0.0
+    fy_total = 0.0
+    for i in range(n_legs):
+        fx, fy = leg_force(s[0], s[1], feet[i], k, r0)
+        fx_total += fx
+        fy_total += fy
+    out[0] = s[2]
+    out[1] = s[3]
+    out[2] = fx_total / m
+    out[3] = fy_total / m - g
+
+
+@njit(cache=True)
+def touchdown_guard(y, touchdown_height):
+    """Zero when the swing leg, held at the angle of attack, reaches the ground [m].
+
+    The swing leg of rest length r0 at angle α from the horizontal reaches down to
+    ``y − r0·sin α``; it touches the ground when the body height equals ``r0·sin α``.
+    """
+    return y - touchdown_height
+
+
+@njit(cache=True)
+def touchdown_loads(vx, vy, alpha):
+    """Whether a leg touching down at angle ``alpha`` [rad] is compressed by the motion.
+
+    At touchdown the foot sits at ``(x + r0 cos α, 0)`` and the leg has length r0; its rate of
+    change is ``dL/dt = −vx·cos α + vy·sin α``. The leg loads (can push) only if that is negative.
+    """
+    return -vx * math.cos(alpha) + vy * math.sin(alpha) < 0.0
+
+
+@njit(cache=True)
+def touchdown_reset(x, alpha, r0):
+    """Position of the new foot [m]: ahead of the body by ``r0·cos α``."""
+    return x + r0 * math.cos(alpha)
+
+
+@njit(cache=True)
+def liftoff_guard(x, y, foot, r0):
+    """Zero when the leg on ``foot`` is at rest length; crosses upward as it lifts off [m]."""
+    return leg_length(x, y, foot) - r0
+
+
+@njit(cache=True)
+def rest_length_dip_time(s, f, foot):
+    """How long a leg now at rest length stays compressed before it would extend past r0 [s].
+
+    At touchdown the new leg has L = r0 and zero force. With ``L' < 0`` it first compresses,
+    but if ``L'' > 0`` it comes back to r0 after about ``τ = −2L'/L''`` (a parabola), where
+    ``L'' = (|v|² + (x − foot)·a_x + y·a_y − L'²)/L`` with ``f = (vx, vy, ax, ay)``. A short
+    dip can hide inside one integration step whose ends both have L ≥ r0, so the integrator
+    keeps its first step below τ. Returns 0 when the leg is already extending (it lifts off at
+    once) and +inf when it keeps compressing.
+    """
+    dx, y, vx, vy = s[0] - foot, s[1], s[2], s[3]
+    length = math.sqrt(dx * dx + y * y)
+    rate = (dx * vx + y * vy) / length
+    if rate >= 0.0:
+        return 0.0
+    curvature = (vx * vx + vy * vy + dx * f[2] + y * f[3] - rate * rate) / length
+    if curvature <= 0.0:
+        return math.inf
+    return -2.0 * rate / curvature
+
+
+@njit(cache=True)
+def midstance_guard(x, foot):
+    """Zero when the body is vertically above the stance foot: the section S [m]."""
+    return x - foot
+
+
+@njit(cache=True)
+def flight_touchdown_time(y, vy, touchdown_height, g):
+    """Time of ballistic flight until the body descends to ``touchdown_height`` [s].
+
+    Solves ``y + vy·t − g·t²/2 = touchdown_height`` for its later root; returns −1 when the
+    body never comes down to that height from above (its apex is below it, or it starts below
+    it moving down).
+    """
+    discriminant = vy * vy + 2.0 * g * (y - touchdown_height)
+    if discriminant < 0.0:
+        return -1.0
+    t = (vy + math.sqrt(discriminant)) / g
+    if t < 0.0:
+        return -1.0
+    return t
+
+
+# Guards as data: each phase of a step watches four guards, named by these codes, so that one
+# integrator serves every phase (see ``stepmap.PHASE_GUARDS``).
+GUARD_TOUCHDOWN = 0
+"""Swing leg reaches the ground: ``touchdown_guard``."""
+GUARD_LIFTOFF_FIRST = 1
+"""Leg on ``feet[0]`` reaches rest length while extending: ``liftoff_guard``."""
+GUARD_LIFTOFF_SECOND = 2
+"""Leg on ``feet[1]`` reaches rest length while extending: ``liftoff_guard``."""
+GUARD_MIDSTANCE = 3
+"""Body above ``feet[0]``: ``midstance_guard``."""
+GUARD_GROUND = 4
+"""Body reaches the ground: y = 0 while descending."""
+GUARD_FORWARD = 5
+"""Forward speed reaches zero while decreasing."""
+
+
+@njit(cache=True)
+def guard_value(kind, s, feet, model, touchdown_height):
+    """Value of guard ``kind`` at state ``s``; the guard fires where it crosses zero."""
+    if kind == GUARD_TOUCHDOWN:
+        return touchdown_guard(s[1], touchdown_height)
+    if kind == GUARD_LIFTOFF_FIRST:
+        return liftoff_guard(s[0], s[1], feet[0], model[2])
+    if kind == GUARD_LIFTOFF_SECOND:
+        return liftoff_guard(s[0], s[1], feet[1], model[2])
+    if kind == GUARD_MIDSTANCE:
+        return midstance_guard(s[0], feet[0])
+    if kind == GUARD_GROUND:
+        return s[1]
+    return s[2]
+
+
+@njit(cache=True)
+def guard_rate(kind, s, feet):
+    """Time derivative of guard ``kind`` at state ``s`` [m/s]; nan for the speed guard.
+
+    Used to find an extremum of a guard inside a step, where it may cross zero and come back.
+    """
+    if kind == GUARD_TOUCHDOWN or kind == GUARD_GROUND:
+        return s[3]
+    if kind == GUARD_MIDSTANCE:
+        return s[2]
+    foot = guard_foot(kind, feet)
+    if math.isnan(foot):
+        return math.nan
+    dx = s[0] - foot
+    return (dx * s[2] + s[1] * s[3]) / math.sqrt(dx * dx + s[1] * s[1])
+
+
+@njit(cache=True)
+def guard_foot(kind, feet):
+    """Foot of the leg watched by a lift-off guard, or nan for other guards."""
+    if kind == GUARD_LIFTOFF_FIRST:
+        return feet[0]
+    if kind == GUARD_LIFTOFF_SECOND:
+        return feet[1]
+    return math.nan
+
+
+@njit(cache=True)
+def guard_direction(kind, rule):
+    """Crossing direction that fires guard ``kind``: +1 upward, −1 downward, 0 either way.
+
+    Touchdown fires in either direction except under the ``falling`` rule (code 2).
+    """
+    if kind == GUARD_TOUCHDOWN:
+        return -1 if rule == 2 else 0
+    if kind == GUARD_GROUND or kind == GUARD_FORWARD:
+        return -1
+    return 1
+
+
+@njit(cache=True)
+def guard_accepts(kind, s, feet, alpha, rule):
+    """Whether a located crossing of guard ``kind`` is a real event.
+
+    A touchdown needs the body ahead of the stance foot; under the ``loading`` rule (code 0)
+    a crossing at which the new leg would not load leaves the leg in swing and is passed over.
+    """
+    if kind != GUARD_TOUCHDOWN:
+        return True
+    if s[0] <= feet[0]:
+        return False
+    if rule == 0:
+        return touchdown_loads(s[2], s[3], alpha)
+    return True

@@ -1,0 +1,312 @@
+"""Adaptive Runge–Kutta integration of one contact phase up to its first event (numba).
+
+Why our own integrator: the step map runs ~10^7 times inside compiled parallel loops and needs
+event location there. We checked the maintained candidates (December 2026): CyRK 0.20's numba
+solver ``nbsolve_ivp`` has no events, and its Cython solvers cannot be called from numba;
+numerous-solver 3.1 handles events only in its object-oriented, Python-driven solver loop;
+numbalsoda (LSODA) has no event location. None can be called from ``prange`` loops with event
+location, so this module implements DOP853 itself: one generic step routine over the
+coefficient arrays of ``tableau.py`` (as SciPy's ``rk_step``), SciPy's and Hairer's step-size
+controller, events located by the Illinois root finder on the 7th-order dense output, and the
+state at an event computed by a true Runge–Kutta step of the located length.
+"""
+
+import math
+
+import numpy as np
+from numba import njit
+
+from .dynamics import (STATE_SIZE, guard_accepts, guard_direction, guard_foot, guard_rate,
+                       guard_value, rest_length_dip_time, rhs)
+from .recording import record_sample
+from .tableau import A, B, D, E3, E5, ERROR_EXPONENT, INTERPOLATOR_POWER, N_STAGES, N_STAGES_EXTENDED
+
+SAFETY = 0.9
+"""Step-size safety factor of the standard controller (Hairer, Nørsett & Wanner II.4)."""
+MIN_FACTOR = 0.2
+MAX_FACTOR = 10.0
+ROOT_TOLERANCE = 1e-14
+"""Width of the final bracket of an event, as a fraction of the step; ~1e-17 s at our steps."""
+COINCIDENCE_S = 1e-9
+"""Two events closer than this [s] count as simultaneous (e.g. both legs lifting off)."""
+REST_LENGTH_TOLERANCE = 1e-9
+"""A lift-off guard this close to zero [m] at the start of a phase means a leg at rest length."""
+DIP_STEP_FRACTION = 0.25
+"""First step of a phase, as a fraction of the shortest rest-length dip (see
+``dynamics.rest_length_dip_time``)."""
+MIN_STEP_S = 1e-13
+"""A step below this [s] means the controller has failed; the phase ends as a timeout."""
+
+NO_EVENT = -1
+"""Returned by ``integrate_phase`` when the time bound passed before any guard fired."""
+
+
+@njit(cache=True)
+def rk_step(s, f, h, K, feet, n_legs, model, s_new, stage):
+    """One DOP853 step of size ``h`` [s] from ``s`` with ``f = rhs(s)``.
+
+    Fills rows 0..N_STAGES of the stage matrix ``K`` (N_STAGES_EXTENDED, STATE_SIZE), row
+    N_STAGES with ``rhs(s_new)``, and ``s_new`` with the 8th-order solution. ``stage`` is work
+    space of length STATE_SIZE.
+    """
+    K[0, :] = f
+    for i in range(1, N_STAGES):
+        _stage_state(s, h, K, i, stage)
+        rhs(stage, feet, n_legs, model, K[i])
+    for j in range(STATE_SIZE):
+        acc = 0.0
+        for q in range(N_STAGES):
+            acc += B[q] * K[q, j]
+        s_new[j] = s[j] + h * acc
+    rhs(s_new, feet, n_legs, model, K[N_STAGES])
+
+
+@njit(cache=True)
+def _stage_state(s, h, K, i, out):
+    """State at which stage ``i`` is evaluated: ``s + h·Σ_q A[i, q]·K[q]``."""
+    for j in range(STATE_SIZE):
+        acc = 0.0
+        for q in range(i):
+            acc += A[i, q] * K[q, j]
+        out[j] = s[j] + h * acc
+
+
+@njit(cache=True)
+def error_norm(K, h, s, s_new, rtol, atol):
+    """DOP853's combined 5th/3rd-order error estimate, scaled by ``atol + rtol·max(|s|, |s_new|)``.
+
+    As Hairer's DOP853 and SciPy: ``|h|·‖e5‖² / sqrt((‖e5‖² + 0.01‖e3‖²)·n)``.
+    """
+    err5 = 0.0
+    err3 = 0.0
+    for j in range(STATE_SIZE):
+        scale = atol + rtol * max(abs(s[j]), abs(s_new[j]))
+        e5 = 0.0
+        e3 = 0.0
+        for q in range(N_STAGES + 1):
+            e5 += E5[q] * K[q, j]
+            e3 += E3[q] * K[q, j]
+        err5 += (e5 / scale) ** 2
+        err3 += (e3 / scale) ** 2
+    if err5 == 0.0 and err3 == 0.0:
+        return 0.0
+    return abs(h) * err5 / math.sqrt((err5 + 0.01 * err3) * STATE_SIZE)
+
+
+@njit(cache=True)
+def dense_coefficients(s, s_new, h, K, feet, n_legs, model, F, stage):
+    """Coefficients ``F`` (INTERPOLATOR_POWER, STATE_SIZE) of the step's dense output.
+
+    Evaluates the three extra stages into rows N_STAGES + 1.. of ``K`` first.
+    """
+    for i in range(N_STAGES + 1, N_STAGES_EXTENDED):
+        _stage_state(s, h, K, i, stage)
+        rhs(stage, feet, n_legs, model, K[i])
+    for j in range(STATE_SIZE):
+        delta = s_new[j] - s[j]
+        F[0, j] = delta
+        F[1, j] = h * K[0, j] - delta
+        F[2, j] = 2.0 * delta - h * (K[N_STAGES, j] + K[0, j])
+        for row in range(INTERPOLATOR_POWER - 3):
+            acc = 0.0
+            for q in range(N_STAGES_EXTENDED):
+                acc += D[row, q] * K[q, j]
+            F[3 + row, j] = h * acc
+
+
+@njit(cache=True)
+def dense_state(s, F, theta, out):
+    """State at ``t + θ·h`` from the dense output of the step (0 ≤ θ ≤ 1)."""
+    for j in range(STATE_SIZE):
+        acc = 0.0
+        for i in range(INTERPOLATOR_POWER):
+            acc += F[INTERPOLATOR_POWER - 1 - i, j]
+            acc *= theta if i % 2 == 0 else 1.0 - theta
+        out[j] = s[j] + acc
+
+
+@njit(cache=True)
+def crossed(before, after, direction):
+    """Whether a guard went from ``before`` to ``after`` through zero in ``direction``.
+
+    A guard that starts exactly at zero fires only if it then moves the right way (a state on
+    S with the leg at rest length and rising lifts off at once).
+    """
+    upward = (before < 0.0 <= after) or (before <= 0.0 < after)
+    downward = (before > 0.0 >= after) or (before >= 0.0 > after)
+    return (direction >= 0 and upward) or (direction <= 0 and downward)
+
+
+@njit(cache=True)
+def guard_on_interpolant(kind, rate, s, F, theta, feet, model, touchdown_height, probe):
+    """Guard value (or its rate, if ``rate``) at fraction ``theta`` of the step."""
+    dense_state(s, F, theta, probe)
+    if rate:
+        return guard_rate(kind, probe, feet)
+    return guard_value(kind, probe, feet, model, touchdown_height)
+
+
+@njit(cache=True)
+def illinois(kind, rate, s, F, a, fa, b, fb, feet, model, touchdown_height, probe):
+    """Zero in [a, b] (fractions of the step, fa·fb ≤ 0) of the guard or its rate."""
+    for _ in range(200):
+        if abs(b - a) <= ROOT_TOLERANCE or fb == 0.0:
+            break
+        c = b - fb * (b - a) / (fb - fa)
+        fc = guard_on_interpolant(kind, rate, s, F, c, feet, model, touchdown_height, probe)
+        if fc * fb < 0.0:
+            a, fa = b, fb
+        else:
+            fa *= 0.5
+        b, fb = c, fc
+    return b
+
+
+@njit(cache=True)
+def guard_crossing(i, guards, g_before, g_after, rate_before, rate_after, s, F, feet, model,
+                   touchdown_height, alpha, rule, probe):
+    """Fraction of the step of the first accepted crossing of guard ``i``, or 2.0 if none.
+
+    Where the guard's rate changes sign inside the step, the step is split at the extremum so
+    that a guard crossing zero and coming back within one step is not missed.
+    """
+    kind = guards[i]
+    direction = guard_direction(kind, rule)
+    ends = np.array([0.0, 1.0, 1.0])
+    values = np.array([g_before[i], g_after[i], g_after[i]])
+    n_brackets = 1
+    if rate_before[i] * rate_after[i] < 0.0:
+        extremum = illinois(kind, True, s, F, 0.0, rate_before[i], 1.0, rate_after[i], feet,
+                            model, touchdown_height, probe)
+        ends[1] = extremum
+        values[1] = guard_on_interpolant(kind, False, s, F, extremum, feet, model,
+                                         touchdown_height, probe)
+        n_brackets = 2
+    start, f_start = 0.0, values[0]
+    for j in range(n_brackets):
+        end, f_end = ends[j + 1], values[j + 1]
+        if crossed(f_start, f_end, direction):
+            theta = illinois(kind, False, s, F, start, f_start, end, f_end, feet, model,
+                             touchdown_height, probe)
+            dense_state(s, F, theta, probe)
+            if guard_accepts(kind, probe, feet, alpha, rule):
+                return theta
+        start, f_start = end, f_end
+    return 2.0
+
+
+@njit(cache=True)
+def first_event(guards, g_before, g_after, rate_before, rate_after, s, F, h, feet, model,
+                touchdown_height, alpha, rule, probe):
+    """Earliest accepted guard crossing inside the step whose dense output is ``F``.
+
+    Returns ``(index, theta, second)``: the index into ``guards`` of the first event (or
+    NO_EVENT), its step fraction, and the index of a second event within COINCIDENCE_S of it
+    (or NO_EVENT).
+    """
+    first, second = NO_EVENT, NO_EVENT
+    theta_first, theta_second = 2.0, 2.0
+    for i in range(guards.shape[0]):
+        theta = guard_crossing(i, guards, g_before, g_after, rate_before, rate_after, s, F, feet,
+                               model, touchdown_height, alpha, rule, probe)
+        if theta < theta_first:
+            first, theta_second, second, theta_first = i, theta_first, first, theta
+        elif theta < theta_second:
+            second, theta_second = i, theta
+    if second != NO_EVENT and (theta_second - theta_first) * h > COINCIDENCE_S:
+        second = NO_EVENT
+    return first, theta_first, second
+
+
+@njit(cache=True)
+def may_cross(guards, g_before, g_after, rate_before, rate_after, rule):
+    """Whether some guard changed sign in its firing direction, or has an extremum, in the step."""
+    for i in range(guards.shape[0]):
+        if crossed(g_before[i], g_after[i], guard_direction(guards[i], rule)):
+            return True
+        if rate_before[i] * rate_after[i] < 0.0:
+            return True
+    return False
+
+
+@njit(cache=True)
+def rest_length_start(guards, g_before, s, f, feet, h):
+    """Handle legs that start the phase at rest length (just touched down).
+
+    Returns ``(index, h)``: the guard index of a leg that is already extending (it lifts off at
+    once) or NO_EVENT, and the first step size, kept below a quarter of any dip.
+    """
+    for i in range(guards.shape[0]):
+        foot = guard_foot(guards[i], feet)
+        if math.isnan(foot) or abs(g_before[i]) > REST_LENGTH_TOLERANCE:
+            continue
+        dip = rest_length_dip_time(s, f, foot)
+        if dip <= COINCIDENCE_S:
+            return i, h
+        h = min(h, DIP_STEP_FRACTION * dip)
+    return NO_EVENT, h
+
+
+@njit(cache=True)
+def integrate_phase(s, t, h, t_end, guards, feet, n_legs, model, touchdown_height, alpha, rule,
+                    tol, recorder):
+    """Integrate stance on ``feet[:n_legs]`` from ``(t, s)`` until a guard of ``guards`` fires.
+
+    ``s`` is overwritten with the state at the event. ``tol = (rtol, atol, max_step_s, ...)``.
+    ``recorder = (record, samples, counts, phase, start_foot, new_foot)``; when ``record`` the
+    state after each accepted step and at the event is appended (``recording.record_sample``).
+    Returns ``(index, second, t, h)``: the guard index that fired (NO_EVENT past ``t_end``),
+    a simultaneous second one (or NO_EVENT), the event time [s] and the next step size [s].
+    """
+    rtol, atol, max_step = tol[0], tol[1], tol[2]
+    record, samples, counts, phase, start_foot, new_foot = recorder
+    K = np.empty((N_STAGES_EXTENDED, STATE_SIZE))
+    F = np.empty((INTERPOLATOR_POWER, STATE_SIZE))
+    work = np.empty((4, STATE_SIZE))
+    f, s_new, stage, probe = work[0], work[1], work[2], work[3]
+    n_guards = guards.shape[0]
+    g_before = np.empty(n_guards)
+    g_after = np.empty(n_guards)
+    rate_before = np.empty(n_guards)
+    rate_after = np.empty(n_guards)
+    for i in range(n_guards):
+        g_before[i] = guard_value(guards[i], s, feet, model, touchdown_height)
+        rate_before[i] = guard_rate(guards[i], s, feet)
+    rhs(s, feet, n_legs, model, f)
+    index, h = rest_length_start(guards, g_before, s, f, feet, h)
+    if index != NO_EVENT:
+        return index, NO_EVENT, t, h
+    while t < t_end:
+        h = min(h, max_step, t_end - t)
+        if h < MIN_STEP_S:
+            break
+        rk_step(s, f, h, K, feet, n_legs, model, s_new, stage)
+        err = error_norm(K, h, s, s_new, rtol, atol)
+        if err > 1.0:
+            h *= max(MIN_FACTOR, SAFETY * err**ERROR_EXPONENT)
+            continue
+        for i in range(n_guards):
+            g_after[i] = guard_value(guards[i], s_new, feet, model, touchdown_height)
+            rate_after[i] = guard_rate(guards[i], s_new, feet)
+        if may_cross(guards, g_before, g_after, rate_before, rate_after, rule):
+            dense_coefficients(s, s_new, h, K, feet, n_legs, model, F, stage)
+            index, theta, second = first_event(guards, g_before, g_after, rate_before,
+                                               rate_after, s, F, h, feet, model,
+                                               touchdown_height, alpha, rule, probe)
+            if index != NO_EVENT:
+                rk_step(s, f, theta * h, K, feet, n_legs, model, s_new, stage)
+                s[:] = s_new
+                if record:
+                    record_sample(samples, counts, t + theta * h, s, phase, start_foot,
+                                  new_foot, model)
+                return index, second, t + theta * h, h
+        factor = MAX_FACTOR if err == 0.0 else min(MAX_FACTOR, SAFETY * err**ERROR_EXPONENT)
+        t += h
+        s[:] = s_new
+        f[:] = K[N_STAGES]
+        g_before[:] = g_after
+        rate_before[:] = rate_after
+        h *= factor
+        if record:
+            record_sample(samples, counts, t, s, phase, start_foot, new_foot, model)
+    return NO_EVENT, NO_EVENT, t, h

@@ -1,0 +1,240 @@
+"""The step map P_alpha on the section S, single and batched (numba).
+
+One step (DESIGN.md §1): single stance on foot A from S until the swing leg touches down
+(double stance: walking or grounded running) or leg A lifts off (flight: running); then single
+stance on the new foot B until the body is above it, which is the next state on S.
+Kernel coordinates: the step starts at t = 0 with foot A at x = 0 and the body at (0, r).
+"""
+
+import math
+
+import numpy as np
+from numba import njit, prange
+
+from .codes import EventKind, Outcome, Phase
+from .dynamics import (
+    GUARD_FORWARD,
+    GUARD_GROUND,
+    GUARD_LIFTOFF_FIRST,
+    GUARD_LIFTOFF_SECOND,
+    GUARD_MIDSTANCE,
+    GUARD_TOUCHDOWN,
+    STATE_SIZE,
+    flight_touchdown_time,
+    touchdown_loads,
+    touchdown_reset,
+)
+from .integrator import NO_EVENT, integrate_phase
+from .recording import EVENT_COLUMNS, SAMPLE_COLUMNS, record_event, record_sample
+
+# Each phase watches four guards; index 0 ends the phase as planned, index 1 is the leg lifting
+# off, 2 the body reaching the ground, 3 the forward speed reaching zero.
+TO_TOUCHDOWN_GUARDS = np.array([GUARD_TOUCHDOWN, GUARD_LIFTOFF_FIRST, GUARD_GROUND, GUARD_FORWARD])
+DOUBLE_STANCE_GUARDS = np.array(
+    [GUARD_LIFTOFF_FIRST, GUARD_LIFTOFF_SECOND, GUARD_GROUND, GUARD_FORWARD]
+)
+TO_MIDSTANCE_GUARDS = np.array([GUARD_MIDSTANCE, GUARD_LIFTOFF_FIRST, GUARD_GROUND, GUARD_FORWARD])
+
+FLIGHT_SAMPLES = 32
+"""Samples recorded along an analytic flight phase."""
+INITIAL_STEP_S = 1e-3
+"""First trial step [s]; the controller adapts it within a few steps."""
+
+WALK = int(Outcome.WALK)
+GROUNDED_RUN = int(Outcome.GROUNDED_RUN)
+RUN = int(Outcome.RUN)
+FALL = int(Outcome.FALL)
+BACKWARDS = int(Outcome.BACKWARDS)
+NO_LOAD_TOUCHDOWN = int(Outcome.NO_LOAD_TOUCHDOWN)
+FRONT_LIFTOFF = int(Outcome.FRONT_LIFTOFF)
+DOUBLE_TO_FLIGHT = int(Outcome.DOUBLE_TO_FLIGHT)
+LIFTOFF_BEFORE_MIDSTANCE = int(Outcome.LIFTOFF_BEFORE_MIDSTANCE)
+TIMEOUT = int(Outcome.TIMEOUT)
+INFEASIBLE = int(Outcome.INFEASIBLE)
+FLIGHT = int(Phase.FLIGHT)
+SINGLE_STANCE = int(Phase.SINGLE_STANCE)
+DOUBLE_STANCE = int(Phase.DOUBLE_STANCE)
+EVENT_MIDSTANCE = int(EventKind.MIDSTANCE)
+EVENT_TOUCHDOWN = int(EventKind.TOUCHDOWN)
+EVENT_LIFTOFF = int(EventKind.LIFTOFF)
+EVENT_FLIGHT_TOUCHDOWN = int(EventKind.FLIGHT_TOUCHDOWN)
+EVENT_REAR_LIFTOFF = int(EventKind.REAR_LIFTOFF)
+EVENT_FAILURE = int(EventKind.FAILURE)
+
+
+@njit(cache=True)
+def common_failure(index):
+    """Outcome of a phase that ended on guard ``index`` other than 0 and 1."""
+    if index == 2:
+        return FALL
+    if index == 3:
+        return BACKWARDS
+    return TIMEOUT
+
+
+@njit(cache=True)
+def fly(s, t, touchdown_height, model, recorder):
+    """Advance ``s`` through ballistic flight to touchdown; return the time [s] or −1 (FALL)."""
+    g = model[3]
+    record, samples, counts = recorder[0], recorder[1], recorder[2]
+    duration = flight_touchdown_time(s[1], s[3], touchdown_height, g)
+    if duration < 0.0:
+        return -1.0
+    x0, y0, vy0 = s[0], s[1], s[3]
+    probe = np.empty(STATE_SIZE)
+    probe[2] = s[2]
+    nan = math.nan
+    for i in range(1, FLIGHT_SAMPLES + 1):
+        tau = duration * i / FLIGHT_SAMPLES
+        probe[0] = x0 + s[2] * tau
+        probe[1] = y0 + vy0 * tau - 0.5 * g * tau * tau
+        probe[3] = vy0 - g * tau
+        if record:
+            record_sample(samples, counts, t + tau, probe, FLIGHT, nan, nan, model)
+    s[:] = probe
+    return t + duration
+
+
+@njit(cache=True)
+def step_map(r, vy, vx, alpha, model, rule, tol, record, samples, events, counts):
+    """One step of P_alpha from the state (r, vy, vx) on S.
+
+    Parameters
+    ----------
+    r, vy, vx : float
+        Leg length [m], vertical and forward speed [m/s] on S.
+    alpha : float
+        Angle of attack from the horizontal [rad].
+    model : ndarray, shape (4,)
+        (m [kg], k [N/m], r0 [m], g [m/s²]).
+    rule : int
+        Touchdown rule code: 0 loading, 1 first-crossing, 2 falling.
+    tol : ndarray, shape (4,)
+        (rtol, atol, max_step_s [s], max_time_s [s]).
+    record : bool
+        Whether to append samples and events to the recorder arrays.
+    samples, events, counts : ndarray
+        Recorder arrays of ``recording.py``.
+
+    Returns
+    -------
+    outcome : int
+        ``Outcome`` code.
+    r_next, vy_next, vx_next : float
+        Next state on S [m, m/s, m/s]; nan when the step failed.
+    duration : float
+        Time of the step [s]; when it failed, the time of the failure (of the lift-off for a
+        flight that never comes down).
+    """
+    r0 = model[2]
+    height = r0 * math.sin(alpha)
+    nan = math.nan
+    s = np.array([0.0, r, vx, vy])
+    feet = np.array([0.0, nan])
+    if record:
+        record_event(events, counts, 0.0, EVENT_MIDSTANCE, s)
+        record_sample(samples, counts, 0.0, s, SINGLE_STANCE, 0.0, nan, model)
+    index, _, t, h = integrate_phase(s, 0.0, INITIAL_STEP_S, tol[3], TO_TOUCHDOWN_GUARDS, feet, 1,
+                                     model, height, alpha, rule, tol,
+                                     (record, samples, counts, SINGLE_STANCE, 0.0, nan))
+    if index == 0:
+        if not touchdown_loads(s[2], s[3], alpha):
+            return finish(NO_LOAD_TOUCHDOWN, s, t, record, events, counts)
+        gait = WALK if s[3] < 0.0 else GROUNDED_RUN
+        feet[1] = touchdown_reset(s[0], alpha, r0)
+        if record:
+            record_event(events, counts, t, EVENT_TOUCHDOWN, s)
+        failure, t, h = double_stance(s, t, h, feet, model, alpha, rule, tol, record, samples,
+                                      events, counts)
+        if failure != 0:
+            return finish(failure, s, t, record, events, counts)
+    elif index == 1:
+        gait = RUN
+        if record:
+            record_event(events, counts, t, EVENT_LIFTOFF, s)
+        t_touchdown = fly(s, t, height, model, (record, samples, counts))
+        if t_touchdown < 0.0:
+            return finish(FALL, s, t, record, events, counts)
+        t = t_touchdown
+        feet[1] = touchdown_reset(s[0], alpha, r0)
+        if record:
+            record_event(events, counts, t, EVENT_FLIGHT_TOUCHDOWN, s)
+    else:
+        return finish(common_failure(index), s, t, record, events, counts)
+    return to_midstance(s, t, h, feet[1], gait, model, alpha, rule, tol, record, samples, events,
+                        counts)
+
+
+@njit(cache=True)
+def double_stance(s, t, h, feet, model, alpha, rule, tol, record, samples, events, counts):
+    """Double stance on ``feet`` (rear, front) until the rear leg lifts off.
+
+    Returns ``(failure, t, h)`` with ``failure`` 0 when the rear leg lifted off first (``s`` is
+    then the state at that instant), else the failure ``Outcome`` code.
+    """
+    index, second, t, h = integrate_phase(s, t, h, tol[3], DOUBLE_STANCE_GUARDS, feet, 2, model,
+                                          model[2] * math.sin(alpha), alpha, rule, tol,
+                                          (record, samples, counts, DOUBLE_STANCE, feet[0],
+                                           feet[1]))
+    if (index == 0 and second == 1) or (index == 1 and second == 0):
+        return DOUBLE_TO_FLIGHT, t, h
+    if index == 1:
+        return FRONT_LIFTOFF, t, h
+    if index != 0:
+        return common_failure(index), t, h
+    if record:
+        record_event(events, counts, t, EVENT_REAR_LIFTOFF, s)
+    return 0, t, h
+
+
+@njit(cache=True)
+def to_midstance(s, t, h, foot, gait, model, alpha, rule, tol, record, samples, events, counts):
+    """Last phase of a step: single stance on the new ``foot`` until the body is above it."""
+    nan = math.nan
+    feet = np.array([foot, nan])
+    if record:
+        record_sample(samples, counts, t, s, SINGLE_STANCE, nan, foot, model)
+    index, _, t, h = integrate_phase(s, t, h, tol[3], TO_MIDSTANCE_GUARDS, feet, 1, model,
+                                     model[2] * math.sin(alpha), alpha, rule, tol,
+                                     (record, samples, counts, SINGLE_STANCE, nan, foot))
+    if index == 1:
+        return finish(LIFTOFF_BEFORE_MIDSTANCE, s, t, record, events, counts)
+    if index != 0:
+        return finish(common_failure(index), s, t, record, events, counts)
+    if record:
+        record_event(events, counts, t, EVENT_MIDSTANCE, s)
+    return gait, s[1], s[3], s[2], t
+
+
+@njit(cache=True)
+def finish(outcome, s, t, record, events, counts):
+    """Return tuple of a failed step, recording the failure event."""
+    if record:
+        record_event(events, counts, t, EVENT_FAILURE, s)
+    nan = math.nan
+    return outcome, nan, nan, nan, t
+
+
+@njit(cache=True, parallel=True)
+def step_map_batch(r, vy, vx, alpha, model, rule, tol, outcome, r_next, vy_next, vx_next,
+                   duration):
+    """``step_map`` over flat arrays of states and angles, in parallel over numba threads.
+
+    ``vx`` is nan where the state is infeasible (outcome INFEASIBLE, not computed). Each element
+    is computed independently, so results do not depend on the number of threads.
+    """
+    for i in prange(r.shape[0]):
+        if math.isnan(vx[i]):
+            outcome[i] = INFEASIBLE
+            r_next[i] = vy_next[i] = vx_next[i] = duration[i] = math.nan
+            continue
+        samples = np.empty((1, SAMPLE_COLUMNS))
+        events = np.empty((1, EVENT_COLUMNS))
+        counts = np.zeros(2, dtype=np.int64)
+        code, r1, vy1, vx1, t = step_map(r[i], vy[i], vx[i], alpha[i], model, rule, tol, False,
+                                         samples, events, counts)
+        outcome[i] = code
+        r_next[i] = r1
+        vy_next[i] = vy1
+        vx_next[i] = vx1
+        duration[i] = t

@@ -1,0 +1,145 @@
+"""Model parameters and solver options: frozen dataclasses, validated at construction.
+
+Owns every number that defines the model or the numerics; no other module keeps constants of
+its own. Knows nothing of kernels, grids or files.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+
+TOUCHDOWN_RULES = ("loading", "first-crossing", "falling")
+"""Names of the swing-leg touchdown rules (DESIGN.md §1), in the order of their kernel codes."""
+
+
+def _check_number(name: str, value: float, unit: str, low: float, high: float) -> None:
+    """Raise ``ValueError`` unless ``low < value <= high`` and ``value`` is finite."""
+    if isinstance(value, bool) or not isinstance(value, (int, float)):
+        raise TypeError(f"`{name}` must be a real number [{unit}], got {value!r}.")
+    if not math.isfinite(value) or not (low < value <= high):
+        raise ValueError(
+            f"`{name}` must be a finite number in ({low:g}, {high:g}] {unit}, got {value!r}."
+        )
+
+
+@dataclass(frozen=True)
+class SLIPParams:
+    """Physical parameters of the bipedal SLIP model.
+
+    The defaults are the paper's preset (``SLIPParams.paper()``). Variants come from
+    ``dataclasses.replace(p, k=25_000.0)``, never from mutation.
+
+    Parameters
+    ----------
+    m : float
+        Point mass of the body [kg], in (0, 10 000].
+    k : float
+        Stiffness of each leg spring [N/m], in (0, 1e7].
+    r0 : float
+        Rest length of each leg [m], in (0, 10].
+    g : float
+        Gravitational acceleration [m/s^2], in (0, 100].
+    touchdown_rule : str
+        When the swing leg touches down during single stance (DESIGN.md §1):
+        ``"loading"`` (default) at any crossing of the touchdown height at which the new leg
+        would be compressed; ``"first-crossing"`` at any crossing, a non-loading one failing as
+        ``NO_LOAD_TOUCHDOWN``; ``"falling"`` only while the body descends (no grounded running).
+
+    Raises
+    ------
+    ValueError
+        If a number is non-finite or out of its range, or the rule is unknown.
+
+    Examples
+    --------
+    >>> p = SLIPParams()
+    >>> p.m, p.k, p.r0, p.g
+    (80.0, 20000.0, 1.0, 9.81)
+    >>> round(p.minimum_energy, 2)
+    769.4
+    """
+
+    m: float = 80.0
+    k: float = 20_000.0
+    r0: float = 1.0
+    g: float = 9.81
+    touchdown_rule: str = "loading"
+
+    def __post_init__(self) -> None:
+        _check_number("m", self.m, "kg", 0.0, 1e4)
+        _check_number("k", self.k, "N/m", 0.0, 1e7)
+        _check_number("r0", self.r0, "m", 0.0, 10.0)
+        _check_number("g", self.g, "m/s^2", 0.0, 100.0)
+        if self.touchdown_rule not in TOUCHDOWN_RULES:
+            raise ValueError(
+                f"`touchdown_rule` must be one of {TOUCHDOWN_RULES}, got {self.touchdown_rule!r}."
+            )
+        if self.m * self.g / self.k >= self.r0:
+            raise ValueError(
+                f"The legs cannot carry the body: static compression m*g/k = "
+                f"{self.m * self.g / self.k:g} m is not below `r0` = {self.r0!r} m; "
+                "raise `k` or `r0`."
+            )
+
+    @classmethod
+    def paper(cls) -> SLIPParams:
+        """The preset of the paper: 80 kg, 20 000 N/m, 1 m, 9.81 m/s^2."""
+        return cls()
+
+    @property
+    def touchdown_rule_code(self) -> int:
+        """Integer code of ``touchdown_rule`` passed to the kernels."""
+        return TOUCHDOWN_RULES.index(self.touchdown_rule)
+
+    @property
+    def minimum_energy(self) -> float:
+        """Lowest total energy with a non-empty section S [J].
+
+        The body at rest on a vertical, statically compressed leg:
+        ``m*g*r0 - (m*g)**2 / (2*k)``.
+        """
+        weight = self.m * self.g
+        return weight * self.r0 - weight**2 / (2.0 * self.k)
+
+    def as_dict(self) -> dict:
+        """Fields as a plain dict (for metadata and cache keys)."""
+        return asdict(self)
+
+
+@dataclass(frozen=True)
+class SolverOptions:
+    """Numerical options of the step-map integrator.
+
+    Parameters
+    ----------
+    rtol : float
+        Relative tolerance of the adaptive Dormand–Prince 5(4) step, in [1e-14, 1e-3]. The
+        default 1e-10 keeps the step map within 1e-8 of a DOP853 reference at 1e-12 and the
+        energy error of a step below 1e-9 of E (both are tested).
+    atol : float
+        Absolute tolerance [SI units of each state component], in (0, 1e-3]. 1e-12 stays below
+        rtol·|state| for the state sizes here (~1 m, ~1 m/s), so rtol governs.
+    max_step_s : float
+        Largest integration step [s], in (0, 1]. Bounds the step so that an event function
+        cannot cross zero and back inside one step unseen; 0.01 s is well below the shortest
+        phase (about 0.05 s of double stance).
+    max_time_s : float
+        Longest simulated time of one step on S [s] before it counts as ``TIMEOUT``, in (0, 1000].
+        Steps at the paper's energies last under 1 s.
+    """
+
+    rtol: float = 1e-10
+    atol: float = 1e-12
+    max_step_s: float = 0.05
+    max_time_s: float = 10.0
+
+    def __post_init__(self) -> None:
+        _check_number("rtol", self.rtol, "(relative)", 1e-14 * (1 - 1e-12), 1e-3)
+        _check_number("atol", self.atol, "(absolute)", 0.0, 1e-3)
+        _check_number("max_step_s", self.max_step_s, "s", 0.0, 1.0)
+        _check_number("max_time_s", self.max_time_s, "s", 0.0, 1000.0)
+
+    def as_dict(self) -> dict:
+        """Fields as a plain dict (for metadata and cache keys)."""
+        return asdict(self)

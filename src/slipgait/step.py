@@ -1,0 +1,290 @@
+"""Python API over the step-map kernels: ``step``, ``step_batch`` and ``simulate``.
+
+Validates input, converts degrees to radians (``alpha_to_radians``, the one place that does),
+unpacks parameters into floats, calls ``kernels.stepmap`` and wraps the result. No physics here.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import math
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+
+from .kernels.codes import Outcome
+from .kernels.recording import EVENT_COLUMNS, SAMPLE_COLUMNS
+from .kernels.stepmap import step_map, step_map_batch
+from .params import SLIPParams, SolverOptions
+from .section import check_energy, is_feasible, vx_from_energy
+from .trajectory import Trajectory, assemble_trajectory
+
+SAMPLE_ROWS_PER_STEP = 4096
+"""Initial room for samples of one recorded step; grown on demand."""
+EVENT_ROWS_PER_STEP = 8
+"""Room for the events of one step (at most five occur)."""
+
+
+@dataclass(frozen=True)
+class StepResult:
+    """Outcome of one step of P_alpha and the next state on S.
+
+    Attributes
+    ----------
+    outcome : Outcome
+        Gait of the step, or how it failed.
+    r, vy, vx : float
+        Next state on S: leg length [m], vertical and forward speed [m/s]; nan when failed.
+    duration : float
+        Time from S to the next S [s] (up to the failure when failed).
+    """
+
+    outcome: Outcome
+    r: float
+    vy: float
+    vx: float
+    duration: float
+
+
+def alpha_to_radians(alpha) -> np.ndarray:
+    """Check angles of attack [deg] and convert them to radians.
+
+    Raises
+    ------
+    ValueError
+        If any angle is non-finite or outside (0, 90] deg.
+    """
+    alpha = np.asarray(alpha, dtype=float)
+    bad = ~np.isfinite(alpha) | (alpha <= 0.0) | (alpha > 90.0)
+    if np.any(bad):
+        value = alpha[bad].flat[0] if alpha.ndim else float(alpha)
+        raise ValueError(
+            f"`alpha` must lie in (0, 90] deg (angle of the landing leg from the horizontal), "
+            f"got {value!r}."
+        )
+    return np.radians(alpha)
+
+
+def _check_finite(name: str, value, unit: str) -> np.ndarray:
+    """Return ``value`` as a float array; ``ValueError`` naming it if any element is not finite."""
+    array = np.asarray(value, dtype=float)
+    if not np.all(np.isfinite(array)):
+        bad = array[~np.isfinite(array)].flat[0]
+        raise ValueError(f"`{name}` must be finite [{unit}], got {bad!r}.")
+    return array
+
+
+def _kernel_arguments(params: SLIPParams, options: SolverOptions | None):
+    """Unpack parameters and options into the kernels' float arrays."""
+    options = options or SolverOptions()
+    model = np.array([params.m, params.k, params.r0, params.g])
+    tol = np.array([options.rtol, options.atol, options.max_step_s, options.max_time_s])
+    return model, params.touchdown_rule_code, tol
+
+
+@contextlib.contextmanager
+def numba_threads(threads: int | None):
+    """Run the enclosed block on ``threads`` numba threads (all configured ones if None)."""
+    if threads is None:
+        yield
+        return
+    limit = numba.config.NUMBA_NUM_THREADS
+    if isinstance(threads, bool) or not isinstance(threads, int) or not 1 <= threads <= limit:
+        raise ValueError(f"`threads` must be an integer in [1, {limit}], got {threads!r}.")
+    previous = numba.get_num_threads()
+    numba.set_num_threads(threads)
+    try:
+        yield
+    finally:
+        numba.set_num_threads(previous)
+
+
+def step(E: float, r: float, vy: float, alpha: float, params: SLIPParams | None = None,
+         options: SolverOptions | None = None) -> StepResult:
+    """Take one step of the map P_alpha from a state on S.
+
+    Parameters
+    ----------
+    E : float
+        Total energy [J].
+    r : float
+        Leg length (body height) on S [m].
+    vy : float
+        Vertical speed on S [m/s].
+    alpha : float
+        Angle of attack of the swing leg, from the horizontal [deg], in (0, 90].
+    params : SLIPParams, optional
+        Model parameters; the paper preset by default.
+    options : SolverOptions, optional
+        Integrator tolerances and bounds.
+
+    Returns
+    -------
+    StepResult
+
+    Raises
+    ------
+    ValueError
+        For non-finite input, an energy out of range, a state outside the feasible region of S
+        at E, or ``alpha`` outside (0, 90] deg.
+
+    Examples
+    --------
+    >>> res = step(E=820.0, r=0.97, vy=0.0, alpha=69.0)
+    >>> res.outcome
+    <Outcome.WALK: 1>
+    """
+    params = params or SLIPParams()
+    E, r, vy = _validate_state(E, r, vy, params)
+    alpha_rad = float(alpha_to_radians(alpha))
+    vx = float(vx_from_energy(E, r, vy, params))
+    code, r1, vy1, vx1, duration = _run_kernel(r, vy, vx, alpha_rad, params, options, None)[0]
+    return StepResult(Outcome(code), r1, vy1, vx1, duration)
+
+
+def _validate_state(E, r, vy, params: SLIPParams):
+    """Check one state on S; return (E, r, vy) as floats."""
+    for name, value in (("E", E), ("r", r), ("vy", vy)):
+        if np.ndim(value) != 0:
+            raise TypeError(f"`{name}` must be a scalar for `step`; use `step_batch` for arrays.")
+    E = float(check_energy(E, params))
+    r = float(_check_finite("r", r, "m"))
+    vy = float(_check_finite("vy", vy, "m/s"))
+    if not is_feasible(E, r, vy, params):
+        raise ValueError(
+            f"The state (r={r!r} m, vy={vy!r} m/s) is outside the feasible region of S at "
+            f"E={E!r} J (need 0 < r <= r0 and ½k(r0-r)² + ½m·vy² + m·g·r <= E); see "
+            "`slipgait.section.feasible_boundary`."
+        )
+    return E, r, vy
+
+
+def _run_kernel(r, vy, vx, alpha_rad, params, options, recorder):
+    """Call the scalar kernel; with a recorder ``(samples, events, counts)`` it records."""
+    model, rule, tol = _kernel_arguments(params, options)
+    if recorder is None:
+        recorder = (np.empty((1, SAMPLE_COLUMNS)), np.empty((1, EVENT_COLUMNS)),
+                    np.zeros(2, dtype=np.int64))
+        record = False
+    else:
+        record = True
+    samples, events, counts = recorder
+    result = step_map(r, vy, vx, alpha_rad, model, rule, tol, record, samples, events, counts)
+    return result, recorder
+
+
+def step_batch(E, r, vy, alpha, params: SLIPParams | None = None,
+               options: SolverOptions | None = None, threads: int | None = None,
+               full_output: bool = False):
+    """Apply P_alpha to many states and angles at once, in parallel.
+
+    Arguments broadcast against each other (numpy rules). States outside the feasible region
+    of S are not computed and get ``Outcome.INFEASIBLE`` with nan results.
+
+    Parameters
+    ----------
+    E : array_like
+        Total energy [J].
+    r, vy : array_like
+        State on S: leg length [m] and vertical speed [m/s].
+    alpha : array_like
+        Angle of attack from the horizontal [deg], in (0, 90].
+    params, options : optional
+        As for ``step``.
+    threads : int, optional
+        Number of numba threads (default: all). Results do not depend on it.
+    full_output : bool
+        Also return the next forward speed [m/s] and the step duration [s].
+
+    Returns
+    -------
+    outcome : ndarray of int8
+        ``Outcome`` codes, of the broadcast shape.
+    r_next, vy_next : ndarray of float64
+        Next state on S [m, m/s]; nan where the step failed or the start was infeasible.
+    vx_next, duration : ndarray of float64
+        Only with ``full_output``.
+
+    Raises
+    ------
+    ValueError
+        For non-finite input, energies out of range, or angles outside (0, 90] deg.
+    """
+    params = params or SLIPParams()
+    E = check_energy(E, params)
+    r = _check_finite("r", r, "m")
+    vy = _check_finite("vy", vy, "m/s")
+    alpha_rad = alpha_to_radians(alpha)
+    E, r, vy, alpha_rad = np.broadcast_arrays(E, r, vy, alpha_rad)
+    shape = r.shape
+    flat = [np.ascontiguousarray(a, dtype=float).ravel() for a in (E, r, vy, alpha_rad)]
+    vx = vx_from_energy(flat[0], flat[1], flat[2], params)
+    model, rule, tol = _kernel_arguments(params, options)
+    n = flat[1].size
+    outcome = np.empty(n, dtype=np.int8)
+    results = [np.empty(n) for _ in range(4)]
+    with numba_threads(threads):
+        step_map_batch(flat[1], flat[2], vx, flat[3], model, rule, tol, outcome, *results)
+    outputs = [outcome.reshape(shape)] + [a.reshape(shape) for a in results]
+    return tuple(outputs) if full_output else tuple(outputs[:3])
+
+
+def simulate(E: float, r: float, vy: float, alphas, params: SLIPParams | None = None,
+             options: SolverOptions | None = None) -> Trajectory:
+    """Simulate consecutive steps from a state on S with one angle of attack per step.
+
+    Each step starts where the previous one ended on S (the integrated forward speed is
+    carried over, so energy drift is measured honestly). The simulation stops at the first
+    failed step, which is recorded up to the failure.
+
+    Parameters
+    ----------
+    E : float
+        Total energy [J].
+    r, vy : float
+        Start state on S [m, m/s].
+    alphas : sequence of float
+        Angle of attack of each step [deg], each in (0, 90].
+    params, options : optional
+        As for ``step``.
+
+    Returns
+    -------
+    Trajectory
+        Time series, per-leg forces, events and the table of steps.
+
+    Examples
+    --------
+    >>> traj = simulate(820.0, 0.97, 0.0, alphas=[69.0, 69.0])
+    >>> list(traj.steps["outcome"])
+    ['walk', 'walk']
+    """
+    params = params or SLIPParams()
+    E, r, vy = _validate_state(E, r, vy, params)
+    alphas_rad = np.atleast_1d(alpha_to_radians(alphas))
+    if alphas_rad.ndim != 1 or alphas_rad.size == 0:
+        raise ValueError("`alphas` must be a non-empty sequence of angles [deg].")
+    vx = float(vx_from_energy(E, r, vy, params))
+    records = []
+    for alpha_rad in alphas_rad:
+        result, (samples, events, counts) = _record_step(r, vy, vx, float(alpha_rad), params,
+                                                         options)
+        records.append((math.degrees(alpha_rad), result, samples[: counts[0]],
+                        events[: counts[1]]))
+        code, r, vy, vx, _ = result
+        if not Outcome(code).is_gait:
+            break
+    return assemble_trajectory(E, records, params)
+
+
+def _record_step(r, vy, vx, alpha_rad, params, options):
+    """Run one recorded step, growing the sample buffer until it fits."""
+    rows = SAMPLE_ROWS_PER_STEP
+    while True:
+        recorder = (np.empty((rows, SAMPLE_COLUMNS)), np.empty((EVENT_ROWS_PER_STEP, EVENT_COLUMNS)),
+                    np.zeros(2, dtype=np.int64))
+        result, recorder = _run_kernel(r, vy, vx, alpha_rad, params, options, recorder)
+        if recorder[2][0] <= rows:
+            return result, recorder
+        rows = int(recorder[2][0]) + 16

@@ -1,0 +1,176 @@
+"""Trajectories of consecutive steps: time series, per-leg forces, events; CSV and xarray export.
+
+Assembles the kernels' per-step recordings (kernel coordinates, each step starting at x = 0,
+t = 0) into one continuous record with two physical legs that alternate as stance leg.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+
+from .kernels.codes import EventKind, Outcome, Phase
+from .params import SLIPParams
+
+LEGS = (0, 1)
+"""Leg 0 is the stance leg of the first step; the legs alternate from step to step."""
+
+
+@dataclass(frozen=True)
+class Trajectory:
+    """A simulated sequence of steps of the bipedal SLIP.
+
+    Attributes
+    ----------
+    E : float
+        Total energy [J].
+    params : SLIPParams
+        Model parameters.
+    t : ndarray, shape (n,)
+        Time [s].
+    x, y : ndarray, shape (n,)
+        Body (CoM) position [m].
+    vx, vy : ndarray, shape (n,)
+        Body velocity [m/s].
+    phase : ndarray of int8, shape (n,)
+        ``Phase`` code of each sample (flight, single or double stance).
+    step : ndarray of int, shape (n,)
+        Index of the step each sample belongs to.
+    foot_x : ndarray, shape (n, 2)
+        Foot position of each leg while on the ground [m]; nan while in swing.
+    force_x, force_y : ndarray, shape (n, 2)
+        Force of each leg on the body [N].
+    events : pandas.DataFrame
+        One row per event: ``step``, ``t`` [s], ``kind``, ``x``, ``y`` [m], ``vx``, ``vy``
+        [m/s].
+    steps : pandas.DataFrame
+        One row per step: ``step``, ``alpha`` [deg], ``outcome`` (label), ``code``
+        (``Outcome`` value), ``r``, ``vy``, ``vx`` (start
+        state on S) and ``r_next``, ``vy_next``, ``vx_next`` (end state), ``duration`` [s].
+    """
+
+    E: float
+    params: SLIPParams
+    t: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    vx: np.ndarray
+    vy: np.ndarray
+    phase: np.ndarray
+    step: np.ndarray
+    foot_x: np.ndarray
+    force_x: np.ndarray
+    force_y: np.ndarray
+    events: pd.DataFrame
+    steps: pd.DataFrame
+
+    @property
+    def grf_y(self) -> np.ndarray:
+        """Vertical ground reaction force of each leg normalised by body weight m·g, (n, 2)."""
+        return self.force_y / (self.params.m * self.params.g)
+
+    @property
+    def completed(self) -> bool:
+        """Whether every step ended on S (no failure)."""
+        return bool(all(Outcome(int(code)).is_gait for code in self.steps["code"]))
+
+    def energy(self) -> np.ndarray:
+        """Total mechanical energy at each sample [J]: kinetic, gravity and both springs."""
+        p = self.params
+        lengths = np.hypot(self.x[:, None] - self.foot_x, self.y[:, None])
+        compression = np.where(np.isnan(self.foot_x), 0.0, np.clip(p.r0 - lengths, 0.0, None))
+        springs = 0.5 * p.k * np.nansum(compression**2, axis=1)
+        kinetic = 0.5 * p.m * (self.vx**2 + self.vy**2)
+        return kinetic + p.m * p.g * self.y + springs
+
+    def to_dataframe(self) -> pd.DataFrame:
+        """Samples as a table, one column per quantity and leg (``grf_y_0``, ``foot_x_1``...)."""
+        columns = {"t": self.t, "step": self.step, "x": self.x, "y": self.y, "vx": self.vx,
+                   "vy": self.vy, "phase": [Phase(int(c)).name.lower() for c in self.phase]}
+        for leg in LEGS:
+            columns[f"foot_x_{leg}"] = self.foot_x[:, leg]
+            columns[f"force_x_{leg}"] = self.force_x[:, leg]
+            columns[f"force_y_{leg}"] = self.force_y[:, leg]
+            columns[f"grf_y_{leg}"] = self.grf_y[:, leg]
+        return pd.DataFrame(columns)
+
+    def to_csv(self, path) -> None:
+        """Write the samples table (``to_dataframe``) as CSV."""
+        self.to_dataframe().to_csv(path, index=False)
+
+    def to_xarray(self) -> xr.Dataset:
+        """Samples as an ``xarray.Dataset`` on dims (time, leg), with units and parameters."""
+        per_sample = {"x": (self.x, "m", "body horizontal position"),
+                      "y": (self.y, "m", "body height"),
+                      "vx": (self.vx, "m/s", "forward speed"),
+                      "vy": (self.vy, "m/s", "vertical speed"),
+                      "phase": (self.phase, "1", "contact phase: 0 flight, 1 single, 2 double"),
+                      "step": (self.step, "1", "step index")}
+        per_leg = {"foot_x": (self.foot_x, "m", "foot position (nan in swing)"),
+                   "force_x": (self.force_x, "N", "horizontal leg force on the body"),
+                   "force_y": (self.force_y, "N", "vertical leg force on the body"),
+                   "grf_y": (self.grf_y, "1", "vertical ground reaction force / (m g)")}
+        data = {name: ("time", value, {"units": unit, "long_name": text})
+                for name, (value, unit, text) in per_sample.items()}
+        data.update({name: (("time", "leg"), value, {"units": unit, "long_name": text})
+                     for name, (value, unit, text) in per_leg.items()})
+        ds = xr.Dataset(data, coords={"time": ("time", self.t, {"units": "s"}),
+                                      "leg": list(LEGS)})
+        ds.attrs.update({"energy_J": self.E, **{f"param_{k}": v
+                                                for k, v in self.params.as_dict().items()}})
+        return ds
+
+    def to_netcdf(self, path) -> None:
+        """Write ``to_xarray()`` to a netCDF file."""
+        self.to_xarray().to_netcdf(path)
+
+
+def assemble_trajectory(E: float, records, params: SLIPParams) -> Trajectory:
+    """Join per-step kernel recordings into one ``Trajectory``.
+
+    Parameters
+    ----------
+    E : float
+        Total energy [J].
+    records : list of tuple
+        Per step: ``(alpha_deg, (code, r_next, vy_next, vx_next, duration), samples, events)``
+        with the kernel's sample and event rows (``kernels.recording``).
+    params : SLIPParams
+        Model parameters.
+    """
+    sample_blocks, event_rows, step_rows = [], [], []
+    t_offset = x_offset = 0.0
+    for index, (alpha, result, samples, events) in enumerate(records):
+        stance_leg, swing_leg = index % 2, (index + 1) % 2
+        block = samples.copy()
+        block[:, 0] += t_offset
+        block[:, [1, 6, 7]] += x_offset
+        ordered = np.empty((block.shape[0], 13))
+        ordered[:, :6] = block[:, :6]
+        ordered[:, 6] = index
+        for leg, (foot_col, force_col) in ((stance_leg, (6, 8)), (swing_leg, (7, 10))):
+            ordered[:, 7 + leg] = block[:, foot_col]
+            ordered[:, 9 + 2 * leg: 11 + 2 * leg] = block[:, force_col: force_col + 2]
+        sample_blocks.append(ordered)
+        start = events[0]
+        for row in events:
+            event_rows.append({"step": index, "t": row[0] + t_offset,
+                               "kind": EventKind(int(row[1])).name.lower(),
+                               "x": row[2] + x_offset, "y": row[3], "vx": row[4], "vy": row[5]})
+        code, r_next, vy_next, vx_next, duration = result
+        step_rows.append({"step": index, "alpha": alpha, "outcome": Outcome(code).label,
+                          "code": int(code),
+                          "r": start[3], "vy": start[5], "vx": start[4], "r_next": r_next,
+                          "vy_next": vy_next, "vx_next": vx_next, "duration": duration})
+        t_offset += duration
+        x_offset += events[-1][2]
+    data = np.concatenate(sample_blocks)
+    return Trajectory(
+        E=E, params=params, t=data[:, 0], x=data[:, 1], y=data[:, 2], vx=data[:, 3],
+        vy=data[:, 4], phase=data[:, 5].astype(np.int8), step=data[:, 6].astype(int),
+        foot_x=data[:, 7:9], force_x=data[:, [9, 11]], force_y=data[:, [10, 12]],
+        events=pd.DataFrame(event_rows), steps=pd.DataFrame(step_rows),
+    )

@@ -1,0 +1,41 @@
+"""Shared fixtures: random feasible states of S and symmetric fixed points found by the tests."""
+
+import numpy as np
+import pytest
+from scipy.optimize import brentq
+
+import slipgait as sg
+from slipgait.section import is_feasible, r_range, vy_limit
+
+
+def random_states(n, seed, energies=(780.0, 900.0), alphas=(60.0, 90.0)):
+    """``n`` random (E, r, vy, alpha) with (r, vy) uniform over the feasible region of S."""
+    rng = np.random.default_rng(seed)
+    p = sg.SLIPParams()
+    states = []
+    while len(states) < n:
+        E = rng.uniform(*energies)
+        low, high = r_range(E, p)
+        limit = vy_limit(E, p)
+        r, vy = rng.uniform(low, high), rng.uniform(-limit, limit)
+        if is_feasible(E, r, vy, p):
+            states.append((E, r, vy, rng.uniform(*alphas)))
+    return states
+
+
+def symmetric_angle(E, r, bracket, params=None):
+    """Angle [deg] with P_alpha(r, 0) = (r', 0), by Brent's method on v_y'."""
+    params = params or sg.SLIPParams()
+    return brentq(lambda a: sg.step(E, r, 0.0, a, params).vy, *bracket, xtol=1e-13)
+
+
+@pytest.fixture(scope="session")
+def walking_fixed_point():
+    """(E, r, alpha) of a symmetric walking gait at 820 J."""
+    return 820.0, 0.97, symmetric_angle(820.0, 0.97, (67.5, 68.0))
+
+
+@pytest.fixture(scope="session")
+def running_fixed_point():
+    """(E, r, alpha) of a symmetric running gait at 900 J."""
+    return 900.0, 0.9, symmetric_angle(900.0, 0.9, (78.0, 78.5))

@@ -1,0 +1,80 @@
+"""The compiled step map against the independent scipy DOP853 reference (DESIGN.md §6)."""
+
+from collections import Counter
+
+import numpy as np
+import pytest
+
+import slipgait as sg
+from slipgait import Outcome, SLIPParams
+
+from ..conftest import random_states
+from .scipy_reference import reference_step
+
+N_STATES = 400
+STATE_TOLERANCE = 1e-8
+"""Largest allowed |Δr'| [m] and |Δv_y'| [m/s] (DESIGN.md §6)."""
+BOUNDARY_PROBE_DEG = 1e-5
+"""A disagreement counts as at an outcome boundary when the kernel's outcome changes within
+this many degrees of the angle."""
+MAX_BOUNDARY_FRACTION = 0.02
+
+
+@pytest.fixture(scope="module")
+def comparison():
+    states = random_states(N_STATES, seed=11)
+    E, r, vy, alpha = map(np.array, zip(*states))
+    codes, r1, vy1 = sg.step_batch(E, r, vy, alpha)
+    reference = [reference_step(*state, SLIPParams()) for state in states]
+    return states, codes, r1, vy1, reference
+
+
+def test_sample_covers_every_gait_and_failures(comparison):
+    _, codes, *_ = comparison
+    seen = Counter(Outcome(int(c)) for c in codes)
+    for gait in (Outcome.WALK, Outcome.GROUNDED_RUN, Outcome.RUN):
+        assert seen[gait] >= 5, seen
+    assert sum(n for o, n in seen.items() if not o.is_gait) >= 50, seen
+
+
+def _near_boundary(state, outcome):
+    E, r, vy, alpha = state
+    nearby = [sg.step(E, r, vy, alpha + d).outcome
+              for d in (-BOUNDARY_PROBE_DEG, BOUNDARY_PROBE_DEG)]
+    return any(o != outcome for o in nearby)
+
+
+def test_same_outcome_away_from_boundaries(comparison):
+    states, codes, _, _, reference = comparison
+    mismatches = [i for i, ref in enumerate(reference) if ref[0] != codes[i]]
+    assert len(mismatches) <= MAX_BOUNDARY_FRACTION * len(states)
+    for i in mismatches:
+        assert _near_boundary(states[i], Outcome(int(codes[i]))), states[i]
+
+
+def test_next_state_agrees_to_1e_8(comparison):
+    _, codes, r1, vy1, reference = comparison
+    compared = 0
+    for i, (outcome, r_ref, vy_ref) in enumerate(reference):
+        if outcome == codes[i] and outcome.is_gait:
+            assert abs(r1[i] - r_ref) <= STATE_TOLERANCE
+            assert abs(vy1[i] - vy_ref) <= STATE_TOLERANCE
+            compared += 1
+    assert compared >= 60
+
+
+@pytest.mark.parametrize("rule", ["first-crossing", "falling"])
+def test_other_touchdown_rules_agree(rule):
+    params = SLIPParams(touchdown_rule=rule)
+    states = random_states(100, seed=12)
+    disagreements = 0
+    for state in states:
+        ours = sg.step(*state, params=params)
+        outcome, r_ref, vy_ref = reference_step(*state, params)
+        if outcome != ours.outcome:
+            disagreements += 1
+            continue
+        if outcome.is_gait:
+            assert abs(ours.r - r_ref) <= STATE_TOLERANCE
+            assert abs(ours.vy - vy_ref) <= STATE_TOLERANCE
+    assert disagreements <= MAX_BOUNDARY_FRACTION * len(states)

@@ -1,0 +1,54 @@
+import dataclasses
+
+import pytest
+
+from slipgait import SLIPParams, SolverOptions
+
+
+def test_paper_preset():
+    p = SLIPParams.paper()
+    assert (p.m, p.k, p.r0, p.g) == (80.0, 20_000.0, 1.0, 9.81)
+    assert p.touchdown_rule == "loading"
+    assert p == SLIPParams()
+
+
+def test_minimum_energy_is_rest_on_compressed_leg():
+    p = SLIPParams()
+    weight = p.m * p.g
+    compression = weight / p.k
+    rest_energy = 0.5 * p.k * compression**2 + weight * (p.r0 - compression)
+    assert p.minimum_energy == pytest.approx(rest_energy, rel=1e-14)
+
+
+@pytest.mark.parametrize("field, value, match", [
+    ("m", -1.0, r"`m` must be a finite number in \(0, 10000\] kg, got -1.0"),
+    ("k", float("nan"), r"`k` must be a finite number"),
+    ("r0", 0.0, r"`r0` must be"),
+    ("g", float("inf"), r"`g` must be"),
+    ("touchdown_rule", "sometimes", r"`touchdown_rule` must be one of"),
+])
+def test_invalid_parameters_raise(field, value, match):
+    with pytest.raises(ValueError, match=match):
+        dataclasses.replace(SLIPParams(), **{field: value})
+
+
+def test_wrong_type_raises():
+    with pytest.raises(TypeError, match="`m` must be a real number"):
+        SLIPParams(m="80")
+
+
+def test_too_soft_leg_raises():
+    with pytest.raises(ValueError, match="legs cannot carry the body"):
+        SLIPParams(k=500.0)
+
+
+def test_params_are_frozen():
+    with pytest.raises(dataclasses.FrozenInstanceError):
+        SLIPParams().m = 70.0
+
+
+@pytest.mark.parametrize("field, value", [("rtol", 0.0), ("rtol", 1e-2), ("atol", -1e-12),
+                                          ("max_step_s", 0.0), ("max_time_s", float("nan"))])
+def test_invalid_solver_options_raise(field, value):
+    with pytest.raises(ValueError, match=f"`{field}` must be"):
+        SolverOptions(**{field: value})

@@ -1,0 +1,136 @@
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+import slipgait as sg
+from slipgait import Outcome, SLIPParams, SolverOptions
+from slipgait.kernels.stepmap import double_stance
+from slipgait.section import apex, vy_limit
+
+from ..conftest import random_states
+
+P = SLIPParams()
+
+# Hand-built states (E [J], r [m], vy [m/s], alpha [deg]) for each outcome under the default rule.
+STATES = {
+    Outcome.WALK: (818.4, 0.9781, 0.0156, 72.72),
+    Outcome.GROUNDED_RUN: (891.2, 0.9194, -0.1792, 70.63),
+    Outcome.RUN: (881.3, 0.9119, -0.0233, 78.68),
+    Outcome.FALL: (787.3, 0.9638, -0.3057, 85.79),
+    Outcome.BACKWARDS: (786.5, 0.9503, -0.1196, 56.58),
+    Outcome.FRONT_LIFTOFF: (885.6, 0.9145, -0.4311, 67.65),
+    Outcome.LIFTOFF_BEFORE_MIDSTANCE: (876.6, 0.9726, 0.0502, 65.0),
+}
+# Rises through the touchdown height with the new leg unable to load.
+NO_LOAD_STATE = (808.14, 0.94266, 0.9333, 86.42)
+
+
+@pytest.mark.parametrize("outcome", list(STATES))
+def test_each_outcome_reached_by_a_constructed_state(outcome):
+    assert sg.step(*STATES[outcome]).outcome == outcome
+
+
+def test_no_load_touchdown_fails_only_under_first_crossing():
+    strict = SLIPParams(touchdown_rule="first-crossing")
+    assert sg.step(*NO_LOAD_STATE, params=strict).outcome == Outcome.NO_LOAD_TOUCHDOWN
+    assert sg.step(*NO_LOAD_STATE).outcome != Outcome.NO_LOAD_TOUCHDOWN
+
+
+def test_timeout_when_the_body_hardly_moves():
+    E = P.minimum_energy + 0.5 * P.m * 0.3**2
+    r_apex = apex(E, P)[0]
+    res = sg.step(E, r_apex, vy_limit(E, P) * (1 - 1e-9), 90.0,
+                  options=SolverOptions(max_time_s=1.0))
+    assert res.outcome == Outcome.TIMEOUT
+    assert res.duration == pytest.approx(1.0)
+
+
+def test_both_legs_lifting_off_together_is_double_to_flight():
+    """A symmetric double stance rising straight up: both legs reach r0 at the same instant."""
+    model = np.array([P.m, P.k, P.r0, P.g])
+    tol = np.array([1e-10, 1e-12, 0.05, 10.0])
+    recorder = (np.empty((1, 12)), np.empty((1, 6)), np.zeros(2, dtype=np.int64))
+    state = np.array([0.0, 0.9, 0.0, 0.5])
+    failure, _, _ = double_stance(state, 0.0, 1e-3, np.array([-0.3, 0.3]), model,
+                                  math.radians(70.0), 0, tol, False, *recorder)
+    assert failure == Outcome.DOUBLE_TO_FLIGHT
+    state = np.array([0.0, 0.9, 0.2, 0.5])  # moving forward: the rear leg lifts first
+    failure, _, _ = double_stance(state, 0.0, 1e-3, np.array([-0.3, 0.3]), model,
+                                  math.radians(70.0), 0, tol, False, *recorder)
+    assert failure == 0
+
+
+def test_infeasible_start_in_batch_is_marked_not_computed():
+    codes, r1, vy1 = sg.step_batch(820.0, np.array([0.97, 0.5]), 0.0, 69.0)
+    assert codes[1] == Outcome.INFEASIBLE and np.isnan(r1[1]) and np.isnan(vy1[1])
+    assert codes[0] != Outcome.INFEASIBLE
+
+
+def test_step_batch_equals_step_elementwise():
+    states = random_states(40, seed=3)
+    E, r, vy, alpha = map(np.array, zip(*states))
+    codes, r1, vy1 = sg.step_batch(E, r, vy, alpha)
+    for i, state in enumerate(states):
+        res = sg.step(*state)
+        assert codes[i] == res.outcome
+        np.testing.assert_array_equal([r1[i], vy1[i]], [res.r, res.vy])
+
+
+def test_step_batch_broadcasts():
+    alphas = np.linspace(65.0, 75.0, 5)
+    codes, r1, _ = sg.step_batch(820.0, np.array([[0.96], [0.97]]), 0.0, alphas)
+    assert codes.shape == r1.shape == (2, 5)
+    assert codes.dtype == np.int8
+
+
+def test_results_identical_with_one_and_two_threads():
+    states = random_states(400, seed=4)
+    E, r, vy, alpha = map(np.array, zip(*states))
+    one = sg.step_batch(E, r, vy, alpha, threads=1, full_output=True)
+    two = sg.step_batch(E, r, vy, alpha, threads=2, full_output=True)
+    for a, b in zip(one, two):
+        np.testing.assert_array_equal(a, b)
+
+
+def test_falling_rule_has_no_grounded_running():
+    state = STATES[Outcome.GROUNDED_RUN]
+    falling = dataclasses.replace(P, touchdown_rule="falling")
+    assert sg.step(*state, params=falling).outcome != Outcome.GROUNDED_RUN
+    states = random_states(300, seed=5)
+    E, r, vy, alpha = map(np.array, zip(*states))
+    codes, _, _ = sg.step_batch(E, r, vy, alpha, params=falling)
+    assert not np.any(codes == Outcome.GROUNDED_RUN)
+
+
+def test_walking_identical_under_all_rules():
+    """A walking step touches down while falling with a loading leg: every rule agrees."""
+    results = [sg.step(*STATES[Outcome.WALK], params=SLIPParams(touchdown_rule=rule))
+               for rule in ("loading", "first-crossing", "falling")]
+    assert all(res.outcome == Outcome.WALK for res in results)
+    assert results[0] == results[1] == results[2]
+
+
+@pytest.mark.parametrize("kwargs, error, match", [
+    (dict(alpha=95.0), ValueError, r"`alpha` must lie in \(0, 90\] deg .*got 95.0"),
+    (dict(alpha=0.0), ValueError, r"`alpha` must lie in \(0, 90\] deg"),
+    (dict(alpha=float("nan")), ValueError, r"`alpha` must lie"),
+    (dict(r=float("inf")), ValueError, r"`r` must be finite \[m\]"),
+    (dict(vy=float("nan")), ValueError, r"`vy` must be finite \[m/s\]"),
+    (dict(E=500.0), ValueError, r"`E` must be a finite energy"),
+    (dict(r=0.5), ValueError, r"outside the feasible region of S"),
+    (dict(vy=3.0), ValueError, r"outside the feasible region of S"),
+    (dict(r=np.array([0.97, 0.98])), TypeError, r"use `step_batch` for arrays"),
+])
+def test_bad_input_raises(kwargs, error, match):
+    args = dict(E=820.0, r=0.97, vy=0.0, alpha=69.0) | kwargs
+    with pytest.raises(error, match=match):
+        sg.step(**args)
+
+
+def test_bad_batch_input_raises():
+    with pytest.raises(ValueError, match=r"`alpha` must lie in \(0, 90\] deg"):
+        sg.step_batch(820.0, [0.97, 0.98], 0.0, [69.0, -1.0])
+    with pytest.raises(ValueError, match=r"`threads` must be an integer"):
+        sg.step_batch(820.0, 0.97, 0.0, 69.0, threads=0)

@@ -24,7 +24,10 @@ def random_states(n, seed, energies=(780.0, 900.0), alphas=(60.0, 90.0)):
 
 
 def symmetric_angle(E, r, bracket, params=None):
-    """Angle [deg] with P_alpha(r, 0) = (r', 0), by Brent's method on v_y'."""
+    """Angle [deg] in ``bracket`` where v_y' of P_alpha(r, 0) vanishes, by Brent's method.
+
+    Not every such angle is a fixed point (r' may differ from r); callers check r' = r.
+    """
     params = params or sg.SLIPParams()
     return brentq(lambda a: sg.step(E, r, 0.0, a, params).vy, *bracket, xtol=1e-13)
 
@@ -32,7 +35,7 @@ def symmetric_angle(E, r, bracket, params=None):
 @pytest.fixture(scope="session")
 def walking_fixed_point():
     """(E, r, alpha) of a symmetric walking gait at 820 J."""
-    return 820.0, 0.97, symmetric_angle(820.0, 0.97, (67.5, 68.0))
+    return 820.0, 0.97, symmetric_angle(820.0, 0.97, (73.5, 74.0))
 
 
 @pytest.fixture(scope="session")

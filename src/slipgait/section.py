@@ -97,11 +97,22 @@ def apex(E: float, params: SLIPParams) -> tuple[float, float, float]:
 
 
 def r_range(E: float, params: SLIPParams) -> tuple[float, float]:
-    """Smallest and largest leg length of S at energy E [m] (where v_x = v_y = 0 is reached)."""
+    """Smallest and largest leg length of S at energy E [m] (where v_x = v_y = 0 is reached).
+
+    Both limits are feasible states with v_y = 0: rounding is undone by stepping inward.
+    """
     p = params
     r_apex = apex(E, p)[0]
     half_width = math.sqrt(max(2.0 * (E - p.minimum_energy) / p.k, 0.0))
-    return max(r_apex - half_width, 0.0), min(r_apex + half_width, p.r0)
+    low, high = max(r_apex - half_width, 0.0), min(r_apex + half_width, p.r0)
+    for _ in range(64):
+        if is_feasible(E, low, 0.0, p) and is_feasible(E, high, 0.0, p):
+            break
+        if not is_feasible(E, low, 0.0, p):
+            low = math.nextafter(low, r_apex)
+        if not is_feasible(E, high, 0.0, p):
+            high = math.nextafter(high, r_apex)
+    return low, high
 
 
 def vy_limit(E: float, params: SLIPParams) -> float:

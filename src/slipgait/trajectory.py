@@ -156,7 +156,8 @@ def assemble_trajectory(E: float, records, params: SLIPParams) -> Trajectory:
             ordered[:, 9 + 2 * leg: 11 + 2 * leg] = block[:, force_col: force_col + 2]
         sample_blocks.append(ordered)
         start = events[0]
-        for row in events:
+        # Each recording opens with its start on S, which is the previous step's last event.
+        for row in events[1 if index else 0:]:
             event_rows.append({"step": index, "t": row[0] + t_offset,
                                "kind": EventKind(int(row[1])).name.lower(),
                                "x": row[2] + x_offset, "y": row[3], "vx": row[4], "vy": row[5]})

@@ -1,0 +1,75 @@
+"""Guards and resets of the SLIP, each on both sides and at the crossing."""
+
+import math
+
+import numpy as np
+import pytest
+
+from slipgait.kernels.dynamics import (flight_touchdown_time, leg_force, liftoff_guard,
+                                       midstance_guard, rest_length_dip_time, touchdown_guard,
+                                       touchdown_loads, touchdown_reset)
+
+K, R0, G = 20_000.0, 1.0, 9.81
+ALPHA = math.radians(70.0)
+
+
+def test_touchdown_guard_sign_around_the_height():
+    height = R0 * math.sin(ALPHA)
+    assert touchdown_guard(height + 1e-6, height) > 0
+    assert touchdown_guard(height, height) == 0
+    assert touchdown_guard(height - 1e-6, height) < 0
+
+
+def test_touchdown_reset_places_foot_at_rest_length():
+    x, y = 0.3, R0 * math.sin(ALPHA)
+    foot = touchdown_reset(x, ALPHA, R0)
+    assert math.hypot(x - foot, y) == pytest.approx(R0, abs=1e-15)
+    assert foot > x
+
+
+@pytest.mark.parametrize("vx, vy, loads", [(1.0, -0.5, True), (1.0, 0.0, True),
+                                           (0.1, 1.0, False)])
+def test_touchdown_loads_both_sides(vx, vy, loads):
+    assert touchdown_loads(vx, vy, ALPHA) == loads
+
+
+def test_touchdown_loads_at_the_crossing():
+    vx = 1.0
+    vy_crossing = vx * math.cos(ALPHA) / math.sin(ALPHA)
+    assert touchdown_loads(vx, vy_crossing * (1 - 1e-9), ALPHA)
+    assert not touchdown_loads(vx, vy_crossing * (1 + 1e-9), ALPHA)
+
+
+def test_liftoff_guard_and_force_around_rest_length():
+    assert liftoff_guard(0.0, R0 - 1e-6, 0.0, R0) < 0 < liftoff_guard(0.0, R0 + 1e-6, 0.0, R0)
+    assert liftoff_guard(0.0, R0, 0.0, R0) == 0
+    fx, fy = leg_force(0.0, 0.95, 0.0, K, R0)
+    assert fx == 0.0 and fy == pytest.approx(K * 0.05)
+    fx, fy = leg_force(0.1, 0.9, 0.0, K, R0)
+    assert fx > 0 and fy > 0  # pushes away from the foot
+
+
+def test_midstance_guard_sign():
+    assert midstance_guard(-0.1, 0.0) < 0 == midstance_guard(0.0, 0.0) < midstance_guard(0.1, 0.0)
+
+
+def test_flight_touchdown_time_closed_form():
+    y, vy, height = 0.95, 0.4, 0.93
+    t = flight_touchdown_time(y, vy, height, G)
+    assert y + vy * t - 0.5 * G * t * t == pytest.approx(height, abs=1e-15)
+    assert vy - G * t < 0  # descending
+    assert flight_touchdown_time(0.9, 0.1, 0.95, G) == -1.0  # apex below the height
+    assert flight_touchdown_time(0.9, -0.1, 0.95, G) == -1.0  # below and falling
+
+
+def test_rest_length_dip_time():
+    # Foot right below the body, falling at 1 m/s: it compresses for ever in this model.
+    s = np.array([0.0, R0, 1.0, -1.0])
+    assert rest_length_dip_time(s, np.array([1.0, -1.0, 0.0, -G]), 0.0) == math.inf
+    # Rising: it extends at once.
+    s = np.array([0.0, R0, 1.0, 0.5])
+    assert rest_length_dip_time(s, np.array([1.0, 0.5, 0.0, -G]), 0.0) == 0.0
+    # Foot far ahead, fast forward motion over it: the leg shortens then lengthens again.
+    s = np.array([-0.3, math.sqrt(R0**2 - 0.09), 5.0, 0.0])
+    dip = rest_length_dip_time(s, np.array([5.0, 0.0, 0.0, -G]), 0.0)
+    assert 0 < dip < math.inf

@@ -1,0 +1,72 @@
+"""The DOP853 integrator and its event location against closed forms."""
+
+import math
+
+import numpy as np
+import pytest
+
+from slipgait.kernels.dynamics import GUARD_FORWARD, GUARD_GROUND, GUARD_LIFTOFF_FIRST, rhs
+from slipgait.kernels.integrator import (NO_EVENT, crossed, dense_coefficients, dense_state,
+                                         integrate_phase, rk_step)
+
+M, K, R0, G = 80.0, 20_000.0, 1.0, 9.81
+MODEL = np.array([M, K, R0, G])
+TOL = np.array([1e-10, 1e-12, 0.05, 10.0])
+OMEGA = math.sqrt(K / M)
+R_EQ = R0 - M * G / K
+
+
+def no_recorder():
+    return (False, np.empty((1, 12)), np.zeros(2, dtype=np.int64), 1, 0.0, math.nan)
+
+
+@pytest.mark.parametrize("before, after, direction, expected", [
+    (-1.0, 1.0, 1, True), (-1.0, 1.0, -1, False), (-1.0, 1.0, 0, True),
+    (1.0, -1.0, -1, True), (1.0, -1.0, 1, False), (0.0, 1.0, 1, True), (0.0, -1.0, 1, False),
+    (-1.0, -0.5, 0, False), (0.0, 0.0, 0, False),
+])
+def test_crossed(before, after, direction, expected):
+    assert crossed(before, after, direction) == expected
+
+
+def test_vertical_bounce_lifts_off_at_the_closed_form_time():
+    """Body above its foot, moving up: y = R_EQ + A sin(ωt); lift-off where y = r0."""
+    v0 = 1.0
+    amplitude = v0 / OMEGA
+    s = np.array([0.0, R_EQ, 0.0, v0])
+    feet = np.array([0.0, math.nan])
+    guards = np.array([GUARD_LIFTOFF_FIRST, GUARD_GROUND, GUARD_FORWARD])
+    index, second, t, _ = integrate_phase(s, 0.0, 1e-3, 10.0, guards, feet, 1, MODEL, 2.0,
+                                          math.radians(80.0), 0, TOL, no_recorder())
+    expected = math.asin((R0 - R_EQ) / amplitude) / OMEGA
+    assert index == 0 and second == NO_EVENT
+    assert t == pytest.approx(expected, abs=1e-10)  # rtol-level: y is known to ~1e-11 m
+    assert s[1] == pytest.approx(R0, abs=1e-11)
+    assert s[3] == pytest.approx(v0 * math.cos(OMEGA * expected), abs=1e-10)
+
+
+def test_time_bound_without_event_returns_no_event():
+    s = np.array([0.0, R_EQ + 0.001, 0.0, 0.0])
+    guards = np.array([GUARD_LIFTOFF_FIRST])
+    index, _, t, _ = integrate_phase(s, 0.0, 1e-3, 0.5, guards, np.array([0.0, math.nan]), 1,
+                                     MODEL, 2.0, 1.0, 0, TOL, no_recorder())
+    assert index == NO_EVENT and t == pytest.approx(0.5)
+    assert s[1] == pytest.approx(R_EQ + 0.001 * math.cos(OMEGA * 0.5), abs=1e-11)
+
+
+def test_dense_output_matches_a_true_step():
+    s = np.array([0.05, 0.95, 1.1, -0.2])
+    feet = np.array([0.0, math.nan])
+    f = np.empty(4)
+    rhs(s, feet, 1, MODEL, f)
+    K_ = np.empty((16, 4))
+    s_new, stage, probe, direct = (np.empty(4) for _ in range(4))
+    h = 0.02
+    rk_step(s, f, h, K_, feet, 1, MODEL, s_new, stage)
+    F = np.empty((7, 4))
+    dense_coefficients(s, s_new, h, K_, feet, 1, MODEL, F, stage)
+    dense_state(s, F, 1.0, probe)
+    np.testing.assert_allclose(probe, s_new, atol=1e-15)
+    dense_state(s, F, 0.37, probe)
+    rk_step(s, f, 0.37 * h, np.empty((16, 4)), feet, 1, MODEL, direct, stage)
+    np.testing.assert_allclose(probe, direct, atol=1e-11)

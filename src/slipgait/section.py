@@ -49,7 +49,7 @@ def check_energy(E, params: SLIPParams) -> np.ndarray:
     high = MAX_ENERGY_FACTOR * params.m * params.g * params.r0
     bad = ~np.isfinite(E) | (E <= low) | (E > high)
     if np.any(bad):
-        value = E[bad].flat[0] if E.ndim else float(E)
+        value = float(E[bad].flat[0] if E.ndim else E)
         raise ValueError(
             f"`E` must be a finite energy in ({low:.6g}, {high:.6g}] J for these parameters "
             f"(below the lower bound the section S is empty), got {value!r}."

@@ -58,7 +58,7 @@ def alpha_to_radians(alpha) -> np.ndarray:
     alpha = np.asarray(alpha, dtype=float)
     bad = ~np.isfinite(alpha) | (alpha <= 0.0) | (alpha > 90.0)
     if np.any(bad):
-        value = alpha[bad].flat[0] if alpha.ndim else float(alpha)
+        value = float(alpha[bad].flat[0] if alpha.ndim else alpha)
         raise ValueError(
             f"`alpha` must lie in (0, 90] deg (angle of the landing leg from the horizontal), "
             f"got {value!r}."
@@ -70,7 +70,7 @@ def _check_finite(name: str, value, unit: str) -> np.ndarray:
     """Return ``value`` as a float array; ``ValueError`` naming it if any element is not finite."""
     array = np.asarray(value, dtype=float)
     if not np.all(np.isfinite(array)):
-        bad = array[~np.isfinite(array)].flat[0]
+        bad = float(array[~np.isfinite(array)].flat[0])
         raise ValueError(f"`{name}` must be finite [{unit}], got {bad!r}.")
     return array
 

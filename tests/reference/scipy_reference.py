@@ -47,10 +47,9 @@ def _event(fun, direction):
     return event
 
 
-def _integrate(s, feet, events, p, t0):
+def _integrate(s, feet, events, p, t0, solver):
     """Integrate stance from ``s`` at ``t0``; return (index of the event or None, t, state)."""
-    sol = solve_ivp(_stance_rhs(feet, p), (t0, T_MAX), s, method="DOP853", rtol=RTOL, atol=ATOL,
-                    events=events)
+    sol = solve_ivp(_stance_rhs(feet, p), (t0, T_MAX), s, events=events, **solver)
     for index, times in enumerate(sol.t_events):
         if len(times):
             return index, times[0], sol.y_events[index][0]
@@ -62,8 +61,13 @@ def _failure_events():
     return [_event(lambda z: z[1], -1), _event(lambda z: z[2], -1)]
 
 
-def reference_step(E: float, r: float, vy: float, alpha_deg: float, p: SLIPParams):
-    """Reference P_alpha: return (Outcome, r_next, vy_next)."""
+def reference_step(E: float, r: float, vy: float, alpha_deg: float, p: SLIPParams,
+                   method: str = "DOP853", rtol: float = RTOL, atol: float = ATOL):
+    """Reference P_alpha: return (Outcome, r_next, vy_next).
+
+    ``method``, ``rtol`` and ``atol`` go to ``solve_ivp`` (the benchmarks vary them).
+    """
+    solver = {"method": method, "rtol": rtol, "atol": atol}
     alpha = math.radians(alpha_deg)
     height = p.r0 * math.sin(alpha)
     vx = math.sqrt(2.0 / p.m * (E - 0.5 * p.k * (p.r0 - r) ** 2 - p.m * p.g * r) - vy**2)
@@ -73,14 +77,13 @@ def reference_step(E: float, r: float, vy: float, alpha_deg: float, p: SLIPParam
     while True:
         touchdown = _event(lambda z: z[1] - height, -1 if falling_only else 0)
         liftoff = _event(lambda z: math.hypot(z[0], z[1]) - p.r0, 1)
-        index, t, s = _integrate(s, [0.0], [touchdown, liftoff, *_failure_events()], p, t)
+        index, t, s = _integrate(s, [0.0], [touchdown, liftoff, *_failure_events()], p, t, solver)
         if index != 0:
             break
         loads = s[3] * math.sin(alpha) - s[2] * math.cos(alpha) < 0
         if loads or p.touchdown_rule != "loading":
             break
-        sol = solve_ivp(_stance_rhs([0.0], p), (t, t + RESTART_S), s, method="DOP853",
-                        rtol=RTOL, atol=ATOL)
+        sol = solve_ivp(_stance_rhs([0.0], p), (t, t + RESTART_S), s, **solver)
         s, t = sol.y[:, -1], t + RESTART_S
     if index is None:
         return Outcome.TIMEOUT, math.nan, math.nan
@@ -93,7 +96,7 @@ def reference_step(E: float, r: float, vy: float, alpha_deg: float, p: SLIPParam
         front = s[0] + p.r0 * math.cos(alpha)
         rear_off = _event(lambda z: math.hypot(z[0], z[1]) - p.r0, 1)
         front_off = _event(lambda z: math.hypot(z[0] - front, z[1]) - p.r0, 1)
-        index, t, s = _integrate(s, [0.0, front], [rear_off, front_off, *_failure_events()], p, t)
+        index, t, s = _integrate(s, [0.0, front], [rear_off, front_off, *_failure_events()], p, t, solver)
         if index != 0:
             failure = {None: Outcome.TIMEOUT, 1: Outcome.FRONT_LIFTOFF, 2: Outcome.FALL,
                        3: Outcome.BACKWARDS}[index]
@@ -109,7 +112,7 @@ def reference_step(E: float, r: float, vy: float, alpha_deg: float, p: SLIPParam
         front = s[0] + p.r0 * math.cos(alpha)
     midstance = _event(lambda z: z[0] - front, 1)
     liftoff = _event(lambda z: math.hypot(z[0] - front, z[1]) - p.r0, 1)
-    index, t, s = _integrate(s, [front], [midstance, liftoff, *_failure_events()], p, t)
+    index, t, s = _integrate(s, [front], [midstance, liftoff, *_failure_events()], p, t, solver)
     if index != 0:
         failure = {None: Outcome.TIMEOUT, 1: Outcome.LIFTOFF_BEFORE_MIDSTANCE, 2: Outcome.FALL,
                    3: Outcome.BACKWARDS}[index]

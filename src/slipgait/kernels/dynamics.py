@@ -34,22 +34,29 @@ def leg_force(x, y, foot, k, r0):
 
 
 @njit(cache=True)
+def acceleration(x, y, feet, n_legs, model):
+    """Acceleration ``(ax, ay)`` [m/s²] of the body at ``(x, y)`` in stance on ``feet[:n_legs]``."""
+    m, k, r0, g = model[0], model[1], model[2], model[3]
+    fx_total = 0.0
+    fy_total = 0.0
+    for i in range(n_legs):
+        fx, fy = leg_force(x, y, feet[i], k, r0)
+        fx_total += fx
+        fy_total += fy
+    return fx_total / m, fy_total / m - g
+
+
+@njit(cache=True)
 def rhs(s, feet, n_legs, model, out):
     """Time derivative of the state in stance on the first ``n_legs`` feet (1 or 2).
 
     ``out`` receives ``(vx, vy, ax, ay)`` [m/s, m/s, m/s², m/s²].
     """
-    m, k, r0, g = model[0], model[1], model[2], model[3]
-    fx_total = 0.0
-    fy_total = 0.0
-    for i in range(n_legs):
-        fx, fy = leg_force(s[0], s[1], feet[i], k, r0)
-        fx_total += fx
-        fy_total += fy
+    ax, ay = acceleration(s[0], s[1], feet, n_legs, model)
     out[0] = s[2]
     out[1] = s[3]
-    out[2] = fx_total / m
-    out[3] = fy_total / m - g
+    out[2] = ax
+    out[3] = ay
 
 
 @njit(cache=True)
@@ -146,36 +153,24 @@ GUARD_FORWARD = 5
 
 
 @njit(cache=True)
-def guard_value(kind, s, feet, model, touchdown_height):
-    """Value of guard ``kind`` at state ``s``; the guard fires where it crosses zero."""
-    if kind == GUARD_TOUCHDOWN:
-        return touchdown_guard(s[1], touchdown_height)
-    if kind == GUARD_LIFTOFF_FIRST:
-        return liftoff_guard(s[0], s[1], feet[0], model[2])
-    if kind == GUARD_LIFTOFF_SECOND:
-        return liftoff_guard(s[0], s[1], feet[1], model[2])
-    if kind == GUARD_MIDSTANCE:
-        return midstance_guard(s[0], feet[0])
-    if kind == GUARD_GROUND:
-        return s[1]
-    return s[2]
+def guard(kind, s, feet, model, touchdown_height):
+    """Value of guard ``kind`` at state ``s`` [m or m/s] and its time derivative.
 
-
-@njit(cache=True)
-def guard_rate(kind, s, feet):
-    """Time derivative of guard ``kind`` at state ``s`` [m/s]; nan for the speed guard.
-
-    Used to find an extremum of a guard inside a step, where it may cross zero and come back.
+    The guard fires where its value crosses zero. The derivative [m/s] serves to find an
+    extremum inside a step, where a guard may cross zero and come back; it is nan for the
+    speed guard, whose extrema are not tracked.
     """
-    if kind == GUARD_TOUCHDOWN or kind == GUARD_GROUND:
-        return s[3]
+    if kind == GUARD_TOUCHDOWN:
+        return touchdown_guard(s[1], touchdown_height), s[3]
+    if kind == GUARD_GROUND:
+        return s[1], s[3]
     if kind == GUARD_MIDSTANCE:
-        return s[2]
-    foot = guard_foot(kind, feet)
-    if math.isnan(foot):
-        return math.nan
-    dx = s[0] - foot
-    return (dx * s[2] + s[1] * s[3]) / math.sqrt(dx * dx + s[1] * s[1])
+        return midstance_guard(s[0], feet[0]), s[2]
+    if kind == GUARD_FORWARD:
+        return s[2], math.nan
+    dx = s[0] - guard_foot(kind, feet)
+    length = math.sqrt(dx * dx + s[1] * s[1])
+    return length - model[2], (dx * s[2] + s[1] * s[3]) / length
 
 
 @njit(cache=True)

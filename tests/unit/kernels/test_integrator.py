@@ -62,11 +62,11 @@ def test_dense_output_matches_a_true_step():
     K_ = np.empty((16, 4))
     s_new, stage, probe, direct = (np.empty(4) for _ in range(4))
     h = 0.02
-    rk_step(s, f, h, K_, feet, 1, MODEL, s_new, stage)
+    rk_step(s, f, h, K_, feet, 1, MODEL, s_new)
     F = np.empty((7, 4))
     dense_coefficients(s, s_new, h, K_, feet, 1, MODEL, F, stage)
     dense_state(s, F, 1.0, probe)
     np.testing.assert_allclose(probe, s_new, atol=1e-15)
     dense_state(s, F, 0.37, probe)
-    rk_step(s, f, 0.37 * h, np.empty((16, 4)), feet, 1, MODEL, direct, stage)
+    rk_step(s, f, 0.37 * h, np.empty((16, 4)), feet, 1, MODEL, direct)
     np.testing.assert_allclose(probe, direct, atol=1e-11)

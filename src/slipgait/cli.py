@@ -1,0 +1,142 @@
+"""Command-line interface (typer): parses options, calls the public API, writes files.
+
+No computation here. Bad input ends with a one-line message on stderr and exit code 2.
+"""
+
+from __future__ import annotations
+
+import functools
+from pathlib import Path
+
+import typer
+from rich.console import Console
+from rich.table import Table
+
+from . import __version__
+from .params import TOUCHDOWN_RULES, SLIPParams, SolverOptions
+
+app = typer.Typer(
+    name="slipgait",
+    help="Bipedal spring-loaded inverted pendulum (SLIP): step maps, robust gaits and "
+    "walk-run transitions. Angles are degrees from the horizontal; SI units elsewhere.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+    rich_markup_mode=None,
+)
+console = Console()
+error_console = Console(stderr=True)
+
+MASS_HELP = "Body mass m [kg]."
+STIFFNESS_HELP = "Leg stiffness k [N/m]."
+REST_LENGTH_HELP = "Leg rest length r0 [m]."
+GRAVITY_HELP = "Gravity g [m/s^2]."
+RULE_HELP = f"Swing-leg touchdown rule, one of {', '.join(TOUCHDOWN_RULES)}."
+
+
+def fail_cleanly(command):
+    """Turn a ValueError/TypeError from the API into a one-line message and exit code 2."""
+
+    @functools.wraps(command)
+    def wrapper(*args, **kwargs):
+        try:
+            return command(*args, **kwargs)
+        except (ValueError, TypeError) as err:
+            error_console.print(f"[bold red]error:[/] {err}", highlight=False, soft_wrap=True)
+            raise typer.Exit(code=2) from err
+
+    return wrapper
+
+
+def _version(value: bool) -> None:
+    if value:
+        console.print(f"slipgait {__version__}")
+        raise typer.Exit()
+
+
+@app.callback()
+def main(version: bool = typer.Option(False, "--version", callback=_version, is_eager=True,
+                                      help="Show the version and exit.")) -> None:
+    """Bipedal SLIP model of Martinez Salazar, Carbajal & Ivanenko."""
+
+
+def build_params(m: float, k: float, r0: float, g: float, rule: str) -> SLIPParams:
+    """The ``SLIPParams`` of the common model options."""
+    return SLIPParams(m=m, k=k, r0=r0, g=g, touchdown_rule=rule)
+
+
+def parse_angles(text: str, steps: int | None) -> list[float]:
+    """Angles from ``"69"`` or ``"69,70,71"`` [deg]; a single angle is repeated ``steps`` times."""
+    try:
+        angles = [float(part) for part in text.split(",") if part.strip()]
+    except ValueError as err:
+        raise ValueError(f"`--alpha` must be numbers separated by commas [deg], got {text!r}.") \
+            from err
+    if not angles:
+        raise ValueError("`--alpha` needs at least one angle [deg].")
+    if len(angles) == 1:
+        return angles * (steps or 1)
+    if steps is not None and steps != len(angles):
+        raise ValueError(f"`--steps` is {steps} but `--alpha` lists {len(angles)} angles.")
+    return angles
+
+
+@app.command()
+@fail_cleanly
+def simulate(
+    energy: float = typer.Option(..., "--energy", "-E", help="Total energy E [J]."),
+    r: float = typer.Option(..., "--r", help="Leg length (body height) on S [m]."),
+    vy: float = typer.Option(0.0, "--vy", help="Vertical speed on S [m/s]."),
+    alpha: str = typer.Option(..., "--alpha", "-a",
+                              help="Angle of attack from the horizontal [deg], in (0, 90]: one "
+                                   "value for every step, or one per step, comma-separated."),
+    steps: int = typer.Option(None, "--steps", "-n", min=1,
+                              help="Number of steps (default: one per angle given)."),
+    out: Path = typer.Option(None, "--out", "-o",
+                             help="Write the trajectory: .csv for a table, .nc for netCDF."),
+    figure: Path = typer.Option(None, "--figure", "-f",
+                                help="Write a figure (body path, vertical GRF per leg, phases "
+                                     "shaded); the suffix picks the format (.png, .pdf, .svg)."),
+    m: float = typer.Option(80.0, help=MASS_HELP),
+    k: float = typer.Option(20_000.0, help=STIFFNESS_HELP),
+    r0: float = typer.Option(1.0, help=REST_LENGTH_HELP),
+    g: float = typer.Option(9.81, help=GRAVITY_HELP),
+    touchdown_rule: str = typer.Option("loading", help=RULE_HELP),
+    rtol: float = typer.Option(1e-10, help="Relative tolerance of the integrator."),
+    atol: float = typer.Option(1e-12, help="Absolute tolerance of the integrator."),
+) -> None:
+    """Simulate steps from a state on the section S and print one row per step."""
+    from .step import simulate as run
+
+    if out is not None and out.suffix not in (".csv", ".nc"):
+        raise ValueError(f"`--out` must end in .csv or .nc, got {str(out)!r}.")
+    params = build_params(m, k, r0, g, touchdown_rule)
+    traj = run(energy, r, vy, parse_angles(alpha, steps), params,
+               SolverOptions(rtol=rtol, atol=atol))
+    console.print(steps_table(traj.steps, energy))
+    if out is not None:
+        traj.to_csv(out) if out.suffix == ".csv" else traj.to_netcdf(out)
+        console.print(f"trajectory written to {out}")
+    if figure is not None:
+        from .figures.trajectory import trajectory_figure
+
+        trajectory_figure(traj).savefig(figure, dpi=150)
+        console.print(f"figure written to {figure}")
+
+
+def steps_table(steps, energy: float) -> Table:
+    """Rich table of a trajectory's steps."""
+    table = Table(title=f"Steps at E = {energy:g} J")
+    for name in ("step", "alpha [deg]", "gait / failure", "r' [m]", "vy' [m/s]", "vx' [m/s]",
+                 "duration [s]"):
+        table.add_column(name, justify="right")
+    for row in steps.itertuples():
+        table.add_row(str(row.step), f"{row.alpha:.4g}", row.outcome, _number(row.r_next, ".6f"),
+                      _number(row.vy_next, "+.6f"), _number(row.vx_next, ".6f"),
+                      f"{row.duration:.4f}")
+    return table
+
+
+def _number(value: float, spec: str) -> str:
+    """Format a number, with a dash for nan (no next state after a failure)."""
+    return "—" if value != value else format(value, spec)

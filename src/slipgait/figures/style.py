@@ -1,0 +1,25 @@
+"""Shared look of the figures: phase colours and the shading of contact phases."""
+
+import numpy as np
+
+from ..kernels.codes import Phase
+
+PHASE_COLOURS = {Phase.FLIGHT: "#f4c2c2", Phase.DOUBLE_STANCE: "#c9d9ee"}
+"""Background colour of the phases that are shaded (single stance is left white)."""
+LEG_COLOURS = ("#1f4e9c", "#c0392b")
+
+
+def shade_phases(ax, time, phase):
+    """Shade the flight and double-stance intervals of ``phase`` over ``time`` on ``ax``."""
+    phase = np.asarray(phase)
+    change = np.nonzero(np.diff(phase))[0] + 1
+    bounds = np.concatenate([[0], change, [len(phase)]])
+    labelled = set()
+    for start, stop in zip(bounds[:-1], bounds[1:]):
+        kind = Phase(int(phase[start]))
+        if kind not in PHASE_COLOURS:
+            continue
+        label = None if kind in labelled else kind.name.lower().replace("_", " ")
+        labelled.add(kind)
+        ax.axvspan(time[start], time[min(stop, len(time) - 1)], color=PHASE_COLOURS[kind],
+                   lw=0, zorder=0, label=label)

@@ -1,0 +1,34 @@
+"""Figure of one simulated trajectory: body path and vertical ground reaction force per leg."""
+
+from matplotlib.figure import Figure
+
+from ..trajectory import LEGS, Trajectory
+from .style import LEG_COLOURS, shade_phases
+
+
+def trajectory_figure(traj: Trajectory) -> Figure:
+    """Body height along the path, and vertical GRF of each leg over time, phases shaded.
+
+    Parameters
+    ----------
+    traj : Trajectory
+        A simulation from ``slipgait.simulate``.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig = Figure(figsize=(9, 6), layout="constrained")
+    path, force = fig.subplots(2, 1)
+    shade_phases(path, traj.x, traj.phase)
+    path.plot(traj.x, traj.y, color="k", lw=1.5, label="centre of mass")
+    path.set(xlabel="horizontal position x [m]", ylabel="height y [m]",
+             title=f"Body path at E = {traj.E:g} J")
+    path.legend(loc="lower right", fontsize="small")
+    shade_phases(force, traj.t, traj.phase)
+    for leg in LEGS:
+        force.plot(traj.t, traj.grf_y[:, leg], color=LEG_COLOURS[leg], label=f"leg {leg}")
+    force.set(xlabel="time t [s]", ylabel="vertical GRF / (m g) [1]",
+              title="Vertical ground reaction force per leg")
+    force.legend(loc="upper right", fontsize="small")
+    return fig

@@ -124,6 +124,56 @@ def simulate(
         console.print(f"figure written to {figure}")
 
 
+@app.command()
+@fail_cleanly
+def maps(
+    energies: str = typer.Option("780:900:10", "--energies", "-E",
+                                 help="Energies [J]: 'start:stop:step' (inclusive) or a "
+                                      "comma-separated list."),
+    grid: str = typer.Option("paper", "--grid",
+                             help="State/angle grid: 'paper' (121 x 121 states, alpha 45-90 "
+                                  "deg every 0.1 deg) or 'quick' (31 x 31, every 0.5 deg)."),
+    out: Path = typer.Option(None, "--out", "-o", help="Also write the maps to this .zarr store."),
+    threads: int = typer.Option(None, "--threads", min=1,
+                                help="Numba threads (default: all cores)."),
+    cache_dir: Path = typer.Option(None, "--cache-dir",
+                                   help="Cache folder (default: $SLIPGAIT_CACHE_DIR or the "
+                                        "user cache folder)."),
+    m: float = typer.Option(80.0, help=MASS_HELP),
+    k: float = typer.Option(20_000.0, help=STIFFNESS_HELP),
+    r0: float = typer.Option(1.0, help=REST_LENGTH_HELP),
+    g: float = typer.Option(9.81, help=GRAVITY_HELP),
+    touchdown_rule: str = typer.Option("loading", help=RULE_HELP),
+) -> None:
+    """Compute (or load from the cache) return maps and print the outcome fractions."""
+    from .maps import Grid, compute_maps, outcome_fractions
+
+    presets = {"paper": Grid.paper, "quick": Grid.quick}
+    if grid not in presets:
+        raise ValueError(f"`--grid` must be one of {sorted(presets)}, got {grid!r}.")
+    if out is not None and out.suffix != ".zarr":
+        raise ValueError(f"`--out` must end in .zarr, got {str(out)!r}.")
+    params = build_params(m, k, r0, g, touchdown_rule)
+    ds = compute_maps(energies, presets[grid](), params, cache_dir=cache_dir, threads=threads,
+                      progress=True)
+    console.print(fractions_table(outcome_fractions(ds)))
+    if out is not None:
+        ds.to_zarr(out, mode="w", zarr_format=2)
+        console.print(f"maps written to {out}")
+
+
+def fractions_table(fractions) -> Table:
+    """Rich table of outcome fractions per energy, in percent of feasible points."""
+    table = Table(title="Outcome of the step over feasible (state, angle) grid points [%]")
+    columns = [c for c in fractions.columns if c not in ("energy", "feasible_points")]
+    table.add_column("E [J]", justify="right")
+    for name in columns:
+        table.add_column(name, justify="right")
+    for _, row in fractions.iterrows():
+        table.add_row(f"{row['energy']:g}", *(f"{100 * row[c]:.1f}" for c in columns))
+    return table
+
+
 def steps_table(steps, energy: float) -> Table:
     """Rich table of a trajectory's steps."""
     table = Table(title=f"Steps at E = {energy:g} J")

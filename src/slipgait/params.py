@@ -13,7 +13,7 @@ TOUCHDOWN_RULES = ("loading", "first-crossing", "falling")
 """Names of the swing-leg touchdown rules (DESIGN.md §1), in the order of their kernel codes."""
 
 
-def _check_number(name: str, value: float, unit: str, low: float, high: float) -> None:
+def check_number(name: str, value: float, unit: str, low: float, high: float) -> None:
     """Raise ``ValueError`` unless ``low < value <= high`` and ``value`` is finite."""
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise TypeError(f"`{name}` must be a real number [{unit}], got {value!r}.")
@@ -67,10 +67,10 @@ class SLIPParams:
     touchdown_rule: str = "loading"
 
     def __post_init__(self) -> None:
-        _check_number("m", self.m, "kg", 0.0, 1e4)
-        _check_number("k", self.k, "N/m", 0.0, 1e7)
-        _check_number("r0", self.r0, "m", 0.0, 10.0)
-        _check_number("g", self.g, "m/s^2", 0.0, 100.0)
+        check_number("m", self.m, "kg", 0.0, 1e4)
+        check_number("k", self.k, "N/m", 0.0, 1e7)
+        check_number("r0", self.r0, "m", 0.0, 10.0)
+        check_number("g", self.g, "m/s^2", 0.0, 100.0)
         if self.touchdown_rule not in TOUCHDOWN_RULES:
             raise ValueError(
                 f"`touchdown_rule` must be one of {TOUCHDOWN_RULES}, got {self.touchdown_rule!r}."
@@ -135,10 +135,10 @@ class SolverOptions:
     max_time_s: float = 10.0
 
     def __post_init__(self) -> None:
-        _check_number("rtol", self.rtol, "(relative)", 1e-14 * (1 - 1e-12), 1e-3)
-        _check_number("atol", self.atol, "(absolute)", 0.0, 1e-3)
-        _check_number("max_step_s", self.max_step_s, "s", 0.0, 1.0)
-        _check_number("max_time_s", self.max_time_s, "s", 0.0, 1000.0)
+        check_number("rtol", self.rtol, "(relative)", 1e-14 * (1 - 1e-12), 1e-3)
+        check_number("atol", self.atol, "(absolute)", 0.0, 1e-3)
+        check_number("max_step_s", self.max_step_s, "s", 0.0, 1.0)
+        check_number("max_time_s", self.max_time_s, "s", 0.0, 1000.0)
 
     def as_dict(self) -> dict:
         """Fields as a plain dict (for metadata and cache keys)."""

@@ -6,6 +6,7 @@ import pytest
 
 import slipgait as sg
 from slipgait import Outcome, SLIPParams, SolverOptions
+from slipgait.kernels.integrator import WORKSPACE_ROWS
 from slipgait.kernels.stepmap import double_stance
 from slipgait.section import apex, vy_limit
 
@@ -54,11 +55,13 @@ def test_both_legs_lifting_off_together_is_double_to_flight():
     recorder = (np.empty((1, 12)), np.empty((1, 6)), np.zeros(2, dtype=np.int64))
     state = np.array([0.0, 0.9, 0.0, 0.5])
     failure, _, _ = double_stance(state, 0.0, 1e-3, np.array([-0.3, 0.3]), model,
-                                  math.radians(70.0), 0, tol, False, *recorder)
+                                  math.radians(70.0), 0, tol, False, *recorder,
+                                  np.empty((WORKSPACE_ROWS, 4)))
     assert failure == Outcome.DOUBLE_TO_FLIGHT
     state = np.array([0.0, 0.9, 0.2, 0.5])  # moving forward: the rear leg lifts first
     failure, _, _ = double_stance(state, 0.0, 1e-3, np.array([-0.3, 0.3]), model,
-                                  math.radians(70.0), 0, tol, False, *recorder)
+                                  math.radians(70.0), 0, tol, False, *recorder,
+                                  np.empty((WORKSPACE_ROWS, 4)))
     assert failure == 0
 
 

@@ -40,6 +40,12 @@ MIN_STEP_S = 1e-13
 RECORD_SUBSTEPS = 4
 """When recording, samples per integration step (from the dense output), for smooth curves."""
 
+MAX_GUARDS = STATE_SIZE
+"""Most guards a phase may watch: their values sit in workspace rows of width STATE_SIZE."""
+WORKSPACE_ROWS = N_STAGES_EXTENDED + INTERPOLATOR_POWER + 4 + 4
+"""Rows of the work array of ``integrate_phase``: stages, dense output, four state-sized
+vectors and four guard vectors, allocated once per step by the caller."""
+
 NO_EVENT = -1
 """Returned by ``integrate_phase`` when the time bound passed before any guard fired."""
 
@@ -299,26 +305,25 @@ def rest_length_start(guards, g_before, s, f, feet, h):
 
 @njit(cache=True)
 def integrate_phase(s, t, h, t_end, guards, feet, n_legs, model, touchdown_height, alpha, rule,
-                    tol, recorder):
+                    tol, recorder, work):
     """Integrate stance on ``feet[:n_legs]`` from ``(t, s)`` until a guard of ``guards`` fires.
 
     ``s`` is overwritten with the state at the event. ``tol = (rtol, atol, max_step_s, ...)``.
     ``recorder = (record, samples, counts, phase, start_foot, new_foot)``; when ``record`` the
     state after each accepted step and at the event is appended (``recording.record_sample``).
+    ``work`` is scratch space of shape (WORKSPACE_ROWS, STATE_SIZE).
     Returns ``(index, second, t, h)``: the guard index that fired (NO_EVENT past ``t_end``),
     a simultaneous second one (or NO_EVENT), the event time [s] and the next step size [s].
     """
     rtol, atol, max_step = tol[0], tol[1], tol[2]
     record, samples, counts, phase, start_foot, new_foot = recorder
-    K = np.empty((N_STAGES_EXTENDED, STATE_SIZE))
-    F = np.empty((INTERPOLATOR_POWER, STATE_SIZE))
-    work = np.empty((4, STATE_SIZE))
-    f, s_new, stage, probe = work[0], work[1], work[2], work[3]
+    K = work[:N_STAGES_EXTENDED]
+    F = work[N_STAGES_EXTENDED:N_STAGES_EXTENDED + INTERPOLATOR_POWER]
+    row = N_STAGES_EXTENDED + INTERPOLATOR_POWER
+    f, s_new, stage, probe = work[row], work[row + 1], work[row + 2], work[row + 3]
     n_guards = guards.shape[0]
-    g_before = np.empty(n_guards)
-    g_after = np.empty(n_guards)
-    rate_before = np.empty(n_guards)
-    rate_after = np.empty(n_guards)
+    g_before, g_after = work[row + 4, :n_guards], work[row + 5, :n_guards]
+    rate_before, rate_after = work[row + 6, :n_guards], work[row + 7, :n_guards]
     for i in range(n_guards):
         g_before[i], rate_before[i] = guard(guards[i], s, feet, model, touchdown_height)
     rhs(s, feet, n_legs, model, f)

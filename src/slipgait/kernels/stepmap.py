@@ -24,7 +24,7 @@ from .dynamics import (
     touchdown_loads,
     touchdown_reset,
 )
-from .integrator import NO_EVENT, integrate_phase
+from .integrator import WORKSPACE_ROWS, integrate_phase
 from .recording import EVENT_COLUMNS, SAMPLE_COLUMNS, record_event, record_sample
 
 # Each phase watches four guards; index 0 ends the phase as planned, index 1 is the leg lifting
@@ -73,15 +73,17 @@ def common_failure(index):
 
 
 @njit(cache=True)
-def fly(s, t, touchdown_height, model, recorder):
-    """Advance ``s`` through ballistic flight to touchdown; return the time [s] or −1 (FALL)."""
+def fly(s, t, touchdown_height, model, recorder, probe):
+    """Advance ``s`` through ballistic flight to touchdown; return the time [s] or −1 (FALL).
+
+    ``probe`` is scratch space of length STATE_SIZE.
+    """
     g = model[3]
     record, samples, counts = recorder[0], recorder[1], recorder[2]
     duration = flight_touchdown_time(s[1], s[3], touchdown_height, g)
     if duration < 0.0:
         return -1.0
     x0, y0, vy0 = s[0], s[1], s[3]
-    probe = np.empty(STATE_SIZE)
     probe[2] = s[2]
     nan = math.nan
     for i in range(1, FLIGHT_SAMPLES + 1):
@@ -129,14 +131,16 @@ def step_map(r, vy, vx, alpha, model, rule, tol, record, samples, events, counts
     r0 = model[2]
     height = r0 * math.sin(alpha)
     nan = math.nan
-    s = np.array([0.0, r, vx, vy])
-    feet = np.array([0.0, nan])
+    work = np.empty((WORKSPACE_ROWS + 2, STATE_SIZE))
+    s, feet = work[WORKSPACE_ROWS], work[WORKSPACE_ROWS + 1, :2]
+    s[0], s[1], s[2], s[3] = 0.0, r, vx, vy
+    feet[0], feet[1] = 0.0, nan
     if record:
         record_event(events, counts, 0.0, EVENT_MIDSTANCE, s)
         record_sample(samples, counts, 0.0, s, SINGLE_STANCE, 0.0, nan, model)
     index, _, t, h = integrate_phase(s, 0.0, INITIAL_STEP_S, tol[3], TO_TOUCHDOWN_GUARDS, feet, 1,
                                      model, height, alpha, rule, tol,
-                                     (record, samples, counts, SINGLE_STANCE, 0.0, nan))
+                                     (record, samples, counts, SINGLE_STANCE, 0.0, nan), work)
     if index == 0:
         if not touchdown_loads(s[2], s[3], alpha):
             return finish(NO_LOAD_TOUCHDOWN, s, t, record, events, counts)
@@ -145,14 +149,14 @@ def step_map(r, vy, vx, alpha, model, rule, tol, record, samples, events, counts
         if record:
             record_event(events, counts, t, EVENT_TOUCHDOWN, s)
         failure, t, h = double_stance(s, t, h, feet, model, alpha, rule, tol, record, samples,
-                                      events, counts)
+                                      events, counts, work)
         if failure != 0:
             return finish(failure, s, t, record, events, counts)
     elif index == 1:
         gait = RUN
         if record:
             record_event(events, counts, t, EVENT_LIFTOFF, s)
-        t_touchdown = fly(s, t, height, model, (record, samples, counts))
+        t_touchdown = fly(s, t, height, model, (record, samples, counts), work[0])
         if t_touchdown < 0.0:
             return finish(FALL, s, t, record, events, counts)
         t = t_touchdown
@@ -161,12 +165,14 @@ def step_map(r, vy, vx, alpha, model, rule, tol, record, samples, events, counts
             record_event(events, counts, t, EVENT_FLIGHT_TOUCHDOWN, s)
     else:
         return finish(common_failure(index), s, t, record, events, counts)
-    return to_midstance(s, t, h, feet[1], gait, model, alpha, rule, tol, record, samples, events,
-                        counts)
+    feet[0], feet[1] = feet[1], nan
+    return to_midstance(s, t, h, feet, gait, model, alpha, rule, tol, record, samples, events,
+                        counts, work)
 
 
 @njit(cache=True)
-def double_stance(s, t, h, feet, model, alpha, rule, tol, record, samples, events, counts):
+def double_stance(s, t, h, feet, model, alpha, rule, tol, record, samples, events, counts,
+                  work):
     """Double stance on ``feet`` (rear, front) until the rear leg lifts off.
 
     Returns ``(failure, t, h)`` with ``failure`` 0 when the rear leg lifted off first (``s`` is
@@ -175,7 +181,7 @@ def double_stance(s, t, h, feet, model, alpha, rule, tol, record, samples, event
     index, second, t, h = integrate_phase(s, t, h, tol[3], DOUBLE_STANCE_GUARDS, feet, 2, model,
                                           model[2] * math.sin(alpha), alpha, rule, tol,
                                           (record, samples, counts, DOUBLE_STANCE, feet[0],
-                                           feet[1]))
+                                           feet[1]), work)
     if (index == 0 and second == 1) or (index == 1 and second == 0):
         return DOUBLE_TO_FLIGHT, t, h
     if index == 1:
@@ -188,15 +194,17 @@ def double_stance(s, t, h, feet, model, alpha, rule, tol, record, samples, event
 
 
 @njit(cache=True)
-def to_midstance(s, t, h, foot, gait, model, alpha, rule, tol, record, samples, events, counts):
-    """Last phase of a step: single stance on the new ``foot`` until the body is above it."""
+def to_midstance(s, t, h, feet, gait, model, alpha, rule, tol, record, samples, events, counts,
+                 work):
+    """Last phase of a step: single stance on the new foot ``feet[0]`` until the body is above
+    it."""
     nan = math.nan
-    feet = np.array([foot, nan])
+    foot = feet[0]
     if record:
         record_sample(samples, counts, t, s, SINGLE_STANCE, nan, foot, model)
     index, _, t, h = integrate_phase(s, t, h, tol[3], TO_MIDSTANCE_GUARDS, feet, 1, model,
                                      model[2] * math.sin(alpha), alpha, rule, tol,
-                                     (record, samples, counts, SINGLE_STANCE, nan, foot))
+                                     (record, samples, counts, SINGLE_STANCE, nan, foot), work)
     if index == 1:
         return finish(LIFTOFF_BEFORE_MIDSTANCE, s, t, record, events, counts)
     if index != 0:
@@ -223,14 +231,15 @@ def step_map_batch(r, vy, vx, alpha, model, rule, tol, outcome, r_next, vy_next,
     ``vx`` is nan where the state is infeasible (outcome INFEASIBLE, not computed). Each element
     is computed independently, so results do not depend on the number of threads.
     """
+    # Never written when not recording, so the threads may share these placeholders.
+    samples = np.empty((1, SAMPLE_COLUMNS))
+    events = np.empty((1, EVENT_COLUMNS))
+    counts = np.zeros(2, dtype=np.int64)
     for i in prange(r.shape[0]):
         if math.isnan(vx[i]):
             outcome[i] = INFEASIBLE
             r_next[i] = vy_next[i] = vx_next[i] = duration[i] = math.nan
             continue
-        samples = np.empty((1, SAMPLE_COLUMNS))
-        events = np.empty((1, EVENT_COLUMNS))
-        counts = np.zeros(2, dtype=np.int64)
         code, r1, vy1, vx1, t = step_map(r[i], vy[i], vx[i], alpha[i], model, rule, tol, False,
                                          samples, events, counts)
         outcome[i] = code

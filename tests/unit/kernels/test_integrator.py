@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from slipgait.kernels.dynamics import GUARD_FORWARD, GUARD_GROUND, GUARD_LIFTOFF_FIRST, rhs
-from slipgait.kernels.integrator import (NO_EVENT, crossed, dense_coefficients, dense_state,
+from slipgait.kernels.integrator import (NO_EVENT, WORKSPACE_ROWS, crossed, dense_coefficients, dense_state,
                                          integrate_phase, rk_step)
 
 M, K, R0, G = 80.0, 20_000.0, 1.0, 9.81
@@ -37,7 +37,7 @@ def test_vertical_bounce_lifts_off_at_the_closed_form_time():
     feet = np.array([0.0, math.nan])
     guards = np.array([GUARD_LIFTOFF_FIRST, GUARD_GROUND, GUARD_FORWARD])
     index, second, t, _ = integrate_phase(s, 0.0, 1e-3, 10.0, guards, feet, 1, MODEL, 2.0,
-                                          math.radians(80.0), 0, TOL, no_recorder())
+                                          math.radians(80.0), 0, TOL, no_recorder(), np.empty((WORKSPACE_ROWS, 4)))
     expected = math.asin((R0 - R_EQ) / amplitude) / OMEGA
     assert index == 0 and second == NO_EVENT
     assert t == pytest.approx(expected, abs=1e-10)  # rtol-level: y is known to ~1e-11 m
@@ -49,7 +49,7 @@ def test_time_bound_without_event_returns_no_event():
     s = np.array([0.0, R_EQ + 0.001, 0.0, 0.0])
     guards = np.array([GUARD_LIFTOFF_FIRST])
     index, _, t, _ = integrate_phase(s, 0.0, 1e-3, 0.5, guards, np.array([0.0, math.nan]), 1,
-                                     MODEL, 2.0, 1.0, 0, TOL, no_recorder())
+                                     MODEL, 2.0, 1.0, 0, TOL, no_recorder(), np.empty((WORKSPACE_ROWS, 4)))
     assert index == NO_EVENT and t == pytest.approx(0.5)
     assert s[1] == pytest.approx(R_EQ + 0.001 * math.cos(OMEGA * 0.5), abs=1e-11)
 

@@ -1,0 +1,146 @@
+import os
+import warnings
+from pathlib import Path
+
+import numpy as np
+import pytest
+import xarray as xr
+
+import slipgait as sg
+from slipgait import Outcome, SLIPParams
+from slipgait import maps as maps_module
+from slipgait.maps import Grid, compute_maps, outcome_fractions, parse_energies
+
+TINY = Grid(n_r=9, n_vy=9, alpha_min=60.0, alpha_max=90.0, alpha_step=2.0)
+
+
+@pytest.fixture
+def counted(monkeypatch):
+    """Count the energies actually computed (not loaded from the cache)."""
+    calls = []
+    original = maps_module._compute_energy
+
+    def spy(E, *args, **kwargs):
+        calls.append(E)
+        return original(E, *args, **kwargs)
+
+    monkeypatch.setattr(maps_module, "_compute_energy", spy)
+    return calls
+
+
+def test_dataset_layout_and_values_equal_step_batch(tmp_path):
+    ds = compute_maps([790.0, 850.0], TINY, cache_dir=tmp_path)
+    assert dict(ds.sizes) == {"energy": 2, "r_index": 9, "vy_index": 9, "alpha": 16}
+    assert ds["outcome"].dtype == np.int8
+    assert ds.attrs["param_k"] == 20_000.0 and ds.attrs["grid_alpha_step"] == 2.0
+    assert ds.attrs["param_touchdown_rule"] == "loading" and "slipgait_version" in ds.attrs
+    assert ds["r"].attrs["units"] == "m" and ds["alpha"].attrs["units"] == "deg"
+    rng = np.random.default_rng(0)
+    for _ in range(25):
+        e, i, j, a = (int(rng.integers(n)) for n in (2, 9, 9, 16))
+        point = ds.isel(energy=e, r_index=i, vy_index=j, alpha=a)
+        code, r1, vy1 = sg.step_batch(float(point.energy), float(point.r), float(point.vy),
+                                      float(point.alpha))
+        assert int(point.outcome) == int(code)
+        np.testing.assert_array_equal([float(point.r_next), float(point.vy_next)], [r1, vy1])
+
+
+def test_axes_follow_the_feasible_region_of_each_energy(tmp_path):
+    ds = compute_maps([780.0, 900.0], TINY, cache_dir=tmp_path)
+    r = ds["r"].values
+    assert r[0, 0] > r[1, 0] and ds["vy"].values[0, -1] < ds["vy"].values[1, -1]
+    corner = ds["outcome"].isel(r_index=0, vy_index=0)
+    assert np.all(corner == Outcome.INFEASIBLE)  # corners of the box lie outside S
+    centre = ds["outcome"].isel(r_index=4, vy_index=4)
+    assert np.all(centre != Outcome.INFEASIBLE)
+
+
+def test_cache_hit_loads_identical_data(tmp_path, counted):
+    first = compute_maps([800.0], TINY, cache_dir=tmp_path)
+    second = compute_maps([800.0], TINY, cache_dir=tmp_path)
+    assert counted == [800.0]
+    xr.testing.assert_identical(first, second)
+
+
+@pytest.mark.parametrize("change", [
+    dict(params=SLIPParams(k=21_000.0)),
+    dict(params=SLIPParams(touchdown_rule="falling")),
+    dict(options=sg.SolverOptions(rtol=1e-9)),
+    dict(grid=Grid(n_r=9, n_vy=9, alpha_min=60.0, alpha_max=90.0, alpha_step=3.0)),
+])
+def test_any_changed_input_misses_the_cache(tmp_path, counted, change):
+    compute_maps([800.0], TINY, cache_dir=tmp_path)
+    kwargs = dict(grid=TINY) | change
+    ds = compute_maps([800.0], cache_dir=tmp_path, **kwargs)
+    assert counted == [800.0, 800.0]
+    assert ds.attrs["grid_alpha_step"] == kwargs["grid"].alpha_step
+
+
+def test_environment_variable_sets_the_cache(tmp_path, monkeypatch):
+    monkeypatch.setenv("SLIPGAIT_CACHE_DIR", str(tmp_path / "env"))
+    compute_maps([800.0], TINY)
+    assert list((tmp_path / "env").glob("map-*.zarr"))
+
+
+def test_interrupted_run_resumes_from_finished_energies(tmp_path, monkeypatch):
+    original = maps_module._compute_energy
+    computed = []
+
+    def interrupt_on_second(E, *args, **kwargs):
+        if E == 810.0:
+            raise KeyboardInterrupt
+        return original(E, *args, **kwargs)
+
+    monkeypatch.setattr(maps_module, "_compute_energy", interrupt_on_second)
+    with pytest.raises(KeyboardInterrupt):
+        compute_maps([800.0, 810.0], TINY, cache_dir=tmp_path)
+    assert len(list(Path(tmp_path).glob("map-*.zarr"))) == 1
+    monkeypatch.setattr(maps_module, "_compute_energy",
+                        lambda E, *a, **k: computed.append(E) or original(E, *a, **k))
+    ds = compute_maps([800.0, 810.0], TINY, cache_dir=tmp_path)
+    assert computed == [810.0]
+    assert list(ds.energy.values) == [800.0, 810.0]
+
+
+def test_damaged_entry_is_recomputed_with_a_warning(tmp_path, counted):
+    clean = compute_maps([800.0], TINY, cache_dir=tmp_path)
+    store = next(Path(tmp_path).glob("map-*.zarr"))
+    chunk = next(p for p in (store / "r_next").iterdir() if not p.name.startswith("."))
+    chunk.write_bytes(os.urandom(chunk.stat().st_size))
+    with pytest.warns(RuntimeWarning, match="Damaged cache entry"):
+        again = compute_maps([800.0], TINY, cache_dir=tmp_path)
+    assert counted == [800.0, 800.0]
+    xr.testing.assert_identical(clean, again)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        compute_maps([800.0], TINY, cache_dir=tmp_path)  # repaired: no warning now
+
+
+def test_stored_maps_open_with_plain_xarray(tmp_path):
+    ds = compute_maps([800.0], TINY, cache_dir=tmp_path / "cache")
+    ds.to_zarr(tmp_path / "maps.zarr", mode="w", zarr_format=2)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        reopened = xr.open_dataset(tmp_path / "maps.zarr", engine="zarr")
+    xr.testing.assert_identical(ds, reopened.load())
+
+
+def test_outcome_fractions_sum_to_one(tmp_path):
+    table = outcome_fractions(compute_maps([800.0], TINY, cache_dir=tmp_path))
+    gait_columns = [c for c in table.columns if c not in ("energy", "feasible_points")]
+    assert table[gait_columns].sum(axis=1).iloc[0] == pytest.approx(1.0)
+
+
+def test_presets_and_validation():
+    assert (Grid.paper().n_r, Grid.paper().alpha.size) == (121, 451)
+    assert (Grid.quick().n_r, Grid.quick().alpha.size) == (31, 91)
+    with pytest.raises(ValueError, match="`n_r` must be an integer"):
+        Grid(n_r=1)
+    with pytest.raises(ValueError, match="`alpha_max`"):
+        Grid(alpha_min=80.0, alpha_max=70.0)
+    np.testing.assert_array_equal(parse_energies("780:800:10"), [780.0, 790.0, 800.0])
+    np.testing.assert_array_equal(parse_energies("780, 800"), [780.0, 800.0])
+    with pytest.raises(ValueError, match="`energies` must be"):
+        parse_energies("780:x")
+    with pytest.raises(ValueError, match="`E` must be a finite energy"):
+        compute_maps([500.0], TINY)

@@ -1,20 +1,17 @@
 """slipgait: the bipedal spring-loaded inverted pendulum, its step map, robust gaits and
 walk-run transitions (Martinez Salazar, Carbajal & Ivanenko)."""
 
-from importlib.metadata import PackageNotFoundError, version
-
+from ._version import __version__
 from .kernels.codes import EventKind, Outcome, Phase
+from .maps import Grid, compute_maps
 from .params import SLIPParams, SolverOptions
+from .regions import compute_regions
 from .step import StepResult, simulate, step, step_batch
 from .trajectory import Trajectory
 
-try:
-    __version__ = version("slipgait")
-except PackageNotFoundError:  # running from a source tree without installation
-    __version__ = "0.0.0+unknown"
-
 __all__ = [
     "EventKind",
+    "Grid",
     "Outcome",
     "Phase",
     "SLIPParams",
@@ -22,6 +19,8 @@ __all__ = [
     "StepResult",
     "Trajectory",
     "__version__",
+    "compute_maps",
+    "compute_regions",
     "simulate",
     "step",
     "step_batch",

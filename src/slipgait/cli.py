@@ -12,7 +12,7 @@ import typer
 from rich.console import Console
 from rich.table import Table
 
-from . import __version__
+from ._version import __version__
 from .params import TOUCHDOWN_RULES, SLIPParams, SolverOptions
 
 app = typer.Typer(
@@ -67,13 +67,7 @@ def build_params(m: float, k: float, r0: float, g: float, rule: str) -> SLIPPara
 
 def parse_angles(text: str, steps: int | None) -> list[float]:
     """Angles from ``"69"`` or ``"69,70,71"`` [deg]; a single angle is repeated ``steps`` times."""
-    try:
-        angles = [float(part) for part in text.split(",") if part.strip()]
-    except ValueError as err:
-        raise ValueError(f"`--alpha` must be numbers separated by commas [deg], got {text!r}.") \
-            from err
-    if not angles:
-        raise ValueError("`--alpha` needs at least one angle [deg].")
+    angles = _parse_numbers(text, "--alpha")
     if len(angles) == 1:
         return angles * (steps or 1)
     if steps is not None and steps != len(angles):
@@ -146,20 +140,99 @@ def maps(
     touchdown_rule: str = typer.Option("loading", help=RULE_HELP),
 ) -> None:
     """Compute (or load from the cache) return maps and print the outcome fractions."""
-    from .maps import Grid, compute_maps, outcome_fractions
+    from .maps import compute_maps, outcome_fractions
 
-    presets = {"paper": Grid.paper, "quick": Grid.quick}
-    if grid not in presets:
-        raise ValueError(f"`--grid` must be one of {sorted(presets)}, got {grid!r}.")
     if out is not None and out.suffix != ".zarr":
         raise ValueError(f"`--out` must end in .zarr, got {str(out)!r}.")
     params = build_params(m, k, r0, g, touchdown_rule)
-    ds = compute_maps(energies, presets[grid](), params, cache_dir=cache_dir, threads=threads,
+    ds = compute_maps(energies, _grid(grid), params, cache_dir=cache_dir, threads=threads,
                       progress=True)
     console.print(fractions_table(outcome_fractions(ds)))
     if out is not None:
         ds.to_zarr(out, mode="w", zarr_format=2)
         console.print(f"maps written to {out}")
+
+
+@app.command()
+@fail_cleanly
+def regions(
+    energies: str = typer.Option("780:900:10", "--energies", "-E",
+                                 help="Energies [J]: 'start:stop:step' (inclusive) or a "
+                                      "comma-separated list."),
+    delta_alpha: str = typer.Option("0.5,1,2", "--delta-alpha", "-d",
+                                    help="Smallest admissible angle intervals [deg], "
+                                         "comma-separated."),
+    grid: str = typer.Option("paper", "--grid", help="State/angle grid: 'paper' or 'quick'."),
+    rule: str = typer.Option("cell", "--rule",
+                             help="Image membership: 'cell' (all four corners of its grid cell "
+                                  "in the set) or 'nearest' (nearest grid point)."),
+    out: Path = typer.Option(None, "--out", "-o", help="Write the regions to a .nc file."),
+    figure: Path = typer.Option(None, "--figure", "-f",
+                                help="Write the robust-region figure (areas vs energy per "
+                                     "delta alpha); the suffix picks the format."),
+    threads: int = typer.Option(None, "--threads", min=1, help="Numba threads."),
+    cache_dir: Path = typer.Option(None, "--cache-dir", help="Cache folder for the maps."),
+    m: float = typer.Option(80.0, help=MASS_HELP),
+    k: float = typer.Option(20_000.0, help=STIFFNESS_HELP),
+    r0: float = typer.Option(1.0, help=REST_LENGTH_HELP),
+    g: float = typer.Option(9.81, help=GRAVITY_HELP),
+    touchdown_rule: str = typer.Option("loading", help=RULE_HELP),
+) -> None:
+    """Viable, robust and transition regions; prints their areas as % of the feasible S."""
+    from .maps import compute_maps
+    from .regions import compute_regions
+
+    deltas = _parse_numbers(delta_alpha, "--delta-alpha")
+    params = build_params(m, k, r0, g, touchdown_rule)
+    maps_ds = compute_maps(energies, _grid(grid), params, cache_dir=cache_dir, threads=threads,
+                           progress=True)
+    reg = compute_regions(maps_ds, deltas, rule=rule)
+    console.print(areas_table(reg))
+    if out is not None:
+        reg.to_netcdf(out)
+        console.print(f"regions written to {out}")
+    if figure is not None:
+        from .figures.robust_areas import robust_areas_figure
+
+        robust_areas_figure(reg).savefig(figure, dpi=150)
+        console.print(f"figure written to {figure}")
+
+
+def _grid(name: str):
+    """The ``Grid`` preset called ``name``."""
+    from .maps import Grid
+
+    presets = {"paper": Grid.paper, "quick": Grid.quick}
+    if name not in presets:
+        raise ValueError(f"`--grid` must be one of {sorted(presets)}, got {name!r}.")
+    return presets[name]()
+
+
+def _parse_numbers(text: str, option: str) -> list[float]:
+    """Numbers from a comma-separated option value."""
+    try:
+        values = [float(part) for part in text.split(",") if part.strip()]
+    except ValueError as err:
+        raise ValueError(f"`{option}` must be numbers separated by commas, got {text!r}.") \
+            from err
+    if not values:
+        raise ValueError(f"`{option}` needs at least one number.")
+    return values
+
+
+def areas_table(reg) -> Table:
+    """Rich table of robust and transition areas, % of the feasible area of S."""
+    table = Table(title="Regions as % of the feasible area of S")
+    names = ["robust_walk", "robust_grounded_run", "robust_run", "transition_to_walk",
+             "transition_to_grounded_run", "transition_to_run"]
+    for column in ["E [J]", "Δα [deg]"] + [n.replace("_", " ") for n in names]:
+        table.add_column(column, justify="right")
+    for E in reg.energy.values:
+        for delta in reg.delta_alpha.values:
+            row = reg.sel(energy=E, delta_alpha=delta)
+            table.add_row(f"{E:g}", f"{delta:g}",
+                          *(f"{100 * float(row[f'fraction_{n}']):.1f}" for n in names))
+    return table
 
 
 def fractions_table(fractions) -> Table:

@@ -19,7 +19,7 @@ import numpy as np
 import platformdirs
 import xarray as xr
 
-from . import __version__
+from ._version import __version__
 from .kernels.codes import Outcome
 from .params import SLIPParams, SolverOptions, check_number
 from .section import check_energy, r_range, vy_limit

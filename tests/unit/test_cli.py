@@ -55,3 +55,31 @@ def test_bad_input_gives_one_line_and_exit_code_2(args, message):
 def test_parse_angles_repeats_a_single_angle():
     assert parse_angles("69", 3) == [69.0, 69.0, 69.0]
     assert parse_angles("69, 70", None) == [69.0, 70.0]
+
+
+def test_maps_and_regions_commands(tmp_path):
+    cache = str(tmp_path / "cache")
+    result = runner.invoke(app, ["maps", "--energies", "800,840", "--grid", "quick",
+                                 "--cache-dir", cache, "--out", str(tmp_path / "m.zarr")])
+    assert result.exit_code == 0, result.output
+    assert (tmp_path / "m.zarr").exists() and "840" in result.output
+    result = runner.invoke(app, ["regions", "--energies", "800,840", "--grid", "quick",
+                                 "--delta-alpha", "1,2", "--cache-dir", cache,
+                                 "--out", str(tmp_path / "r.nc"),
+                                 "--figure", str(tmp_path / "r.png")])
+    assert result.exit_code == 0, result.output
+    assert (tmp_path / "r.nc").exists() and (tmp_path / "r.png").stat().st_size > 10_000
+    assert "robust walk" in result.output
+
+
+@pytest.mark.parametrize("args, message", [
+    (["maps", "--grid", "huge"], "`--grid` must be one of"),
+    (["maps", "--energies", "7x"], "`energies` must be"),
+    (["regions", "--delta-alpha", "a"], "`--delta-alpha` must be numbers"),
+    (["regions", "--energies", "800", "--grid", "quick", "--rule", "square"],
+     "`rule` must be one of"),
+])
+def test_maps_and_regions_bad_input(args, message, tmp_path):
+    result = runner.invoke(app, args + ["--cache-dir", str(tmp_path)])
+    assert result.exit_code == 2, result.output
+    assert message in result.output

@@ -1,0 +1,80 @@
+"""Robust-region figure, panels (e)–(g): robust and transition regions in the (r, v_y) plane.
+
+Robust running (blue) and robust walking (magenta) filled; viable transitions to robust running
+(by walking) and to robust walking (by running) hatched; the boundary of S; the apex star; the
+symmetric gaits on v_y = 0 when given (paper fig. VxVblStbl e–g).
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+from matplotlib.colors import ListedColormap
+from matplotlib.figure import Figure
+from matplotlib.patches import Patch
+
+RUN_COLOUR = "#3b7dd8"
+WALK_COLOUR = "#c2378f"
+
+
+def _fill(ax, r, vy, mask, colour, hatch=None):
+    """Shade grid points of ``mask`` (n_r, n_vy) as cells."""
+    values = np.where(mask, 1.0, np.nan).T
+    if hatch is None:
+        ax.pcolormesh(r, vy, values, cmap=ListedColormap([colour]), alpha=0.55,
+                      shading="nearest", rasterized=True)
+    else:
+        ax.contourf(r, vy, np.nan_to_num(values), levels=[0.5, 1.5], colors="none",
+                    hatches=[hatch], edgecolor=colour)
+
+
+def region_plane_figure(regions: xr.Dataset, energies, delta_alpha: float,
+                        boundaries: dict | None = None, apexes: dict | None = None,
+                        symmetric: dict | None = None) -> Figure:
+    """Robust and transition regions in the (r, v_y) plane, one panel per energy.
+
+    Parameters
+    ----------
+    regions : xarray.Dataset
+        Output of ``compute_regions``.
+    energies : sequence of float
+        Energies [J] to show (each must be in ``regions``).
+    delta_alpha : float
+        The Δα [deg] to show.
+    boundaries : dict, optional
+        Energy → (r, vy_max) arrays of the boundary of S (``section.feasible_boundary``).
+    apexes : dict, optional
+        Energy → (r, vy) of the apex (``section.apex``).
+    symmetric : dict, optional
+        Energy → r values [m] of symmetric gaits (drawn on v_y = 0).
+    """
+    energies = list(energies)
+    fig = Figure(figsize=(4.2 * len(energies), 4.0), layout="constrained")
+    axes = np.atleast_1d(fig.subplots(1, len(energies), squeeze=False)[0])
+    for ax, E in zip(axes, energies):
+        one = regions.sel(energy=E).sel(delta_alpha=delta_alpha)
+        r, vy = one["r"].values, one["vy"].values
+        _fill(ax, r, vy, one["robust_run"].values, RUN_COLOUR)
+        _fill(ax, r, vy, one["robust_walk"].values, WALK_COLOUR)
+        _fill(ax, r, vy, one["transition_to_run"].values & one["viable_walk"].values,
+              RUN_COLOUR, hatch="////")
+        _fill(ax, r, vy, one["transition_to_walk"].values & one["viable_run"].values,
+              WALK_COLOUR, hatch="\\\\\\\\")
+        if boundaries and E in boundaries:
+            rb, vb = boundaries[E]
+            ax.plot(rb, vb, color="0.3", lw=0.8)
+            ax.plot(rb, -vb, color="0.3", lw=0.8)
+        if apexes and E in apexes:
+            ax.plot(*apexes[E], marker="*", color="k", ms=12, ls="none")
+        if symmetric and E in symmetric:
+            ax.plot(symmetric[E], np.zeros_like(symmetric[E]), "k.", ms=3)
+        ax.set(title=f"E = {E:g} J, Δα = {delta_alpha:g}°", xlabel="r [m]")
+    axes[0].set_ylabel("v_y [m/s]")
+    handles = [Patch(color=RUN_COLOUR, alpha=0.55, label="robust running"),
+               Patch(color=WALK_COLOUR, alpha=0.55, label="robust walking"),
+               Patch(facecolor="none", edgecolor=RUN_COLOUR, hatch="////",
+                     label="transition to robust running"),
+               Patch(facecolor="none", edgecolor=WALK_COLOUR, hatch="\\\\\\\\",
+                     label="transition to robust walking")]
+    fig.legend(handles=handles, loc="outside lower center", ncols=4, fontsize="small")
+    return fig

@@ -1,0 +1,33 @@
+"""Appendix viability figures: viable running and walking regions, grey scale by Δα.
+
+One row per energy, columns running and walking; darker grey for larger Δα, drawn over the
+lighter ones (paper figs. Viability3 for 780–810 J and Viability4 for 820–880 J).
+"""
+
+import numpy as np
+import xarray as xr
+from matplotlib import colormaps
+from matplotlib.figure import Figure
+
+
+def viability_figure(regions: xr.Dataset, energies) -> Figure:
+    """Viable running and walking regions at each of ``energies`` [J], one shade per Δα."""
+    energies = list(energies)
+    fig = Figure(figsize=(7.5, 2.6 * len(energies)), layout="constrained")
+    axes = fig.subplots(len(energies), 2, squeeze=False)
+    deltas = np.sort(regions["delta_alpha"].values)
+    greys = colormaps["Greys"](np.linspace(0.25, 0.95, deltas.size))
+    for row, E in zip(axes, energies):
+        one = regions.sel(energy=E)
+        r, vy = one["r"].values, one["vy"].values
+        for ax, gait in zip(row, ("run", "walk")):
+            for colour, delta in zip(greys, deltas):
+                mask = one[f"viable_{gait}"].sel(delta_alpha=delta).values
+                ax.contourf(r, vy, mask.T.astype(float), levels=[0.5, 1.5], colors=[colour])
+            ax.set(title=f"viable {'running' if gait == 'run' else 'walking'}, E = {E:g} J",
+                   xlabel="r [m]", ylabel="v_y [m/s]")
+    handles = [axes[0, 1].plot([], [], "s", color=colour, label=f"Δα = {delta:g}°")[0]
+               for colour, delta in zip(greys, deltas)]
+    fig.legend(handles=handles, loc="outside lower center", ncols=min(len(handles), 8),
+               fontsize="small")
+    return fig

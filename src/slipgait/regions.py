@@ -1,0 +1,229 @@
+"""Viability, robustness and transition regions on S (DESIGN.md §2, paper §2.1 and §3.2).
+
+Takes stored return maps (``maps.compute_maps``) and returns boolean masks, areas and the
+longest admissible angle intervals, per energy and Δα. The set iterations run in
+``kernels.sets``; this module prepares their arrays and wraps the results.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import xarray as xr
+
+from .kernels import sets
+from .kernels.codes import Outcome
+
+GAITS = {"walk": Outcome.WALK, "grounded_run": Outcome.GROUNDED_RUN, "run": Outcome.RUN}
+"""Gait names used in mask names (``viable_walk``...) and their outcome codes."""
+MEMBERSHIP_RULES = {"cell": sets.CELL, "nearest": sets.NEAREST}
+SPAN_TOLERANCE = 1e-9
+"""Slack [deg] when comparing a run's span with Δα, so that 0.3 = 3 × 0.1 counts as 0.3."""
+
+
+def run_points(delta_alpha: float, angle_step: float) -> int:
+    """Consecutive grid angles needed for a run spanning at least ``delta_alpha`` [deg].
+
+    A run of n grid angles spans ``(n − 1)·angle_step``: the interval from its first to its
+    last angle.
+    """
+    return int(math.ceil(delta_alpha / angle_step - SPAN_TOLERANCE)) + 1
+
+
+def image_cells(r_next, vy_next, r_axis, vy_axis, rule: str):
+    """Grid location of each step's image: ``(i, j)`` int32 arrays, −1 off the grid.
+
+    For the ``cell`` rule, the lower-left corner of the grid cell holding the image; for
+    ``nearest``, the nearest grid point. Failed steps (nan) are off the grid.
+    """
+    locations = []
+    for value, axis in ((r_next, r_axis), (vy_next, vy_axis)):
+        position = (np.asarray(value) - axis[0]) / (axis[1] - axis[0])
+        finite = np.isfinite(position)
+        index = np.floor(position) if rule == "cell" else np.rint(position)
+        limit = axis.size - (2 if rule == "cell" else 1)
+        inside = finite & (index >= 0) & (index <= limit)
+        locations.append(np.where(inside, np.nan_to_num(index), -1).astype(np.int32))
+    return locations[0], locations[1]
+
+
+def _check_maps(maps: xr.Dataset) -> float:
+    """Validate a maps Dataset; return its angle spacing [deg]."""
+    missing = {"outcome", "r_next", "vy_next"} - set(maps.data_vars)
+    if missing:
+        raise ValueError(f"`maps` lacks the variables {sorted(missing)}; pass the Dataset of "
+                         "`compute_maps`.")
+    alpha = maps["alpha"].values
+    steps = np.diff(alpha)
+    if alpha.size < 2 or not np.allclose(steps, steps[0], rtol=1e-6):
+        raise ValueError("`maps` needs a uniform angle axis with at least two angles.")
+    return float(steps[0])
+
+
+def _check_delta_alpha(delta_alpha, angle_step: float, span: float) -> np.ndarray:
+    values = np.atleast_1d(np.asarray(delta_alpha, dtype=float))
+    if values.ndim != 1 or values.size == 0 or not np.all(np.isfinite(values)) \
+            or np.any(values < 0) or np.any(values > span):
+        raise ValueError(f"`delta_alpha` must be finite angles in [0, {span:g}] deg (the span "
+                         f"of the map's angle axis), got {delta_alpha!r}.")
+    return values
+
+
+def _energy_regions(outcome, r_next, vy_next, r_axis, vy_axis, angle_step, deltas, rule):
+    """All masks of one energy for each Δα: dict name → bool array (n_delta, n_r, n_vy)."""
+    code = MEMBERSHIP_RULES[rule]
+    image_i, image_j = image_cells(r_next, vy_next, r_axis, vy_axis, rule)
+    feasible = (outcome != Outcome.INFEASIBLE).any(axis=2)
+    good = {name: outcome == value for name, value in GAITS.items()}
+    runs = {name: sets.longest_runs(mask)[0] for name, mask in good.items()}
+    masks: dict[str, list] = {}
+    for delta in deltas:
+        points = run_points(delta, angle_step)
+        viable = {name: runs[name] >= points for name in GAITS}
+        robust = {name: sets.greatest_fixed_point(good[name], image_i, image_j, code,
+                                                  viable[name], points)[0] for name in GAITS}
+        into = {(src, dst): sets.admissible_into(good[src], image_i, image_j, code, robust[dst],
+                                                 points, feasible)
+                for src in GAITS for dst in GAITS if src != dst}
+        result = {}
+        for name in GAITS:
+            result[f"viable_{name}"] = viable[name]
+            result[f"robust_{name}"] = robust[name]
+            others = [into[(src, name)] for src in GAITS if src != name]
+            result[f"transition_to_{name}"] = np.logical_or.reduce(others) & ~robust[name]
+        bridge = viable["walk"] & ~robust["walk"] & result["transition_to_run"]
+        result["mechanism1_bridge"] = bridge
+        result["mechanism1_entry"] = robust["walk"] & sets.admissible_into(
+            good["walk"], image_i, image_j, code, bridge, points, feasible)
+        result["mechanism2_walk_to_run"] = robust["walk"] & into[("walk", "run")]
+        result["mechanism2_run_to_walk"] = robust["run"] & into[("run", "walk")]
+        result["coverage_all"] = np.logical_or.reduce(
+            [result[f"{kind}_{name}"] for kind in ("robust", "transition_to") for name in GAITS])
+        result["coverage_walk_run"] = (robust["walk"] | robust["run"]
+                                       | (into[("walk", "run")] & ~robust["run"])
+                                       | (into[("run", "walk")] & ~robust["walk"]))
+        for name, mask in result.items():
+            masks.setdefault(name, []).append(mask)
+    return {name: np.stack(value) for name, value in masks.items()}, feasible, good
+
+
+def _intervals(good, alpha):
+    """Longest run of each gait per state as (length, start, end) [deg], nan where none."""
+    out = {}
+    for name, mask in good.items():
+        length, start = sets.longest_runs(mask)
+        has = length > 0
+        first = np.where(has, alpha[np.clip(start, 0, None)], np.nan)
+        last = np.where(has, alpha[np.clip(start + length - 1, 0, None)], np.nan)
+        out[f"interval_{name}"] = np.where(has, last - first, 0.0)
+        out[f"interval_{name}_start"] = first
+        out[f"interval_{name}_end"] = last
+    return out
+
+
+MASK_DESCRIPTIONS = {
+    "viable": "viable {gait}: an admissible run of {gait} angles",
+    "robust": "robust {gait}: greatest set with admissible {gait} runs into itself",
+    "transition_to": "viable transition to robust {gait} by another gait, from outside it",
+}
+MECHANISM_DESCRIPTIONS = {
+    "mechanism1_bridge": "non-robust viable walking with an admissible step into robust running",
+    "mechanism1_entry": "robust walking with an admissible walking step into mechanism1_bridge",
+    "mechanism2_walk_to_run": "robust walking with an admissible walking step into robust running",
+    "mechanism2_run_to_walk": "robust running with an admissible running step into robust walking",
+    "coverage_all": "robust in some gait or with a viable transition to a robust gait",
+    "coverage_walk_run": "robust walking or running, or a viable walk-run transition between them",
+}
+
+
+def _describe(name: str) -> str:
+    if name in MECHANISM_DESCRIPTIONS:
+        return MECHANISM_DESCRIPTIONS[name]
+    for prefix, text in MASK_DESCRIPTIONS.items():
+        if name.startswith(prefix + "_"):
+            return text.format(gait=name[len(prefix) + 1:].replace("_", " "))
+    return name
+
+
+def compute_regions(maps: xr.Dataset, delta_alpha, rule: str = "cell") -> xr.Dataset:
+    """Viability, robustness and transition regions of stored return maps.
+
+    Parameters
+    ----------
+    maps : xarray.Dataset
+        Return maps from ``compute_maps`` (dims energy, r_index, vy_index, alpha).
+    delta_alpha : float or sequence of float
+        Smallest admissible angle interval Δα [deg]: a state needs a run of consecutive grid
+        angles spanning at least Δα (see ``run_points``).
+    rule : {"cell", "nearest"}
+        Whether an image point lies in a set: ``"cell"`` (default, conservative) when all four
+        corners of its grid cell are in the set, ``"nearest"`` when its nearest grid point is.
+
+    Returns
+    -------
+    xarray.Dataset
+        Masks on dims ``(energy, delta_alpha, r_index, vy_index)``: ``viable_<gait>``,
+        ``robust_<gait>``, ``transition_to_<gait>`` for gait in walk, grounded_run, run, and the
+        mechanisms of paper §3.2 (``mechanism1_bridge``, ``mechanism1_entry``,
+        ``mechanism2_walk_to_run``, ``mechanism2_run_to_walk``), the coverage of S by robust
+        gaits and transitions with and without grounded running (``coverage_all``,
+        ``coverage_walk_run``, paper fig. VxVblStbl c); ``feasible`` (energy, r_index,
+        vy_index); per mask ``area_<mask>`` [m·m/s] and ``fraction_<mask>`` (of the feasible
+        area) on (energy, delta_alpha); per gait the longest run of its angles,
+        ``interval_<gait>`` [deg] with ``interval_<gait>_start`` and ``_end``, and its largest
+        value over S, ``max_interval_<gait>`` (energy).
+
+    Raises
+    ------
+    ValueError
+        For a Dataset that is not a return map, Δα out of range, or an unknown rule.
+    """
+    if rule not in MEMBERSHIP_RULES:
+        raise ValueError(f"`rule` must be one of {sorted(MEMBERSHIP_RULES)}, got {rule!r}.")
+    angle_step = _check_maps(maps)
+    alpha = maps["alpha"].values
+    deltas = _check_delta_alpha(delta_alpha, angle_step, float(alpha[-1] - alpha[0]))
+    per_energy = []
+    for E in maps["energy"].values:
+        one = maps.sel(energy=E)
+        r_axis, vy_axis = one["r"].values, one["vy"].values
+        masks, feasible, good = _energy_regions(
+            one["outcome"].values, one["r_next"].values, one["vy_next"].values, r_axis, vy_axis,
+            angle_step, deltas, rule)
+        per_energy.append(_energy_dataset(masks, feasible, _intervals(good, alpha), r_axis,
+                                          vy_axis, deltas))
+    result = xr.concat(per_energy, dim="energy", coords="different", compat="equals",
+                       join="exact")
+    result = result.assign_coords(energy=maps["energy"])
+    return result.assign_attrs(maps.attrs | {"membership_rule": rule,
+                                             "angle_step_deg": angle_step})
+
+
+def _energy_dataset(masks, feasible, intervals, r_axis, vy_axis, deltas) -> xr.Dataset:
+    """Wrap one energy's masks, areas and intervals."""
+    cell_area = (r_axis[1] - r_axis[0]) * (vy_axis[1] - vy_axis[0])
+    feasible_count = feasible.sum()
+    plane = ("r_index", "vy_index")
+    data = {"feasible": (plane, feasible, {"long_name": "grid point is a state of S"}),
+            "feasible_area": ((), feasible_count * cell_area,
+                              {"units": "m m/s", "long_name": "area of S on the grid"})}
+    for name, mask in masks.items():
+        data[name] = (("delta_alpha",) + plane, mask, {"long_name": _describe(name)})
+        count = mask.sum(axis=(1, 2))
+        data[f"area_{name}"] = ("delta_alpha", count * cell_area,
+                                {"units": "m m/s", "long_name": f"area of {name}"})
+        data[f"fraction_{name}"] = ("delta_alpha", count / max(feasible_count, 1),
+                                    {"units": "1", "long_name": f"{name} / feasible area"})
+    for name, values in intervals.items():
+        gait = name.split("_", 1)[1].replace("_start", "").replace("_end", "")
+        data[name] = (plane, values, {"units": "deg",
+                                      "long_name": f"longest run of {gait} angles"})
+        if not name.endswith(("_start", "_end")):
+            data[f"max_{name}"] = ((), float(np.max(np.where(feasible, values, 0.0))),
+                                   {"units": "deg", "long_name": f"largest {name} over S"})
+    return xr.Dataset(data, coords={
+        "delta_alpha": ("delta_alpha", deltas, {"units": "deg",
+                                                "long_name": "smallest admissible interval"}),
+        "r": ("r_index", r_axis, {"units": "m", "long_name": "leg length on S"}),
+        "vy": ("vy_index", vy_axis, {"units": "m/s", "long_name": "vertical speed on S"})})

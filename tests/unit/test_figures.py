@@ -1,0 +1,49 @@
+"""Figures build from real data and carry labelled axes (each module is a pure function)."""
+
+import pytest
+
+import slipgait as sg
+from slipgait.figures.region_plane import region_plane_figure
+from slipgait.figures.robust_areas import robust_areas_figure
+from slipgait.figures.trajectory import trajectory_figure
+from slipgait.figures.viability import viability_figure
+from slipgait.maps import Grid, compute_maps
+from slipgait.regions import compute_regions
+from slipgait.section import apex, feasible_boundary
+
+GRID = Grid(n_r=15, n_vy=15, alpha_min=60.0, alpha_max=90.0, alpha_step=1.0)
+
+
+@pytest.fixture(scope="module")
+def regions(tmp_path_factory):
+    maps = compute_maps([800.0, 840.0], GRID, cache_dir=tmp_path_factory.mktemp("cache"))
+    return compute_regions(maps, [1.0, 2.0])
+
+
+def _check(fig, tmp_path, n_axes):
+    axes = [ax for ax in fig.axes if ax.get_xlabel()]
+    assert len(axes) >= n_axes
+    for ax in axes:
+        assert "[" in ax.get_xlabel()  # units in brackets
+    fig.savefig(tmp_path / "figure.png")
+    assert (tmp_path / "figure.png").stat().st_size > 5_000
+
+
+def test_trajectory_figure(tmp_path):
+    _check(trajectory_figure(sg.simulate(820.0, 0.97, 0.0, [69.0, 69.0])), tmp_path, 2)
+
+
+def test_robust_areas_figure(regions, tmp_path):
+    _check(robust_areas_figure(regions), tmp_path, 3)
+
+
+def test_region_plane_figure(regions, tmp_path):
+    p = sg.SLIPParams()
+    fig = region_plane_figure(regions, [800.0, 840.0], 1.0,
+                              boundaries={800.0: feasible_boundary(800.0, p)},
+                              apexes={840.0: apex(840.0, p)[:2]})
+    _check(fig, tmp_path, 2)
+
+
+def test_viability_figure(regions, tmp_path):
+    _check(viability_figure(regions, [800.0, 840.0]), tmp_path, 4)

@@ -1,0 +1,106 @@
+"""Regions on small synthetic maps with hand-computed answers, and their properties."""
+
+import numpy as np
+import pytest
+import xarray as xr
+
+from slipgait import Outcome
+from slipgait.regions import compute_regions, image_cells, run_points
+
+W, R, F = int(Outcome.WALK), int(Outcome.RUN), int(Outcome.FALL)
+N_R, N_VY, N_A = 5, 3, 6
+R_AXIS = np.linspace(0.90, 0.98, N_R)
+
+
+def synthetic(outcome, target, n_vy=N_VY):
+    """Maps of one energy: ``outcome[i][a]`` and image grid index ``target[i][a]`` along r."""
+    outcome = np.array(outcome, dtype=np.int8)[:, None, :].repeat(n_vy, axis=1)
+    target = np.array(target, dtype=float)[:, None, :].repeat(n_vy, axis=1)
+    vy_axis = np.linspace(-0.1, 0.1, n_vy)
+    dr = R_AXIS[1] - R_AXIS[0]
+    r_next = np.where(np.isnan(target), np.nan, R_AXIS[0] + dr * target)
+    vy_next = np.where(np.isnan(target), np.nan, vy_axis[n_vy // 2])
+    dims = ("energy", "r_index", "vy_index", "alpha")
+    return xr.Dataset(
+        {"outcome": (dims, outcome[None]), "r_next": (dims, r_next[None]),
+         "vy_next": (dims, vy_next[None])},
+        coords={"energy": [800.0], "alpha": np.arange(60.0, 60.0 + N_A),
+                "r": (("energy", "r_index"), R_AXIS[None]),
+                "vy": (("energy", "vy_index"), vy_axis[None])})
+
+
+nan = np.nan
+# States 0..4 along r. Walking angles and where each lands (grid index in r):
+# 0 <-> 1 walk into each other over 3 angles (span 2 deg): robust for delta <= 2.
+# 2 walks into 3 over 3 angles; 3 walks into 4; 4 walks off the grid: 4, then 3, then 2 fall out.
+OUTCOME = [[W, W, W, F, F, F], [W, W, W, F, F, F], [W, W, W, F, F, F], [W, W, W, R, R, R],
+           [W, W, W, W, F, F]]
+TARGET = [[1, 1, 1, nan, nan, nan], [0, 0, 0, nan, nan, nan], [3, 3, 3, nan, nan, nan],
+          [4, 4, 4, 0, 0, 0], [9, 9, 9, 9, nan, nan]]
+
+
+def test_run_points_counts_span_between_first_and_last_angle():
+    assert run_points(0.0, 0.1) == 1
+    assert run_points(0.3, 0.1) == 4
+    assert run_points(1.0, 0.5) == 3
+    assert run_points(0.25, 0.1) == 4
+
+
+def test_hand_computed_viable_and_robust_sets():
+    reg = compute_regions(synthetic(OUTCOME, TARGET), [1.0, 2.0, 3.0], rule="nearest")
+    viable = reg["viable_walk"].isel(energy=0, vy_index=1).values
+    robust = reg["robust_walk"].isel(energy=0, vy_index=1).values
+    np.testing.assert_array_equal(viable[0], [1, 1, 1, 1, 1])  # delta 1
+    np.testing.assert_array_equal(viable[2], [0, 0, 0, 0, 1])  # delta 3: only state 4 has 4
+    np.testing.assert_array_equal(robust[0], [1, 1, 0, 0, 0])  # the chain 2->3->4->off dies
+    np.testing.assert_array_equal(robust[1], [1, 1, 0, 0, 0])
+    np.testing.assert_array_equal(robust[2], [0, 0, 0, 0, 0])
+    assert float(reg["max_interval_walk"].isel(energy=0)) == 3.0
+
+
+def test_transition_to_robust_walking_by_running():
+    reg = compute_regions(synthetic(OUTCOME, TARGET), 2.0, rule="nearest")
+    to_walk = reg["transition_to_walk"].isel(energy=0, delta_alpha=0, vy_index=1).values
+    np.testing.assert_array_equal(to_walk, [0, 0, 0, 1, 0])  # state 3 runs into state 0
+    intervals = reg.isel(energy=0, vy_index=1)
+    assert float(intervals["interval_run"][3]) == 2.0
+    assert float(intervals["interval_run_start"][3]) == 63.0
+    assert float(intervals["interval_run_end"][3]) == 65.0
+
+
+def test_cell_rule_needs_all_corners():
+    """Images halfway between grid points: the cell rule needs both neighbours in the set."""
+    outcome = [[W] * 3 + [F] * 3, [W] * 3 + [F] * 3, [W] * 3 + [F] * 3, [F] * 6, [F] * 6]
+    target = [[0.5] * 3 + [nan] * 3, [0.5] * 3 + [nan] * 3, [2.5] * 3 + [nan] * 3,
+              [nan] * 6, [nan] * 6]
+    maps = synthetic(outcome, target, n_vy=3)
+    cell = compute_regions(maps, 1.0, rule="cell")["robust_walk"].isel(energy=0, delta_alpha=0)
+    near = compute_regions(maps, 1.0, rule="nearest")["robust_walk"].isel(energy=0,
+                                                                          delta_alpha=0)
+    # Rows 0 and 1 land in the cell between r-points 0 and 1, all of whose corners are robust;
+    # row 2 lands between 2 and 3, and 3 always falls: the cell rule drops row 2.
+    assert cell.values[:2].all() and not cell.values[2:].any()
+    # Nearest: 0.5 rounds to 0 and 2.5 to 2 (half to even), so row 2 lands on itself.
+    assert near.values[:3].all() and not near.values[3:].any()
+
+
+def test_image_cells_marks_off_grid_and_failed_steps():
+    axis = np.array([0.0, 1.0, 2.0])
+    i, _ = image_cells(np.array([0.5, 1.99, 2.0, -0.1, np.nan]), np.zeros(5), axis, axis, "cell")
+    np.testing.assert_array_equal(i, [0, 1, -1, -1, -1])
+    i, _ = image_cells(np.array([0.4, 1.6, 2.0, 2.6, np.nan]), np.zeros(5), axis, axis, "nearest")
+    np.testing.assert_array_equal(i, [0, 2, 2, -1, -1])
+
+
+@pytest.mark.parametrize("bad, match", [(dict(delta_alpha=-1.0), "`delta_alpha` must be"),
+                                        (dict(delta_alpha=50.0), "`delta_alpha` must be"),
+                                        (dict(rule="square"), "`rule` must be one of")])
+def test_bad_arguments_raise(bad, match):
+    kwargs = dict(delta_alpha=1.0, rule="cell") | bad
+    with pytest.raises(ValueError, match=match):
+        compute_regions(synthetic(OUTCOME, TARGET), **kwargs)
+
+
+def test_not_a_map_raises():
+    with pytest.raises(ValueError, match="lacks the variables"):
+        compute_regions(xr.Dataset({"x": ("a", [1, 2])}), 1.0)

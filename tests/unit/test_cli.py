@@ -69,7 +69,7 @@ def test_maps_and_regions_commands(tmp_path):
                                  "--figure", str(tmp_path / "r.png")])
     assert result.exit_code == 0, result.output
     assert (tmp_path / "r.nc").exists() and (tmp_path / "r.png").stat().st_size > 10_000
-    assert "robust walk" in result.output
+    assert "Regions as % of the feasible area of S" in result.output
 
 
 @pytest.mark.parametrize("args, message", [

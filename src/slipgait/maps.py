@@ -261,11 +261,22 @@ def compute_maps(energies, grid: Grid | None = None, params: SLIPParams | None =
             else:
                 advance(grid.n_r)
             datasets.append(ds.drop_attrs(deep=False))
-    # r and vy differ between energies and are stacked along it; alpha is shared.
-    result = xr.concat(datasets, dim="energy", coords="different", compat="equals", join="exact")
+    result = stack_energies(datasets)
     result = result.assign_coords(energy=result.energy.assign_attrs(units="J",
                                                                     long_name="total energy"))
     return result.assign_attrs(_map_attrs(grid, params, options))
+
+
+def stack_energies(datasets: list[xr.Dataset]) -> xr.Dataset:
+    """Concatenate per-energy datasets along ``energy``; ``r`` and ``vy`` always get the energy
+    dimension (each energy has its own axes), even for a single energy."""
+    stacked = []
+    for ds in datasets:
+        E = np.atleast_1d(ds["energy"].values)
+        ds = ds.drop_vars("energy").expand_dims(energy=E)
+        stacked.append(ds.assign_coords(r=ds["r"].expand_dims(energy=E),
+                                        vy=ds["vy"].expand_dims(energy=E)))
+    return xr.concat(stacked, dim="energy", coords="minimal", compat="equals", join="exact")
 
 
 def feasible_mask(ds: xr.Dataset) -> xr.DataArray:

@@ -14,6 +14,7 @@ import xarray as xr
 
 from .kernels import sets
 from .kernels.codes import Outcome
+from .maps import stack_energies
 
 GAITS = {"walk": Outcome.WALK, "grounded_run": Outcome.GROUNDED_RUN, "run": Outcome.RUN}
 """Gait names used in mask names (``viable_walk``...) and their outcome codes."""
@@ -193,8 +194,8 @@ def compute_regions(maps: xr.Dataset, delta_alpha, rule: str = "cell") -> xr.Dat
             angle_step, deltas, rule)
         per_energy.append(_energy_dataset(masks, feasible, _intervals(good, alpha), r_axis,
                                           vy_axis, deltas))
-    result = xr.concat(per_energy, dim="energy", coords="different", compat="equals",
-                       join="exact")
+    result = stack_energies([ds.assign_coords(energy=E)
+                             for ds, E in zip(per_energy, maps["energy"].values)])
     result = result.assign_coords(energy=maps["energy"])
     return result.assign_attrs(maps.attrs | {"membership_rule": rule,
                                              "angle_step_deg": angle_step})

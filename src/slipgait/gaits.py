@@ -1,0 +1,201 @@
+"""Symmetric gaits on the v_y = 0 line of S, their stability and observables (DESIGN.md §3).
+
+A symmetric gait is a state (r, 0) and an angle α with P_α(r, 0) = (r, 0). Uses the step map
+(``step``), the observables (``observables``) and, for the robust flag, region masks.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+from scipy.optimize import brentq
+
+from .kernels.codes import Outcome
+from .maps import Grid
+from .observables import (duty_factor, froude_at_section, froude_mean_speed, hip_excursion,
+                          step_lengths)
+from .params import SLIPParams, SolverOptions
+from .section import check_energy, r_range, vx_from_energy
+from .step import simulate, step, step_batch
+
+GAIT_OUTCOMES = {"walk": Outcome.WALK, "grounded-run": Outcome.GROUNDED_RUN,
+                 "run": Outcome.RUN}
+VY_TOLERANCE = 1e-10
+"""|v_y'| [m/s] to which the angle of a symmetric gait is refined."""
+FIXED_POINT_TOLERANCE = 1e-9
+"""|r' − r| [m] below which a root of v_y' is a fixed point (others are not symmetric)."""
+JACOBIAN_STEP = 1e-6
+"""Central-difference step in r [m] and v_y [m/s] for the stability multipliers."""
+COLUMNS = ["gait", "r", "alpha", "vx", "froude", "froude_mean_speed", "hip_excursion",
+           "duty_factor", "step_length", "period", "multiplier_1", "multiplier_2",
+           "max_multiplier", "robust"]
+
+
+def _gait_names(gait: str) -> list[str]:
+    if gait == "all":
+        return list(GAIT_OUTCOMES)
+    if gait not in GAIT_OUTCOMES:
+        raise ValueError(f"`gait` must be one of {sorted(GAIT_OUTCOMES) + ['all']}, "
+                         f"got {gait!r}.")
+    return [gait]
+
+
+def symmetric_angles(E: float, r: float, outcome: Outcome, alphas: np.ndarray,
+                     vy_next: np.ndarray, codes: np.ndarray, params: SLIPParams,
+                     options: SolverOptions | None) -> list[float]:
+    """Angles [deg] of the symmetric gaits of one gait at (r, 0), from a scan over ``alphas``.
+
+    Sign changes of v_y' between neighbouring angles of the gait are refined by Brent's
+    method; roots with r' ≠ r are dropped.
+    """
+    found = []
+    same = (codes[:-1] == outcome) & (codes[1:] == outcome)
+    for a in np.nonzero(same & (np.sign(vy_next[:-1]) != np.sign(vy_next[1:])))[0]:
+        def vy_after(angle):
+            return step(E, r, 0.0, angle, params, options).vy
+
+        try:
+            alpha = brentq(vy_after, alphas[a], alphas[a + 1], xtol=1e-13, rtol=1e-15)
+        except ValueError:  # the gait changed inside the bracket (nan)
+            continue
+        res = step(E, r, 0.0, alpha, params, options)
+        if res.outcome == outcome and abs(res.vy) < VY_TOLERANCE \
+                and abs(res.r - r) < FIXED_POINT_TOLERANCE:
+            found.append(alpha)
+    return found
+
+
+def stability_multipliers(E: float, r: float, alpha: float, params: SLIPParams,
+                          options: SolverOptions | None = None) -> np.ndarray:
+    """Eigenvalues of the Jacobian of (r, v_y) ↦ (r', v_y') at a state, by central differences.
+
+    Returns two complex multipliers; the gait is stable when both have modulus below 1.
+    """
+    h = JACOBIAN_STEP
+    E_arr = np.full(4, E)
+    r_arr = np.array([r + h, r - h, r, r])
+    vy_arr = np.array([0.0, 0.0, h, -h])
+    _, r1, vy1 = step_batch(E_arr, r_arr, vy_arr, alpha, params, options)
+    jacobian = np.array([[(r1[0] - r1[1]) / (2 * h), (r1[2] - r1[3]) / (2 * h)],
+                         [(vy1[0] - vy1[1]) / (2 * h), (vy1[2] - vy1[3]) / (2 * h)]])
+    return np.linalg.eigvals(jacobian).astype(complex)
+
+
+def _gait_row(E, name, r, alpha, params, options, robust):
+    """Table row of one symmetric gait: observables over one stride (two steps)."""
+    traj = simulate(E, r, 0.0, [alpha, alpha], params, options)
+    vx = float(vx_from_energy(E, r, 0.0, params))
+    multipliers = stability_multipliers(E, r, alpha, params, options)
+    return {"gait": name, "r": r, "alpha": alpha, "vx": vx,
+            "froude": float(froude_at_section(vx, r, params)),
+            "froude_mean_speed": froude_mean_speed(traj), "hip_excursion": hip_excursion(traj),
+            "duty_factor": duty_factor(traj, 0), "step_length": float(step_lengths(traj)[0]),
+            "period": float(traj.steps["duration"].iloc[0]),
+            "multiplier_1": multipliers[0], "multiplier_2": multipliers[1],
+            "max_multiplier": float(np.max(np.abs(multipliers))), "robust": robust}
+
+
+def _regions_for_flag(E, grid, params, options, regions, delta_alpha):
+    """Regions at E for one Δα (selected, or computed when not given), or None."""
+    if regions is None and delta_alpha is None:
+        return None
+    if regions is None:
+        from .maps import compute_maps
+        from .regions import compute_regions
+
+        maps = compute_maps([E], grid, params, options, progress=True)
+        return compute_regions(maps, delta_alpha).sel(energy=E).isel(delta_alpha=0)
+    if E not in regions["energy"].values:
+        raise ValueError(f"`regions` has no energy {E!r} J.")
+    one = regions.sel(energy=E)
+    if delta_alpha is not None:
+        return one.sel(delta_alpha=delta_alpha)
+    return one.isel(delta_alpha=0)
+
+
+def _robust_at(regions: xr.Dataset | None, name: str, r: float):
+    """Whether (r, 0) is in the robust region of the gait (nearest grid point), or None."""
+    if regions is None:
+        return None
+    mask = regions[f"robust_{name.replace('-', '_')}"]
+    i = int(np.argmin(np.abs(mask["r"].values - r)))
+    j = int(np.argmin(np.abs(mask["vy"].values)))
+    return bool(mask.values[i, j])
+
+
+def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = None,
+                    options: SolverOptions | None = None, n_r: int = 121,
+                    grid: Grid | None = None, regions: xr.Dataset | None = None,
+                    delta_alpha: float | None = None) -> pd.DataFrame:
+    """Every symmetric gait on the v_y = 0 line of S at energy E.
+
+    Parameters
+    ----------
+    E : float
+        Total energy [J].
+    gait : {"walk", "run", "grounded-run", "all"}
+        Which gaits to look for.
+    params, options : optional
+        Model parameters and solver options.
+    n_r : int
+        Leg lengths scanned, evenly over ``section.r_range(E)``.
+    grid : Grid, optional
+        Its angle axis is the scan that brackets the angles (default ``Grid.paper()``).
+    regions : xarray.Dataset, optional
+        Output of ``compute_regions`` holding E; fills ``robust`` from the nearest grid point.
+    delta_alpha : float, optional
+        Δα [deg] of the robust flag: selects it in ``regions``, or, without ``regions``, the
+        regions are computed at E on ``grid`` (maps cached as by ``compute_maps``). With
+        neither, ``robust`` is None.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per gait: ``gait``, ``r`` [m], ``alpha`` [deg], ``vx`` [m/s] on S,
+        ``froude`` (ω²·r0/g, ω = v_x/r), ``froude_mean_speed`` (v̄²/(g·r0)),
+        ``hip_excursion`` [m] (peak to peak), ``duty_factor`` (per foot over a stride),
+        ``step_length`` [m], ``period`` [s] (one step), ``multiplier_1``, ``multiplier_2``
+        (complex eigenvalues of the return map's Jacobian), ``max_multiplier`` (their largest
+        modulus), ``robust``.
+    """
+    params = params or SLIPParams()
+    E = float(check_energy(E, params))
+    names = _gait_names(gait)
+    if not isinstance(n_r, int) or n_r < 2:
+        raise ValueError(f"`n_r` must be an integer of at least 2, got {n_r!r}.")
+    grid = grid or Grid.paper()
+    alphas = grid.alpha
+    regions = _regions_for_flag(E, grid, params, options, regions, delta_alpha)
+    low, high = r_range(E, params)
+    r_values = np.linspace(low, high, n_r)[1:-1]  # the ends have v_x = 0
+    codes, _, vy_next = step_batch(E, r_values[:, None], 0.0, alphas[None, :], params, options)
+    rows = []
+    for name in names:
+        outcome = GAIT_OUTCOMES[name]
+        for i, r in enumerate(r_values):
+            for alpha in symmetric_angles(E, float(r), outcome, alphas, vy_next[i], codes[i],
+                                          params, options):
+                rows.append(_gait_row(E, name, float(r), alpha, params, options,
+                                      _robust_at(regions, name, float(r))))
+    return pd.DataFrame(rows, columns=COLUMNS)
+
+
+def robust_froude_range(regions: xr.Dataset, params: SLIPParams | None = None) -> xr.Dataset:
+    """Smallest and largest Froude number (paper definition) over each robust region.
+
+    Returns ``froude_min_<gait>`` and ``froude_max_<gait>`` on (energy, delta_alpha), nan where
+    the region is empty (robust-region figure, panel d).
+    """
+    params = params or SLIPParams()
+    E = regions["energy"].values[:, None, None]
+    r = regions["r"].values[:, :, None]
+    vy = regions["vy"].values[:, None, :]
+    froude = xr.DataArray(froude_at_section(vx_from_energy(E, r, vy, params), r, params),
+                          dims=("energy", "r_index", "vy_index"))
+    out = {}
+    for name in ("walk", "run", "grounded_run"):
+        values = froude.where(regions[f"robust_{name}"])
+        out[f"froude_min_{name}"] = values.min(("r_index", "vy_index"))
+        out[f"froude_max_{name}"] = values.max(("r_index", "vy_index"))
+    return xr.Dataset(out)

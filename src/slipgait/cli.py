@@ -198,6 +198,64 @@ def regions(
         console.print(f"figure written to {figure}")
 
 
+@app.command()
+@fail_cleanly
+def gaits(
+    energy: float = typer.Option(..., "--energy", "-E", help="Total energy E [J]."),
+    gait: str = typer.Option("all", "--gait",
+                             help="Which symmetric gaits: walk, run, grounded-run or all."),
+    delta_alpha: float = typer.Option(None, "--delta-alpha", "-d",
+                                      help="Mark which gaits are robust for this smallest "
+                                           "admissible interval [deg] (computes the maps at "
+                                           "this energy, cached)."),
+    grid: str = typer.Option("paper", "--grid",
+                             help="Angle grid of the scan and of the robust flag: 'paper' or "
+                                  "'quick'."),
+    csv: Path = typer.Option(None, "--csv", help="Write the table to this CSV file."),
+    figure: Path = typer.Option(None, "--figure", "-f",
+                                help="Write Froude number vs hip excursion of the gaits."),
+    m: float = typer.Option(80.0, help=MASS_HELP),
+    k: float = typer.Option(20_000.0, help=STIFFNESS_HELP),
+    r0: float = typer.Option(1.0, help=REST_LENGTH_HELP),
+    g: float = typer.Option(9.81, help=GRAVITY_HELP),
+    touchdown_rule: str = typer.Option("loading", help=RULE_HELP),
+) -> None:
+    """Symmetric gaits on the v_y = 0 line of S: angle, speed, Froude, hip excursion, duty
+    factor, step length, period, stability multipliers, robustness."""
+    from .gaits import symmetric_gaits
+
+    params = build_params(m, k, r0, g, touchdown_rule)
+    table = symmetric_gaits(energy, gait, params, grid=_grid(grid), delta_alpha=delta_alpha)
+    console.print(gaits_table(table, energy))
+    if csv is not None:
+        table.to_csv(csv, index=False)
+        console.print(f"table written to {csv}")
+    if figure is not None:
+        from .figures.froude_hip import froude_hip_figure
+
+        froude_hip_figure(table, energy, robust_only=delta_alpha is not None).savefig(
+            figure, dpi=150)
+        console.print(f"figure written to {figure}")
+
+
+def gaits_table(table, energy: float) -> Table:
+    """Rich table of symmetric gaits."""
+    out = Table(title=f"Symmetric gaits at E = {energy:g} J ({len(table)} found)")
+    columns = [("gait", "gait", "{}"), ("r", "r [m]", "{:.4f}"), ("alpha", "α [deg]", "{:.3f}"),
+               ("vx", "vx [m/s]", "{:.3f}"), ("froude", "Froude", "{:.3f}"),
+               ("hip_excursion", "hip [cm]", "{:.2f}"), ("duty_factor", "duty", "{:.3f}"),
+               ("step_length", "step [m]", "{:.3f}"), ("period", "period [s]", "{:.3f}"),
+               ("max_multiplier", "|λ|max", "{:.3g}"), ("robust", "robust", "{}")]
+    for _, header, _ in columns:
+        out.add_column(header, justify="right")
+    for _, row in table.iterrows():
+        values = dict(row)
+        values["hip_excursion"] = 100 * values["hip_excursion"]
+        values["robust"] = "—" if values["robust"] is None else values["robust"]
+        out.add_row(*(fmt.format(values[name]) for name, _, fmt in columns))
+    return out
+
+
 def _grid(name: str):
     """The ``Grid`` preset called ``name``."""
     from .maps import Grid

@@ -83,3 +83,14 @@ def test_maps_and_regions_bad_input(args, message, tmp_path):
     result = runner.invoke(app, args + ["--cache-dir", str(tmp_path)])
     assert result.exit_code == 2, result.output
     assert message in result.output
+
+
+def test_gaits_command(tmp_path):
+    csv = tmp_path / "g.csv"
+    result = runner.invoke(app, ["gaits", "--energy", "840", "--gait", "walk", "--grid", "quick",
+                                 "--csv", str(csv), "--figure", str(tmp_path / "g.png")])
+    assert result.exit_code == 0, result.output
+    table = pd.read_csv(csv)
+    assert (table.gait == "walk").all() and len(table) >= 3
+    result = runner.invoke(app, ["gaits", "--energy", "840", "--gait", "hop"])
+    assert result.exit_code == 2 and "`gait` must be one of" in result.output

@@ -1,0 +1,24 @@
+"""Transition-region figure, panel (b): Froude number against hip excursion of the symmetric
+robust gaits at one energy (paper fig. TrnstionRegion b)."""
+
+import pandas as pd
+from matplotlib.figure import Figure
+
+from .region_plane import RUN_COLOUR, WALK_COLOUR
+
+COLOURS = {"walk": WALK_COLOUR, "run": RUN_COLOUR, "grounded-run": "0.5"}
+
+
+def froude_hip_figure(gaits: pd.DataFrame, energy: float, robust_only: bool = True) -> Figure:
+    """Froude number vs hip excursion [cm] of symmetric gaits (``gaits.symmetric_gaits``)."""
+    fig = Figure(figsize=(5.5, 4.2), layout="constrained")
+    ax = fig.subplots()
+    table = gaits[gaits["robust"] == True] if robust_only else gaits  # noqa: E712
+    for gait, rows in table.groupby("gait"):
+        ax.plot(100 * rows["hip_excursion"], rows["froude"], "o", ms=4,
+                color=COLOURS.get(gait, "k"), label=f"symmetric {gait.replace('-', ' ')}")
+    ax.set(xlabel="hip excursion [cm]", ylabel="Froude number ω² r0 / g [1]",
+           title=f"Symmetric {'robust ' if robust_only else ''}gaits at E = {energy:g} J")
+    ax.legend(fontsize="small")
+    ax.grid(alpha=0.3)
+    return fig

@@ -1,0 +1,34 @@
+"""Robust-region figure, panel (d): smallest and largest Froude number of robust walking and
+running against energy, one curve per Δα (paper fig. VxVblStbl d)."""
+
+import numpy as np
+import xarray as xr
+from matplotlib.figure import Figure
+
+from .robust_areas import delta_colours
+
+STYLES = {"walk": "--", "run": "-"}
+
+
+def froude_range_figure(froude: xr.Dataset) -> Figure:
+    """Plot ``gaits.robust_froude_range`` output: min and max Froude number per gait."""
+    fig = Figure(figsize=(6.5, 4.2), layout="constrained")
+    ax = fig.subplots()
+    energy = froude["energy"].values
+    deltas = froude["delta_alpha"].values
+    for colour, delta in zip(delta_colours(deltas), deltas):
+        for gait, style in STYLES.items():
+            for bound in ("min", "max"):
+                values = froude[f"froude_{bound}_{gait}"].sel(delta_alpha=delta).values
+                ax.plot(energy, values, style, color=colour, marker="." if bound == "max" else "")
+    for gait, style in STYLES.items():
+        ax.plot([], [], style, color="k", label=f"robust {'walking' if gait == 'walk' else 'running'}")
+    for colour, delta in zip(delta_colours(deltas), deltas):
+        ax.plot([], [], color=colour, label=f"Δα = {delta:g}°")
+    ax.set(xlabel="energy E [J]", ylabel="Froude number ω² r0 / g [1]",
+           title="(d) Froude range of robust gaits on S (dots: maximum)")
+    ax.legend(fontsize="small", ncols=2)
+    ax.grid(alpha=0.3)
+    ax.set_ylim(bottom=0.0, top=float(np.nanmax([froude[v].max() for v in froude.data_vars
+                                                 if "grounded" not in v])) * 1.05)
+    return fig

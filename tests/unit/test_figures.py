@@ -47,3 +47,13 @@ def test_region_plane_figure(regions, tmp_path):
 
 def test_viability_figure(regions, tmp_path):
     _check(viability_figure(regions, [800.0, 840.0]), tmp_path, 4)
+
+
+def test_froude_figures(regions, tmp_path):
+    from slipgait.figures.froude_hip import froude_hip_figure
+    from slipgait.figures.froude_range import froude_range_figure
+    from slipgait.gaits import robust_froude_range, symmetric_gaits
+
+    _check(froude_range_figure(robust_froude_range(regions)), tmp_path, 1)
+    table = symmetric_gaits(840.0, "all", n_r=15, grid=GRID, regions=regions, delta_alpha=1.0)
+    _check(froude_hip_figure(table, 840.0), tmp_path, 1)

@@ -19,6 +19,9 @@ def froude_hip_figure(gaits: pd.DataFrame, energy: float, robust_only: bool = Tr
                 color=COLOURS.get(gait, "k"), label=f"symmetric {gait.replace('-', ' ')}")
     ax.set(xlabel="hip excursion [cm]", ylabel="Froude number ω² r0 / g [1]",
            title=f"Symmetric {'robust ' if robust_only else ''}gaits at E = {energy:g} J")
-    ax.legend(fontsize="small")
+    if len(table):
+        ax.legend(fontsize="small")
+    else:
+        ax.text(0.5, 0.5, "no symmetric gaits to show", transform=ax.transAxes, ha="center")
     ax.grid(alpha=0.3)
     return fig

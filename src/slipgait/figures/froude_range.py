@@ -29,6 +29,8 @@ def froude_range_figure(froude: xr.Dataset) -> Figure:
            title="(d) Froude range of robust gaits on S (dots: maximum)")
     ax.legend(fontsize="small", ncols=2)
     ax.grid(alpha=0.3)
-    ax.set_ylim(bottom=0.0, top=float(np.nanmax([froude[v].max() for v in froude.data_vars
-                                                 if "grounded" not in v])) * 1.05)
+    shown = np.concatenate([froude[v].values.ravel() for v in froude.data_vars
+                            if "grounded" not in v])
+    shown = shown[np.isfinite(shown)]
+    ax.set_ylim(bottom=0.0, top=1.05 * shown.max() if shown.size else 1.0)
     return fig

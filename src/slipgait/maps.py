@@ -31,6 +31,8 @@ ROWS_PER_BLOCK = 8
 """Grid rows in r computed per call of the kernels: the unit of progress (and of the progress
 bar), a few seconds of work on the paper grid."""
 MAP_VARIABLES = ("outcome", "r_next", "vy_next")
+CACHE_FORMAT = 2
+"""Layout of a stored energy map (part of the cache key): bump it when the layout changes."""
 
 
 @dataclass(frozen=True)
@@ -99,7 +101,8 @@ def default_cache_dir() -> Path:
 def map_key(E: float, grid: Grid, params: SLIPParams, options: SolverOptions) -> str:
     """Cache key of one energy's map: a hash of every input and the package version."""
     inputs = {"E": float(E), "grid": asdict(grid), "params": params.as_dict(),
-              "options": options.as_dict(), "version": __version__}
+              "options": options.as_dict(), "version": __version__,
+              "format": CACHE_FORMAT}
     return hashlib.sha256(json.dumps(inputs, sort_keys=True).encode()).hexdigest()[:24]
 
 
@@ -126,29 +129,32 @@ def _compute_energy(E: float, grid: Grid, params: SLIPParams, options: SolverOpt
     """The map at one energy, block by block of r rows; ``advance(n)`` reports rows done."""
     r_axis, vy_axis = grid.axes(E, params)
     alpha = grid.alpha
-    shape = (grid.n_r, grid.n_vy, alpha.size)
+    shape = (1, grid.n_r, grid.n_vy, alpha.size)
     outcome = np.empty(shape, dtype=np.int8)
     r_next, vy_next = np.empty(shape), np.empty(shape)
     for start in range(0, grid.n_r, ROWS_PER_BLOCK):
         rows = slice(start, min(start + ROWS_PER_BLOCK, grid.n_r))
         block = step_batch(E, r_axis[rows, None, None], vy_axis[None, :, None],
                            alpha[None, None, :], params, options, threads)
-        outcome[rows], r_next[rows], vy_next[rows] = block
+        outcome[0, rows], r_next[0, rows], vy_next[0, rows] = block
         advance(rows.stop - rows.start)
-    return _energy_dataset(E, r_axis, vy_axis, alpha, outcome, r_next, vy_next)
+    return _maps_dataset(np.array([E]), r_axis[None], vy_axis[None], alpha, outcome, r_next,
+                         vy_next)
 
 
-def _energy_dataset(E, r_axis, vy_axis, alpha, outcome, r_next, vy_next) -> xr.Dataset:
-    """Wrap one energy's arrays with coordinates, units and names."""
-    dims = ("r_index", "vy_index", "alpha")
+def _maps_dataset(energies, r_axes, vy_axes, alpha, outcome, r_next, vy_next) -> xr.Dataset:
+    """Wrap map arrays (n_E, n_r, n_vy, n_alpha) with coordinates, units and names."""
+    dims = ("energy", "r_index", "vy_index", "alpha")
     return xr.Dataset(
         {"outcome": (dims, outcome, {"long_name": "outcome code of the step (slipgait.Outcome)"}),
          "r_next": (dims, r_next, {"units": "m", "long_name": "leg length on S after the step"}),
          "vy_next": (dims, vy_next,
                      {"units": "m/s", "long_name": "vertical speed on S after the step"})},
-        coords={"energy": ((), float(E), {"units": "J", "long_name": "total energy"}),
-                "r": ("r_index", r_axis, {"units": "m", "long_name": "leg length on S"}),
-                "vy": ("vy_index", vy_axis, {"units": "m/s", "long_name": "vertical speed on S"}),
+        coords={"energy": ("energy", energies, {"units": "J", "long_name": "total energy"}),
+                "r": (("energy", "r_index"), r_axes,
+                      {"units": "m", "long_name": "leg length on S"}),
+                "vy": (("energy", "vy_index"), vy_axes,
+                       {"units": "m/s", "long_name": "vertical speed on S"}),
                 "alpha": ("alpha", alpha, {"units": "deg", "long_name": "angle of attack"})},
     )
 
@@ -249,9 +255,13 @@ def compute_maps(energies, grid: Grid | None = None, params: SLIPParams | None =
     options = options or SolverOptions()
     values = check_energy(parse_energies(energies), params)
     folder = Path(cache_dir) if cache_dir is not None else default_cache_dir()
-    datasets = []
+    # Filled energy by energy, so memory holds the output and one energy's map, no more.
+    shape = (values.size, grid.n_r, grid.n_vy, grid.alpha.size)
+    outcome = np.empty(shape, dtype=np.int8)
+    r_next, vy_next = np.empty(shape), np.empty(shape)
+    r_axes, vy_axes = np.empty((values.size, grid.n_r)), np.empty((values.size, grid.n_vy))
     with map_progress(len(values) * grid.n_r, enabled=progress) as advance:
-        for E in values:
+        for index, E in enumerate(values):
             path = folder / f"map-{map_key(E, grid, params, options)}.zarr"
             ds = _load_cached(path) if use_cache else None
             if ds is None:
@@ -260,10 +270,11 @@ def compute_maps(energies, grid: Grid | None = None, params: SLIPParams | None =
                     _store(ds, path)
             else:
                 advance(grid.n_r)
-            datasets.append(ds.drop_attrs(deep=False))
-    result = stack_energies(datasets)
-    result = result.assign_coords(energy=result.energy.assign_attrs(units="J",
-                                                                    long_name="total energy"))
+            for target, name in ((outcome, "outcome"), (r_next, "r_next"),
+                                 (vy_next, "vy_next"), (r_axes, "r"), (vy_axes, "vy")):
+                target[index] = ds[name].values[0]
+            del ds
+    result = _maps_dataset(values, r_axes, vy_axes, grid.alpha, outcome, r_next, vy_next)
     return result.assign_attrs(_map_attrs(grid, params, options))
 
 
@@ -277,11 +288,6 @@ def stack_energies(datasets: list[xr.Dataset]) -> xr.Dataset:
         stacked.append(ds.assign_coords(r=ds["r"].expand_dims(energy=E),
                                         vy=ds["vy"].expand_dims(energy=E)))
     return xr.concat(stacked, dim="energy", coords="minimal", compat="equals", join="exact")
-
-
-def feasible_mask(ds: xr.Dataset) -> xr.DataArray:
-    """Where the grid points of a map are states of S (outcome not INFEASIBLE)."""
-    return (ds["outcome"] != Outcome.INFEASIBLE).any("alpha")
 
 
 def outcome_fractions(ds: xr.Dataset) -> "pandas.DataFrame":  # noqa: F821

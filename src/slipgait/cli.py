@@ -10,6 +10,7 @@ from pathlib import Path
 
 import typer
 from rich.console import Console
+from rich.markup import escape
 from rich.table import Table
 
 from ._version import __version__
@@ -247,13 +248,57 @@ def gaits_table(table, energy: float) -> Table:
                ("step_length", "step [m]", "{:.3f}"), ("period", "period [s]", "{:.3f}"),
                ("max_multiplier", "|λ|max", "{:.3g}"), ("robust", "robust", "{}")]
     for _, header, _ in columns:
-        out.add_column(header, justify="right")
+        out.add_column(escape(header), justify="right")
     for _, row in table.iterrows():
         values = dict(row)
         values["hip_excursion"] = 100 * values["hip_excursion"]
         values["robust"] = "—" if values["robust"] is None else values["robust"]
         out.add_row(*(fmt.format(values[name]) for name, _, fmt in columns))
     return out
+
+
+@app.command()
+@fail_cleanly
+def analyze(
+    recording: Path = typer.Argument(..., help="CSV with a time column [s] and hip height [m] "
+                                                "and/or limb angle from the vertical [deg]."),
+    time_column: str = typer.Option("time", "--time-column", help="Name of the time column."),
+    hip_column: str = typer.Option(None, "--hip-column",
+                                   help="Name of the hip-height column (default: hip_height)."),
+    angle_column: str = typer.Option(None, "--angle-column",
+                                     help="Name of the limb-angle column (default: limb_angle)."),
+    guard: float = typer.Option(0.5, "--guard", help="Half-width of the window around the "
+                                                     "transition left out of the fits [s]."),
+    figure: Path = typer.Option(None, "--figure", "-f",
+                                help="Write the transition-point figure here, and the phase fits "
+                                     "beside it (suffix _phase)."),
+) -> None:
+    """Phase change of the hip oscillation across a transition, and touchdown angles."""
+    from .analysis import analyze_phase, detect_touchdowns, load_recording
+
+    rec = load_recording(recording, time_column, hip_column, angle_column)
+    if rec.hip_height is not None:
+        result = analyze_phase(rec, guard_s=guard)
+        console.print(f"transition at t = {result.transition_time:.3f} s; phase change "
+                      f"{result.phase_change_deg:+.1f} deg (in (-180, 180])")
+        if figure is not None:
+            from .figures.phase_difference import phase_difference_figure
+            from .figures.transition_point import transition_point_figure
+
+            transition_point_figure(result).savefig(figure, dpi=150)
+            second = figure.with_name(figure.stem + "_phase" + figure.suffix)
+            phase_difference_figure(result).savefig(second, dpi=150)
+            console.print(f"figures written to {figure} and {second}")
+    if rec.limb_angle is not None:
+        touch = detect_touchdowns(rec)
+        table = Table(title="Touchdowns")
+        for column in ("t [s]", "limb angle from vertical [deg]", "alpha [deg]",
+                       "change vs steady walking [deg]"):
+            table.add_column(escape(column), justify="right")
+        for row in zip(touch.touchdown_times, touch.touchdown_angles, touch.alpha,
+                       touch.alpha_change):
+            table.add_row(*(f"{value:.3f}" for value in row))
+        console.print(table)
 
 
 def _grid(name: str):
@@ -284,7 +329,7 @@ def areas_table(reg) -> Table:
     names = ["robust_walk", "robust_grounded_run", "robust_run", "transition_to_walk",
              "transition_to_grounded_run", "transition_to_run"]
     for column in ["E [J]", "Δα [deg]"] + [n.replace("_", " ") for n in names]:
-        table.add_column(column, justify="right")
+        table.add_column(escape(column), justify="right")
     for E in reg.energy.values:
         for delta in reg.delta_alpha.values:
             row = reg.sel(energy=E, delta_alpha=delta)
@@ -297,9 +342,9 @@ def fractions_table(fractions) -> Table:
     """Rich table of outcome fractions per energy, in percent of feasible points."""
     table = Table(title="Outcome of the step over feasible (state, angle) grid points [%]")
     columns = [c for c in fractions.columns if c not in ("energy", "feasible_points")]
-    table.add_column("E [J]", justify="right")
+    table.add_column(escape("E [J]"), justify="right")
     for name in columns:
-        table.add_column(name, justify="right")
+        table.add_column(escape(name), justify="right")
     for _, row in fractions.iterrows():
         table.add_row(f"{row['energy']:g}", *(f"{100 * row[c]:.1f}" for c in columns))
     return table
@@ -310,7 +355,7 @@ def steps_table(steps, energy: float) -> Table:
     table = Table(title=f"Steps at E = {energy:g} J")
     for name in ("step", "alpha [deg]", "gait / failure", "r' [m]", "vy' [m/s]", "vx' [m/s]",
                  "duration [s]"):
-        table.add_column(name, justify="right")
+        table.add_column(escape(name), justify="right")
     for row in steps.itertuples():
         table.add_row(str(row.step), f"{row.alpha:.4g}", row.outcome, _number(row.r_next, ".6f"),
                       _number(row.vy_next, "+.6f"), _number(row.vx_next, ".6f"),

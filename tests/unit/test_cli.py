@@ -94,3 +94,18 @@ def test_gaits_command(tmp_path):
     assert (table.gait == "walk").all() and len(table) >= 3
     result = runner.invoke(app, ["gaits", "--energy", "840", "--gait", "hop"])
     assert result.exit_code == 2 and "`gait` must be one of" in result.output
+
+
+def test_analyze_command(tmp_path):
+    import numpy as np
+
+    t = np.arange(0.0, 10.0, 0.005)
+    y = np.where(t < 5, np.cos(2 * np.pi * 1.8 * t), np.cos(2 * np.pi * 2.5 * t + 1.0))
+    path = tmp_path / "rec.csv"
+    pd.DataFrame({"time": t, "hip": 0.95 + 0.03 * y}).to_csv(path, index=False)
+    result = runner.invoke(app, ["analyze", str(path), "--hip-column", "hip",
+                                 "--figure", str(tmp_path / "tp.png")])
+    assert result.exit_code == 0, result.output
+    assert "phase change" in result.output and (tmp_path / "tp_phase.png").exists()
+    result = runner.invoke(app, ["analyze", str(path)])
+    assert result.exit_code == 2 and "Give at least one signal" in result.output

@@ -57,3 +57,17 @@ def test_froude_figures(regions, tmp_path):
     _check(froude_range_figure(robust_froude_range(regions)), tmp_path, 1)
     table = symmetric_gaits(840.0, "all", n_r=15, grid=GRID, regions=regions, delta_alpha=1.0)
     _check(froude_hip_figure(table, 840.0), tmp_path, 1)
+
+
+def test_phase_figures(tmp_path):
+    import numpy as np
+
+    from slipgait.analysis import analyze_phase
+    from slipgait.figures.phase_difference import phase_difference_figure
+    from slipgait.figures.transition_point import transition_point_figure
+
+    t = np.arange(0.0, 10.0, 0.005)
+    y = np.where(t < 5, np.cos(2 * np.pi * 1.8 * t), np.cos(2 * np.pi * 2.5 * t + 1.0))
+    result = analyze_phase(t=t, hip_height=0.95 + 0.03 * y)
+    _check(transition_point_figure(result), tmp_path, 1)
+    _check(phase_difference_figure(result), tmp_path, 1)

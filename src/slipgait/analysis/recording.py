@@ -1,0 +1,111 @@
+"""Recorded time series: loading from CSV or arrays, checks, and resampling to uniform time."""
+
+from __future__ import annotations
+
+import warnings
+from dataclasses import dataclass
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+MIN_SAMPLES = 32
+"""Shortest record accepted [samples]: the Hilbert transform and the fits need a few periods."""
+UNIFORM_TOLERANCE = 1e-3
+"""Relative spread of the sampling intervals above which a record is resampled."""
+
+
+@dataclass(frozen=True)
+class Recording:
+    """Uniformly sampled signals of one recording.
+
+    Attributes
+    ----------
+    t : ndarray
+        Time [s], uniform.
+    hip_height : ndarray or None
+        Hip (CoM) height [m].
+    limb_angle : ndarray or None
+        Angle of one limb from the vertical [deg], positive forward.
+    """
+
+    t: np.ndarray
+    hip_height: np.ndarray | None = None
+    limb_angle: np.ndarray | None = None
+
+    @property
+    def dt(self) -> float:
+        """Sampling interval [s]."""
+        return float(self.t[1] - self.t[0])
+
+
+def _check_signal(name: str, values, n: int) -> np.ndarray:
+    values = np.asarray(values, dtype=float)
+    if values.shape != (n,):
+        raise ValueError(f"`{name}` must have one value per time sample ({n}), got shape "
+                         f"{values.shape}.")
+    if np.isnan(values).any():
+        first = int(np.flatnonzero(np.isnan(values))[0])
+        raise ValueError(f"`{name}` has missing values (NaN), the first at sample {first}; "
+                         "fill or cut the gap before the analysis.")
+    if not np.isfinite(values).all():
+        raise ValueError(f"`{name}` has infinite values.")
+    return values
+
+
+def make_recording(t, hip_height=None, limb_angle=None) -> Recording:
+    """Check signals and resample them to uniform time if needed (with a warning).
+
+    Raises
+    ------
+    ValueError
+        For fewer than MIN_SAMPLES samples, non-increasing time, NaN gaps or no signal.
+    """
+    t = np.asarray(t, dtype=float)
+    if t.ndim != 1 or t.size < MIN_SAMPLES:
+        raise ValueError(f"A recording needs at least {MIN_SAMPLES} samples, got {t.size}.")
+    if not np.isfinite(t).all() or np.any(np.diff(t) <= 0):
+        raise ValueError("`t` must be finite and strictly increasing [s].")
+    if hip_height is None and limb_angle is None:
+        raise ValueError("Give at least one signal: `hip_height` or `limb_angle`.")
+    signals = {name: _check_signal(name, values, t.size)
+               for name, values in (("hip_height", hip_height), ("limb_angle", limb_angle))
+               if values is not None}
+    steps = np.diff(t)
+    if np.ptp(steps) > UNIFORM_TOLERANCE * np.median(steps):
+        uniform = np.arange(t[0], t[-1], np.median(steps))
+        warnings.warn(f"Non-uniform sampling (intervals {steps.min():.4g}–{steps.max():.4g} s); "
+                      f"resampled linearly to {uniform.size} samples every "
+                      f"{np.median(steps):.4g} s.", UserWarning, stacklevel=3)
+        signals = {name: np.interp(uniform, t, values) for name, values in signals.items()}
+        t = uniform
+    return Recording(t=t, **signals)
+
+
+DEFAULT_COLUMNS = {"time": "time", "hip_height": "hip_height", "limb_angle": "limb_angle"}
+
+
+def load_recording(path, time: str = "time", hip_height: str | None = None,
+                   limb_angle: str | None = None) -> Recording:
+    """Read a CSV recording: time [s], hip height [m], limb angle from the vertical [deg].
+
+    Signals are read from the columns named ``hip_height`` and ``limb_angle`` when present, or
+    from the columns given. A named column that is missing raises a ``ValueError`` listing the
+    columns present.
+    """
+    path = Path(path)
+    if not path.exists():
+        raise ValueError(f"No such recording: {str(path)!r}.")
+    table = pd.read_csv(path)
+    chosen = {"time": time, "hip_height": hip_height, "limb_angle": limb_angle}
+    missing = [column for column in chosen.values()
+               if column is not None and column not in table.columns]
+    if missing:
+        raise ValueError(f"{path.name} lacks the columns {missing}; it has "
+                         f"{list(table.columns)}. Name the right ones with the column options.")
+    for signal in ("hip_height", "limb_angle"):
+        if chosen[signal] is None and DEFAULT_COLUMNS[signal] in table.columns:
+            chosen[signal] = DEFAULT_COLUMNS[signal]
+    return make_recording(table[chosen["time"]].to_numpy(),
+                          *(None if chosen[name] is None else table[chosen[name]].to_numpy()
+                            for name in ("hip_height", "limb_angle")))

@@ -1,0 +1,117 @@
+"""Touchdown instants and angles of attack from the angle of one limb (paper appendix B).
+
+The limb swings forward fast and rotates back slowly in stance; at foot impact its angular
+velocity drops sharply. Touchdowns are the sharpest drops of angular velocity after each swing;
+the angle there, measured from the vertical, becomes the angle of attack from the horizontal.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.signal import find_peaks
+
+from .recording import Recording, make_recording
+
+SWING_FRACTION = 0.5
+"""A swing is where the angular velocity exceeds this fraction of its 95th percentile."""
+LINE_SAMPLES = 4
+"""Samples on each side of a touchdown used to refine its angle by two straight lines."""
+
+
+@dataclass(frozen=True)
+class TouchdownAnalysis:
+    """Result of ``detect_touchdowns``.
+
+    Attributes
+    ----------
+    t, angle : ndarray
+        Time [s] and limb angle from the vertical [deg].
+    angular_velocity : ndarray
+        d(angle)/dt [deg/s].
+    touchdown_times : ndarray
+        Touchdown instants [s].
+    touchdown_angles : ndarray
+        Limb angle from the vertical at touchdown [deg].
+    alpha : ndarray
+        Angle of attack from the horizontal, 90° − touchdown angle [deg].
+    alpha_change : ndarray
+        ``alpha`` minus its mean over the reference touchdowns (steady walking) [deg].
+    """
+
+    t: np.ndarray
+    angle: np.ndarray
+    angular_velocity: np.ndarray
+    touchdown_times: np.ndarray
+    touchdown_angles: np.ndarray
+    alpha: np.ndarray
+    alpha_change: np.ndarray
+
+
+def _refined_angle(t, angle, i):
+    """Angle at the kink near sample i: where the lines through the last swing samples and
+    the first stance samples meet (the sample's own angle when that fails)."""
+    before = slice(max(i - LINE_SAMPLES, 0), i + 1)
+    after = slice(i, min(i + LINE_SAMPLES + 1, t.size))
+    if before.stop - before.start < 2 or after.stop - after.start < 2:
+        return float(angle[i]), float(t[i])
+    swing = np.polyfit(t[before], angle[before], 1)
+    stance = np.polyfit(t[after], angle[after], 1)
+    if np.isclose(swing[0], stance[0]):
+        return float(angle[i]), float(t[i])
+    t_kink = (stance[1] - swing[1]) / (swing[0] - stance[0])
+    if not t[max(i - 1, 0)] <= t_kink <= t[min(i + 1, t.size - 1)]:
+        return float(angle[i]), float(t[i])
+    return float(np.polyval(stance, t_kink)), float(t_kink)
+
+
+def detect_touchdowns(recording: Recording | None = None, *, t=None, limb_angle=None,
+                      reference_steps: int = 3) -> TouchdownAnalysis:
+    """Touchdowns and angles of attack from a limb-angle trace.
+
+    Parameters
+    ----------
+    recording : Recording, optional
+        A recording with ``limb_angle`` (from the vertical, positive forward, [deg]); or give
+        ``t`` [s] and ``limb_angle`` arrays.
+    reference_steps : int
+        Touchdowns at the start taken as steady walking, the reference of ``alpha_change``.
+
+    Raises
+    ------
+    ValueError
+        Without a limb-angle signal, or when fewer than two swings are found.
+    """
+    if recording is None:
+        recording = make_recording(t, limb_angle=limb_angle)
+    if recording.limb_angle is None:
+        raise ValueError("The touchdown analysis needs a `limb_angle` signal.")
+    if not isinstance(reference_steps, int) or reference_steps < 1:
+        raise ValueError(f"`reference_steps` must be a positive integer, got {reference_steps!r}.")
+    t, angle = recording.t, recording.limb_angle
+    velocity = np.gradient(angle, t)
+    deceleration = -np.gradient(velocity, t)
+    swinging = velocity > SWING_FRACTION * np.percentile(velocity, 95)
+    ends = np.flatnonzero(swinging[:-1] & ~swinging[1:])  # last swing sample of each swing
+    peaks, _ = find_peaks(deceleration)
+    times, angles = [], []
+    backward = np.flatnonzero(velocity < 0)
+    for end in ends:
+        later = backward[backward > end]
+        stance_start = int(later[0]) if later.size else t.size - 1
+        following = peaks[(peaks > end - LINE_SAMPLES) & (peaks <= stance_start + LINE_SAMPLES)]
+        if following.size == 0:
+            continue
+        i = int(following[np.argmax(deceleration[following])])
+        value, when = _refined_angle(t, angle, i)
+        angles.append(value)
+        times.append(when)
+    if len(times) < 2:
+        raise ValueError(f"Found {len(times)} touchdown(s); the limb-angle trace needs at least "
+                         "two swings (angle from the vertical, positive forward).")
+    touchdown_angles = np.array(angles)
+    alpha = 90.0 - touchdown_angles
+    reference = alpha[:min(reference_steps, alpha.size)].mean()
+    return TouchdownAnalysis(t, angle, velocity, np.array(times), touchdown_angles, alpha,
+                             alpha - reference)

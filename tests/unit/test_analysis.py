@@ -1,0 +1,104 @@
+"""Signal analysis on synthetic signals with known ground truth."""
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from slipgait.analysis import analyze_phase, detect_touchdowns, load_recording
+from slipgait.analysis.phase import wrap_degrees
+from slipgait.analysis.recording import make_recording
+
+FS = 200.0  # sampling rate [Hz]
+
+
+def joined_sinusoids(jump_deg, t0=6.0, f1=1.8, f2=2.6, duration=12.0, noise_snr_db=None,
+                     seed=0):
+    """Hip height: a sinusoid at f1, then at f2 from t0 with a phase jump of ``jump_deg``."""
+    t = np.arange(0.0, duration, 1.0 / FS)
+    jump = np.radians(jump_deg)
+    phase = np.where(t < t0, 2 * np.pi * f1 * t, 2 * np.pi * f1 * t0 + 2 * np.pi * f2 * (t - t0)
+                     + jump)
+    y = 0.95 + 0.03 * np.cos(phase) + 0.002 * t  # a slow drift to be removed
+    if noise_snr_db is not None:
+        noise_rms = 0.03 / np.sqrt(2) / 10 ** (noise_snr_db / 20)
+        y = y + np.random.default_rng(seed).normal(0.0, noise_rms, t.size)
+    return t, y
+
+
+@pytest.mark.parametrize("jump", [-120.0, -35.0, 55.0, 110.0])
+def test_phase_jump_and_transition_instant_recovered(jump):
+    t, y = joined_sinusoids(jump)
+    result = analyze_phase(t=t, hip_height=y)
+    assert abs(wrap_degrees(result.phase_change_deg - jump)) < 2.0
+    assert abs(result.transition_time - 6.0) <= 5 / FS
+    assert result.fit_before[0] == pytest.approx(2 * np.pi * 1.8, rel=0.02)
+    assert result.fit_after[0] == pytest.approx(2 * np.pi * 2.6, rel=0.02)
+
+
+@pytest.mark.parametrize("seed", [0, 1, 2])
+def test_phase_jump_with_noise_at_20_db(seed):
+    t, y = joined_sinusoids(80.0, noise_snr_db=20.0, seed=seed)
+    result = analyze_phase(t=t, hip_height=y)
+    assert abs(wrap_degrees(result.phase_change_deg - 80.0)) < 5.0
+
+
+def test_wrap_degrees():
+    assert wrap_degrees(190.0) == -170.0
+    assert wrap_degrees(-180.0) == 180.0
+    assert wrap_degrees(540.0) == 180.0
+
+
+def limb_trace(touchdown_deg, fs=FS, stance=0.65, swing=0.45, liftoff_deg=-30.0):
+    """Limb angle from the vertical: linear backward rotation in stance, a cosine swing that
+    ends at rest at each stride's touchdown angle."""
+    t_all, a_all, t0 = [], [], 0.0
+    for k, td in enumerate(touchdown_deg):
+        ts = np.arange(0.0, stance, 1 / fs)
+        start = touchdown_deg[k - 1] if k else td
+        a_all.append(start + (liftoff_deg - start) * ts / stance)
+        t_all.append(t0 + ts)
+        tw = np.arange(0.0, swing, 1 / fs)
+        a_all.append(liftoff_deg + (td - liftoff_deg) * 0.5 * (1 - np.cos(np.pi * tw / swing)))
+        t_all.append(t0 + stance + tw)
+        t0 += stance + swing
+    return np.concatenate(t_all), np.concatenate(a_all)
+
+
+def test_touchdown_angles_recovered():
+    truth = np.array([20.0, 21.0, 22.5, 24.0, 21.5, 20.0])
+    t, angle = limb_trace(truth)
+    result = detect_touchdowns(t=t, limb_angle=angle)
+    # Each swing ends at a touchdown: the last stride's touchdown closes the record.
+    found = result.touchdown_angles
+    assert found.size >= truth.size - 1
+    np.testing.assert_allclose(found[: truth.size - 1], truth[: truth.size - 1], atol=0.5)
+    np.testing.assert_allclose(result.alpha, 90.0 - found)
+    np.testing.assert_allclose(result.alpha_change[:3].mean(), 0.0, atol=1e-12)
+
+
+def test_non_uniform_sampling_is_resampled_with_a_warning():
+    t, y = joined_sinusoids(30.0)
+    jitter = t + np.random.default_rng(3).uniform(0, 0.3 / FS, t.size)
+    with pytest.warns(UserWarning, match="Non-uniform sampling"):
+        recording = make_recording(jitter, hip_height=y)
+    assert np.allclose(np.diff(recording.t), np.diff(recording.t)[0])
+
+
+def test_csv_recording_and_errors(tmp_path):
+    t, y = joined_sinusoids(30.0)
+    path = tmp_path / "rec.csv"
+    pd.DataFrame({"time": t, "hip_height": y}).to_csv(path, index=False)
+    assert load_recording(path).limb_angle is None
+    assert load_recording(path).hip_height.size == t.size
+    with pytest.raises(ValueError, match=r"lacks the columns \['hip'\]"):
+        load_recording(path, hip_height="hip")
+    with pytest.raises(ValueError, match="No such recording"):
+        load_recording(tmp_path / "missing.csv")
+    gap = y.copy()
+    gap[100] = np.nan
+    with pytest.raises(ValueError, match="missing values"):
+        make_recording(t, hip_height=gap)
+    with pytest.raises(ValueError, match="at least 32 samples"):
+        make_recording(t[:10], hip_height=y[:10])
+    with pytest.raises(ValueError, match="needs a `limb_angle` signal"):
+        detect_touchdowns(make_recording(t, hip_height=y))

@@ -301,6 +301,53 @@ def analyze(
         console.print(table)
 
 
+@app.command()
+@fail_cleanly
+def transition(
+    energy: float = typer.Option(840.0, "--energy", "-E", help="Total energy E [J]."),
+    delta_alpha: float = typer.Option(1.0, "--delta-alpha", "-d",
+                                      help="Smallest admissible angle interval of every step "
+                                           "[deg]."),
+    start: str = typer.Option("walk", "--from", help="Start gait: walk or run."),
+    strategy: str = typer.Option("froude", "--strategy",
+                                 help="Pairing of start and target gaits: froude (same Froude "
+                                      "number), hip (same hip excursion) or hip-ratio."),
+    ratio: float = typer.Option(None, "--ratio",
+                                help="Target / start hip excursion, for --strategy hip-ratio."),
+    grid: str = typer.Option("paper", "--grid", help="Grid of the plan: 'paper' or 'quick'."),
+    csv: Path = typer.Option(None, "--csv", help="Write the table of steps to this CSV file."),
+    figure: Path = typer.Option(None, "--figure", "-f",
+                                help="Write the body path and vertical GRF per leg."),
+) -> None:
+    """Plan and execute a walk-run transition between symmetric robust gaits."""
+    from .transitions import plan_transition
+
+    result = plan_transition(energy, delta_alpha, start, strategy, ratio, grid=_grid(grid))
+    for name, gait in (("start", result.start), ("target", result.target)):
+        console.print(f"{name}: symmetric {gait.gait}, r = {gait.r:.4f} m, alpha = "
+                      f"{gait.alpha:.3f} deg, Froude {gait.froude:.3f}, hip excursion "
+                      f"{100 * gait.hip_excursion:.2f} cm, duty factor {gait.duty_factor:.3f}")
+    console.print(f"mechanism {result.mechanism}, {len(result.steps)} steps")
+    table = Table(title=f"Transition at E = {energy:g} J, Δα = {delta_alpha:g} deg")
+    columns = [("index", "{}"), ("phase", "{}"), ("gait", "{}"), ("alpha", "{:.2f}"),
+               ("interval_low", "{:.2f}"), ("interval_high", "{:.2f}"), ("r", "{:.4f}"),
+               ("vy", "{:+.4f}"), ("vx", "{:.3f}"), ("froude", "{:.3f}"),
+               ("hip_excursion", "{:.4f}"), ("duty_factor", "{:.3f}")]
+    for name, _ in columns:
+        table.add_column(escape(name), justify="right")
+    for _, row in result.steps.iterrows():
+        table.add_row(*(fmt.format(row[name]) for name, fmt in columns))
+    console.print(table)
+    if csv is not None:
+        result.steps.to_csv(csv, index=False)
+        console.print(f"steps written to {csv}")
+    if figure is not None:
+        from .figures.trajectory import trajectory_figure
+
+        trajectory_figure(result.trajectory).savefig(figure, dpi=150)
+        console.print(f"figure written to {figure}")
+
+
 def _grid(name: str):
     """The ``Grid`` preset called ``name``."""
     from .maps import Grid

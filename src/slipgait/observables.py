@@ -88,6 +88,20 @@ def duty_factor(traj: Trajectory, leg: int = 0) -> float:
     return float(sum(end - start for start, end in contact_intervals(traj, leg)) / total)
 
 
+def step_duty_factor(traj: Trajectory, step: int) -> float:
+    """Mean over both legs of the fraction of one step that each leg is on the ground [1].
+
+    Over a symmetric gait this equals the stride duty factor of ``duty_factor``.
+    """
+    times = traj.t[traj.step == step]
+    start, end = float(times[0]), float(times[-1])
+    contact = 0.0
+    for leg in LEGS:
+        for low, high in contact_intervals(traj, leg):
+            contact += max(0.0, min(high, end) - max(low, start))
+    return contact / (len(LEGS) * (end - start))
+
+
 def grf_peaks(traj: Trajectory) -> pd.DataFrame:
     """Peaks of the vertical GRF (/ m·g) of each leg's contact: one row per contact.
 

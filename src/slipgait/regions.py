@@ -49,6 +49,14 @@ def image_cells(r_next, vy_next, r_axis, vy_axis, rule: str):
     return locations[0], locations[1]
 
 
+def contains(mask, r, vy, r_axis, vy_axis, rule: str = "cell") -> np.ndarray:
+    """Whether states (r, vy) [m, m/s] lie in the grid set ``mask`` (n_r, n_vy) by ``rule``."""
+    i, j = image_cells(np.atleast_1d(r), np.atleast_1d(vy), r_axis, vy_axis, rule)
+    code = MEMBERSHIP_RULES[rule]
+    return np.array([sets.image_in_set(a, b, code, mask) for a, b in zip(i.ravel(), j.ravel())],
+                    dtype=bool).reshape(i.shape)
+
+
 def _check_maps(maps: xr.Dataset) -> float:
     """Validate a maps Dataset; return its angle spacing [deg]."""
     missing = {"outcome", "r_next", "vy_next"} - set(maps.data_vars)

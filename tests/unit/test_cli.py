@@ -109,3 +109,15 @@ def test_analyze_command(tmp_path):
     assert "phase change" in result.output and (tmp_path / "tp_phase.png").exists()
     result = runner.invoke(app, ["analyze", str(path)])
     assert result.exit_code == 2 and "Give at least one signal" in result.output
+
+
+def test_transition_command(tmp_path):
+    csv = tmp_path / "t.csv"
+    result = runner.invoke(app, ["transition", "--energy", "840", "--grid", "quick",
+                                 "--from", "walk", "--strategy", "froude", "--csv", str(csv),
+                                 "--figure", str(tmp_path / "t.png")])
+    assert result.exit_code == 0, result.output
+    assert "mechanism" in result.output and len(pd.read_csv(csv)) >= 3
+    assert (tmp_path / "t.png").exists()
+    result = runner.invoke(app, ["transition", "--from", "swim"])
+    assert result.exit_code == 2 and "`start` must be" in result.output

@@ -1,0 +1,339 @@
+"""Planned walk↔run transitions between symmetric robust gaits (paper §3.2–3.3).
+
+A transition starts on a symmetric robust gait and ends on a symmetric robust gait of the
+other kind, chosen by a strategy. It is planned on the region grid of one energy as a shortest
+path through the sets that the paper's two mechanisms allow, and executed on the continuous
+state, re-planned at every step, each angle taken inside an admissible interval (≥ Δα) of the
+actual state.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+import xarray as xr
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import shortest_path
+
+from .gaits import symmetric_gaits
+from .kernels.codes import Outcome
+from .maps import Grid, compute_maps
+from .observables import froude_at_section, hip_excursion, step_duty_factor
+from .params import SLIPParams, SolverOptions
+from .regions import compute_regions, contains, image_cells, run_points
+from .step import simulate, step_batch
+from .trajectory import Trajectory
+
+STRATEGIES = ("froude", "hip", "hip-ratio")
+GAIT_CODES = {"walk": Outcome.WALK, "run": Outcome.RUN}
+BEFORE, BRIDGE, AFTER = 0, 1, 2
+"""Phases of a transition: on the start gait, on the bridge (mechanism 1), on the target."""
+MAX_STEPS = 40
+"""Longest transition tried [steps]."""
+HOLD_STEPS = 3
+"""Steps taken on the target gait after reaching it."""
+PAIRS_TRIED = 25
+"""Start/target pairs tried, best first by the strategy, before giving up."""
+
+
+class NoTransition(ValueError):
+    """No admissible transition exists for the request; the message says why."""
+
+
+@dataclass(frozen=True)
+class TransitionResult:
+    """A planned and executed transition.
+
+    Attributes
+    ----------
+    steps : pandas.DataFrame
+        One row per step: ``index``, ``phase`` (before, bridge, after, hold), ``gait``,
+        ``alpha`` [deg], ``interval_low``, ``interval_high`` [deg] (the admissible interval
+        holding α), ``r``, ``vy``, ``vx`` (state on S before the step), ``froude``,
+        ``hip_excursion`` [m], ``duty_factor``.
+    trajectory : Trajectory
+        The simulated transition.
+    start, target : pandas.Series
+        The symmetric gaits (rows of ``symmetric_gaits``).
+    mechanism : int
+        1 (through non-robust viable walking) or 2 (robust to robust in one step).
+    strategy : str
+        The strategy used.
+    """
+
+    steps: pd.DataFrame
+    trajectory: Trajectory
+    start: pd.Series
+    target: pd.Series
+    mechanism: int
+    strategy: str
+
+
+@dataclass(frozen=True)
+class _Setting:
+    """Everything the planner needs at one energy."""
+
+    E: float
+    start: str
+    target: str
+    alphas: np.ndarray
+    r_axis: np.ndarray
+    vy_axis: np.ndarray
+    sets: dict
+    outcome: np.ndarray
+    r_next: np.ndarray
+    vy_next: np.ndarray
+    run_points: int
+    params: SLIPParams
+    options: SolverOptions | None
+
+
+def _moves(setting: _Setting):
+    """(phase, gait, destination set, next phase) of every move the mechanisms allow."""
+    start, target = setting.start, setting.target
+    moves = [(BEFORE, start, "robust_start", BEFORE), (BEFORE, start, "robust_target", AFTER),
+             (AFTER, target, "robust_target", AFTER)]
+    if start == "walk":  # mechanism 1 works from walking to running only
+        moves += [(BEFORE, start, "bridge", BRIDGE), (BRIDGE, start, "robust_target", AFTER)]
+    return moves
+
+
+def _in_runs(good: np.ndarray, points: int) -> np.ndarray:
+    """Angles (last axis) that lie in a run of at least ``points`` consecutive good angles."""
+    if points <= 1:
+        return good.copy()
+    windows = np.lib.stride_tricks.sliding_window_view(good, points, axis=-1).all(axis=-1)
+    covered = np.zeros(good.shape, dtype=bool)
+    for offset in range(points):
+        covered[..., offset:offset + windows.shape[-1]] |= windows
+    return covered
+
+
+def _distance_to(setting: _Setting, target_point: tuple[int, int]) -> np.ndarray:
+    """Fewest steps from each (phase, i, j) node to the target grid point on the target gait.
+
+    Edges come from the stored maps: an angle inside an admissible run whose image lies in the
+    move's destination set leads to the image's nearest grid point.
+    """
+    n_r, n_vy = setting.r_axis.size, setting.vy_axis.size
+    nodes = n_r * n_vy
+    near_i, near_j = image_cells(setting.r_next, setting.vy_next, setting.r_axis,
+                                 setting.vy_axis, "nearest")
+    sources, targets = [], []
+    for phase, gait, destination, next_phase in _moves(setting):
+        mask = setting.sets[destination]
+        lands = _grid_contains(mask, setting, near_i, near_j)
+        good = (setting.outcome == GAIT_CODES[gait]) & lands
+        usable = _in_runs(good, setting.run_points) & setting.sets[_phase_set(phase)][..., None]
+        a, b, c = np.nonzero(usable)
+        sources.append(phase * nodes + a * n_vy + b)
+        targets.append(next_phase * nodes + near_i[a, b, c] * n_vy + near_j[a, b, c])
+    src, dst = np.concatenate(sources), np.concatenate(targets)
+    keys = np.unique(src.astype(np.int64) * 3 * nodes + dst)
+    src, dst = keys // (3 * nodes), keys % (3 * nodes)
+    graph = coo_matrix((np.ones(src.size), (dst, src)), shape=(3 * nodes, 3 * nodes)).tocsr()
+    goal = AFTER * nodes + target_point[0] * n_vy + target_point[1]
+    distance = shortest_path(graph, method="D", unweighted=True, indices=goal)
+    return distance.reshape(3, n_r, n_vy)
+
+
+def _phase_set(phase: int) -> str:
+    return {BEFORE: "robust_start", BRIDGE: "bridge", AFTER: "robust_target"}[phase]
+
+
+def _grid_contains(mask, setting, near_i, near_j):
+    """Whether each map image lies in ``mask`` by the cell rule (all corners inside)."""
+    cell_i, cell_j = image_cells(setting.r_next, setting.vy_next, setting.r_axis,
+                                 setting.vy_axis, "cell")
+    ok = (cell_i >= 0) & (cell_j >= 0)
+    i, j = np.clip(cell_i, 0, mask.shape[0] - 2), np.clip(cell_j, 0, mask.shape[1] - 2)
+    return ok & mask[i, j] & mask[i + 1, j] & mask[i, j + 1] & mask[i + 1, j + 1]
+
+
+def _nearest_point(setting: _Setting, r: float, vy: float) -> tuple[int, int]:
+    return (int(np.argmin(np.abs(setting.r_axis - r))),
+            int(np.argmin(np.abs(setting.vy_axis - vy))))
+
+
+def _choose(setting, distance, phase, r, vy, target_state):
+    """Best admissible move from the continuous state (r, vy) in ``phase``.
+
+    Scans every grid angle on the actual state; keeps angles inside runs (≥ Δα) whose steps
+    have the move's gait and land in its destination set; takes the one whose image is fewest
+    planned steps from the target, then nearest to it. Returns (alpha, low, high, gait,
+    next_phase, r', vy') or None.
+    """
+    best, best_key = None, None
+    scale = np.array([setting.r_axis[1] - setting.r_axis[0],
+                      setting.vy_axis[1] - setting.vy_axis[0]])
+    codes, r1, vy1 = step_batch(setting.E, r, vy, setting.alphas, setting.params,
+                                setting.options)
+    for move_phase, gait, destination, next_phase in _moves(setting):
+        if move_phase != phase:
+            continue
+        good = (codes == GAIT_CODES[gait]) & contains(setting.sets[destination], r1, vy1,
+                                                      setting.r_axis, setting.vy_axis)
+        usable = _in_runs(good[None], setting.run_points)[0]
+        for a in np.flatnonzero(usable):
+            i, j = _nearest_point(setting, r1[a], vy1[a])
+            miss = np.hypot(*((np.array([r1[a], vy1[a]]) - target_state) / scale))
+            key = (distance[next_phase, i, j], miss)
+            if best_key is None or key < best_key:
+                low, high = _run_bounds(good, a, setting.alphas)
+                best_key = key
+                best = (float(setting.alphas[a]), low, high, gait, next_phase, float(r1[a]),
+                        float(vy1[a]))
+    return best
+
+
+def _run_bounds(good, a, alphas):
+    """First and last angle [deg] of the run of good angles holding index ``a``."""
+    low = a
+    while low > 0 and good[low - 1]:
+        low -= 1
+    high = a
+    while high < good.size - 1 and good[high + 1]:
+        high += 1
+    return float(alphas[low]), float(alphas[high])
+
+
+def _pairs(gaits: pd.DataFrame, start: str, target: str, strategy: str, ratio):
+    """Start/target symmetric robust gait pairs, best first by the strategy."""
+    robust = gaits[gaits["robust"] == True]  # noqa: E712
+    first, second = robust[robust.gait == start], robust[robust.gait == target]
+    if first.empty or second.empty:
+        missing = start if first.empty else target
+        raise NoTransition(f"There is no symmetric robust {missing} gait at this energy and Δα.")
+    cost = []
+    for i, a in first.iterrows():
+        for j, b in second.iterrows():
+            if strategy == "froude":
+                value = abs(a.froude - b.froude)
+            elif strategy == "hip":
+                value = abs(a.hip_excursion - b.hip_excursion)
+            else:
+                value = abs(b.hip_excursion / a.hip_excursion - ratio)
+            cost.append((value, i, j))
+    cost.sort()
+    return [(first.loc[i], second.loc[j], value) for value, i, j in cost]
+
+
+def _check_request(start, strategy, ratio):
+    if start not in GAIT_CODES:
+        raise ValueError(f"`start` must be 'walk' or 'run', got {start!r}.")
+    if strategy not in STRATEGIES:
+        raise ValueError(f"`strategy` must be one of {STRATEGIES}, got {strategy!r}.")
+    if strategy == "hip-ratio" and (ratio is None or not np.isfinite(ratio) or ratio <= 0):
+        raise ValueError("The 'hip-ratio' strategy needs a positive `ratio` (target hip "
+                         f"excursion / start hip excursion), got {ratio!r}.")
+
+
+def plan_transition(E: float, delta_alpha: float = 1.0, start: str = "walk",
+                    strategy: str = "froude", ratio: float | None = None,
+                    params: SLIPParams | None = None, options: SolverOptions | None = None,
+                    grid: Grid | None = None, maps: xr.Dataset | None = None
+                    ) -> TransitionResult:
+    """Plan and execute a transition between symmetric robust gaits at energy E.
+
+    Parameters
+    ----------
+    E : float
+        Total energy [J].
+    delta_alpha : float
+        Smallest admissible angle interval Δα [deg] of every step.
+    start : {"walk", "run"}
+        Gait to start from; the target is the other one.
+    strategy : {"froude", "hip", "hip-ratio"}
+        Pair the start and target gaits by equal Froude number, equal hip excursion, or a
+        given ratio of hip excursions (target / start, ``ratio``).
+    params, options, grid : optional
+        Model, solver and grid of the maps and regions (cached as by ``compute_maps``).
+    maps : xarray.Dataset, optional
+        Return maps holding E (computed when not given).
+
+    Returns
+    -------
+    TransitionResult
+
+    Raises
+    ------
+    NoTransition
+        When no symmetric robust gait of a kind exists, or no admissible path joins any pair.
+    ValueError
+        For bad arguments.
+    """
+    _check_request(start, strategy, ratio)
+    params = params or SLIPParams()
+    if not np.isfinite(delta_alpha) or delta_alpha < 0:
+        raise ValueError(f"`delta_alpha` must be a non-negative angle [deg], got {delta_alpha!r}.")
+    grid = grid or Grid.paper()
+    if maps is None:
+        maps = compute_maps([E], grid, params, options, progress=True)
+    one = maps.sel(energy=E)
+    all_regions = compute_regions(maps.sel(energy=[E]), delta_alpha)
+    regions = all_regions.isel(energy=0, delta_alpha=0)
+    target = "run" if start == "walk" else "walk"
+    setting = _Setting(
+        E=float(E), start=start, target=target, alphas=one["alpha"].values,
+        r_axis=one["r"].values, vy_axis=one["vy"].values,
+        sets={"robust_start": regions[f"robust_{start}"].values,
+              "robust_target": regions[f"robust_{target}"].values,
+              "bridge": regions["mechanism1_bridge"].values},
+        outcome=one["outcome"].values, r_next=one["r_next"].values,
+        vy_next=one["vy_next"].values,
+        run_points=run_points(delta_alpha, float(one.alpha[1] - one.alpha[0])),
+        params=params, options=options)
+    gaits = symmetric_gaits(E, "all", params, options, n_r=grid.n_r, grid=grid,
+                            regions=all_regions)
+    for first, second, _ in _pairs(gaits, start, target, strategy, ratio)[:PAIRS_TRIED]:
+        distance = _distance_to(setting, _nearest_point(setting, second.r, 0.0))
+        i, j = _nearest_point(setting, first.r, 0.0)
+        if np.isfinite(distance[BEFORE, i, j]):
+            return _execute(setting, distance, first, second, strategy)
+    raise NoTransition(f"No admissible path at E = {E:g} J and Δα = {delta_alpha:g}° joins "
+                       f"a symmetric robust {start} gait to a symmetric robust {target} gait "
+                       f"(tried the {PAIRS_TRIED} best pairs by '{strategy}').")
+
+
+def _execute(setting, distance, first, second, strategy) -> TransitionResult:
+    """Walk the plan on the continuous state, re-planning at every step."""
+    r, vy, phase = float(first.r), 0.0, BEFORE
+    target_state = np.array([float(second.r), 0.0])
+    tolerance = np.array([setting.r_axis[1] - setting.r_axis[0],
+                          setting.vy_axis[1] - setting.vy_axis[0]])
+    rows, mechanism, hold, arrived = [], 2, 0, False
+    for _ in range(MAX_STEPS + HOLD_STEPS):
+        arrived = arrived or (phase == AFTER
+                              and bool(np.all(np.abs([r, vy] - target_state) <= tolerance)))
+        hold += arrived
+        if hold > HOLD_STEPS:
+            break
+        move = _choose(setting, distance, phase, r, vy, target_state)
+        if move is None:
+            raise NoTransition(f"Lost the plan at step {len(rows)}: no admissible step from "
+                               f"(r = {r:.4f} m, v_y = {vy:+.4f} m/s).")
+        alpha, low, high, gait, next_phase, r_next, vy_next = move
+        mechanism = 1 if next_phase == BRIDGE else mechanism
+        label = "hold" if arrived else ("before", "bridge", "after")[phase]
+        rows.append({"index": len(rows), "phase": label, "gait": gait, "alpha": alpha,
+                     "interval_low": low, "interval_high": high, "r": r, "vy": vy})
+        r, vy, phase = r_next, vy_next, next_phase
+    else:
+        raise NoTransition(f"The target was not reached within {MAX_STEPS} steps.")
+    table = pd.DataFrame(rows)
+    traj = simulate(setting.E, float(first.r), 0.0, list(table["alpha"]), setting.params,
+                    setting.options)
+    return TransitionResult(_observe(table, traj, setting.params), traj, first, second,
+                            mechanism, strategy)
+
+
+def _observe(table: pd.DataFrame, traj: Trajectory, params: SLIPParams) -> pd.DataFrame:
+    """Add v_x, Froude number, hip excursion and duty factor of each step."""
+    table = table.copy()
+    table["vx"] = traj.steps["vx"].to_numpy()
+    table["froude"] = froude_at_section(table["vx"], table["r"], params)
+    table["hip_excursion"] = [hip_excursion(traj, step) for step in table["index"]]
+    table["duty_factor"] = [step_duty_factor(traj, step) for step in table["index"]]
+    return table

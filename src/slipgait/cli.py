@@ -348,6 +348,34 @@ def transition(
         console.print(f"figure written to {figure}")
 
 
+@app.command()
+@fail_cleanly
+def hop(
+    energy: float = typer.Option(840.0, "--energy", "-E", help="Total energy E [J]."),
+    delta_alpha: float = typer.Option(1.0, "--delta-alpha", "-d",
+                                      help="Smallest admissible angle interval [deg]."),
+    grid: str = typer.Option("paper", "--grid", help="Grid: 'paper' or 'quick'."),
+    figure: Path = typer.Option(None, "--figure", "-f",
+                                help="Write the body path and vertical GRF per leg of two "
+                                     "cycles."),
+) -> None:
+    """Find a robust hopping cycle: a walking step then a running step back to the start."""
+    from .transitions import find_hopping
+
+    cycle = find_hopping(energy, delta_alpha, grid=_grid(grid))
+    console.print(f"start (r = {cycle.r:.5f} m, v_y = {cycle.vy:+.5f} m/s); walk at alpha = "
+                  f"{cycle.alpha:.2f} deg in [{cycle.alpha_interval[0]:.2f}, "
+                  f"{cycle.alpha_interval[1]:.2f}] to (r = {cycle.middle[0]:.5f} m, v_y = "
+                  f"{cycle.middle[1]:+.5f} m/s); run at beta = {cycle.beta:.2f} deg in "
+                  f"[{cycle.beta_interval[0]:.2f}, {cycle.beta_interval[1]:.2f}] back; "
+                  f"closure {cycle.closure:.1e}")
+    if figure is not None:
+        from .figures.trajectory import trajectory_figure
+
+        trajectory_figure(cycle.trajectory).savefig(figure, dpi=150)
+        console.print(f"figure written to {figure}")
+
+
 def _grid(name: str):
     """The ``Grid`` preset called ``name``."""
     from .maps import Grid

@@ -337,3 +337,143 @@ def _observe(table: pd.DataFrame, traj: Trajectory, params: SLIPParams) -> pd.Da
     table["hip_excursion"] = [hip_excursion(traj, step) for step in table["index"]]
     table["duty_factor"] = [step_duty_factor(traj, step) for step in table["index"]]
     return table
+
+
+@dataclass(frozen=True)
+class HopCycle:
+    """A robust hopping cycle: a walking step W_α then a running step R_β back to the start.
+
+    Attributes
+    ----------
+    r, vy : float
+        Start state on S [m, m/s] (robust walking that can step into robust running).
+    alpha, beta : float
+        Angles of the walking and the running step [deg].
+    alpha_interval, beta_interval : tuple of float
+        Admissible intervals [deg] holding them on the cycle's own states.
+    middle : tuple of float
+        State on S after the walking step (robust running that can step back) [m, m/s].
+    closure : float
+        |H_αβ(x) − x| after solving for the cycle [m or m/s].
+    trajectory : Trajectory
+        Two cycles (four steps) from the start state.
+    """
+
+    r: float
+    vy: float
+    alpha: float
+    beta: float
+    alpha_interval: tuple[float, float]
+    beta_interval: tuple[float, float]
+    middle: tuple[float, float]
+    closure: float
+    trajectory: Trajectory
+
+
+CLOSURE_TOLERANCE = 1e-9
+"""|H(x) − x| [m, m/s] below which a hopping cycle counts as closed."""
+HOP_CANDIDATES = 40
+"""Grid candidates, best closing first, solved for a cycle before giving up."""
+
+
+def _hop_angles(setting, r, vy, gait, destination):
+    """Admissible angles [deg] from (r, vy) whose steps of ``gait`` land in ``destination``,
+    with the bounds of their runs, and the images."""
+    codes, r1, vy1 = step_batch(setting.E, r, vy, setting.alphas, setting.params,
+                                setting.options)
+    good = (codes == GAIT_CODES[gait]) & contains(setting.sets[destination], r1, vy1,
+                                                  setting.r_axis, setting.vy_axis)
+    usable = np.flatnonzero(_in_runs(good[None], setting.run_points)[0])
+    return usable, good, r1, vy1
+
+
+def find_hopping(E: float, delta_alpha: float = 1.0, params: SLIPParams | None = None,
+                 options: SolverOptions | None = None, grid: Grid | None = None,
+                 maps: xr.Dataset | None = None) -> HopCycle:
+    """A robust hopping cycle H_αβ = R_β ∘ W_α at energy E (paper §3.4).
+
+    Candidates start in robust walking that can step into robust running
+    (``mechanism2_walk_to_run``) and pass through robust running that can step back
+    (``mechanism2_run_to_walk``); both angles must lie in admissible intervals. The pair of
+    angles whose grid cycle closes best is kept, and the cycle's state is then solved so that
+    R_β(W_α(x)) = x.
+
+    Raises
+    ------
+    NoTransition
+        When the two transition regions are empty or no cycle closes.
+    """
+    from scipy.optimize import root
+
+    params = params or SLIPParams()
+    grid = grid or Grid.paper()
+    if maps is None:
+        maps = compute_maps([E], grid, params, options, progress=True)
+    one = maps.sel(energy=E)
+    regions = compute_regions(maps.sel(energy=[E]), delta_alpha).isel(energy=0, delta_alpha=0)
+    setting = _Setting(
+        E=float(E), start="walk", target="run", alphas=one["alpha"].values,
+        r_axis=one["r"].values, vy_axis=one["vy"].values,
+        sets={"walk_to_run": regions["mechanism2_walk_to_run"].values,
+              "run_to_walk": regions["mechanism2_run_to_walk"].values},
+        outcome=one["outcome"].values, r_next=one["r_next"].values,
+        vy_next=one["vy_next"].values,
+        run_points=run_points(delta_alpha, float(one.alpha[1] - one.alpha[0])),
+        params=params, options=options)
+    if not setting.sets["walk_to_run"].any() or not setting.sets["run_to_walk"].any():
+        raise NoTransition(f"At E = {E:g} J and Δα = {delta_alpha:g}° there is no one-step "
+                           "transition region in both directions, so no robust hopping.")
+    candidates = []
+    for i, j in zip(*np.nonzero(setting.sets["walk_to_run"])):
+        r, vy = setting.r_axis[i], setting.vy_axis[j]
+        walk, _, r1, vy1 = _hop_angles(setting, r, vy, "walk", "run_to_walk")
+        for a in walk:
+            run, _, r2, vy2 = _hop_angles(setting, r1[a], vy1[a], "run", "walk_to_run")
+            for b in run:
+                candidates.append((float(np.hypot(r2[b] - r, vy2[b] - vy)), r, vy,
+                                   setting.alphas[a], setting.alphas[b]))
+    if not candidates:
+        raise NoTransition(f"No admissible walking step from the walk-to-run region lands where "
+                           f"an admissible running step leads back, at E = {E:g} J.")
+    for _, r, vy, alpha, beta in sorted(candidates)[:HOP_CANDIDATES]:
+        cycle = _closed_cycle(setting, r, vy, alpha, beta, root)
+        if cycle is not None:
+            return cycle
+    raise NoTransition(f"None of the {min(len(candidates), HOP_CANDIDATES)} best hopping "
+                       f"candidates at E = {E:g} J closes with both angles admissible.")
+
+
+def _closed_cycle(setting, r, vy, alpha, beta, root):
+    """Solve R_β(W_α(x)) = x from (r, vy); the cycle if it closes and stays admissible."""
+    E, params, options = setting.E, setting.params, setting.options
+
+    def residual(x):
+        middle = step_batch(E, x[0], x[1], alpha, params, options)
+        back = step_batch(E, middle[1], middle[2], beta, params, options)
+        return [float(back[1]) - x[0], float(back[2]) - x[1]]
+
+    try:
+        x = root(residual, [r, vy], method="hybr", options={"xtol": 1e-13}).x
+        closure = float(np.hypot(*residual(x)))
+    except ValueError:  # the solver wandered outside S
+        return None
+    if not closure < CLOSURE_TOLERANCE:
+        return None
+    return _hop_cycle(setting, x, alpha, beta, closure)
+
+
+def _hop_cycle(setting, x, alpha, beta, closure) -> HopCycle | None:
+    """Package a closed cycle with its admissible intervals and trajectory; None when an
+    angle is not admissible on the cycle's own states."""
+    walk, good_walk, r1, vy1 = _hop_angles(setting, x[0], x[1], "walk", "run_to_walk")
+    a = int(np.argmin(np.abs(setting.alphas - alpha)))
+    run, good_run, _, _ = _hop_angles(setting, r1[a], vy1[a], "run", "walk_to_run")
+    b = int(np.argmin(np.abs(setting.alphas - beta)))
+    if a not in walk or b not in run:
+        return None
+    traj = simulate(setting.E, float(x[0]), float(x[1]), [alpha, beta, alpha, beta],
+                    setting.params, setting.options)
+    return HopCycle(float(x[0]), float(x[1]), float(alpha), float(beta),
+                    _run_bounds(good_walk, a, setting.alphas),
+                    _run_bounds(good_run, b, setting.alphas), (float(r1[a]), float(vy1[a])),
+                    closure, traj)

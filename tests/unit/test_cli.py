@@ -121,3 +121,8 @@ def test_transition_command(tmp_path):
     assert (tmp_path / "t.png").exists()
     result = runner.invoke(app, ["transition", "--from", "swim"])
     assert result.exit_code == 2 and "`start` must be" in result.output
+
+
+def test_hop_command_reports_absence_cleanly():
+    result = runner.invoke(app, ["hop", "--energy", "780", "--grid", "quick"])
+    assert result.exit_code == 2 and "hopping" in result.output

@@ -62,3 +62,29 @@ def test_impossible_request_says_why(maps):
 def test_bad_arguments(kwargs, match, maps):
     with pytest.raises(ValueError, match=match):
         plan_transition(E, 1.0, grid=GRID, maps=maps, **kwargs)
+
+
+HOP_GRID = Grid(n_r=61, n_vy=61, alpha_min=55.0, alpha_max=90.0, alpha_step=0.2)
+"""The one-step transition regions need a finer grid than GRID to hold a hopping cycle."""
+
+
+def test_hopping_cycle_closes(tmp_path):
+    from slipgait.transitions import find_hopping
+
+    hop_maps = compute_maps([E], HOP_GRID, cache_dir=tmp_path)
+    hop = find_hopping(E, 1.0, grid=HOP_GRID, maps=hop_maps)
+    assert hop.closure < 1e-9
+    assert hop.alpha_interval[0] <= hop.alpha <= hop.alpha_interval[1]
+    assert hop.beta_interval[0] <= hop.beta <= hop.beta_interval[1]
+    steps = hop.trajectory.steps
+    assert list(steps.outcome) == ["walk", "run", "walk", "run"]
+    assert steps.r_next.iloc[-1] == pytest.approx(hop.r, abs=1e-8)
+    assert steps.vy_next.iloc[-1] == pytest.approx(hop.vy, abs=1e-8)
+
+
+def test_no_hopping_at_low_energy():
+    from slipgait.transitions import find_hopping
+
+    low = compute_maps([780.0], GRID, use_cache=False)
+    with pytest.raises(NoTransition, match="no robust hopping|no one-step"):
+        find_hopping(780.0, 1.0, grid=GRID, maps=low)

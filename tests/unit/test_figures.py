@@ -71,3 +71,22 @@ def test_phase_figures(tmp_path):
     result = analyze_phase(t=t, hip_height=0.95 + 0.03 * y)
     _check(transition_point_figure(result), tmp_path, 1)
     _check(phase_difference_figure(result), tmp_path, 1)
+
+
+def test_transition_figures(tmp_path):
+    from slipgait.figures.angle_sequence import angle_sequence_figure
+    from slipgait.figures.dfe import dfe_figure
+    from slipgait.figures.grf_transitions import grf_transitions_figure
+    from slipgait.transitions import plan_transition
+
+    grid = Grid(n_r=41, n_vy=41, alpha_min=55.0, alpha_max=90.0, alpha_step=0.25)
+    maps = compute_maps([840.0], grid, cache_dir=tmp_path / "cache")
+    walk = plan_transition(840.0, 1.0, "walk", "froude", grid=grid, maps=maps)
+    run = plan_transition(840.0, 1.0, "run", "froude", grid=grid, maps=maps)
+    _check(grf_transitions_figure({("froude", "walk"): walk, ("froude", "run"): run}),
+           tmp_path, 2)
+    _check(dfe_figure({"constant Froude": walk}), tmp_path, 1)
+    _check(angle_sequence_figure({"walk → run": walk, "run → walk": run}), tmp_path, 2)
+    regions = compute_regions(maps, 1.0)
+    _check(region_plane_figure(regions, [840.0], 1.0, paths={840.0: [walk.steps]}),
+           tmp_path, 1)

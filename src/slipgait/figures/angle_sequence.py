@@ -1,0 +1,31 @@
+"""Change of the angle of attack over the steps of transitions (paper appendix B figures
+angleR2W and angleW2R), relative to the first step's angle."""
+
+from __future__ import annotations
+
+import numpy as np
+from matplotlib.figure import Figure
+
+
+def angle_sequence_figure(results: dict, measured: dict | None = None) -> Figure:
+    """α − α(first step) per step for each transition, measured changes dotted if given.
+
+    Parameters
+    ----------
+    results : dict
+        ``{title: TransitionResult}``.
+    measured : dict, optional
+        ``{title: array of angle changes [deg]}`` from ``analysis.detect_touchdowns``.
+    """
+    fig = Figure(figsize=(5.5 * len(results), 3.8), layout="constrained")
+    axes = fig.subplots(1, len(results), squeeze=False)[0]
+    for ax, (title, result) in zip(axes, results.items()):
+        alpha = result.steps["alpha"].to_numpy()
+        ax.plot(np.arange(alpha.size), alpha - alpha[0], "o-", color="k", label="model")
+        if measured and title in measured:
+            values = np.asarray(measured[title])
+            ax.plot(np.arange(values.size), values, "o:", color="0.5", label="measured")
+        ax.set(xlabel="step number [1]", ylabel="change of the angle of attack [deg]", title=title)
+        ax.axhline(0.0, color="0.7", lw=0.8)
+        ax.legend(fontsize="small")
+    return fig

@@ -1,0 +1,44 @@
+"""Vertical ground reaction forces during transitions, one row per strategy and one column per
+direction (paper fig. GRFTransition, six panels)."""
+
+from __future__ import annotations
+
+from matplotlib.figure import Figure
+
+from ..trajectory import LEGS
+from .style import LEG_COLOURS, shade_phases
+
+
+def grf_transitions_figure(results: dict) -> Figure:
+    """Panels of vertical GRF per leg for transitions.
+
+    Parameters
+    ----------
+    results : dict
+        ``{(strategy, start): TransitionResult}``; rows follow the strategies in insertion
+        order, columns the start gaits (walk, run).
+    """
+    strategies = list(dict.fromkeys(key[0] for key in results))
+    fig = Figure(figsize=(11, 2.8 * len(strategies)), layout="constrained")
+    axes = fig.subplots(len(strategies), 2, squeeze=False, sharey=True)
+    for row, strategy in enumerate(strategies):
+        for col, start in enumerate(("walk", "run")):
+            ax = axes[row, col]
+            result = results.get((strategy, start))
+            direction = "walk → run" if start == "walk" else "run → walk"
+            ax.set_title(f"({'abcdef'[2 * row + col]}) {strategy}, {direction}")
+            if result is None:
+                ax.text(0.5, 0.5, "no transition", transform=ax.transAxes, ha="center")
+                continue
+            traj = result.trajectory
+            shade_phases(ax, traj.t, traj.phase)
+            for leg in LEGS:
+                ax.plot(traj.t, traj.grf_y[:, leg], color=LEG_COLOURS[leg], label=f"leg {leg}")
+            switch = result.steps[result.steps.gait != result.steps.gait.iloc[0]]
+            if len(switch):
+                first = int(switch["index"].iloc[0])
+                ax.axvline(traj.events[traj.events.step == first].t.iloc[0], color="k",
+                           ls=":", lw=1)
+            ax.set(xlabel="time t [s]", ylabel="vertical GRF / (m g) [1]")
+    axes[0, 0].legend(fontsize="small", loc="upper right")
+    return fig

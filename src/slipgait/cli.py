@@ -376,6 +376,40 @@ def hop(
         console.print(f"figure written to {figure}")
 
 
+@app.command()
+@fail_cleanly
+def strategies(
+    energy: float = typer.Option(840.0, "--energy", "-E", help="Total energy E [J]."),
+    delta_alpha: float = typer.Option(1.0, "--delta-alpha", "-d",
+                                      help="Smallest admissible angle interval [deg]."),
+    grid: str = typer.Option("paper", "--grid", help="Grid: 'paper' or 'quick'."),
+    csv: Path = typer.Option(None, "--csv", help="Write the comparison table to this CSV."),
+) -> None:
+    """The paper's strategy comparison and phase-change tables from simulated transitions."""
+    from .comparison import paper_transitions, phase_table, strategy_table
+    from .maps import compute_maps
+
+    the_grid = _grid(grid)
+    maps = compute_maps([energy], the_grid, progress=True)
+    table = strategy_table(paper_transitions(energy, delta_alpha, grid=the_grid, maps=maps))
+    marks = Table(title=f"Strategies vs experiment at E = {energy:g} J (✓ qualitative match)")
+    for column in ("strategy", "steps", "v_x", "Δr", "F_y", "Δα", "Δφ"):
+        marks.add_column(escape(column))
+    for _, row in table.iterrows():
+        marks.add_row(*(escape(str(row[c])) for c in ("strategy", "steps", "v_x", "Δr", "F_y",
+                                                       "Δα", "Δφ")))
+    console.print(marks)
+    phases = Table(title="Phase change of the hip oscillation [deg]")
+    for column in ("strategy", "W→R [deg]", "R→W [deg]"):
+        phases.add_column(escape(column), justify="right")
+    for _, row in phase_table(table).iterrows():
+        phases.add_row(row["strategy"], f"{row['W→R [deg]']:+.1f}", f"{row['R→W [deg]']:+.1f}")
+    console.print(phases)
+    if csv is not None:
+        table.to_csv(csv, index=False)
+        console.print(f"table written to {csv}")
+
+
 def _grid(name: str):
     """The ``Grid`` preset called ``name``."""
     from .maps import Grid

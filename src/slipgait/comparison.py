@@ -52,8 +52,8 @@ def _last_contact_peaks(result: TransitionResult):
     of the start gait)."""
     peaks = grf_peaks(result.trajectory)
     switch = result.steps[result.steps.gait != result.steps.gait.iloc[0]]
-    t_switch = result.trajectory.events[
-        result.trajectory.events.step == int(switch["index"].iloc[0])].t.iloc[0]
+    first_other = int(switch["index"].iloc[0])
+    t_switch = float(result.trajectory.steps["duration"].iloc[:first_other].sum())
     before = peaks[peaks.t_end <= t_switch]
     return before.iloc[-1] if len(before) else None
 
@@ -86,6 +86,30 @@ def strategy_row(name: str, walk_to_run: TransitionResult, run_to_walk: Transiti
               f"R→W {phases['run']:+.1f}°)",
         "phase_walk_to_run": phases["walk"], "phase_run_to_walk": phases["run"],
     }
+
+
+PAPER_STRATEGIES = {"const. Froude number": ("froude", None),
+                    "const. hip excursion": ("hip", None),
+                    "fitting experiment": ("hip-ratio", EXPERIMENT_HIP_RATIO)}
+"""The paper's three strategies: name → (strategy, walk→run hip ratio)."""
+
+
+def paper_transitions(E: float = 840.0, delta_alpha: float = 1.0, **kwargs) -> dict:
+    """Both directions of the paper's three strategies: ``{name: (walk→run, run→walk)}``.
+
+    The run→walk direction of the ratio strategy uses the inverse ratio. ``kwargs`` go to
+    ``transitions.plan_transition`` (params, grid, maps, ...).
+    """
+    from .transitions import plan_transition
+
+    results = {}
+    for name, (strategy, ratio) in PAPER_STRATEGIES.items():
+        results[name] = tuple(
+            plan_transition(E, delta_alpha, start, strategy,
+                            None if ratio is None else (ratio if start == "walk" else 1 / ratio),
+                            **kwargs)
+            for start in ("walk", "run"))
+    return results
 
 
 def strategy_table(results: dict) -> pd.DataFrame:

@@ -126,3 +126,14 @@ def test_transition_command(tmp_path):
 def test_hop_command_reports_absence_cleanly():
     result = runner.invoke(app, ["hop", "--energy", "780", "--grid", "quick"])
     assert result.exit_code == 2 and "hopping" in result.output
+
+
+def test_strategies_command(tmp_path):
+    csv = tmp_path / "s.csv"
+    result = runner.invoke(app, ["strategies", "--grid", "quick", "--csv", str(csv)],
+                           env={"COLUMNS": "200"})
+    assert result.exit_code == 0, result.output
+    table = pd.read_csv(csv)
+    assert list(table.strategy) == ["const. Froude number", "const. hip excursion",
+                                    "fitting experiment"]
+    assert "experiment (paper, quoted)" in result.output

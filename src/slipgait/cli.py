@@ -113,10 +113,7 @@ def simulate(
         traj.to_csv(out) if out.suffix == ".csv" else traj.to_netcdf(out)
         console.print(f"trajectory written to {out}")
     if figure is not None:
-        from .figures.trajectory import trajectory_figure
-
-        trajectory_figure(traj).savefig(figure, dpi=150)
-        console.print(f"figure written to {figure}")
+        save_trajectory_figure(traj, figure)
 
 
 @app.command()
@@ -342,10 +339,7 @@ def transition(
         result.steps.to_csv(csv, index=False)
         console.print(f"steps written to {csv}")
     if figure is not None:
-        from .figures.trajectory import trajectory_figure
-
-        trajectory_figure(result.trajectory).savefig(figure, dpi=150)
-        console.print(f"figure written to {figure}")
+        save_trajectory_figure(result.trajectory, figure)
 
 
 @app.command()
@@ -370,10 +364,7 @@ def hop(
                   f"[{cycle.beta_interval[0]:.2f}, {cycle.beta_interval[1]:.2f}] back; "
                   f"closure {cycle.closure:.1e}")
     if figure is not None:
-        from .figures.trajectory import trajectory_figure
-
-        trajectory_figure(cycle.trajectory).savefig(figure, dpi=150)
-        console.print(f"figure written to {figure}")
+        save_trajectory_figure(cycle.trajectory, figure)
 
 
 @app.command()
@@ -408,6 +399,14 @@ def strategies(
     if csv is not None:
         table.to_csv(csv, index=False)
         console.print(f"table written to {csv}")
+
+
+def save_trajectory_figure(traj, path: Path) -> None:
+    """Write the body-path and GRF figure of a trajectory and say so."""
+    from .figures.trajectory import trajectory_figure
+
+    trajectory_figure(traj).savefig(path, dpi=150)
+    console.print(f"figure written to {path}")
 
 
 def _grid(name: str):

@@ -19,7 +19,7 @@ from numba import njit
 from .dynamics import (STATE_SIZE, acceleration, guard, guard_accepts, guard_direction,
                        guard_foot, rest_length_dip_time, rhs)
 from .recording import record_sample
-from .tableau import A, B, D, E3, E5, ERROR_EXPONENT, INTERPOLATOR_POWER, N_STAGES, N_STAGES_EXTENDED
+from .tableau import A, D, E3, E5, ERROR_EXPONENT, INTERPOLATOR_POWER, N_STAGES, N_STAGES_EXTENDED
 
 SAFETY = 0.9
 """Step-size safety factor of the standard controller (Hairer, Nørsett & Wanner II.4)."""
@@ -76,7 +76,7 @@ def rk_step(s, f, h, K, feet, n_legs, model, s_new):
         K[i, 1] = vy
         K[i, 2] = ax
         K[i, 3] = ay
-    _solution(s, h, K, s_new)
+    _stage_state(s, h, K, N_STAGES, s_new)  # row N_STAGES of A holds the weights B
     _stage_derivative(s_new, feet, n_legs, model, K, N_STAGES)
 
 
@@ -90,23 +90,6 @@ def _stage_state(s, h, K, i, out):
     a0 = a1 = a2 = a3 = 0.0
     for q in range(i):
         c = A[i, q]
-        if c != 0.0:
-            a0 += c * K[q, 0]
-            a1 += c * K[q, 1]
-            a2 += c * K[q, 2]
-            a3 += c * K[q, 3]
-    out[0] = s[0] + h * a0
-    out[1] = s[1] + h * a1
-    out[2] = s[2] + h * a2
-    out[3] = s[3] + h * a3
-
-
-@njit(cache=True)
-def _solution(s, h, K, out):
-    """The 8th-order solution ``s + h·Σ_q B[q]·K[q]``."""
-    a0 = a1 = a2 = a3 = 0.0
-    for q in range(N_STAGES):
-        c = B[q]
         if c != 0.0:
             a0 += c * K[q, 0]
             a1 += c * K[q, 1]

@@ -409,6 +409,19 @@ def save_trajectory_figure(traj, path: Path) -> None:
     console.print(f"figure written to {path}")
 
 
+@app.command()
+@fail_cleanly
+def reproduce(
+    out: Path = typer.Option(Path("reproduction"), "--out", "-o", help="Output folder."),
+    quick: bool = typer.Option(False, "--quick",
+                               help="Coarse grid everywhere: a preview in about two minutes."),
+) -> None:
+    """Reproduce the paper: every figure (PNG, PDF), table (CSV, Markdown) and report.html."""
+    from .report import reproduce as run
+
+    run(out, quick=quick, console=console)
+
+
 def _grid(name: str):
     """The ``Grid`` preset called ``name``."""
     from .maps import Grid

@@ -1,5 +1,5 @@
 """Change of the angle of attack over the steps of transitions (paper appendix B figures
-angleR2W and angleW2R), relative to the first step's angle."""
+angleR2W and angleW2R), relative to the angle of the steady start gait."""
 
 from __future__ import annotations
 
@@ -8,7 +8,7 @@ from matplotlib.figure import Figure
 
 
 def angle_sequence_figure(results: dict, measured: dict | None = None) -> Figure:
-    """α − α(first step) per step for each transition, measured changes dotted if given.
+    """α − α(start gait) per step for each transition, measured changes dotted if given.
 
     Parameters
     ----------
@@ -21,7 +21,8 @@ def angle_sequence_figure(results: dict, measured: dict | None = None) -> Figure
     axes = fig.subplots(1, len(results), squeeze=False)[0]
     for ax, (title, result) in zip(axes, results.items()):
         alpha = result.steps["alpha"].to_numpy()
-        ax.plot(np.arange(alpha.size), alpha - alpha[0], "o-", color="k", label="model")
+        ax.plot(np.arange(alpha.size), alpha - float(result.start.alpha), "o-", color="k",
+                label="model")
         if measured and title in measured:
             values = np.asarray(measured[title])
             ax.plot(np.arange(values.size), values, "o:", color="0.5", label="measured")

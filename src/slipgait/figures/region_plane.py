@@ -48,8 +48,8 @@ def region_plane_figure(regions: xr.Dataset, energies, delta_alpha: float,
     symmetric : dict, optional
         Energy → r values [m] of symmetric gaits (drawn on v_y = 0).
     paths : dict, optional
-        Energy → list of transitions, each a table with columns ``r``, ``vy`` (states on S),
-        drawn as numbered arrows (transition-region figure, panel a).
+        Energy → up to two transitions, each a table with columns ``r``, ``vy`` (states on S),
+        drawn as numbered polylines, solid then dashed (transition-region figure, panel a).
     """
     energies = list(energies)
     fig = Figure(figsize=(4.2 * len(energies), 4.0), layout="constrained")
@@ -71,8 +71,9 @@ def region_plane_figure(regions: xr.Dataset, energies, delta_alpha: float,
             ax.plot(*apexes[E], marker="*", color="k", ms=12, ls="none")
         if symmetric and E in symmetric:
             ax.plot(symmetric[E], np.zeros_like(symmetric[E]), "k.", ms=3)
-        for path in (paths or {}).get(E, []):
-            ax.plot(path["r"], path["vy"], "-o", color="k", ms=3, lw=1)
+        for path, (style, colour) in zip((paths or {}).get(E, []),
+                                         (("-o", "k"), ("--s", "0.35"))):
+            ax.plot(path["r"], path["vy"], style, color=colour, ms=3, lw=1)
             for number, (r, vy) in enumerate(zip(path["r"], path["vy"]), start=1):
                 ax.annotate(str(number), (r, vy), fontsize=7, xytext=(3, 3),
                             textcoords="offset points")
@@ -84,5 +85,6 @@ def region_plane_figure(regions: xr.Dataset, energies, delta_alpha: float,
                      label="transition to robust running"),
                Patch(facecolor="none", edgecolor=WALK_COLOUR, hatch="\\\\\\\\",
                      label="transition to robust walking")]
-    fig.legend(handles=handles, loc="outside lower center", ncols=4, fontsize="small")
+    fig.legend(handles=handles, loc="outside lower center", ncols=min(4, 2 * len(energies)),
+               fontsize="small")
     return fig

@@ -1,0 +1,289 @@
+"""``reproduce``: the whole pipeline on the paper preset — figures, tables, an HTML report with a
+claims table beside the paper's numbers, and a touchdown-rule sensitivity table.
+
+Each stage is timed; a stage that fails is reported and the rest still runs. Computes nothing of
+its own: it calls the public API and the figure modules.
+"""
+
+from __future__ import annotations
+
+import base64
+import dataclasses
+import html
+import time
+import traceback
+from pathlib import Path
+
+import pandas as pd
+
+from ._version import __version__
+from .params import SLIPParams, SolverOptions
+
+ENERGIES = "780:900:10"
+DELTAS = [0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 5.0]
+TRANSITION_ENERGY = 840.0
+TRANSITION_DELTA = 1.0
+
+
+class Pipeline:
+    """Runs named stages, keeping their results, wall times and failures."""
+
+    def __init__(self, out: Path, console):
+        self.out = out
+        self.console = console
+        self.results: dict = {}
+        self.stages: list[dict] = []
+        self.files: list[Path] = []
+
+    def run(self, name: str, function, *args):
+        self.console.print(f"[bold]stage[/] {name} …")
+        start = time.perf_counter()
+        try:
+            self.results[name] = function(*args)
+            status = "ok"
+        except Exception as err:  # a failed stage is reported; the others go on
+            self.results[name] = None
+            status = f"failed: {type(err).__name__}: {err}"
+            self.console.print(f"[red]{name} {status}[/]")
+            self.console.print(traceback.format_exc(limit=3), markup=False)
+        seconds = time.perf_counter() - start
+        self.stages.append({"stage": name, "status": status, "seconds": round(seconds, 1)})
+        self.console.print(f"  {name}: {status} ({seconds:.1f} s)")
+        return self.results[name]
+
+    def figure(self, name: str, fig) -> None:
+        """Write a figure as PNG and PDF under its paper label."""
+        for suffix in (".png", ".pdf"):
+            path = self.out / f"{name}{suffix}"
+            fig.savefig(path, dpi=130)
+            self.files.append(path)
+
+    def table(self, name: str, frame: pd.DataFrame) -> None:
+        """Write a table as CSV and Markdown."""
+        csv, md = self.out / f"{name}.csv", self.out / f"{name}.md"
+        frame.to_csv(csv, index=False)
+        md.write_text(frame.to_markdown(index=False))
+        self.files += [csv, md]
+
+
+def reproduce(out: str | Path = "reproduction", quick: bool = False, console=None) -> Path:
+    """Run the pipeline and write every figure, table and ``report.html`` to ``out``.
+
+    Parameters
+    ----------
+    out : path
+        Output folder (created).
+    quick : bool
+        Use ``Grid.quick()`` everywhere (a preview in about two minutes), else
+        ``Grid.paper()``.
+
+    Returns
+    -------
+    Path
+        The report file.
+    """
+    from rich.console import Console
+
+    from .maps import Grid
+
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    pipeline = Pipeline(out, console or Console())
+    grid = Grid.quick() if quick else Grid.paper()
+    params = SLIPParams()
+    started = time.perf_counter()
+    stages(pipeline, grid, params)
+    report = write_report(pipeline, grid, params, quick, time.perf_counter() - started)
+    pipeline.console.print(f"report written to {report}")
+    return report
+
+
+def stages(pipeline: Pipeline, grid, params: SLIPParams) -> None:
+    """The pipeline's stages in order."""
+    from .maps import compute_maps
+    from .regions import compute_regions
+
+    maps = pipeline.run("maps", lambda: compute_maps(ENERGIES, grid, params, progress=True))
+    if maps is None:
+        return
+    regions = pipeline.run("regions", lambda: compute_regions(maps, DELTAS))
+    pipeline.run("region figures", _region_figures, pipeline, regions, params)
+    gaits = pipeline.run("symmetric gaits", _gaits, pipeline, regions, grid, params)
+    pipeline.run("gait figures", _gait_figures, pipeline, regions, gaits, params)
+    transitions = pipeline.run("transitions", _transitions, pipeline, maps, regions, grid,
+                               params)
+    pipeline.run("hopping", _hopping, pipeline, maps, grid, params)
+    pipeline.run("phase analysis", _phase_figures, pipeline, transitions)
+    pipeline.run("sensitivity", _sensitivity, pipeline, params)
+
+
+def _region_figures(pipeline, regions, params):
+    from .figures.robust_areas import robust_areas_figure
+    from .figures.viability import viability_figure
+
+    pipeline.figure("fig_VxVblStbl_abc", robust_areas_figure(regions))
+    pipeline.figure("fig_Viability3", viability_figure(regions, [780.0, 790.0, 800.0, 810.0]))
+    pipeline.figure("fig_Viability4", viability_figure(regions, [820.0, 840.0, 860.0, 880.0]))
+    areas = regions[[f"fraction_{kind}_{gait}" for kind in ("robust", "transition_to")
+                     for gait in ("walk", "grounded_run", "run")]].to_dataframe().reset_index()
+    pipeline.table("table_region_areas", areas.drop(columns=["r", "vy"], errors="ignore"))
+    return areas
+
+
+def _gaits(pipeline, regions, grid, params):
+    from .gaits import symmetric_gaits
+
+    tables = {}
+    for E in regions.energy.values:
+        tables[float(E)] = symmetric_gaits(float(E), "all", params, n_r=grid.n_r, grid=grid,
+                                           regions=regions, delta_alpha=TRANSITION_DELTA)
+    pipeline.table("table_symmetric_gaits_840J", tables[TRANSITION_ENERGY])
+    return tables
+
+
+def _gait_figures(pipeline, regions, gaits, params):
+    from .figures.froude_hip import froude_hip_figure
+    from .figures.froude_range import froude_range_figure
+    from .figures.region_plane import region_plane_figure
+    from .gaits import robust_froude_range
+    from .section import apex, feasible_boundary
+
+    pipeline.figure("fig_VxVblStbl_d", froude_range_figure(robust_froude_range(regions, params)))
+    shown = [800.0, 830.0, 840.0]
+    pipeline.figure("fig_VxVblStbl_efg", region_plane_figure(
+        regions, shown, TRANSITION_DELTA,
+        boundaries={E: feasible_boundary(E, params) for E in shown},
+        apexes={E: apex(E, params)[:2] for E in shown},
+        symmetric={E: gaits[E].r.values for E in shown if E in gaits}))
+    pipeline.figure("fig_TrnstionRegion_b", froude_hip_figure(gaits[TRANSITION_ENERGY],
+                                                              TRANSITION_ENERGY))
+
+
+def _transitions(pipeline, maps, regions, grid, params):
+    from .comparison import paper_transitions, phase_table, strategy_table
+    from .figures.angle_sequence import angle_sequence_figure
+    from .figures.dfe import dfe_figure
+    from .figures.grf_transitions import grf_transitions_figure
+    from .figures.region_plane import region_plane_figure
+
+    results = paper_transitions(TRANSITION_ENERGY, TRANSITION_DELTA, params=params, grid=grid,
+                                maps=maps)
+    table = strategy_table(results)
+    pipeline.table("table_StrategiesComp", table.drop(columns=["phase_walk_to_run",
+                                                               "phase_run_to_walk"]))
+    pipeline.table("table_SummPhaseDiff", phase_table(table))
+    names = list(results)
+    panels = {(name, start): results[name][k] for name in names
+              for k, start in enumerate(("walk", "run"))}
+    pipeline.figure("fig_GRFTransition", grf_transitions_figure(panels))
+    pipeline.figure("fig_DFE", dfe_figure({"(a) constant hip excursion": results[names[1]][0],
+                                           "(b) constant Froude number": results[names[0]][0]}))
+    pipeline.figure("fig_angleW2R", angle_sequence_figure(
+        {f"walk → run, {n}": results[n][0] for n in names}))
+    pipeline.figure("fig_angleR2W", angle_sequence_figure(
+        {f"run → walk, {n}": results[n][1] for n in names}))
+    hip = results[names[1]]
+    pipeline.figure("fig_TrnstionRegion_a", region_plane_figure(
+        regions, [TRANSITION_ENERGY], TRANSITION_DELTA,
+        paths={TRANSITION_ENERGY: [_path(hip[0]), _path(hip[1])]}))
+    return {"results": results, "table": table}
+
+
+def _path(result) -> pd.DataFrame:
+    """States on S visited by a transition, ending with the state after its last step."""
+    steps = result.trajectory.steps
+    return pd.DataFrame({"r": list(steps.r) + [steps.r_next.iloc[-1]],
+                         "vy": list(steps.vy) + [steps.vy_next.iloc[-1]]})
+
+
+def _hopping(pipeline, maps, grid, params):
+    from .figures.trajectory import trajectory_figure
+    from .transitions import find_hopping
+
+    cycle = find_hopping(TRANSITION_ENERGY, TRANSITION_DELTA, params=params, grid=grid,
+                         maps=maps)
+    pipeline.figure("fig_GRFHopping", trajectory_figure(cycle.trajectory))
+    return cycle
+
+
+def _phase_figures(pipeline, transitions):
+    from .analysis import analyze_phase
+    from .comparison import transition_hip_signal
+    from .figures.phase_difference import phase_difference_figure
+    from .figures.transition_point import transition_point_figure
+
+    first = next(iter(transitions["results"].values()))[0]
+    period = float(first.start.period)
+    analysis = analyze_phase(transition_hip_signal(first), guard_s=period, edge_s=0.5 * period)
+    pipeline.figure("fig_TransPoint", transition_point_figure(analysis))
+    pipeline.figure("fig_PhaseDiff", phase_difference_figure(analysis))
+
+
+def _sensitivity(pipeline, params):
+    """Robust areas and the walk/run speed crossing under each touchdown rule (quick grid)."""
+    from .claims import _speed_crossing
+    from .gaits import symmetric_gaits
+    from .maps import Grid, compute_maps
+    from .params import TOUCHDOWN_RULES
+    from .regions import compute_regions
+
+    grid = Grid.quick()
+    rows = []
+    for rule in TOUCHDOWN_RULES:
+        variant = dataclasses.replace(params, touchdown_rule=rule)
+        regions = compute_regions(compute_maps(ENERGIES, grid, variant), TRANSITION_DELTA)
+        crossing = _speed_crossing({float(E): symmetric_gaits(float(E), "all", variant,
+                                                              n_r=grid.n_r, grid=grid,
+                                                              regions=regions)
+                                    for E in regions.energy.values})
+        for E in regions.energy.values:
+            one = regions.sel(energy=E).isel(delta_alpha=0)
+            rows.append({"touchdown_rule": rule, "energy": float(E),
+                         "robust_walk_%": 100 * float(one.fraction_robust_walk),
+                         "robust_grounded_run_%": 100 * float(one.fraction_robust_grounded_run),
+                         "robust_run_%": 100 * float(one.fraction_robust_run),
+                         "transition_energy_J": crossing})
+    table = pd.DataFrame(rows)
+    pipeline.table("table_touchdown_rule_sensitivity", table)
+    return table
+
+
+def claims(pipeline: Pipeline) -> pd.DataFrame:
+    """The paper's statements beside our numbers, with a verdict and one line of why."""
+    from .claims import evaluate_claims
+
+    return evaluate_claims(pipeline.results)
+
+
+def write_report(pipeline: Pipeline, grid, params, quick: bool, seconds: float) -> Path:
+    """Self-contained HTML: metadata, stage table, claims, tables, figures embedded."""
+    claim_table = claims(pipeline)
+    pipeline.table("table_claims", claim_table)
+    meta = {"slipgait version": __version__, "parameters": params.as_dict(),
+            "solver": SolverOptions().as_dict(), "grid": dataclasses.asdict(grid),
+            "energies [J]": ENERGIES, "Δα [deg]": DELTAS, "quick": quick,
+            "wall time [s]": round(seconds, 1)}
+    parts = ["<html><head><meta charset='utf-8'><title>slipgait reproduction</title>",
+             "<style>body{font-family:sans-serif;max-width:1100px;margin:auto}"
+             "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:3px 6px}"
+             "img{max-width:100%}</style></head><body>",
+             "<h1>slipgait: reproduction of Martinez Salazar, Carbajal &amp; Ivanenko</h1>",
+             "<h2>Run</h2><ul>"]
+    parts += [f"<li><b>{html.escape(k)}</b>: {html.escape(str(v))}</li>" for k, v in meta.items()]
+    parts.append("</ul><h2>Stages</h2>" + pd.DataFrame(pipeline.stages).to_html(index=False))
+    parts.append("<h2>Claims of the paper beside ours</h2>" + claim_table.to_html(index=False))
+    for path in pipeline.files:
+        if path.suffix == ".csv" and path.stem.startswith("table_") and path.stem != "table_claims":
+            frame = pd.read_csv(path)
+            parts.append(f"<h2>{html.escape(path.stem)}</h2>"
+                         + frame.head(60).to_html(index=False, float_format="%.4g"))
+    for path in pipeline.files:
+        if path.suffix == ".png":
+            data = base64.b64encode(path.read_bytes()).decode()
+            parts.append(f"<h2>{html.escape(path.stem)}</h2>"
+                         f"<img alt='{html.escape(path.stem)}' src='data:image/png;base64,{data}'>")
+    parts.append("</body></html>")
+    report = pipeline.out / "report.html"
+    report.write_text("\n".join(parts), encoding="utf-8")
+    return report
+

@@ -178,6 +178,24 @@ def crossed(before, after, direction):
 
 
 @njit(cache=True)
+def may_hide_crossings(before, after, rate_before, rate_after, direction):
+    """Whether a guard that does not change sign over a step may still cross zero and come
+    back inside it, in its firing direction.
+
+    Only an extremum pointing towards zero can: a maximum of a negative guard for upward
+    firing, a minimum of a positive guard for downward firing. Other extrema (the body's
+    apex for the ground guard, a leg's deepest compression for its lift-off guard) are
+    skipped, which saves the dense output on most steps that have an extremum.
+    """
+    if not rate_before * rate_after < 0.0:  # no extremum, or no rate (nan) for this guard
+        return False
+    maximum = rate_before > 0.0
+    if direction >= 0 and maximum and before < 0.0 and after < 0.0:
+        return True
+    return direction <= 0 and not maximum and before > 0.0 and after > 0.0
+
+
+@njit(cache=True)
 def guard_on_interpolant(kind, rate, s, F, theta, feet, model, touchdown_height, probe):
     """Guard value (or its rate, if ``rate``) at fraction ``theta`` of the step."""
     dense_state(s, F, theta, probe)
@@ -214,7 +232,7 @@ def guard_crossing(i, guards, g_before, g_after, rate_before, rate_after, s, F, 
     ends = np.array([0.0, 1.0, 1.0])
     values = np.array([g_before[i], g_after[i], g_after[i]])
     n_brackets = 1
-    if rate_before[i] * rate_after[i] < 0.0:
+    if may_hide_crossings(g_before[i], g_after[i], rate_before[i], rate_after[i], direction):
         extremum = illinois(kind, True, s, F, 0.0, rate_before[i], 1.0, rate_after[i], feet,
                             model, touchdown_height, probe)
         ends[1] = extremum
@@ -261,9 +279,11 @@ def first_event(guards, g_before, g_after, rate_before, rate_after, s, F, h, fee
 def may_cross(guards, g_before, g_after, rate_before, rate_after, rule):
     """Whether some guard changed sign in its firing direction, or has an extremum, in the step."""
     for i in range(guards.shape[0]):
-        if crossed(g_before[i], g_after[i], guard_direction(guards[i], rule)):
+        direction = guard_direction(guards[i], rule)
+        if crossed(g_before[i], g_after[i], direction):
             return True
-        if rate_before[i] * rate_after[i] < 0.0:
+        if may_hide_crossings(g_before[i], g_after[i], rate_before[i], rate_after[i],
+                              direction):
             return True
     return False
 

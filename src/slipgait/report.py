@@ -248,16 +248,11 @@ def _sensitivity(pipeline, params):
     return table
 
 
-def claims(pipeline: Pipeline) -> pd.DataFrame:
-    """The paper's statements beside our numbers, with a verdict and one line of why."""
-    from .claims import evaluate_claims
-
-    return evaluate_claims(pipeline.results)
-
-
 def write_report(pipeline: Pipeline, grid, params, quick: bool, seconds: float) -> Path:
     """Self-contained HTML: metadata, stage table, claims, tables, figures embedded."""
-    claim_table = claims(pipeline)
+    from .claims import evaluate_claims
+
+    claim_table = evaluate_claims(pipeline.results)
     pipeline.table("table_claims", claim_table)
     meta = {"slipgait version": __version__, "parameters": params.as_dict(),
             "solver": SolverOptions().as_dict(), "grid": dataclasses.asdict(grid),

@@ -6,7 +6,7 @@ from .kernels.codes import EventKind, Outcome, Phase
 from .maps import Grid, compute_maps
 from .params import SLIPParams, SolverOptions
 from .regions import compute_regions
-from .step import StepResult, simulate, step, step_batch
+from .step import StepResult, simulate, step, step_angles, step_batch
 from .trajectory import Trajectory
 
 __all__ = [
@@ -23,5 +23,6 @@ __all__ = [
     "compute_regions",
     "simulate",
     "step",
+    "step_angles",
     "step_batch",
 ]

@@ -8,6 +8,8 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
+from .gaits import transition_energy
+
 PAPER_PHASES = {"const. Froude number": (36.3, 35.3), "const. hip excursion": (55.3, 51.5),
                 "fitting experiment": (109.0, 110.9)}
 """Paper table SummPhaseDiff: simulated phase changes W→R, R→W [deg]."""
@@ -16,16 +18,6 @@ PAPER_PHASES = {"const. Froude number": (36.3, 35.3), "const. hip excursion": (5
 def _row(claim, paper, ours, agrees, why):
     return {"claim": claim, "paper": paper, "ours": ours,
             "verdict": "agrees" if agrees else "differs", "why": why}
-
-
-def _speed_crossing(gaits: dict) -> float:
-    """Lowest energy where the fastest symmetric robust running matches walking [J]."""
-    for E in sorted(gaits):
-        robust = gaits[E][gaits[E].robust == True]  # noqa: E712
-        walk, run = robust[robust.gait == "walk"].vx, robust[robust.gait == "run"].vx
-        if len(run) and (not len(walk) or run.max() >= walk.max()):
-            return float(E)
-    return float("nan")
 
 
 def _segments(table: pd.DataFrame, gait: str) -> int:
@@ -58,7 +50,7 @@ def _region_claims(regions):
 def _gait_claims(gaits):
     if not gaits:
         return []
-    crossing = _speed_crossing(gaits)
+    crossing = transition_energy(gaits)
     rows = [_row("speeds of symmetric robust walking and running meet (transition energy)",
                  "≈ 840 J", f"{crossing:g} J", abs(crossing - 840) <= 10,
                  "first energy where the fastest robust running is as fast as walking")]

@@ -8,6 +8,7 @@ from __future__ import annotations
 import functools
 from pathlib import Path
 
+import numpy as np
 import typer
 from rich.console import Console
 from rich.markup import escape
@@ -399,6 +400,201 @@ def strategies(
     if csv is not None:
         table.to_csv(csv, index=False)
         console.print(f"table written to {csv}")
+
+
+@app.command()
+@fail_cleanly
+def sweep(
+    param: str = typer.Option(..., "--param", "-p",
+                              help="Parameter to sweep: k [N/m], m [kg], r0 [m] or energy [J]."),
+    values: str = typer.Option(..., "--values", "-v",
+                               help="Its values: 'start:stop:step' (inclusive) or a "
+                                    "comma-separated list, e.g. 10000:40000:5000."),
+    energies: str = typer.Option("780:900:10", "--energies", "-E",
+                                 help="Energies [J] at each value (scaled by m*g*r0 relative "
+                                      "to the paper preset unless --no-scale-energies)."),
+    scale_energies: bool = typer.Option(True, "--scale-energies/--no-scale-energies",
+                                        help="Keep E/(m g r0) as for the paper preset."),
+    delta_alpha: float = typer.Option(1.0, "--delta-alpha", "-d",
+                                      help="Smallest admissible angle interval [deg]."),
+    grid: str = typer.Option("quick", "--grid", help="Grid of the maps: 'quick' (default for "
+                                                     "sweeps) or 'paper'."),
+    scheduler: str = typer.Option(None, "--scheduler",
+                                  help="Dask scheduler address (tcp://host:port): run the maps "
+                                       "and gait searches on its workers. Default: local."),
+    dask: bool = typer.Option(False, "--dask",
+                              help="Use Dask without a scheduler: a LocalCluster on this "
+                                   "machine."),
+    out: Path = typer.Option(None, "--out", "-o", help="Write the sweep to a .nc file."),
+    figure: Path = typer.Option(None, "--figure", "-f",
+                                help="Write the sweep figure (suffix picks the format)."),
+    threads: int = typer.Option(None, "--threads", min=1, help="Numba threads."),
+    cache_dir: Path = typer.Option(None, "--cache-dir", help="Cache folder for the maps."),
+    m: float = typer.Option(80.0, help=MASS_HELP),
+    k: float = typer.Option(20_000.0, help=STIFFNESS_HELP),
+    r0: float = typer.Option(1.0, help=REST_LENGTH_HELP),
+    g: float = typer.Option(9.81, help=GRAVITY_HELP),
+    touchdown_rule: str = typer.Option("loading", help=RULE_HELP),
+) -> None:
+    """Sweep stiffness, mass, leg length or energy: transition energy, robust areas, Froude
+    range at each value."""
+    from .sweeps import sweep as run
+
+    if out is not None and out.suffix != ".nc":
+        raise ValueError(f"`--out` must end in .nc, got {str(out)!r}.")
+    params = build_params(m, k, r0, g, touchdown_rule)
+    executor = "dask" if (dask or scheduler) else "local"
+    result = run(param, values, energies, delta_alpha, _grid(grid), params,
+                 scale_energies=scale_energies, executor=executor, scheduler=scheduler,
+                 cache_dir=cache_dir, threads=threads, progress=True)
+    console.print(sweep_table(result))
+    if out is not None:
+        result.to_netcdf(out)
+        console.print(f"sweep written to {out}")
+    if figure is not None:
+        from .figures.sweep import sweep_figure
+
+        sweep_figure(result).savefig(figure, dpi=150)
+        console.print(f"figure written to {figure}")
+
+
+def sweep_table(result) -> Table:
+    """Rich table of a sweep: per value, the transition energy and the robust-area ranges."""
+    name, unit = result["value"].attrs["long_name"], result["value"].attrs["units"]
+    table = Table(title=f"Sweep of {name}")
+    for column in (f"{name} [{unit}]", "energies [J]", "transition energy [J]",
+                   "robust walk [% of S]", "robust run [% of S]", "Froude robust walk",
+                   "Froude robust run"):
+        table.add_column(escape(column), justify="right")
+    for index, value in enumerate(result["value"].values):
+        row = result.isel(value=index)
+        energy = row["energy"].values
+        cells = [f"{value:g}", f"{energy.min():.0f}–{energy.max():.0f}",
+                 _number(float(row["transition_energy"]), ".0f")]
+        for gait in ("walk", "run"):
+            cells.append(_span(100 * row[f"fraction_robust_{gait}"].values, ".1f"))
+        for gait in ("walk", "run"):
+            cells.append(_span(np.concatenate([row[f"froude_min_{gait}"].values,
+                                               row[f"froude_max_{gait}"].values]), ".2f"))
+        table.add_row(*cells)
+    return table
+
+
+def _span(values, spec: str) -> str:
+    """'low–high' of the finite values, or a dash."""
+    values = np.asarray(values, dtype=float)
+    values = values[np.isfinite(values)]
+    if values.size == 0:
+        return "—"
+    return f"{format(values.min(), spec)}–{format(values.max(), spec)}"
+
+
+@app.command()
+@fail_cleanly
+def montecarlo(
+    energy: str = typer.Option("820", "--energy", "-E",
+                               help="Total energy [J], or several: 'start:stop:step' or a "
+                                    "comma-separated list."),
+    gait: str = typer.Option("walk", "--gait", help="Gait to keep: walk, run or grounded-run."),
+    delta_alpha: float = typer.Option(1.0, "--delta-alpha", "-d",
+                                      help="Width of the angle intervals [deg]."),
+    policy: str = typer.Option("interval", "--policy",
+                               help="'interval': alpha uniform in an admissible interval of "
+                                    "the region data; 'symmetric': uniform in alpha* +- "
+                                    "delta/2 of the nearest symmetric gait."),
+    walkers: int = typer.Option(1000, "--walkers", min=1, help="Number of walkers."),
+    steps: int = typer.Option(100, "--steps", min=1, help="Steps each walker is asked to take."),
+    seed: int = typer.Option(1, "--seed", min=0, help="Seed: the same seed, the same result."),
+    starts: str = typer.Option("stratified", "--starts",
+                               help="'stratified' (a third of the walkers inside rho, in V "
+                                    "minus rho, outside V) or 'uniform' over S."),
+    grid: str = typer.Option("paper", "--grid", help="Grid of maps and regions: 'paper' or "
+                                                     "'quick'."),
+    rule: str = typer.Option("cell", "--rule", help="Region membership: 'cell' or 'nearest'."),
+    out: Path = typer.Option(None, "--out", "-o", help="Write the walkers and survival curves "
+                                                       "to a .nc file (one per energy)."),
+    figure: Path = typer.Option(None, "--figure", "-f",
+                                help="Write survival vs steps (one panel per energy)."),
+    map_figure: Path = typer.Option(None, "--map-figure",
+                                    help="Write the map of survival over S (first energy)."),
+    threads: int = typer.Option(None, "--threads", min=1, help="Numba threads."),
+    cache_dir: Path = typer.Option(None, "--cache-dir", help="Cache folder for the maps."),
+    m: float = typer.Option(80.0, help=MASS_HELP),
+    k: float = typer.Option(20_000.0, help=STIFFNESS_HELP),
+    r0: float = typer.Option(1.0, help=REST_LENGTH_HELP),
+    g: float = typer.Option(9.81, help=GRAVITY_HELP),
+    touchdown_rule: str = typer.Option("loading", help=RULE_HELP),
+) -> None:
+    """Check robustness by simulation: walkers pick noisy angles; who keeps the gait?"""
+    from .maps import parse_energies
+    from .montecarlo import monte_carlo
+
+    if out is not None and out.suffix != ".nc":
+        raise ValueError(f"`--out` must end in .nc, got {str(out)!r}.")
+    params = build_params(m, k, r0, g, touchdown_rule)
+    results = [monte_carlo(float(E), gait, delta_alpha, policy, walkers, steps, seed,
+                           _grid(grid), params, starts=starts, rule=rule, cache_dir=cache_dir,
+                           threads=threads, progress=True)
+               for E in parse_energies(energy)]
+    console.print(survival_table(results))
+    if out is not None:
+        for result in results:
+            path = out if len(results) == 1 else out.with_stem(
+                f"{out.stem}-{result.attrs['energy']:g}J")
+            result.to_netcdf(path)
+            console.print(f"walkers written to {path}")
+    if figure is not None:
+        from .figures.survival import survival_figure
+
+        survival_figure(results).savefig(figure, dpi=150)
+        console.print(f"figure written to {figure}")
+    if map_figure is not None:
+        _save_survival_map(results[0], map_figure, _grid(grid), params, cache_dir, rule)
+
+
+def _save_survival_map(result, path: Path, grid, params, cache_dir, rule: str) -> None:
+    """Write the survival map of one Monte Carlo result over its regions."""
+    from .figures.survival import survival_map_figure
+    from .maps import compute_maps
+    from .regions import compute_regions
+
+    maps_ds = compute_maps([result.attrs["energy"]], grid, params, cache_dir=cache_dir)
+    regions_one = compute_regions(maps_ds, [result.attrs["delta_alpha"]], rule).isel(
+        energy=0, delta_alpha=0)
+    survival_map_figure(result, regions_one).savefig(path, dpi=150)
+    console.print(f"figure written to {path}")
+
+
+def _common_ends(ends) -> str:
+    """The two most frequent ways walks ended early, with their counts."""
+    from .kernels.codes import Outcome
+    from .montecarlo import NO_ANGLE
+
+    codes, counts = np.unique(ends[ends != 0], return_counts=True)
+    order = np.argsort(-counts, kind="stable")[:2]
+    names = ["no angle" if c == NO_ANGLE else Outcome(int(c)).label for c in codes[order]]
+    return ", ".join(f"{name} {n}" for name, n in zip(names, counts[order])) or "—"
+
+
+def survival_table(results) -> Table:
+    """Rich table of Monte Carlo survival per energy and start class."""
+    first = results[0].attrs
+    table = Table(title=f"Walkers keeping {first['gait'].replace('_', ' ')} for "
+                        f"{first['n_steps']} steps (Δα = {first['delta_alpha']:g}°, "
+                        f"{first['policy']} policy, seed {first['seed']})")
+    for column in ("E [J]", "start", "walkers", "survived [%]", "mean steps", "ends (most)"):
+        table.add_column(escape(column), justify="right")
+    for result in results:
+        for index, name in enumerate(result["start_class"].values):
+            members = result["walker_class"].values == index
+            if not members.any():
+                table.add_row(f"{result.attrs['energy']:g}", str(name), "0", "—", "—", "—")
+                continue
+            ends = result["end_code"].values[members]
+            table.add_row(f"{result.attrs['energy']:g}", str(name), str(int(members.sum())),
+                          f"{100 * float(result['survival_rate'][index]):.1f}",
+                          f"{result['steps'].values[members].mean():.1f}", _common_ends(ends))
+    return table
 
 
 def save_trajectory_figure(traj, path: Path) -> None:

@@ -181,6 +181,23 @@ def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = Non
     return pd.DataFrame(rows, columns=COLUMNS)
 
 
+def transition_energy(gaits_by_energy: dict) -> float:
+    """Lowest energy [J] where the speeds of symmetric robust walking and running meet.
+
+    The paper's transition energy (§3.1): the first energy, in increasing order, at which the
+    fastest symmetric robust running is at least as fast as the fastest symmetric robust walking
+    (or robust walking is gone while robust running exists). ``gaits_by_energy`` maps energy
+    [J] → ``symmetric_gaits`` table with the ``robust`` flag; nan if the speeds never meet.
+    """
+    for E in sorted(gaits_by_energy):
+        table = gaits_by_energy[E]
+        robust = table[table.robust == True]  # noqa: E712  (None where not computed)
+        walk, run = robust[robust.gait == "walk"].vx, robust[robust.gait == "run"].vx
+        if len(run) and (not len(walk) or run.max() >= walk.max()):
+            return float(E)
+    return float("nan")
+
+
 def robust_froude_range(regions: xr.Dataset, params: SLIPParams | None = None) -> xr.Dataset:
     """Smallest and largest Froude number (paper definition) over each robust region.
 

@@ -1,11 +1,12 @@
 """Return maps of P_alpha over grids of (energy, r, v_y, alpha): computed, cached on disk, reused.
 
 Owns the ``Grid`` description, the map ``xarray.Dataset`` and its zarr cache (one store per
-energy, written atomically and checksummed). Calls ``step.step_batch``; knows no set theory.
+energy, written atomically and checksummed). Calls ``step.step_angles``; knows no set theory.
 """
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
 import os
@@ -23,7 +24,7 @@ from ._version import __version__
 from .kernels.codes import Outcome
 from .params import SLIPParams, SolverOptions, check_number
 from .section import check_energy, r_range, vy_limit
-from .step import step_batch
+from .step import step_angles
 
 CACHE_ENV = "SLIPGAIT_CACHE_DIR"
 """Environment variable that overrides the cache folder."""
@@ -31,6 +32,9 @@ ROWS_PER_BLOCK = 8
 """Grid rows in r computed per call of the kernels: the unit of progress (and of the progress
 bar), a few seconds of work on the paper grid."""
 MAP_VARIABLES = ("outcome", "r_next", "vy_next")
+EXECUTORS = ("local", "dask")
+SCHEDULER_TIMEOUT_S = 10
+"""Seconds to wait for a Dask scheduler given by address before giving up."""
 CACHE_FORMAT = 2
 """Layout of a stored energy map (part of the cache key): bump it when the layout changes."""
 
@@ -124,22 +128,95 @@ def _map_attrs(grid: Grid, params: SLIPParams, options: SolverOptions) -> dict:
     return attrs
 
 
-def _compute_energy(E: float, grid: Grid, params: SLIPParams, options: SolverOptions,
-                    threads: int | None, advance) -> xr.Dataset:
-    """The map at one energy, block by block of r rows; ``advance(n)`` reports rows done."""
+def _block_rows(grid: Grid) -> list[tuple[int, int]]:
+    """The (start, stop) row ranges in r of the blocks an energy is computed in."""
+    return [(start, min(start + ROWS_PER_BLOCK, grid.n_r))
+            for start in range(0, grid.n_r, ROWS_PER_BLOCK)]
+
+
+def compute_block(E: float, rows: tuple[int, int], grid: Grid, params: SLIPParams,
+                  options: SolverOptions, threads: int | None):
+    """The map of the r rows ``rows = (start, stop)`` at energy E: the unit of work of every
+    executor. Returns ``(outcome, r_next, vy_next)``, each (stop − start, n_vy, n_alpha)."""
     r_axis, vy_axis = grid.axes(E, params)
-    alpha = grid.alpha
-    shape = (1, grid.n_r, grid.n_vy, alpha.size)
+    start, stop = rows
+    return step_angles(E, r_axis[start:stop, None], vy_axis[None, :], grid.alpha, params,
+                       options, threads)
+
+
+def _energy_from_blocks(E: float, grid: Grid, params: SLIPParams, blocks) -> xr.Dataset:
+    """Assemble one energy's map from its blocks, in the order of ``_block_rows``."""
+    r_axis, vy_axis = grid.axes(E, params)
+    shape = (1, grid.n_r, grid.n_vy, grid.alpha.size)
     outcome = np.empty(shape, dtype=np.int8)
     r_next, vy_next = np.empty(shape), np.empty(shape)
-    for start in range(0, grid.n_r, ROWS_PER_BLOCK):
-        rows = slice(start, min(start + ROWS_PER_BLOCK, grid.n_r))
-        block = step_batch(E, r_axis[rows, None, None], vy_axis[None, :, None],
-                           alpha[None, None, :], params, options, threads)
-        outcome[0, rows], r_next[0, rows], vy_next[0, rows] = block
-        advance(rows.stop - rows.start)
-    return _maps_dataset(np.array([E]), r_axis[None], vy_axis[None], alpha, outcome, r_next,
-                         vy_next)
+    for (start, stop), block in zip(_block_rows(grid), blocks):
+        outcome[0, start:stop], r_next[0, start:stop], vy_next[0, start:stop] = block
+    return _maps_dataset(np.array([E]), r_axis[None], vy_axis[None], grid.alpha, outcome,
+                         r_next, vy_next)
+
+
+def _compute_local(energies, grid, params, options, threads, advance):
+    """Yield ``(E, map)`` for each energy, computed here block by block on numba threads."""
+    for E in energies:
+        blocks = []
+        for rows in _block_rows(grid):
+            blocks.append(compute_block(E, rows, grid, params, options, threads))
+            advance(rows[1] - rows[0])
+        yield E, _energy_from_blocks(E, grid, params, blocks)
+
+
+@contextlib.contextmanager
+def dask_client(scheduler: str | None):
+    """A Dask client: to ``scheduler`` ("tcp://host:port") if given, else the current client,
+    else a LocalCluster of one single-threaded worker process per core, closed afterwards."""
+    from distributed import Client, LocalCluster
+
+    if scheduler is None:
+        try:
+            current = Client.current()
+        except ValueError:  # no client in this process
+            current = None
+        if current is not None:
+            yield current
+            return
+        with LocalCluster(n_workers=os.cpu_count() or 1, threads_per_worker=1, processes=True,
+                          dashboard_address=None) as cluster, Client(cluster) as client:
+            yield client
+        return
+    try:
+        client = Client(scheduler, timeout=SCHEDULER_TIMEOUT_S)
+    except (OSError, TimeoutError) as err:
+        raise ValueError(f"Cannot reach the Dask scheduler at {scheduler!r}: {err}") from err
+    with client:
+        yield client
+
+
+def _compute_dask(energies, grid, params, options, threads, advance, scheduler):
+    """Yield ``(E, map)`` as the blocks of each energy come back from Dask workers.
+
+    Every block of every energy is submitted at once (the workers stay busy across energies);
+    an energy is yielded, to be stored by the caller, as soon as all its blocks are back. A
+    worker that dies loses its blocks, which Dask computes again elsewhere.
+    """
+    from distributed import as_completed
+
+    rows = _block_rows(grid)
+    with dask_client(scheduler) as client:
+        futures = {client.submit(compute_block, E, block, grid, params, options, threads or 1,
+                                 key=f"slipgait-map-{map_key(E, grid, params, options)}-{index}"):
+                   (E, index) for E in energies for index, block in enumerate(rows)}
+        done = {E: [None] * len(rows) for E in energies}
+        try:
+            for future in as_completed(futures):
+                E, index = futures[future]
+                done[E][index] = future.result()
+                future.release()
+                advance(rows[index][1] - rows[index][0])
+                if all(block is not None for block in done[E]):
+                    yield E, _energy_from_blocks(E, grid, params, done.pop(E))
+        finally:
+            client.cancel(list(futures))
 
 
 def _maps_dataset(energies, r_axes, vy_axes, alpha, outcome, r_next, vy_next) -> xr.Dataset:
@@ -183,7 +260,11 @@ def _store(ds: xr.Dataset, path: Path) -> None:
     tmp = Path(tempfile.mkdtemp(prefix=path.name + ".", dir=path.parent))
     try:
         ds.to_zarr(tmp / "store.zarr", mode="w", zarr_format=2)
-        os.replace(tmp / "store.zarr", path)
+        try:
+            os.replace(tmp / "store.zarr", path)
+        except OSError:  # another writer renamed its identical entry into place first
+            if not path.exists():
+                raise
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
 
@@ -213,7 +294,8 @@ def parse_energies(energies) -> np.ndarray:
 def compute_maps(energies, grid: Grid | None = None, params: SLIPParams | None = None,
                  options: SolverOptions | None = None, cache_dir: str | Path | None = None,
                  threads: int | None = None, progress: bool = False,
-                 use_cache: bool = True) -> xr.Dataset:
+                 use_cache: bool = True, executor: str = "local",
+                 scheduler: str | None = None) -> xr.Dataset:
     """Return maps of P_alpha over a grid of states and angles at each energy.
 
     Parameters
@@ -227,11 +309,18 @@ def compute_maps(energies, grid: Grid | None = None, params: SLIPParams | None =
     cache_dir : path, optional
         Cache folder; default ``$SLIPGAIT_CACHE_DIR`` or the user's cache folder.
     threads : int, optional
-        Numba threads (default: all cores).
+        Numba threads per block (default: all cores; 1 per Dask task).
     progress : bool
         Show a progress bar with ETA.
     use_cache : bool
         Read and write the cache (default True).
+    executor : {"local", "dask"}
+        Where the blocks of (energy, r rows) run: here on numba threads, or on Dask workers.
+        Both give the same Dataset bit for bit.
+    scheduler : str, optional
+        With ``executor="dask"``: address of a running scheduler ("tcp://host:port"); by
+        default the current ``distributed.Client`` or, if none, a LocalCluster of one worker
+        process per core for this call.
 
     Returns
     -------
@@ -246,10 +335,17 @@ def compute_maps(energies, grid: Grid | None = None, params: SLIPParams | None =
     Each energy is stored as its own zarr store, named by a hash of all inputs and the package
     version, written atomically with a checksum. Identical inputs load instead of recomputing,
     changed inputs never reuse stale data, an interrupted run keeps the energies it finished,
-    and a damaged entry is recomputed with a warning.
+    and a damaged entry is recomputed with a warning. With Dask the blocks come back to this
+    process, which alone writes the cache (workers need no shared disk); concurrent writers of
+    one entry (several processes or sweeps) cannot tear it: each writes a private temporary
+    store and renames it into place, the first one winning.
     """
     from .progress import map_progress
 
+    if executor not in EXECUTORS:
+        raise ValueError(f"`executor` must be one of {', '.join(EXECUTORS)}, got {executor!r}.")
+    if scheduler is not None and executor != "dask":
+        raise ValueError("`scheduler` needs executor='dask'.")
     grid = grid or Grid.paper()
     params = params or SLIPParams()
     options = options or SolverOptions()
@@ -257,25 +353,37 @@ def compute_maps(energies, grid: Grid | None = None, params: SLIPParams | None =
     folder = Path(cache_dir) if cache_dir is not None else default_cache_dir()
     # Filled energy by energy, so memory holds the output and one energy's map, no more.
     shape = (values.size, grid.n_r, grid.n_vy, grid.alpha.size)
-    outcome = np.empty(shape, dtype=np.int8)
-    r_next, vy_next = np.empty(shape), np.empty(shape)
-    r_axes, vy_axes = np.empty((values.size, grid.n_r)), np.empty((values.size, grid.n_vy))
+    arrays = {"outcome": np.empty(shape, dtype=np.int8), "r_next": np.empty(shape),
+              "vy_next": np.empty(shape), "r": np.empty((values.size, grid.n_r)),
+              "vy": np.empty((values.size, grid.n_vy))}
+    paths = {float(E): folder / f"map-{map_key(E, grid, params, options)}.zarr" for E in values}
+    position = {float(E): index for index, E in enumerate(values)}
     with map_progress(len(values) * grid.n_r, enabled=progress) as advance:
-        for index, E in enumerate(values):
-            path = folder / f"map-{map_key(E, grid, params, options)}.zarr"
+        missing = []
+        for E, path in paths.items():
             ds = _load_cached(path) if use_cache else None
             if ds is None:
-                ds = _compute_energy(float(E), grid, params, options, threads, advance)
-                if use_cache:
-                    _store(ds, path)
-            else:
-                advance(grid.n_r)
-            for target, name in ((outcome, "outcome"), (r_next, "r_next"),
-                                 (vy_next, "vy_next"), (r_axes, "r"), (vy_axes, "vy")):
-                target[index] = ds[name].values[0]
-            del ds
-    result = _maps_dataset(values, r_axes, vy_axes, grid.alpha, outcome, r_next, vy_next)
+                missing.append(E)
+                continue
+            _fill(arrays, position[E], ds)
+            advance(grid.n_r)
+        if executor == "dask":
+            computed = _compute_dask(missing, grid, params, options, threads, advance, scheduler)
+        else:
+            computed = _compute_local(missing, grid, params, options, threads, advance)
+        for E, ds in computed:
+            if use_cache:
+                _store(ds, paths[E])
+            _fill(arrays, position[E], ds)
+    result = _maps_dataset(values, arrays["r"], arrays["vy"], grid.alpha, arrays["outcome"],
+                           arrays["r_next"], arrays["vy_next"])
     return result.assign_attrs(_map_attrs(grid, params, options))
+
+
+def _fill(arrays: dict, index: int, ds: xr.Dataset) -> None:
+    """Copy one energy's map into row ``index`` of the output arrays."""
+    for name, target in arrays.items():
+        target[index] = ds[name].values[0]
 
 
 def stack_energies(datasets: list[xr.Dataset]) -> xr.Dataset:

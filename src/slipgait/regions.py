@@ -50,11 +50,16 @@ def image_cells(r_next, vy_next, r_axis, vy_axis, rule: str):
 
 
 def contains(mask, r, vy, r_axis, vy_axis, rule: str = "cell") -> np.ndarray:
-    """Whether states (r, vy) [m, m/s] lie in the grid set ``mask`` (n_r, n_vy) by ``rule``."""
+    """Whether states (r, vy) [m, m/s] lie in the grid set ``mask`` (n_r, n_vy) by ``rule``:
+    for ``cell``, all four corners of the grid cell holding the state are in the set; for
+    ``nearest``, its nearest grid point is (as ``kernels.sets.image_in_set``)."""
     i, j = image_cells(np.atleast_1d(r), np.atleast_1d(vy), r_axis, vy_axis, rule)
-    code = MEMBERSHIP_RULES[rule]
-    return np.array([sets.image_in_set(a, b, code, mask) for a, b in zip(i.ravel(), j.ravel())],
-                    dtype=bool).reshape(i.shape)
+    mask = np.asarray(mask, dtype=bool)
+    inside = (i >= 0) & (j >= 0)
+    a, b = np.where(inside, i, 0), np.where(inside, j, 0)
+    if rule == "nearest":
+        return inside & mask[a, b]
+    return inside & mask[a, b] & mask[a + 1, b] & mask[a, b + 1] & mask[a + 1, b + 1]
 
 
 def _check_maps(maps: xr.Dataset) -> float:

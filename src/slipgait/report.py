@@ -131,7 +131,7 @@ def _region_figures(pipeline, regions, params):
 
 
 def _gaits(pipeline, regions, grid, params):
-    from .gaits import symmetric_gaits
+    from .gaits import symmetric_gaits, transition_energy
 
     tables = {}
     for E in regions.energy.values:
@@ -221,8 +221,7 @@ def _phase_figures(pipeline, transitions):
 
 def _sensitivity(pipeline, params):
     """Robust areas and the walk/run speed crossing under each touchdown rule (quick grid)."""
-    from .claims import _speed_crossing
-    from .gaits import symmetric_gaits
+    from .gaits import symmetric_gaits, transition_energy
     from .maps import Grid, compute_maps
     from .params import TOUCHDOWN_RULES
     from .regions import compute_regions
@@ -232,7 +231,7 @@ def _sensitivity(pipeline, params):
     for rule in TOUCHDOWN_RULES:
         variant = dataclasses.replace(params, touchdown_rule=rule)
         regions = compute_regions(compute_maps(ENERGIES, grid, variant), TRANSITION_DELTA)
-        crossing = _speed_crossing({float(E): symmetric_gaits(float(E), "all", variant,
+        crossing = transition_energy({float(E): symmetric_gaits(float(E), "all", variant,
                                                               n_r=grid.n_r, grid=grid,
                                                               regions=regions)
                                     for E in regions.energy.values})

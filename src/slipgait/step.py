@@ -15,7 +15,7 @@ import numpy as np
 
 from .kernels.codes import Outcome
 from .kernels.recording import EVENT_COLUMNS, SAMPLE_COLUMNS
-from .kernels.stepmap import step_map, step_map_batch
+from .kernels.stepmap import step_map, step_map_angles_batch, step_map_batch
 from .params import SLIPParams, SolverOptions
 from .section import check_energy, is_feasible, vx_from_energy
 from .trajectory import Trajectory, assemble_trajectory
@@ -24,6 +24,9 @@ SAMPLE_ROWS_PER_STEP = 4096
 """Initial room for samples of one recorded step; grown on demand."""
 EVENT_ROWS_PER_STEP = 8
 """Room for the events of one step (at most five occur)."""
+SHARED_PHASE_STEPS = 1024
+"""Integration steps of a first stance phase kept for sharing among angles (``step_angles``);
+a longer phase (slow states near v_x = 0) is recomputed for each angle instead."""
 
 
 @dataclass(frozen=True)
@@ -228,6 +231,56 @@ def step_batch(E, r, vy, alpha, params: SLIPParams | None = None,
         step_map_batch(flat[1], flat[2], vx, flat[3], model, rule, tol, outcome, *results)
     outputs = [outcome.reshape(shape)] + [a.reshape(shape) for a in results]
     return tuple(outputs) if full_output else tuple(outputs[:3])
+
+
+def step_angles(E: float, r, vy, alpha, params: SLIPParams | None = None,
+                options: SolverOptions | None = None, threads: int | None = None,
+                capacity: int = SHARED_PHASE_STEPS):
+    """Apply P_alpha to many states, each for every angle of an axis: the return-map kernel.
+
+    Gives exactly ``step_batch(E, r[..., None], vy[..., None], alpha)`` (bit for bit), about
+    twice as fast with many angles: the first single stance phase of a step does not depend on
+    α until the swing leg touches down, so it is integrated once per state and replayed for each
+    angle (``kernels.stepmap.step_map_angles``).
+
+    Parameters
+    ----------
+    E : float
+        Total energy [J].
+    r, vy : array_like
+        States on S [m, m/s], broadcast against each other.
+    alpha : array_like, 1-D
+        Angles of attack [deg], each in (0, 90].
+    params, options, threads : optional
+        As for ``step_batch``.
+    capacity : int
+        Steps of a shared first phase kept in memory; longer phases fall back to one
+        integration per angle (same results).
+
+    Returns
+    -------
+    outcome, r_next, vy_next : ndarray, shape ``broadcast(r, vy).shape + (alpha.size,)``
+        As for ``step_batch``.
+    """
+    params = params or SLIPParams()
+    E = float(check_energy(E, params))
+    r, vy = np.broadcast_arrays(_check_finite("r", r, "m"), _check_finite("vy", vy, "m/s"))
+    alpha_rad = np.ascontiguousarray(np.atleast_1d(alpha_to_radians(alpha)), dtype=float)
+    if alpha_rad.ndim != 1 or alpha_rad.size == 0:
+        raise ValueError("`alpha` must be a non-empty 1-D axis of angles [deg].")
+    if isinstance(capacity, bool) or not isinstance(capacity, int) or capacity < 0:
+        raise ValueError(f"`capacity` must be a non-negative integer, got {capacity!r}.")
+    shape = r.shape + alpha_rad.shape
+    r_flat, vy_flat = (np.ascontiguousarray(a, dtype=float).ravel() for a in (r, vy))
+    vx = vx_from_energy(E, r_flat, vy_flat, params)
+    model, rule, tol = _kernel_arguments(params, options)
+    n = (r_flat.size, alpha_rad.size)
+    outcome = np.empty(n, dtype=np.int8)
+    results = [np.empty(n) for _ in range(4)]
+    with numba_threads(threads):
+        step_map_angles_batch(r_flat, vy_flat, vx, alpha_rad, model, rule, tol, capacity,
+                              outcome, *results)
+    return outcome.reshape(shape), results[0].reshape(shape), results[1].reshape(shape)
 
 
 def simulate(E: float, r: float, vy: float, alphas, params: SLIPParams | None = None,

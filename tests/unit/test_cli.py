@@ -137,3 +137,36 @@ def test_strategies_command(tmp_path):
     assert list(table.strategy) == ["const. Froude number", "const. hip excursion",
                                     "fitting experiment"]
     assert "experiment (paper, quoted)" in result.output
+
+
+def test_montecarlo_command(tmp_path):
+    out, png, survival_map = tmp_path / "mc.nc", tmp_path / "s.png", tmp_path / "m.png"
+    args = ["montecarlo", "--energy", "820", "--grid", "quick", "--walkers", "30", "--steps",
+            "5", "--seed", "3", "--cache-dir", str(tmp_path / "cache")]
+    result = runner.invoke(app, args + ["--out", str(out), "--figure", str(png),
+                                        "--map-figure", str(survival_map)])
+    assert result.exit_code == 0, result.output
+    assert "robust" in result.output and "survived" in result.output
+    assert xr.open_dataset(out).sizes["walker"] == 30
+    assert png.stat().st_size > 10_000 and survival_map.stat().st_size > 10_000
+    again = runner.invoke(app, args)
+    assert _table(again.output) == _table(result.output)  # the same seed, the same table
+    bad = runner.invoke(app, args + ["--policy", "best"])
+    assert bad.exit_code == 2 and "`policy` must be one of" in bad.output
+
+
+def _table(output: str) -> str:
+    """The rich table printed in a command's output (without progress bars)."""
+    return output[output.index("┏"):output.index("┘") + 1]
+
+
+def test_sweep_command(tmp_path):
+    out, png = tmp_path / "sweep.nc", tmp_path / "sweep.png"
+    result = runner.invoke(app, ["sweep", "--param", "k", "--values", "15000:25000:10000",
+                                 "--energies", "800,840", "--cache-dir", str(tmp_path / "c"),
+                                 "--out", str(out), "--figure", str(png)])
+    assert result.exit_code == 0, result.output
+    assert "Sweep of leg stiffness k" in result.output and "25000" in result.output
+    assert xr.open_dataset(out).sizes["value"] == 2 and png.stat().st_size > 10_000
+    bad = runner.invoke(app, ["sweep", "--param", "g", "--values", "9,10"])
+    assert bad.exit_code == 2 and "`parameter` must be one of" in bad.output

@@ -90,3 +90,25 @@ def test_transition_figures(tmp_path):
     regions = compute_regions(maps, 1.0)
     _check(region_plane_figure(regions, [840.0], 1.0, paths={840.0: [walk.steps]}),
            tmp_path, 1)
+
+
+def test_survival_figures(regions, tmp_path):
+    from slipgait.figures.survival import survival_figure, survival_map_figure
+    from slipgait.montecarlo import monte_carlo
+
+    cache = tmp_path / "cache"
+    result = monte_carlo(840.0, "walk", 1.0, n_walkers=30, n_steps=5, seed=1, grid=GRID,
+                         cache_dir=cache)
+    _check(survival_figure([result, result]), tmp_path, 2)
+    one = regions.sel(energy=840.0, delta_alpha=1.0)
+    _check(survival_map_figure(result, one), tmp_path, 1)
+
+
+def test_sweep_figures(tmp_path):
+    from slipgait.figures.sweep import sweep_figure
+    from slipgait.sweeps import sweep
+
+    cache = tmp_path / "cache"
+    for parameter, values in (("k", [18000.0, 22000.0]), ("energy", [800.0, 840.0])):
+        result = sweep(parameter, values, "800,840", grid=GRID, cache_dir=cache)
+        _check(sweep_figure(result), tmp_path, 3)

@@ -18,13 +18,14 @@ TINY = Grid(n_r=9, n_vy=9, alpha_min=60.0, alpha_max=90.0, alpha_step=2.0)
 def counted(monkeypatch):
     """Count the energies actually computed (not loaded from the cache)."""
     calls = []
-    original = maps_module._compute_energy
+    original = maps_module.compute_block
 
-    def spy(E, *args, **kwargs):
-        calls.append(E)
-        return original(E, *args, **kwargs)
+    def spy(E, rows, *args, **kwargs):
+        if rows[0] == 0:
+            calls.append(E)
+        return original(E, rows, *args, **kwargs)
 
-    monkeypatch.setattr(maps_module, "_compute_energy", spy)
+    monkeypatch.setattr(maps_module, "compute_block", spy)
     return calls
 
 
@@ -83,22 +84,22 @@ def test_environment_variable_sets_the_cache(tmp_path, monkeypatch):
 
 
 def test_interrupted_run_resumes_from_finished_energies(tmp_path, monkeypatch):
-    original = maps_module._compute_energy
+    original = maps_module.compute_block
     computed = []
 
-    def interrupt_on_second(E, *args, **kwargs):
-        if E == 810.0:
+    def interrupt_within_second(E, rows, *args, **kwargs):
+        if E == 810.0 and rows[0] > 0:  # half-way through the second energy
             raise KeyboardInterrupt
-        return original(E, *args, **kwargs)
+        return original(E, rows, *args, **kwargs)
 
-    monkeypatch.setattr(maps_module, "_compute_energy", interrupt_on_second)
+    monkeypatch.setattr(maps_module, "compute_block", interrupt_within_second)
     with pytest.raises(KeyboardInterrupt):
         compute_maps([800.0, 810.0], TINY, cache_dir=tmp_path)
     assert len(list(Path(tmp_path).glob("map-*.zarr"))) == 1
-    monkeypatch.setattr(maps_module, "_compute_energy",
-                        lambda E, *a, **k: computed.append(E) or original(E, *a, **k))
+    monkeypatch.setattr(maps_module, "compute_block",
+                        lambda E, rows, *a, **k: computed.append(E) or original(E, rows, *a, **k))
     ds = compute_maps([800.0, 810.0], TINY, cache_dir=tmp_path)
-    assert computed == [810.0]
+    assert set(computed) == {810.0}
     assert list(ds.energy.values) == [800.0, 810.0]
 
 

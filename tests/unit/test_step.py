@@ -9,6 +9,7 @@ from slipgait import Outcome, SLIPParams, SolverOptions
 from slipgait.kernels.integrator import WORKSPACE_ROWS
 from slipgait.kernels.stepmap import double_stance
 from slipgait.section import apex, vy_limit
+from slipgait.step import SHARED_PHASE_STEPS
 
 from ..conftest import random_states
 
@@ -137,3 +138,33 @@ def test_bad_batch_input_raises():
         sg.step_batch(820.0, [0.97, 0.98], 0.0, [69.0, -1.0])
     with pytest.raises(ValueError, match=r"`threads` must be an integer"):
         sg.step_batch(820.0, 0.97, 0.0, 69.0, threads=0)
+
+
+@pytest.mark.parametrize("rule", ["loading", "first-crossing", "falling"])
+@pytest.mark.parametrize("E", [780.0, 860.0])
+def test_step_angles_equals_step_batch_bit_for_bit(rule, E):
+    """Sharing the first stance phase among angles changes nothing, under every touchdown rule,
+    also when the shared phase overflows its capacity and each angle is recomputed."""
+    params = SLIPParams(touchdown_rule=rule)
+    grid = sg.Grid(n_r=7, n_vy=7, alpha_step=1.5)
+    r_axis, vy_axis = grid.axes(E, params)
+    expected = sg.step_batch(E, r_axis[:, None, None], vy_axis[None, :, None],
+                             grid.alpha[None, None, :], params)
+    assert len(np.unique(expected[0])) >= 6  # many outcomes, incl. infeasible corners
+    for capacity in (SHARED_PHASE_STEPS, 3, 0):
+        shared = sg.step_angles(E, r_axis[:, None], vy_axis[None, :], grid.alpha, params,
+                                capacity=capacity)
+        for got, want in zip(shared, expected):
+            assert got.shape == want.shape
+            assert np.array_equal(got, want, equal_nan=True)
+
+
+def test_step_angles_rejects_bad_input():
+    with pytest.raises(ValueError, match="alpha"):
+        sg.step_angles(820.0, 0.97, 0.0, [[60.0, 70.0]])
+    with pytest.raises(ValueError, match="alpha"):
+        sg.step_angles(820.0, 0.97, 0.0, [95.0])
+    with pytest.raises(ValueError, match="capacity"):
+        sg.step_angles(820.0, 0.97, 0.0, [60.0], capacity=-1)
+    with pytest.raises(ValueError, match="r"):
+        sg.step_angles(820.0, np.nan, 0.0, [60.0])

@@ -48,6 +48,8 @@ vectors and four guard vectors, allocated once per step by the caller."""
 
 NO_EVENT = -1
 """Returned by ``integrate_phase`` when the time bound passed before any guard fired."""
+PATH_COLUMNS = 2 + 3 * STATE_SIZE
+"""Columns of one accepted step stored by ``integrate_phase_path``: t, h, s, rhs(s), s_new."""
 
 
 @njit(cache=True)
@@ -318,21 +320,33 @@ def integrate_phase(s, t, h, t_end, guards, feet, n_legs, model, touchdown_heigh
     Returns ``(index, second, t, h)``: the guard index that fired (NO_EVENT past ``t_end``),
     a simultaneous second one (or NO_EVENT), the event time [s] and the next step size [s].
     """
+    index, second, t, h, _ = integrate_phase_path(s, t, h, t_end, guards, feet, n_legs, model,
+                                                  touchdown_height, alpha, rule, tol, recorder,
+                                                  work, None)
+    return index, second, t, h
+
+
+@njit(cache=True)
+def integrate_phase_path(s, t, h, t_end, guards, feet, n_legs, model, touchdown_height, alpha,
+                         rule, tol, recorder, work, path):
+    """``integrate_phase`` that also stores its accepted steps in the rows of ``path``.
+
+    Row ``n`` of ``path`` (shape (capacity, PATH_COLUMNS)) receives accepted step ``n`` as
+    ``store_step`` lays it out, while rows last; ``path=None`` keeps nothing and compiles
+    without the storing (numba prunes the branch), as fast as before it existed. Returns ``(index, second, t, h, n_steps)``,
+    where ``n_steps`` counts every accepted step (the last one holds the event); when it
+    exceeds the capacity, ``path`` is incomplete.
+    """
     rtol, atol, max_step = tol[0], tol[1], tol[2]
     record, samples, counts, phase, start_foot, new_foot = recorder
-    K = work[:N_STAGES_EXTENDED]
-    F = work[N_STAGES_EXTENDED:N_STAGES_EXTENDED + INTERPOLATOR_POWER]
-    row = N_STAGES_EXTENDED + INTERPOLATOR_POWER
-    f, s_new, stage, probe = work[row], work[row + 1], work[row + 2], work[row + 3]
-    n_guards = guards.shape[0]
-    g_before, g_after = work[row + 4, :n_guards], work[row + 5, :n_guards]
-    rate_before, rate_after = work[row + 6, :n_guards], work[row + 7, :n_guards]
-    for i in range(n_guards):
-        g_before[i], rate_before[i] = guard(guards[i], s, feet, model, touchdown_height)
+    K, F, f, s_new, stage, probe, g_before, g_after, rate_before, rate_after = _workspace(
+        work, guards.shape[0])
+    _guards_at(guards, s, feet, model, touchdown_height, g_before, rate_before)
     rhs(s, feet, n_legs, model, f)
     index, h = rest_length_start(guards, g_before, s, f, feet, h)
     if index != NO_EVENT:
-        return index, NO_EVENT, t, h
+        return index, NO_EVENT, t, h, 0
+    n_steps = 0
     while t < t_end:
         h = min(h, max_step, t_end - t)
         if h < MIN_STEP_S:
@@ -342,20 +356,21 @@ def integrate_phase(s, t, h, t_end, guards, feet, n_legs, model, touchdown_heigh
         if err > 1.0:
             h *= max(MIN_FACTOR, SAFETY * err**ERROR_EXPONENT)
             continue
-        for i in range(n_guards):
-            g_after[i], rate_after[i] = guard(guards[i], s_new, feet, model, touchdown_height)
+        if path is not None:
+            if n_steps < path.shape[0]:
+                store_step(path[n_steps], t, h, s, f, s_new)
+        n_steps += 1
+        _guards_at(guards, s_new, feet, model, touchdown_height, g_after, rate_after)
         if may_cross(guards, g_before, g_after, rate_before, rate_after, rule):
-            dense_coefficients(s, s_new, h, K, feet, n_legs, model, F, stage)
-            index, theta, second = first_event(guards, g_before, g_after, rate_before,
-                                               rate_after, s, F, h, feet, model,
-                                               touchdown_height, alpha, rule, probe)
+            index, second, theta = event_in_step(s, f, s_new, h, K, F, stage, probe, guards,
+                                                 g_before, g_after, rate_before, rate_after,
+                                                 feet, n_legs, model, touchdown_height, alpha,
+                                                 rule)
             if index != NO_EVENT:
-                rk_step(s, f, theta * h, K, feet, n_legs, model, s_new)
-                s[:] = s_new
                 if record:
                     record_sample(samples, counts, t + theta * h, s, phase, start_foot,
                                   new_foot, model)
-                return index, second, t + theta * h, h
+                return index, second, t + theta * h, h, n_steps
         if record:
             dense_coefficients(s, s_new, h, K, feet, n_legs, model, F, stage)
             for j in range(1, RECORD_SUBSTEPS):
@@ -371,4 +386,87 @@ def integrate_phase(s, t, h, t_end, guards, feet, n_legs, model, touchdown_heigh
         h *= factor
         if record:
             record_sample(samples, counts, t, s, phase, start_foot, new_foot, model)
-    return NO_EVENT, NO_EVENT, t, h
+    return NO_EVENT, NO_EVENT, t, h, n_steps
+
+
+@njit(cache=True)
+def _workspace(work, n_guards):
+    """Views into the work array: stages, dense output, four states, four guard vectors."""
+    K = work[:N_STAGES_EXTENDED]
+    F = work[N_STAGES_EXTENDED:N_STAGES_EXTENDED + INTERPOLATOR_POWER]
+    row = N_STAGES_EXTENDED + INTERPOLATOR_POWER
+    return (K, F, work[row], work[row + 1], work[row + 2], work[row + 3],
+            work[row + 4, :n_guards], work[row + 5, :n_guards], work[row + 6, :n_guards],
+            work[row + 7, :n_guards])
+
+
+@njit(cache=True)
+def _guards_at(guards, s, feet, model, touchdown_height, values, rates):
+    """Values and rates of every guard at state ``s``."""
+    for i in range(guards.shape[0]):
+        values[i], rates[i] = guard(guards[i], s, feet, model, touchdown_height)
+
+
+@njit(cache=True)
+def event_in_step(s, f, s_new, h, K, F, stage, probe, guards, g_before, g_after, rate_before,
+                  rate_after, feet, n_legs, model, touchdown_height, alpha, rule):
+    """First event inside the accepted step from ``s`` to ``s_new`` (stages in ``K``), for a
+    step where ``may_cross``.
+
+    Returns ``(index, second, theta)`` as ``first_event``; when a guard fired, ``s`` is set to
+    the state at the event, computed by a true Runge–Kutta step of length ``theta·h``.
+    """
+    dense_coefficients(s, s_new, h, K, feet, n_legs, model, F, stage)
+    index, theta, second = first_event(guards, g_before, g_after, rate_before, rate_after, s, F,
+                                       h, feet, model, touchdown_height, alpha, rule, probe)
+    if index != NO_EVENT:
+        rk_step(s, f, theta * h, K, feet, n_legs, model, s_new)
+        s[:] = s_new
+    return index, second, theta
+
+
+@njit(cache=True)
+def store_step(row, t, h, s, f, s_new):
+    """Lay out an accepted step in a row of a path: ``t, h, s, f = rhs(s), s_new``."""
+    row[0], row[1] = t, h
+    for j in range(STATE_SIZE):
+        row[2 + j] = s[j]
+        row[2 + STATE_SIZE + j] = f[j]
+        row[2 + 2 * STATE_SIZE + j] = s_new[j]
+
+
+@njit(cache=True)
+def replay_path(path, n_steps, guards, feet, n_legs, model, touchdown_height, alpha, rule, s,
+                work):
+    """First event of ``guards`` along the accepted steps stored in ``path``.
+
+    Decides each stored step exactly as ``integrate_phase`` would have with these guards (the
+    accepted steps do not depend on the guards until one fires), so a phase integrated once
+    with fewer guards can be replayed with more, bit for bit.
+    Returns ``(index, second, t, h)`` with ``s`` set to the state at the event, or NO_EVENT
+    (and ``s`` undefined) if no guard fires along the path.
+    """
+    K, F, f, s_new, stage, probe, g_before, g_after, rate_before, rate_after = _workspace(
+        work, guards.shape[0])
+    for n in range(n_steps):
+        row = path[n]
+        t, h = row[0], row[1]
+        for j in range(STATE_SIZE):
+            s[j] = row[2 + j]
+            f[j] = row[2 + STATE_SIZE + j]
+            s_new[j] = row[2 + 2 * STATE_SIZE + j]
+        if n == 0:
+            _guards_at(guards, s, feet, model, touchdown_height, g_before, rate_before)
+        else:
+            g_before[:] = g_after
+            rate_before[:] = rate_after
+        _guards_at(guards, s_new, feet, model, touchdown_height, g_after, rate_after)
+        if not may_cross(guards, g_before, g_after, rate_before, rate_after, rule):
+            continue
+        rk_step(s, f, h, K, feet, n_legs, model, s_new)  # the stages, for the dense output
+        index, second, theta = event_in_step(s, f, s_new, h, K, F, stage, probe, guards,
+                                             g_before, g_after, rate_before, rate_after, feet,
+                                             n_legs, model, touchdown_height, alpha, rule)
+        if index != NO_EVENT:
+            return index, second, t + theta * h, h
+    return NO_EVENT, NO_EVENT, math.nan, math.nan

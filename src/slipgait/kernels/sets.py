@@ -44,6 +44,19 @@ def has_run_into(good, image_i, image_j, i, j, rule, members, run_points):
 
 
 @njit(cache=True, parallel=True)
+def lands_in(good, image_i, image_j, rule, members):
+    """Which good angles of each state step into ``members``: bool (n_r, n_vy, n_alpha)."""
+    n_r, n_vy, n_alpha = good.shape
+    out = np.zeros((n_r, n_vy, n_alpha), dtype=np.bool_)
+    for i in prange(n_r):
+        for j in range(n_vy):
+            for a in range(n_alpha):
+                out[i, j, a] = good[i, j, a] and image_in_set(image_i[i, j, a],
+                                                              image_j[i, j, a], rule, members)
+    return out
+
+
+@njit(cache=True, parallel=True)
 def admissible_into(good, image_i, image_j, rule, members, run_points, candidates):
     """States among ``candidates`` with an admissible run of good angles landing in ``members``.
 

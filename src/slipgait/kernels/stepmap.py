@@ -24,7 +24,8 @@ from .dynamics import (
     touchdown_loads,
     touchdown_reset,
 )
-from .integrator import WORKSPACE_ROWS, integrate_phase
+from .integrator import (NO_EVENT, PATH_COLUMNS, WORKSPACE_ROWS, integrate_phase,
+                         integrate_phase_path, replay_path)
 from .recording import EVENT_COLUMNS, SAMPLE_COLUMNS, record_event, record_sample
 
 # Each phase watches four guards; index 0 ends the phase as planned, index 1 is the leg lifting
@@ -34,6 +35,8 @@ DOUBLE_STANCE_GUARDS = np.array(
     [GUARD_LIFTOFF_FIRST, GUARD_LIFTOFF_SECOND, GUARD_GROUND, GUARD_FORWARD]
 )
 TO_MIDSTANCE_GUARDS = np.array([GUARD_MIDSTANCE, GUARD_LIFTOFF_FIRST, GUARD_GROUND, GUARD_FORWARD])
+ANGLE_FREE_GUARDS = TO_TOUCHDOWN_GUARDS[1:]
+"""The guards of the first single stance phase that do not depend on the angle of attack."""
 
 FLIGHT_SAMPLES = 32
 """Samples recorded along an analytic flight phase."""
@@ -128,19 +131,38 @@ def step_map(r, vy, vx, alpha, model, rule, tol, record, samples, events, counts
         Time of the step [s]; when it failed, the time of the failure (of the lift-off for a
         flight that never comes down).
     """
-    r0 = model[2]
-    height = r0 * math.sin(alpha)
-    nan = math.nan
     work = np.empty((WORKSPACE_ROWS + 2, STATE_SIZE))
     s, feet = work[WORKSPACE_ROWS], work[WORKSPACE_ROWS + 1, :2]
-    s[0], s[1], s[2], s[3] = 0.0, r, vx, vy
-    feet[0], feet[1] = 0.0, nan
+    start_on_section(s, feet, r, vy, vx)
     if record:
         record_event(events, counts, 0.0, EVENT_MIDSTANCE, s)
-        record_sample(samples, counts, 0.0, s, SINGLE_STANCE, 0.0, nan, model)
+        record_sample(samples, counts, 0.0, s, SINGLE_STANCE, 0.0, math.nan, model)
     index, _, t, h = integrate_phase(s, 0.0, INITIAL_STEP_S, tol[3], TO_TOUCHDOWN_GUARDS, feet, 1,
-                                     model, height, alpha, rule, tol,
-                                     (record, samples, counts, SINGLE_STANCE, 0.0, nan), work)
+                                     model, model[2] * math.sin(alpha), alpha, rule, tol,
+                                     (record, samples, counts, SINGLE_STANCE, 0.0, math.nan),
+                                     work)
+    return after_first_stance(index, s, t, h, feet, model, alpha, rule, tol, record, samples,
+                              events, counts, work)
+
+
+@njit(cache=True)
+def start_on_section(s, feet, r, vy, vx):
+    """Kernel coordinates at the start of a step: body at (0, r), foot A at x = 0."""
+    s[0], s[1], s[2], s[3] = 0.0, r, vx, vy
+    feet[0], feet[1] = 0.0, math.nan
+
+
+@njit(cache=True)
+def after_first_stance(index, s, t, h, feet, model, alpha, rule, tol, record, samples, events,
+                       counts, work):
+    """The rest of a step, from the end of the first single stance phase.
+
+    ``index`` is the guard of TO_TOUCHDOWN_GUARDS that ended that phase (NO_EVENT: time
+    bound), ``s`` the state then, at time ``t`` [s] with next step size ``h`` [s]. Returns as
+    ``step_map``.
+    """
+    r0 = model[2]
+    height = r0 * math.sin(alpha)
     if index == 0:
         if not touchdown_loads(s[2], s[3], alpha):
             return finish(NO_LOAD_TOUCHDOWN, s, t, record, events, counts)
@@ -165,7 +187,7 @@ def step_map(r, vy, vx, alpha, model, rule, tol, record, samples, events, counts
             record_event(events, counts, t, EVENT_FLIGHT_TOUCHDOWN, s)
     else:
         return finish(common_failure(index), s, t, record, events, counts)
-    feet[0], feet[1] = feet[1], nan
+    feet[0], feet[1] = feet[1], math.nan
     return to_midstance(s, t, h, feet, gait, model, alpha, rule, tol, record, samples, events,
                         counts, work)
 
@@ -232,9 +254,7 @@ def step_map_batch(r, vy, vx, alpha, model, rule, tol, outcome, r_next, vy_next,
     is computed independently, so results do not depend on the number of threads.
     """
     # Never written when not recording, so the threads may share these placeholders.
-    samples = np.empty((1, SAMPLE_COLUMNS))
-    events = np.empty((1, EVENT_COLUMNS))
-    counts = np.zeros(2, dtype=np.int64)
+    samples, events, counts = no_recorder()
     for i in prange(r.shape[0]):
         if math.isnan(vx[i]):
             outcome[i] = INFEASIBLE
@@ -247,3 +267,64 @@ def step_map_batch(r, vy, vx, alpha, model, rule, tol, outcome, r_next, vy_next,
         vy_next[i] = vy1
         vx_next[i] = vx1
         duration[i] = t
+
+
+@njit(cache=True)
+def step_map_angles(r, vy, vx, alphas, model, rule, tol, capacity, outcome, r_next, vy_next,
+                    vx_next, duration):
+    """``step_map`` from one state on S for every angle of ``alphas``, sharing the first phase.
+
+    Until the swing leg touches down the motion does not depend on α, so the first single
+    stance is integrated once, with the α-free guards only, its accepted steps kept
+    (``integrate_phase_path``), and replayed for each α with its touchdown guard added
+    (``replay_path``): the result equals ``step_map``'s bit for bit. A first phase of more than
+    ``capacity`` steps falls back to ``step_map`` for each angle. Outputs are 1-D over
+    ``alphas``.
+    """
+    work = np.empty((WORKSPACE_ROWS + 3, STATE_SIZE))
+    s, feet, end = work[WORKSPACE_ROWS], work[WORKSPACE_ROWS + 1, :2], work[WORKSPACE_ROWS + 2]
+    path = np.empty((capacity, PATH_COLUMNS))
+    samples, events, counts = no_recorder()
+    start_on_section(s, feet, r, vy, vx)
+    shared, _, t_shared, h_shared, n_steps = integrate_phase_path(
+        s, 0.0, INITIAL_STEP_S, tol[3], ANGLE_FREE_GUARDS, feet, 1, model, 0.0, math.nan, rule,
+        tol, (False, samples, counts, SINGLE_STANCE, 0.0, math.nan), work, path)
+    end[:] = s
+    for j in range(alphas.shape[0]):
+        alpha = alphas[j]
+        if n_steps > capacity:
+            result = step_map(r, vy, vx, alpha, model, rule, tol, False, samples, events, counts)
+        else:
+            start_on_section(s, feet, r, vy, vx)
+            index, _, t, h = replay_path(path, n_steps, TO_TOUCHDOWN_GUARDS, feet, 1, model,
+                                         model[2] * math.sin(alpha), alpha, rule, s, work)
+            if index == NO_EVENT:  # the touchdown never came first: the shared ending
+                index = NO_EVENT if shared == NO_EVENT else shared + 1
+                s[:] = end
+                t, h = t_shared, h_shared
+            result = after_first_stance(index, s, t, h, feet, model, alpha, rule, tol, False,
+                                        samples, events, counts, work)
+        outcome[j], r_next[j], vy_next[j], vx_next[j], duration[j] = result
+
+
+@njit(cache=True, parallel=True)
+def step_map_angles_batch(r, vy, vx, alphas, model, rule, tol, capacity, outcome, r_next,
+                          vy_next, vx_next, duration):
+    """``step_map_angles`` for flat arrays of states, in parallel; outputs (n_states, n_alpha).
+
+    ``vx`` is nan where the state is infeasible (outcome INFEASIBLE, not computed).
+    """
+    for i in prange(r.shape[0]):
+        if math.isnan(vx[i]):
+            outcome[i] = INFEASIBLE
+            r_next[i] = vy_next[i] = vx_next[i] = duration[i] = math.nan
+            continue
+        step_map_angles(r[i], vy[i], vx[i], alphas, model, rule, tol, capacity, outcome[i],
+                        r_next[i], vy_next[i], vx_next[i], duration[i])
+
+
+@njit(cache=True)
+def no_recorder():
+    """Placeholder recorder arrays for steps that do not record (never written)."""
+    return (np.empty((1, SAMPLE_COLUMNS)), np.empty((1, EVENT_COLUMNS)),
+            np.zeros(2, dtype=np.int64))

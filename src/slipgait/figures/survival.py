@@ -1,0 +1,69 @@
+"""Monte Carlo robustness check (``montecarlo.monte_carlo``): survival against steps, per start
+class, and a map of survival over S at one energy."""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+from matplotlib.figure import Figure
+
+CLASS_STYLES = {"robust": ("#1a7f37", "-", "inside ρ"),
+                "viable": ("#d4a017", "--", "in V ∖ ρ"),
+                "outside": ("#b03a2e", ":", "outside V")}
+
+
+def _title(result: xr.Dataset) -> str:
+    a = result.attrs
+    return (f"{a['gait'].replace('_', ' ')}, E = {a['energy']:g} J, Δα = {a['delta_alpha']:g}°, "
+            f"{a['policy']} policy")
+
+
+def survival_figure(results) -> Figure:
+    """Fraction of walkers still in their gait against steps, one curve per start class.
+
+    ``results`` is one ``monte_carlo`` Dataset or a sequence of them (one panel each, e.g. one
+    per energy or per policy).
+    """
+    results = [results] if isinstance(results, xr.Dataset) else list(results)
+    fig = Figure(figsize=(4.6 * len(results), 3.8), layout="constrained")
+    axes = fig.subplots(1, len(results), squeeze=False)[0]
+    for ax, result in zip(axes, results):
+        for name, (colour, style, label) in CLASS_STYLES.items():
+            n = int(result["walkers"].sel(start_class=name))
+            if n == 0:
+                continue
+            curve = result["survival"].sel(start_class=name).values
+            ax.step(result["step"].values, curve, style, where="post", color=colour,
+                    label=f"{label} (n = {n}): {100 * curve[-1]:.1f} %")
+        ax.set(xlabel="steps [count]", ylabel="fraction still in the gait [1]", ylim=(-0.02, 1.02),
+               title=_title(result))
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize="small", loc="lower left")
+    return fig
+
+
+def survival_map_figure(result: xr.Dataset, regions_one: xr.Dataset) -> Figure:
+    """Start states on S coloured by the steps each walker took, over the outlines of ρ and V.
+
+    ``regions_one`` is ``compute_regions`` output at the result's energy and Δα (dims r_index,
+    vy_index).
+    """
+    fig = Figure(figsize=(6.4, 4.6), layout="constrained")
+    ax = fig.subplots()
+    gait = result.attrs["gait"]
+    r, vy = regions_one["r"].values, regions_one["vy"].values
+    for kind, colour in (("viable", "#d4a017"), ("robust", "#1a7f37")):
+        mask = regions_one[f"{kind}_{gait}"].values.astype(float).T
+        if mask.any():
+            ax.contour(r, vy, mask, levels=[0.5], colors=colour, linewidths=1.4)
+        ax.plot([], [], color=colour, label=f"{'ρ' if kind == 'robust' else 'V'} "
+                                             f"({kind} {gait.replace('_', ' ')})")
+    points = ax.scatter(result["r_start"].values, result["vy_start"].values,
+                        c=result["steps"].values, s=6, cmap="viridis",
+                        vmin=0, vmax=result.attrs["n_steps"], rasterized=True)
+    fig.colorbar(points, ax=ax, label="steps kept in the gait")
+    ax.set(xlabel="r [m]", ylabel="v_y [m/s]", title=_title(result))
+    ax.legend(fontsize="small", loc="upper left")
+    if np.isfinite(r).all():
+        ax.set_xlim(r[0], r[-1])
+    return fig

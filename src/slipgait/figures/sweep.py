@@ -1,0 +1,70 @@
+"""Parameter sweep (``sweeps.sweep``): the transition energy against the swept parameter, and
+the robust areas and Froude range of robust gaits against energy, one curve per value."""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+from matplotlib import colormaps
+from matplotlib.figure import Figure
+
+GAIT_STYLES = {"walk": ("--", "walking"), "run": ("-", "running")}
+
+
+def sweep_figure(ds: xr.Dataset) -> Figure:
+    """Three panels: (a) transition energy vs the parameter (for an energy sweep, the fastest
+    robust speeds vs energy), (b) robust areas vs energy, (c) Froude range vs energy."""
+    fig = Figure(figsize=(14.0, 4.2), layout="constrained")
+    first, areas, froude = fig.subplots(1, 3)
+    values = ds["value"].values
+    name, unit = ds["value"].attrs["long_name"], ds["value"].attrs["units"]
+    if ds.attrs["parameter"] == "energy":
+        _speeds(first, ds)
+    else:
+        first.plot(values, ds["transition_energy"].values, "o-", color="k")
+        first.set(xlabel=f"{name} [{unit}]", ylabel="transition energy [J]",
+                  title="(a) where robust walking and running speeds meet")
+        first.grid(alpha=0.3)
+    for label, colour, curve in _curves(ds):
+        energy = curve("energy")
+        for gait, (style, _) in GAIT_STYLES.items():
+            areas.plot(energy, 100 * curve(f"fraction_robust_{gait}"), style, color=colour,
+                       label=label if gait == "run" else None)
+            froude.plot(energy, curve(f"froude_max_{gait}"), style, color=colour)
+            froude.plot(energy, curve(f"froude_min_{gait}"), style, color=colour, alpha=0.5)
+    for gait, (style, text) in GAIT_STYLES.items():
+        areas.plot([], [], style, color="0.3", label=f"robust {text}")
+    areas.set(xlabel="energy E [J]", ylabel="robust area [% of S]",
+              title=f"(b) robust areas per {name}")
+    froude.set(xlabel="energy E [J]", ylabel="Froude number ω² r0 / g",
+               title="(c) Froude range of robust gaits (light: minimum)")
+    areas.legend(fontsize="small", ncols=2)
+    for ax in (areas, froude):
+        ax.grid(alpha=0.3)
+    return fig
+
+
+def _curves(ds: xr.Dataset):
+    """(label, colour, variable → values along energy) of each curve against energy: one per
+    swept value, or a single one for an energy sweep (one energy per value)."""
+    if ds.attrs["parameter"] == "energy":
+        return [(None, "k", lambda name: ds[name].values[:, 0])]
+    values, unit = ds["value"].values, ds["value"].attrs["units"]
+    colours = colormaps["viridis"](np.linspace(0.0, 0.9, values.size))
+    return [(f"{value:g} {unit}", colour, lambda name, i=index: ds[name].values[i])
+            for index, (value, colour) in enumerate(zip(values, colours))]
+
+
+def _speeds(ax, ds: xr.Dataset) -> None:
+    """Energy sweep, panel (a): fastest symmetric robust walking and running vs energy."""
+    energy = ds["energy"].values[:, 0]
+    for gait, (style, text) in GAIT_STYLES.items():
+        ax.plot(energy, ds[f"speed_{gait}"].values[:, 0], style + "o", color="k", ms=3,
+                label=f"robust {text}")
+    crossing = float(ds["transition_energy"].values[0])
+    if np.isfinite(crossing):
+        ax.axvline(crossing, color="0.5", lw=0.8, label=f"transition {crossing:g} J")
+    ax.set(xlabel="energy E [J]", ylabel="fastest symmetric robust v_x on S [m/s]",
+           title="(a) speeds of robust walking and running")
+    ax.legend(fontsize="small")
+    ax.grid(alpha=0.3)

@@ -1,0 +1,351 @@
+"""Robustness checked by simulation: walkers choosing their angles of attack with noise.
+
+The robust regions claim that a walker keeps its gait for ever while it picks angles from an
+interval of width Δα. ``monte_carlo`` tests that claim: walkers start on continuous states of
+S, draw each angle uniformly from an interval chosen by a policy, and step with the true step
+map (``step.step_batch``, not the grid) until they fail or change gait. Survival is reported
+for starts inside ρ^G(Δα), inside V^G(Δα) ∖ ρ^G and outside V^G.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import xarray as xr
+
+from .kernels import sets
+from .kernels.codes import Outcome
+from .maps import Grid, compute_maps
+from .params import SLIPParams, SolverOptions
+from .regions import GAITS, MEMBERSHIP_RULES, compute_regions, contains, image_cells, run_points
+from .section import check_energy, is_feasible, r_range, vy_limit
+from .step import step_batch
+
+POLICIES = ("interval", "symmetric")
+START_CLASSES = ("robust", "viable", "outside")
+"""Where a walker starts: in ρ^G(Δα), in V^G(Δα) ∖ ρ^G, or in S ∖ V^G."""
+SURVIVED = 0
+"""``end_code`` of a walker that completed every step in its gait."""
+NO_ANGLE = -1
+"""``end_code`` of a walker whose state offers no angle of its gait (interval policy)."""
+MAX_START_DRAWS = 200
+"""Rounds of rejection sampling (4 × n_walkers draws each) before a start class that is still
+short of walkers is left with fewer (it is empty or tiny at this energy)."""
+
+
+@dataclass(frozen=True)
+class AngleTables:
+    """What the interval policy needs at one energy: the angle axis and, for each target set
+    (ρ, V, the gait itself), which angles of each grid state step into it."""
+
+    alpha: np.ndarray
+    r_axis: np.ndarray
+    vy_axis: np.ndarray
+    admissible: tuple[np.ndarray, ...]
+    points: int
+
+
+def _gait_key(gait: str) -> str:
+    key = gait.replace("-", "_")
+    if key not in GAITS:
+        raise ValueError(f"`gait` must be one of walk, run, grounded-run, got {gait!r}.")
+    return key
+
+
+def _check_count(name: str, value, low: int = 1) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < low:
+        raise ValueError(f"`{name}` must be an integer of at least {low}, got {value!r}.")
+    return int(value)
+
+
+def angle_tables(maps: xr.Dataset, regions: xr.Dataset, gait: str, delta_alpha: float,
+                 rule: str) -> AngleTables:
+    """Admissible angles of every grid state of one energy, into ρ, into V and of the gait.
+
+    ``admissible[k][i, j, a]`` is True when angle ``a`` from grid state (i, j) is a step of the
+    gait whose image lies (by ``rule``) in target ``k`` = ρ^G(Δα), V^G(Δα), or anywhere.
+    """
+    outcome = maps["outcome"].values[0]
+    r_axis, vy_axis = maps["r"].values[0], maps["vy"].values[0]
+    good = outcome == GAITS[gait]
+    image_i, image_j = image_cells(maps["r_next"].values[0], maps["vy_next"].values[0], r_axis,
+                                   vy_axis, rule)
+    code = MEMBERSHIP_RULES[rule]
+    one = regions.sel(delta_alpha=delta_alpha).isel(energy=0)
+    targets = [sets.lands_in(good, image_i, image_j, code, one[f"{kind}_{gait}"].values)
+               for kind in ("robust", "viable")]
+    alpha = maps["alpha"].values
+    step = float(alpha[1] - alpha[0])
+    return AngleTables(alpha, r_axis, vy_axis, (*targets, good), run_points(delta_alpha, step))
+
+
+def interval_angles(tables: AngleTables, r, vy, rng: np.random.Generator) -> np.ndarray:
+    """Angles [deg] drawn by the interval policy for states (r, vy); nan where none exists.
+
+    For each target in turn (ρ, then V, then any step of the gait), the admissible angles
+    common to the four corners of the state's grid cell, else those of its nearest grid point;
+    the first longest run of at least Δα is the interval, and α is drawn uniformly in it
+    (from its first to its last grid angle). Without a run of Δα into any target, the longest
+    run of gait angles at the nearest point is used, and nan returned where there is none.
+    """
+    corner_i, corner_j = image_cells(r, vy, tables.r_axis, tables.vy_axis, "cell")
+    near_i, near_j = image_cells(r, vy, tables.r_axis, tables.vy_axis, "nearest")
+    low = np.full(r.shape, np.nan)
+    high = np.full(r.shape, np.nan)
+    pending = np.ones(r.shape, dtype=bool)
+    for admissible in tables.admissible:
+        for candidate in (_corner_angles(admissible, corner_i, corner_j),
+                          _point_angles(admissible, near_i, near_j)):
+            length, start = sets.longest_runs(candidate[:, None, :])
+            found = pending & (length[:, 0] >= tables.points)
+            _take_runs(tables.alpha, length[:, 0], start[:, 0], found, low, high)
+            pending &= ~found
+    length, start = sets.longest_runs(_point_angles(tables.admissible[-1], near_i,
+                                                    near_j)[:, None, :])
+    _take_runs(tables.alpha, length[:, 0], start[:, 0], pending & (length[:, 0] > 0), low, high)
+    return low + (high - low) * rng.random(r.shape)
+
+
+def _take_runs(alpha, length, start, chosen, low, high) -> None:
+    """Store the first and last angle [deg] of the chosen runs."""
+    low[chosen] = alpha[start[chosen]]
+    high[chosen] = alpha[start[chosen] + length[chosen] - 1]
+
+
+def _corner_angles(admissible, i, j) -> np.ndarray:
+    """Angles admissible from all four corners of each state's cell (none off the grid)."""
+    n_r, n_vy, n_alpha = admissible.shape
+    inside = (i >= 0) & (j >= 0) & (i + 1 < n_r) & (j + 1 < n_vy)
+    out = np.zeros((i.size, n_alpha), dtype=bool)
+    a, b = i[inside], j[inside]
+    out[inside] = (admissible[a, b] & admissible[a + 1, b] & admissible[a, b + 1]
+                   & admissible[a + 1, b + 1])
+    return out
+
+
+def _point_angles(admissible, i, j) -> np.ndarray:
+    """Angles admissible from each state's nearest grid point (none off the grid)."""
+    inside = (i >= 0) & (j >= 0)
+    out = np.zeros((i.size, admissible.shape[2]), dtype=bool)
+    out[inside] = admissible[i[inside], j[inside]]
+    return out
+
+
+def symmetric_angles_for(gaits_table, r, vy, delta_alpha: float, r_scale: float,
+                         vy_scale: float, rng: np.random.Generator) -> np.ndarray:
+    """Angles [deg] drawn by the symmetric policy: uniform in α* ± Δα/2 around the angle α* of
+    the symmetric gait nearest to each state (distance in r and v_y relative to the extent of S).
+    """
+    r_star = gaits_table["r"].to_numpy()
+    alpha_star = gaits_table["alpha"].to_numpy()
+    distance = np.hypot((r[:, None] - r_star[None, :]) / r_scale, vy[:, None] / vy_scale)
+    centre = alpha_star[np.argmin(distance, axis=1)]
+    return np.clip(centre + delta_alpha * (rng.random(r.shape) - 0.5), None, 90.0)
+
+
+def start_classes(r, vy, regions_one: xr.Dataset, gait: str, rule: str) -> np.ndarray:
+    """Index into START_CLASSES of each state: in ρ^G, in V^G ∖ ρ^G, or outside V^G."""
+    r_axis, vy_axis = regions_one["r"].values, regions_one["vy"].values
+    robust = contains(regions_one[f"robust_{gait}"].values, r, vy, r_axis, vy_axis, rule)
+    viable = contains(regions_one[f"viable_{gait}"].values, r, vy, r_axis, vy_axis, rule)
+    return np.where(robust, 0, np.where(viable, 1, 2))
+
+
+def start_states(E: float, regions_one: xr.Dataset, gait: str, n_walkers: int, starts: str,
+                 params: SLIPParams, rng: np.random.Generator, rule: str):
+    """Start states drawn uniformly over the feasible region of S, and their classes.
+
+    ``starts="stratified"`` gives each class of START_CLASSES a third of the walkers (fewer
+    where a class is empty or tiny at this energy); ``"uniform"`` draws over all of S.
+    Returns ``(r, vy, start_class)``.
+    """
+    quotas = _quotas(n_walkers, starts)
+    low, high = r_range(E, params)
+    limit = vy_limit(E, params)
+    chosen: list[np.ndarray] = []
+    counts = np.zeros(len(START_CLASSES), dtype=int)
+    for _ in range(MAX_START_DRAWS):
+        if counts.sum() >= n_walkers:
+            break
+        r = rng.uniform(low, high, 4 * n_walkers)
+        vy = rng.uniform(-limit, limit, 4 * n_walkers)
+        states = np.stack([r, vy], axis=1)[is_feasible(E, r, vy, params)]
+        if quotas is None:
+            chosen.append(states[: n_walkers - counts.sum()])
+            counts[0] += len(chosen[-1])
+            continue
+        classes = start_classes(states[:, 0], states[:, 1], regions_one, gait, rule)
+        for index, quota in enumerate(quotas):
+            chosen.append(states[classes == index][: quota - counts[index]])
+            counts[index] += len(chosen[-1])
+    states = np.concatenate(chosen)
+    return states[:, 0], states[:, 1], start_classes(states[:, 0], states[:, 1], regions_one,
+                                                     gait, rule)
+
+
+def _quotas(n_walkers: int, starts: str) -> np.ndarray | None:
+    """Walkers per start class (None: no quota, uniform over S)."""
+    if starts == "uniform":
+        return None
+    if starts == "stratified":
+        quotas = np.full(len(START_CLASSES), n_walkers // len(START_CLASSES))
+        quotas[: n_walkers % len(START_CLASSES)] += 1
+        return quotas
+    raise ValueError(f"`starts` must be 'stratified' or 'uniform', got {starts!r}.")
+
+
+def monte_carlo(E: float, gait: str = "walk", delta_alpha: float = 1.0,
+                policy: str = "interval", n_walkers: int = 1000, n_steps: int = 100,
+                seed: int = 0, grid: Grid | None = None, params: SLIPParams | None = None,
+                options: SolverOptions | None = None, starts: str = "stratified",
+                rule: str = "cell", cache_dir=None, threads: int | None = None,
+                progress: bool = False) -> xr.Dataset:
+    """Walkers stepping with noisy angles of attack: how long each keeps its gait.
+
+    Parameters
+    ----------
+    E : float
+        Total energy [J].
+    gait : {"walk", "run", "grounded-run"}
+        The gait the walkers try to keep.
+    delta_alpha : float
+        Width Δα [deg] of the angle intervals (and of the robust regions compared with).
+    policy : {"interval", "symmetric"}
+        ``"interval"``: at each step an admissible interval of the region data for the current
+        state (``interval_angles``), α uniform in it. ``"symmetric"``: α uniform in
+        [α* − Δα/2, α* + Δα/2] around the angle α* of the nearest symmetric gait.
+    n_walkers, n_steps : int
+        Walkers, and steps each is asked to take.
+    seed : int
+        Seed of the random generator: the same seed gives the same result.
+    grid, params, options : optional
+        Grid of the maps and regions (``Grid.paper()``), model parameters, solver options.
+    starts : {"stratified", "uniform"}
+        Starts drawn uniformly over S, a third in each class of START_CLASSES
+        (``"stratified"``), or uniformly over all of S.
+    rule : {"cell", "nearest"}
+        Membership rule of the regions (``regions.compute_regions``).
+    cache_dir, threads, progress : optional
+        As for ``compute_maps``; steps run in parallel on ``threads`` numba threads.
+
+    Returns
+    -------
+    xarray.Dataset
+        Per walker (dim ``walker``): ``r_start`` [m], ``vy_start`` [m/s], ``walker_class``
+        (index into ``START_CLASSES``, the ``start_class`` labels), ``steps`` (steps taken in the gait), ``end_code``
+        (``SURVIVED`` 0, ``NO_ANGLE`` −1, else the ``Outcome`` of the step that ended the
+        walk: another gait or a failure). Per class (dim ``start_class``): ``walkers``,
+        ``survival`` on ``step`` 0..n_steps (fraction still in the gait after that many steps)
+        and ``survival_rate`` (after all n_steps). Attrs hold every input.
+
+    Raises
+    ------
+    ValueError
+        For bad input, or no symmetric gait of this kind at E (symmetric policy).
+    """
+    from .progress import map_progress
+
+    key = _gait_key(gait)
+    if policy not in POLICIES:
+        raise ValueError(f"`policy` must be one of {', '.join(POLICIES)}, got {policy!r}.")
+    n_walkers = _check_count("n_walkers", n_walkers)
+    n_steps = _check_count("n_steps", n_steps)
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ValueError(f"`seed` must be a non-negative integer, got {seed!r}.")
+    grid = grid or Grid.paper()
+    params = params or SLIPParams()
+    E = float(check_energy(E, params))
+    maps = compute_maps([E], grid, params, options, cache_dir=cache_dir, threads=threads,
+                        progress=progress)
+    regions = compute_regions(maps, [delta_alpha], rule)
+    regions_one = regions.isel(energy=0, delta_alpha=0)
+    rng = np.random.default_rng(seed)
+    r, vy, classes = start_states(E, regions_one, key, n_walkers, starts, params, rng, rule)
+    choose = _policy(policy, maps, regions, key, delta_alpha, rule, E, grid, params, options)
+    steps, end_code = _walk(E, r, vy, key, n_steps, choose, rng, params, options, threads,
+                            lambda: map_progress(n_steps, progress, "walkers"))
+    return _result(E, key, delta_alpha, policy, n_steps, seed, starts, rule, grid, params, r, vy,
+                   classes, steps, end_code)
+
+
+def _policy(policy, maps, regions, gait, delta_alpha, rule, E, grid, params, options):
+    """The angle chooser ``choose(r, vy, rng) -> alpha [deg]`` of a policy."""
+    if policy == "interval":
+        tables = angle_tables(maps, regions, gait, delta_alpha, rule)
+        return lambda r, vy, rng: interval_angles(tables, r, vy, rng)
+    from .gaits import symmetric_gaits
+
+    table = symmetric_gaits(E, gait.replace("_", "-"), params, options, grid=grid)
+    if table.empty:
+        raise ValueError(f"No symmetric {gait.replace('_', ' ')} gait exists at E = {E:g} J; "
+                         "the symmetric policy needs one (use policy='interval').")
+    r_scale = float(np.ptp(r_range(E, params)))
+    vy_scale = 2.0 * float(vy_limit(E, params))
+    return lambda r, vy, rng: symmetric_angles_for(table, r, vy, delta_alpha, r_scale,
+                                                   vy_scale, rng)
+
+
+def _walk(E, r, vy, gait, n_steps, choose, rng, params, options, threads, progress):
+    """Step all walkers together until each fails, changes gait or completes ``n_steps``."""
+    steps = np.zeros(r.size, dtype=np.int64)
+    end_code = np.full(r.size, SURVIVED, dtype=np.int64)
+    alive = np.ones(r.size, dtype=bool)
+    r, vy = r.copy(), vy.copy()
+    with progress() as advance:
+        for _ in range(n_steps):
+            walkers = np.flatnonzero(alive)
+            if walkers.size == 0:
+                break
+            alpha = choose(r[walkers], vy[walkers], rng)
+            lost = np.isnan(alpha)
+            end_code[walkers[lost]] = NO_ANGLE
+            alive[walkers[lost]] = False
+            walkers, alpha = walkers[~lost], alpha[~lost]
+            codes, r_next, vy_next = step_batch(E, r[walkers], vy[walkers], alpha, params,
+                                                options, threads)
+            kept = codes == GAITS[gait]
+            steps[walkers[kept]] += 1
+            r[walkers], vy[walkers] = r_next, vy_next
+            end_code[walkers[~kept]] = codes[~kept]
+            alive[walkers[~kept]] = False
+            advance(1)
+    return steps, end_code
+
+
+def survival_curves(steps, classes, n_steps: int) -> tuple[np.ndarray, np.ndarray]:
+    """Fraction of each class's walkers still in the gait after 0..n_steps steps, and the
+    number of walkers per class (nan curves for an empty class)."""
+    n = np.array([np.sum(classes == index) for index in range(len(START_CLASSES))])
+    counts = np.arange(n_steps + 1)
+    curves = np.full((len(START_CLASSES), n_steps + 1), np.nan)
+    for index in range(len(START_CLASSES)):
+        if n[index]:
+            curves[index] = np.mean(steps[classes == index, None] >= counts[None, :], axis=0)
+    return curves, n
+
+
+def _result(E, gait, delta_alpha, policy, n_steps, seed, starts, rule, grid, params, r, vy,
+            classes, steps, end_code) -> xr.Dataset:
+    """Wrap walkers and survival curves as a Dataset."""
+    curves, n = survival_curves(steps, classes, n_steps)
+    walker = ("walker",)
+    return xr.Dataset(
+        {"r_start": (walker, r, {"units": "m", "long_name": "start leg length on S"}),
+         "vy_start": (walker, vy, {"units": "m/s", "long_name": "start vertical speed on S"}),
+         "walker_class": (walker, classes.astype(np.int8),
+                          {"long_name": "start region of the walker, index into start_class"}),
+         "steps": (walker, steps, {"long_name": f"steps taken in {gait}"}),
+         "end_code": (walker, end_code.astype(np.int8),
+                      {"long_name": "0 survived, -1 no angle, else Outcome of the last step"}),
+         "walkers": ("start_class", n, {"long_name": "walkers starting in the class"}),
+         "survival": (("start_class", "step"), curves,
+                      {"long_name": "fraction of walkers still in the gait"}),
+         "survival_rate": ("start_class", curves[:, -1],
+                           {"long_name": f"fraction surviving {n_steps} steps"})},
+        coords={"start_class": ("start_class", list(START_CLASSES)),
+                "step": ("step", np.arange(n_steps + 1))},
+        attrs={"energy": E, "gait": gait, "delta_alpha": float(delta_alpha), "policy": policy,
+               "n_steps": n_steps, "seed": int(seed), "starts": starts, "membership_rule": rule,
+               **{f"grid_{k}": v for k, v in vars(grid).items()},
+               **{f"param_{k}": v for k, v in params.as_dict().items()}})

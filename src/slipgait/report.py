@@ -23,6 +23,7 @@ ENERGIES = "780:900:10"
 DELTAS = [0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 5.0]
 TRANSITION_ENERGY = 840.0
 TRANSITION_DELTA = 1.0
+MONTE_CARLO_WALKERS = 600
 
 
 class Pipeline:
@@ -115,6 +116,24 @@ def stages(pipeline: Pipeline, grid, params: SLIPParams) -> None:
     pipeline.run("hopping", _hopping, pipeline, maps, grid, params)
     pipeline.run("phase analysis", _phase_figures, pipeline, transitions)
     pipeline.run("sensitivity", _sensitivity, pipeline, params)
+    pipeline.run("robustness by simulation", _monte_carlo, pipeline, grid, params)
+
+
+def _monte_carlo(pipeline, grid, params):
+    """Beyond the paper: walkers with noisy angles keep robust walking (820 J) and running
+    (860 J) for 100 steps? Survival per start class, interval policy, Δα = 1°."""
+    from .figures.survival import survival_figure
+    from .montecarlo import monte_carlo
+
+    results = [monte_carlo(E, gait, TRANSITION_DELTA, "interval", MONTE_CARLO_WALKERS, 100,
+                           seed=1, grid=grid, params=params)
+               for gait, E in (("walk", 820.0), ("run", 860.0))]
+    pipeline.figure("fig_beyond_montecarlo_survival", survival_figure(results))
+    rows = [{"gait": r.attrs["gait"], "energy": r.attrs["energy"], "start": str(name),
+             "walkers": int(r["walkers"][i]), "survival_100_steps": float(r["survival_rate"][i])}
+            for r in results for i, name in enumerate(r["start_class"].values)]
+    pipeline.table("table_montecarlo_survival", pd.DataFrame(rows))
+    return results
 
 
 def _region_figures(pipeline, regions, params):

@@ -11,9 +11,10 @@ from slipgait.cli import app
 FIGURES = ["fig_VxVblStbl_abc", "fig_VxVblStbl_d", "fig_VxVblStbl_efg", "fig_Viability3",
            "fig_Viability4", "fig_TrnstionRegion_a", "fig_TrnstionRegion_b",
            "fig_GRFTransition", "fig_DFE", "fig_angleW2R", "fig_angleR2W", "fig_TransPoint",
-           "fig_PhaseDiff"]
+           "fig_PhaseDiff", "fig_beyond_montecarlo_survival"]
 TABLES = ["table_region_areas", "table_symmetric_gaits_840J", "table_StrategiesComp",
-          "table_SummPhaseDiff", "table_touchdown_rule_sensitivity", "table_claims"]
+          "table_SummPhaseDiff", "table_touchdown_rule_sensitivity", "table_claims",
+          "table_montecarlo_survival"]
 
 
 class Images(HTMLParser):

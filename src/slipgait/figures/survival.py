@@ -38,7 +38,7 @@ def survival_figure(results) -> Figure:
         ax.set(xlabel="steps [count]", ylabel="fraction still in the gait [1]", ylim=(-0.02, 1.02),
                title=_title(result))
         ax.grid(alpha=0.3)
-        ax.legend(fontsize="small", loc="lower left")
+        ax.legend(fontsize="small", loc="center right")
     return fig
 
 

@@ -38,7 +38,7 @@ def sweep_figure(ds: xr.Dataset) -> Figure:
               title=f"(b) robust areas per {name}")
     froude.set(xlabel="energy E [J]", ylabel="Froude number ω² r0 / g",
                title="(c) Froude range of robust gaits (light: minimum)")
-    areas.legend(fontsize="small", ncols=2)
+    areas.legend(fontsize="small", ncols=3, loc="upper center", bbox_to_anchor=(0.5, -0.16))
     for ax in (areas, froude):
         ax.grid(alpha=0.3)
     return fig

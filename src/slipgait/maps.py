@@ -145,7 +145,8 @@ def compute_block(E: float, rows: tuple[int, int], grid: Grid, params: SLIPParam
 
 
 def _energy_from_blocks(E: float, grid: Grid, params: SLIPParams, blocks) -> xr.Dataset:
-    """Assemble one energy's map from its blocks, in the order of ``_block_rows``."""
+    """Assemble one energy's map from its blocks (any iterable, consumed one block at a time),
+    in the order of ``_block_rows``."""
     r_axis, vy_axis = grid.axes(E, params)
     shape = (1, grid.n_r, grid.n_vy, grid.alpha.size)
     outcome = np.empty(shape, dtype=np.int8)
@@ -158,12 +159,13 @@ def _energy_from_blocks(E: float, grid: Grid, params: SLIPParams, blocks) -> xr.
 
 def _compute_local(energies, grid, params, options, threads, advance):
     """Yield ``(E, map)`` for each energy, computed here block by block on numba threads."""
-    for E in energies:
-        blocks = []
+    def blocks(E):
         for rows in _block_rows(grid):
-            blocks.append(compute_block(E, rows, grid, params, options, threads))
+            yield compute_block(E, rows, grid, params, options, threads)
             advance(rows[1] - rows[0])
-        yield E, _energy_from_blocks(E, grid, params, blocks)
+
+    for E in energies:  # each block goes into place as it is computed
+        yield E, _energy_from_blocks(E, grid, params, blocks(E))
 
 
 @contextlib.contextmanager
@@ -375,6 +377,7 @@ def compute_maps(energies, grid: Grid | None = None, params: SLIPParams | None =
             if use_cache:
                 _store(ds, paths[E])
             _fill(arrays, position[E], ds)
+            del ds  # not held while the next energy is computed
     result = _maps_dataset(values, arrays["r"], arrays["vy"], grid.alpha, arrays["outcome"],
                            arrays["r_next"], arrays["vy_next"])
     return result.assign_attrs(_map_attrs(grid, params, options))

@@ -9,6 +9,11 @@ location, so this module implements DOP853 itself: one generic step routine over
 coefficient arrays of ``tableau.py`` (as SciPy's ``rk_step``), SciPy's and Hairer's step-size
 controller, events located by the Illinois root finder on the 7th-order dense output, and the
 state at an event computed by a true Runge–Kutta step of the located length.
+
+The small functions called once or more per step (guards, crossing tests, stage states, and in
+``dynamics`` the forces) are inlined by numba (``inline="always"``): a call that passes arrays
+costs reference counting, and inlining them made the map kernel 1.2–1.5 times faster with
+bit-identical results.
 """
 
 import math
@@ -82,7 +87,7 @@ def rk_step(s, f, h, K, feet, n_legs, model, s_new):
     _stage_derivative(s_new, feet, n_legs, model, K, N_STAGES)
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _stage_state(s, h, K, i, out):
     """State at which stage ``i`` is evaluated: ``s + h·Σ_q A[i, q]·K[q]``.
 
@@ -103,7 +108,7 @@ def _stage_state(s, h, K, i, out):
     out[3] = s[3] + h * a3
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _stage_derivative(state, feet, n_legs, model, K, i):
     """Row ``i`` of ``K`` = rhs(state)."""
     ax, ay = acceleration(state[0], state[1], feet, n_legs, model)
@@ -167,7 +172,7 @@ def dense_state(s, F, theta, out):
         out[j] = s[j] + acc
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def crossed(before, after, direction):
     """Whether a guard went from ``before`` to ``after`` through zero in ``direction``.
 
@@ -179,7 +184,7 @@ def crossed(before, after, direction):
     return (direction >= 0 and upward) or (direction <= 0 and downward)
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def may_hide_crossings(before, after, rate_before, rate_after, direction):
     """Whether a guard that does not change sign over a step may still cross zero and come
     back inside it, in its firing direction.
@@ -231,19 +236,17 @@ def guard_crossing(i, guards, g_before, g_after, rate_before, rate_after, s, F, 
     """
     kind = guards[i]
     direction = guard_direction(kind, rule)
-    ends = np.array([0.0, 1.0, 1.0])
-    values = np.array([g_before[i], g_after[i], g_after[i]])
+    split, f_split = 1.0, g_after[i]  # the end of the first bracket: the extremum, if any
     n_brackets = 1
     if may_hide_crossings(g_before[i], g_after[i], rate_before[i], rate_after[i], direction):
-        extremum = illinois(kind, True, s, F, 0.0, rate_before[i], 1.0, rate_after[i], feet,
-                            model, touchdown_height, probe)
-        ends[1] = extremum
-        values[1] = guard_on_interpolant(kind, False, s, F, extremum, feet, model,
-                                         touchdown_height, probe)
+        split = illinois(kind, True, s, F, 0.0, rate_before[i], 1.0, rate_after[i], feet,
+                         model, touchdown_height, probe)
+        f_split = guard_on_interpolant(kind, False, s, F, split, feet, model, touchdown_height,
+                                       probe)
         n_brackets = 2
-    start, f_start = 0.0, values[0]
+    start, f_start = 0.0, g_before[i]
     for j in range(n_brackets):
-        end, f_end = ends[j + 1], values[j + 1]
+        end, f_end = (split, f_split) if j == 0 else (1.0, g_after[i])
         if crossed(f_start, f_end, direction):
             theta = illinois(kind, False, s, F, start, f_start, end, f_end, feet, model,
                              touchdown_height, probe)
@@ -277,7 +280,7 @@ def first_event(guards, g_before, g_after, rate_before, rate_after, s, F, h, fee
     return first, theta_first, second
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def may_cross(guards, g_before, g_after, rate_before, rate_after, rule):
     """Whether some guard changed sign in its firing direction, or has an extremum, in the step."""
     for i in range(guards.shape[0]):
@@ -400,7 +403,7 @@ def _workspace(work, n_guards):
             work[row + 7, :n_guards])
 
 
-@njit(cache=True)
+@njit(cache=True, inline='always')
 def _guards_at(guards, s, feet, model, touchdown_height, values, rates):
     """Values and rates of every guard at state ``s``."""
     for i in range(guards.shape[0]):
@@ -436,35 +439,35 @@ def store_step(row, t, h, s, f, s_new):
 
 
 @njit(cache=True)
-def replay_path(path, n_steps, guards, feet, n_legs, model, touchdown_height, alpha, rule, s,
-                work):
+def replay_path(path, n_steps, guards, n_new, feet, n_legs, model, touchdown_height, alpha, rule,
+                s, work):
     """First event of ``guards`` along the accepted steps stored in ``path``.
 
-    Decides each stored step exactly as ``integrate_phase`` would have with these guards (the
-    accepted steps do not depend on the guards until one fires), so a phase integrated once
-    with fewer guards can be replayed with more, bit for bit.
+    ``path`` holds a phase integrated with ``guards[n_new:]`` only; ``guards[:n_new]`` are new.
+    Each stored step is decided exactly as ``integrate_phase`` would have with all the guards:
+    the accepted steps do not depend on the guards until one fires, and the old guards cannot
+    fire before the last stored step (their phase would have ended there), so only the new
+    guards are watched before it. A phase integrated once with fewer guards is thus replayed
+    with more, bit for bit, at the cost of the new guards alone.
     Returns ``(index, second, t, h)`` with ``s`` set to the state at the event, or NO_EVENT
     (and ``s`` undefined) if no guard fires along the path.
     """
     K, F, f, s_new, stage, probe, g_before, g_after, rate_before, rate_after = _workspace(
         work, guards.shape[0])
+    new_guards = guards[:n_new]
     for n in range(n_steps):
-        row = path[n]
-        t, h = row[0], row[1]
+        watched = guards if n == n_steps - 1 else new_guards
+        t, h = path[n, 0], path[n, 1]
         for j in range(STATE_SIZE):
-            s[j] = row[2 + j]
-            f[j] = row[2 + STATE_SIZE + j]
-            s_new[j] = row[2 + 2 * STATE_SIZE + j]
-        if n == 0:
-            _guards_at(guards, s, feet, model, touchdown_height, g_before, rate_before)
-        else:
-            g_before[:] = g_after
-            rate_before[:] = rate_after
-        _guards_at(guards, s_new, feet, model, touchdown_height, g_after, rate_after)
-        if not may_cross(guards, g_before, g_after, rate_before, rate_after, rule):
+            s[j] = path[n, 2 + j]
+            f[j] = path[n, 2 + STATE_SIZE + j]
+            s_new[j] = path[n, 2 + 2 * STATE_SIZE + j]
+        _guards_at(watched, s, feet, model, touchdown_height, g_before, rate_before)
+        _guards_at(watched, s_new, feet, model, touchdown_height, g_after, rate_after)
+        if not may_cross(watched, g_before, g_after, rate_before, rate_after, rule):
             continue
         rk_step(s, f, h, K, feet, n_legs, model, s_new)  # the stages, for the dense output
-        index, second, theta = event_in_step(s, f, s_new, h, K, F, stage, probe, guards,
+        index, second, theta = event_in_step(s, f, s_new, h, K, F, stage, probe, watched,
                                              g_before, g_after, rate_before, rate_after, feet,
                                              n_legs, model, touchdown_height, alpha, rule)
         if index != NO_EVENT:

@@ -36,7 +36,8 @@ DOUBLE_STANCE_GUARDS = np.array(
 )
 TO_MIDSTANCE_GUARDS = np.array([GUARD_MIDSTANCE, GUARD_LIFTOFF_FIRST, GUARD_GROUND, GUARD_FORWARD])
 ANGLE_FREE_GUARDS = TO_TOUCHDOWN_GUARDS[1:]
-"""The guards of the first single stance phase that do not depend on the angle of attack."""
+"""The guards of the first single stance phase that do not depend on the angle of attack (all
+but the first, the touchdown)."""
 
 FLIGHT_SAMPLES = 32
 """Samples recorded along an analytic flight phase."""
@@ -296,7 +297,7 @@ def step_map_angles(r, vy, vx, alphas, model, rule, tol, capacity, outcome, r_ne
             result = step_map(r, vy, vx, alpha, model, rule, tol, False, samples, events, counts)
         else:
             start_on_section(s, feet, r, vy, vx)
-            index, _, t, h = replay_path(path, n_steps, TO_TOUCHDOWN_GUARDS, feet, 1, model,
+            index, _, t, h = replay_path(path, n_steps, TO_TOUCHDOWN_GUARDS, 1, feet, 1, model,
                                          model[2] * math.sin(alpha), alpha, rule, s, work)
             if index == NO_EVENT:  # the touchdown never came first: the shared ending
                 index = NO_EVENT if shared == NO_EVENT else shared + 1

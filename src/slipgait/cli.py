@@ -462,7 +462,7 @@ def sweep_table(result) -> Table:
     """Rich table of a sweep: per value, the transition energy and the robust-area ranges."""
     name, unit = result["value"].attrs["long_name"], result["value"].attrs["units"]
     table = Table(title=f"Sweep of {name}")
-    for column in (f"{name} [{unit}]", "energies [J]", "transition energy [J]",
+    for column in (f"{result.attrs['parameter']} [{unit}]", "E [J]", "transition E [J]",
                    "robust walk [% of S]", "robust run [% of S]", "Froude robust walk",
                    "Froude robust run"):
         table.add_column(escape(column), justify="right")

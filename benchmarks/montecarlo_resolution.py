@@ -19,9 +19,10 @@ from slipgait.kernels.codes import Outcome
 from slipgait.maps import Grid
 from slipgait.montecarlo import NO_ANGLE, monte_carlo
 
-GRIDS = [Grid.quick(), Grid(n_r=31, n_vy=31, alpha_step=0.1), Grid(n_r=121, n_vy=121, alpha_step=0.5),
-         Grid(n_r=61, n_vy=61, alpha_step=0.2), Grid.paper(),
-         Grid(n_r=121, n_vy=121, alpha_step=0.05), Grid(n_r=241, n_vy=241, alpha_step=0.1)]
+GRIDS = [Grid.quick(), Grid(n_r=31, n_vy=31, alpha_step=0.1),
+         Grid(n_r=121, n_vy=121, alpha_step=0.5), Grid(n_r=61, n_vy=61, alpha_step=0.2),
+         Grid.paper(), Grid(n_r=121, n_vy=121, alpha_step=0.05),
+         Grid(n_r=241, n_vy=241, alpha_step=0.1)]
 
 
 def main() -> None:

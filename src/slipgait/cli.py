@@ -549,20 +549,10 @@ def montecarlo(
         survival_figure(results).savefig(figure, dpi=150)
         console.print(f"figure written to {figure}")
     if map_figure is not None:
-        _save_survival_map(results[0], map_figure, _grid(grid), params, cache_dir, rule)
+        from .figures.survival import survival_map_figure
 
-
-def _save_survival_map(result, path: Path, grid, params, cache_dir, rule: str) -> None:
-    """Write the survival map of one Monte Carlo result over its regions."""
-    from .figures.survival import survival_map_figure
-    from .maps import compute_maps
-    from .regions import compute_regions
-
-    maps_ds = compute_maps([result.attrs["energy"]], grid, params, cache_dir=cache_dir)
-    regions_one = compute_regions(maps_ds, [result.attrs["delta_alpha"]], rule).isel(
-        energy=0, delta_alpha=0)
-    survival_map_figure(result, regions_one).savefig(path, dpi=150)
-    console.print(f"figure written to {path}")
+        survival_map_figure(results[0]).savefig(map_figure, dpi=150)
+        console.print(f"figure written to {map_figure}")
 
 
 def _common_ends(ends) -> str:

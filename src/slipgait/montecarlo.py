@@ -15,7 +15,6 @@ import numpy as np
 import xarray as xr
 
 from .kernels import sets
-from .kernels.codes import Outcome
 from .maps import Grid, compute_maps
 from .params import SLIPParams, SolverOptions
 from .regions import GAITS, MEMBERSHIP_RULES, compute_regions, contains, image_cells, run_points
@@ -97,13 +96,12 @@ def interval_angles(tables: AngleTables, r, vy, rng: np.random.Generator) -> np.
     for admissible in tables.admissible:
         for candidate in (_corner_angles(admissible, corner_i, corner_j),
                           _point_angles(admissible, near_i, near_j)):
-            length, start = sets.longest_runs(candidate[:, None, :])
-            found = pending & (length[:, 0] >= tables.points)
-            _take_runs(tables.alpha, length[:, 0], start[:, 0], found, low, high)
+            length, start = (a[:, 0] for a in sets.longest_runs(candidate[:, None, :]))
+            found = pending & (length >= tables.points)
+            _take_runs(tables.alpha, length, start, found, low, high)
             pending &= ~found
-    length, start = sets.longest_runs(_point_angles(tables.admissible[-1], near_i,
-                                                    near_j)[:, None, :])
-    _take_runs(tables.alpha, length[:, 0], start[:, 0], pending & (length[:, 0] > 0), low, high)
+    # the last candidate was the gait's own angles at the nearest point: any run will do
+    _take_runs(tables.alpha, length, start, pending & (length > 0), low, high)
     return low + (high - low) * rng.random(r.shape)
 
 
@@ -233,11 +231,14 @@ def monte_carlo(E: float, gait: str = "walk", delta_alpha: float = 1.0,
     -------
     xarray.Dataset
         Per walker (dim ``walker``): ``r_start`` [m], ``vy_start`` [m/s], ``walker_class``
-        (index into ``START_CLASSES``, the ``start_class`` labels), ``steps`` (steps taken in the gait), ``end_code``
+        (index into ``START_CLASSES``, the ``start_class`` labels), ``steps`` (steps taken in
+        the gait), ``end_code``
         (``SURVIVED`` 0, ``NO_ANGLE`` −1, else the ``Outcome`` of the step that ended the
         walk: another gait or a failure). Per class (dim ``start_class``): ``walkers``,
         ``survival`` on ``step`` 0..n_steps (fraction still in the gait after that many steps)
-        and ``survival_rate`` (after all n_steps). Attrs hold every input.
+        and ``survival_rate`` (after all n_steps). ``robust_region`` and ``viable_region`` on
+        the grid (``r_index``, ``vy_index``) the starts were classified by. Attrs hold every
+        input.
 
     Raises
     ------
@@ -251,8 +252,7 @@ def monte_carlo(E: float, gait: str = "walk", delta_alpha: float = 1.0,
         raise ValueError(f"`policy` must be one of {', '.join(POLICIES)}, got {policy!r}.")
     n_walkers = _check_count("n_walkers", n_walkers)
     n_steps = _check_count("n_steps", n_steps)
-    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
-        raise ValueError(f"`seed` must be a non-negative integer, got {seed!r}.")
+    seed = _check_count("seed", seed, low=0)
     grid = grid or Grid.paper()
     params = params or SLIPParams()
     E = float(check_energy(E, params))
@@ -266,7 +266,7 @@ def monte_carlo(E: float, gait: str = "walk", delta_alpha: float = 1.0,
     steps, end_code = _walk(E, r, vy, key, n_steps, choose, rng, params, options, threads,
                             lambda: map_progress(n_steps, progress, "walkers"))
     return _result(E, key, delta_alpha, policy, n_steps, seed, starts, rule, grid, params, r, vy,
-                   classes, steps, end_code)
+                   classes, steps, end_code, regions_one)
 
 
 def _policy(policy, maps, regions, gait, delta_alpha, rule, E, grid, params, options):
@@ -326,10 +326,11 @@ def survival_curves(steps, classes, n_steps: int) -> tuple[np.ndarray, np.ndarra
 
 
 def _result(E, gait, delta_alpha, policy, n_steps, seed, starts, rule, grid, params, r, vy,
-            classes, steps, end_code) -> xr.Dataset:
-    """Wrap walkers and survival curves as a Dataset."""
+            classes, steps, end_code, regions_one) -> xr.Dataset:
+    """Wrap walkers, survival curves and the regions they were classified by as a Dataset."""
     curves, n = survival_curves(steps, classes, n_steps)
     walker = ("walker",)
+    plane = ("r_index", "vy_index")
     return xr.Dataset(
         {"r_start": (walker, r, {"units": "m", "long_name": "start leg length on S"}),
          "vy_start": (walker, vy, {"units": "m/s", "long_name": "start vertical speed on S"}),
@@ -342,9 +343,15 @@ def _result(E, gait, delta_alpha, policy, n_steps, seed, starts, rule, grid, par
          "survival": (("start_class", "step"), curves,
                       {"long_name": "fraction of walkers still in the gait"}),
          "survival_rate": ("start_class", curves[:, -1],
-                           {"long_name": f"fraction surviving {n_steps} steps"})},
+                           {"long_name": f"fraction surviving {n_steps} steps"}),
+         "robust_region": (plane, regions_one[f"robust_{gait}"].values,
+                           {"long_name": "ρ of the gait at Δα on the grid"}),
+         "viable_region": (plane, regions_one[f"viable_{gait}"].values,
+                           {"long_name": "V of the gait at Δα on the grid"})},
         coords={"start_class": ("start_class", list(START_CLASSES)),
-                "step": ("step", np.arange(n_steps + 1))},
+                "step": ("step", np.arange(n_steps + 1)),
+                "r": ("r_index", regions_one["r"].values, {"units": "m"}),
+                "vy": ("vy_index", regions_one["vy"].values, {"units": "m/s"})},
         attrs={"energy": E, "gait": gait, "delta_alpha": float(delta_alpha), "policy": policy,
                "n_steps": n_steps, "seed": int(seed), "starts": starts, "membership_rule": rule,
                **{f"grid_{k}": v for k, v in vars(grid).items()},

@@ -150,7 +150,7 @@ def _region_figures(pipeline, regions, params):
 
 
 def _gaits(pipeline, regions, grid, params):
-    from .gaits import symmetric_gaits, transition_energy
+    from .gaits import symmetric_gaits
 
     tables = {}
     for E in regions.energy.values:

@@ -126,7 +126,7 @@ def _one_value(params, energies, delta_alpha, grid, options, executor, cache_dir
     """Robust areas, Froude ranges, fastest robust gaits and gait tables at one parameter set."""
     maps = compute_maps(energies, grid, params, options, cache_dir=cache_dir, threads=threads,
                         progress=progress, executor=executor)
-    regions = compute_regions(maps, [delta_alpha]).isel(delta_alpha=[0])
+    regions = compute_regions(maps, [delta_alpha])
     froude = robust_froude_range(regions, params).isel(delta_alpha=0)
     tables = _gait_tables(regions, params, options, grid, delta_alpha, executor)
     one = regions.isel(delta_alpha=0)

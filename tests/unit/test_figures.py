@@ -92,7 +92,7 @@ def test_transition_figures(tmp_path):
            tmp_path, 1)
 
 
-def test_survival_figures(regions, tmp_path):
+def test_survival_figures(tmp_path):
     from slipgait.figures.survival import survival_figure, survival_map_figure
     from slipgait.montecarlo import monte_carlo
 
@@ -100,8 +100,7 @@ def test_survival_figures(regions, tmp_path):
     result = monte_carlo(840.0, "walk", 1.0, n_walkers=30, n_steps=5, seed=1, grid=GRID,
                          cache_dir=cache)
     _check(survival_figure([result, result]), tmp_path, 2)
-    one = regions.sel(energy=840.0, delta_alpha=1.0)
-    _check(survival_map_figure(result, one), tmp_path, 1)
+    _check(survival_map_figure(result), tmp_path, 1)
 
 
 def test_sweep_figures(tmp_path):

@@ -58,8 +58,12 @@ def test_mass_sweep_scales_the_energies(cache):
 def test_energy_sweep_finds_one_crossing_over_all_energies(cache):
     result = sweep("energy", "820:880:20", grid=GRID, cache_dir=cache)
     np.testing.assert_array_equal(result["energy"].values[:, 0], result["value"].values)
-    crossing = result["transition_energy"].values
-    assert np.all(crossing == crossing[0]) or np.all(np.isnan(crossing))
+    regions = compute_regions(compute_maps("820:880:20", GRID, cache_dir=cache), 1.0)
+    expected = transition_energy({float(E): symmetric_gaits(
+        float(E), "all", n_r=GRID.n_r, grid=GRID, regions=regions.sel(energy=[E]),
+        delta_alpha=1.0) for E in regions.energy.values})
+    np.testing.assert_array_equal(result["transition_energy"].values,
+                                  np.full(4, expected))
 
 
 @pytest.mark.parametrize("kwargs, match", [

@@ -42,18 +42,15 @@ def survival_figure(results) -> Figure:
     return fig
 
 
-def survival_map_figure(result: xr.Dataset, regions_one: xr.Dataset) -> Figure:
-    """Start states on S coloured by the steps each walker took, over the outlines of ρ and V.
-
-    ``regions_one`` is ``compute_regions`` output at the result's energy and Δα (dims r_index,
-    vy_index).
-    """
+def survival_map_figure(result: xr.Dataset) -> Figure:
+    """Start states on S coloured by the steps each walker took, over the outlines of ρ and V
+    (the result's ``robust_region`` and ``viable_region``)."""
     fig = Figure(figsize=(6.4, 4.6), layout="constrained")
     ax = fig.subplots()
     gait = result.attrs["gait"]
-    r, vy = regions_one["r"].values, regions_one["vy"].values
+    r, vy = result["r"].values, result["vy"].values
     for kind, colour in (("viable", "#d4a017"), ("robust", "#1a7f37")):
-        mask = regions_one[f"{kind}_{gait}"].values.astype(float).T
+        mask = result[f"{kind}_region"].values.astype(float).T
         if mask.any():
             ax.contour(r, vy, mask, levels=[0.5], colors=colour, linewidths=1.4)
         ax.plot([], [], color=colour, label=f"{'ρ' if kind == 'robust' else 'V'} "

@@ -12,13 +12,13 @@ from numba import njit
 STATE_SIZE = 4
 
 
-@njit(cache=True, inline='always')
+@njit(cache=True, inline="always")
 def leg_length(x, y, foot):
     """Distance from the foot at ``(foot, 0)`` to the body at ``(x, y)`` [m]."""
     return math.sqrt((x - foot) ** 2 + y * y)
 
 
-@njit(cache=True, inline='always')
+@njit(cache=True, inline="always")
 def leg_force(x, y, foot, k, r0):
     """Force of a stance leg on the body [N], as ``(fx, fy)``.
 
@@ -33,7 +33,7 @@ def leg_force(x, y, foot, k, r0):
     return scale * (x - foot), scale * y
 
 
-@njit(cache=True, inline='always')
+@njit(cache=True, inline="always")
 def acceleration(x, y, feet, n_legs, model):
     """Acceleration ``(ax, ay)`` [m/s²] of the body at ``(x, y)`` in stance on ``feet[:n_legs]``."""
     m, k, r0, g = model[0], model[1], model[2], model[3]
@@ -59,7 +59,7 @@ def rhs(s, feet, n_legs, model, out):
     out[3] = ay
 
 
-@njit(cache=True, inline='always')
+@njit(cache=True, inline="always")
 def touchdown_guard(y, touchdown_height):
     """Zero when the swing leg, held at the angle of attack, reaches the ground [m].
 
@@ -85,7 +85,7 @@ def touchdown_reset(x, alpha, r0):
     return x + r0 * math.cos(alpha)
 
 
-@njit(cache=True, inline='always')
+@njit(cache=True, inline="always")
 def liftoff_guard(x, y, foot, r0):
     """Zero when the leg on ``foot`` is at rest length; crosses upward as it lifts off [m]."""
     return leg_length(x, y, foot) - r0
@@ -113,7 +113,7 @@ def rest_length_dip_time(s, f, foot):
     return -2.0 * rate / curvature
 
 
-@njit(cache=True, inline='always')
+@njit(cache=True, inline="always")
 def midstance_guard(x, foot):
     """Zero when the body is vertically above the stance foot: the section S [m]."""
     return x - foot
@@ -152,7 +152,7 @@ GUARD_FORWARD = 5
 """Forward speed reaches zero while decreasing."""
 
 
-@njit(cache=True, inline='always')
+@njit(cache=True, inline="always")
 def guard(kind, s, feet, model, touchdown_height):
     """Value of guard ``kind`` at state ``s`` [m or m/s] and its time derivative.
 
@@ -173,7 +173,7 @@ def guard(kind, s, feet, model, touchdown_height):
     return length - model[2], (dx * s[2] + s[1] * s[3]) / length
 
 
-@njit(cache=True, inline='always')
+@njit(cache=True, inline="always")
 def guard_foot(kind, feet):
     """Foot of the leg watched by a lift-off guard, or nan for other guards."""
     if kind == GUARD_LIFTOFF_FIRST:
@@ -183,7 +183,7 @@ def guard_foot(kind, feet):
     return math.nan
 
 
-@njit(cache=True, inline='always')
+@njit(cache=True, inline="always")
 def guard_direction(kind, rule):
     """Crossing direction that fires guard ``kind``: +1 upward, −1 downward, 0 either way.
 

@@ -18,7 +18,6 @@ bit-identical results.
 
 import math
 
-import numpy as np
 from numba import njit
 
 from .dynamics import (STATE_SIZE, acceleration, guard, guard_accepts, guard_direction,
@@ -87,7 +86,7 @@ def rk_step(s, f, h, K, feet, n_legs, model, s_new):
     _stage_derivative(s_new, feet, n_legs, model, K, N_STAGES)
 
 
-@njit(cache=True, inline='always')
+@njit(cache=True, inline="always")
 def _stage_state(s, h, K, i, out):
     """State at which stage ``i`` is evaluated: ``s + h·Σ_q A[i, q]·K[q]``.
 
@@ -108,7 +107,7 @@ def _stage_state(s, h, K, i, out):
     out[3] = s[3] + h * a3
 
 
-@njit(cache=True, inline='always')
+@njit(cache=True, inline="always")
 def _stage_derivative(state, feet, n_legs, model, K, i):
     """Row ``i`` of ``K`` = rhs(state)."""
     ax, ay = acceleration(state[0], state[1], feet, n_legs, model)
@@ -172,7 +171,7 @@ def dense_state(s, F, theta, out):
         out[j] = s[j] + acc
 
 
-@njit(cache=True, inline='always')
+@njit(cache=True, inline="always")
 def crossed(before, after, direction):
     """Whether a guard went from ``before`` to ``after`` through zero in ``direction``.
 
@@ -184,7 +183,7 @@ def crossed(before, after, direction):
     return (direction >= 0 and upward) or (direction <= 0 and downward)
 
 
-@njit(cache=True, inline='always')
+@njit(cache=True, inline="always")
 def may_hide_crossings(before, after, rate_before, rate_after, direction):
     """Whether a guard that does not change sign over a step may still cross zero and come
     back inside it, in its firing direction.
@@ -280,7 +279,7 @@ def first_event(guards, g_before, g_after, rate_before, rate_after, s, F, h, fee
     return first, theta_first, second
 
 
-@njit(cache=True, inline='always')
+@njit(cache=True, inline="always")
 def may_cross(guards, g_before, g_after, rate_before, rate_after, rule):
     """Whether some guard changed sign in its firing direction, or has an extremum, in the step."""
     for i in range(guards.shape[0]):
@@ -336,9 +335,9 @@ def integrate_phase_path(s, t, h, t_end, guards, feet, n_legs, model, touchdown_
 
     Row ``n`` of ``path`` (shape (capacity, PATH_COLUMNS)) receives accepted step ``n`` as
     ``store_step`` lays it out, while rows last; ``path=None`` keeps nothing and compiles
-    without the storing (numba prunes the branch), as fast as before it existed. Returns ``(index, second, t, h, n_steps)``,
-    where ``n_steps`` counts every accepted step (the last one holds the event); when it
-    exceeds the capacity, ``path`` is incomplete.
+    without the storing (numba prunes the branch), as fast as before it existed.
+    Returns ``(index, second, t, h, n_steps)``, where ``n_steps`` counts every accepted step
+    (the last one holds the event); when it exceeds the capacity, ``path`` is incomplete.
     """
     rtol, atol, max_step = tol[0], tol[1], tol[2]
     record, samples, counts, phase, start_foot, new_foot = recorder
@@ -403,7 +402,7 @@ def _workspace(work, n_guards):
             work[row + 7, :n_guards])
 
 
-@njit(cache=True, inline='always')
+@njit(cache=True, inline="always")
 def _guards_at(guards, s, feet, model, touchdown_height, values, rates):
     """Values and rates of every guard at state ``s``."""
     for i in range(guards.shape[0]):

@@ -10,14 +10,34 @@ import pandas as pd
 
 from .gaits import transition_energy
 
+UNMEASURED = ("cause not measured yet: the paper's unstated m, k, r0 are a candidate "
+              "(calibration issue)")
+FROUDE_TOLERANCE = 0.01
+"""The paper gives Froude numbers to two decimals: ±0.01 (one unit of its last digit)."""
+HIP_TOLERANCE = 0.10
+"""Relative tolerance of hip excursions: ±10 %, a fifth of the 60 % change the claims
+describe, wide enough for reading the paper's values to a tenth of a centimetre."""
+DUTY_TOLERANCE = 0.05
+"""The paper says "near 0.7" and "near 0.4": ±0.05, half a unit of its one decimal."""
+ENERGY_TOLERANCE = 10.0
+"""Transition energy: ±10 J, one step of the paper's energy grid (780–900 J every 10 J)."""
+INTERVAL_TOLERANCE = 1.0
+"""Largest interval: ±1°, the paper's value is a whole degree read off its figure."""
 PAPER_PHASES = {"const. Froude number": (36.3, 35.3), "const. hip excursion": (55.3, 51.5),
                 "fitting experiment": (109.0, 110.9)}
 """Paper table SummPhaseDiff: simulated phase changes W→R, R→W [deg]."""
 
 
-def _row(claim, paper, ours, agrees, why):
-    return {"claim": claim, "paper": paper, "ours": ours,
-            "verdict": "agrees" if agrees else "differs", "why": why}
+def _row(claim, paper, ours, tolerance, agrees, why, cause=UNMEASURED):
+    """One claim: the paper's value, ours, the tolerance with its reason, a verdict and why;
+    ``agrees`` None means not comparable (``cause`` then says why)."""
+    verdict = "not comparable" if agrees is None else ("agrees" if agrees else "differs")
+    return {"claim": claim, "paper": paper, "ours": ours, "tolerance": tolerance,
+            "verdict": verdict, "why": why, "cause": "" if verdict == "agrees" else cause}
+
+
+def _within(ours: float, paper: float, tolerance: float) -> bool:
+    return abs(ours - paper) <= tolerance
 
 
 def _segments(table: pd.DataFrame, gait: str) -> int:
@@ -41,23 +61,34 @@ def _region_claims(regions):
                                                                         "grounded_run")))
     return [
         _row("grounded running covers less than 15 % of S for Δα > 0.5°", "< 15 %",
-             f"≤ {grounded:.1f} %", grounded < 15, "robust grounded running area, all energies"),
+             f"≤ {grounded:.1f} %", "bound: ours below 15 %", grounded < 15,
+             "largest robust grounded running area over all energies and Δα > 0.5°"),
         _row("largest admissible angle interval", "23°", f"{largest:.1f}°",
-             abs(largest - 23) <= 2, "longest run of one gait's angles over all states"),
+             f"±{INTERVAL_TOLERANCE:g}° (a whole degree read off the figure)",
+             _within(largest, 23.0, INTERVAL_TOLERANCE),
+             "longest run of one gait's angles over all grid states (δα grid step)"),
     ]
 
 
 def _gait_claims(gaits):
     if not gaits:
         return []
-    crossing = transition_energy(gaits)
-    rows = [_row("speeds of symmetric robust walking and running meet (transition energy)",
-                 "≈ 840 J", f"{crossing:g} J", abs(crossing - 840) <= 10,
-                 "first energy where the fastest robust running is as fast as walking")]
+    energy_tolerance = f"±{ENERGY_TOLERANCE:g} J (one step of the energy grid)"
+    froude, vx = transition_energy(gaits, "froude"), transition_energy(gaits, "vx")
+    rows = [_row("robust running shares all speeds of robust walking (transition energy, "
+                 "Froude number as in Fig. VxVblStbl d)", "≈ 840 J", f"{froude:g} J",
+                 energy_tolerance, _within(froude, 840.0, ENERGY_TOLERANCE),
+                 "first energy where the Froude range of symmetric robust walking lies inside "
+                 "that of running (the paper: they 'share all the possible velocities')"),
+            _row("the same in forward speed v_x (not the paper's measure)", "≈ 840 J",
+                 f"{vx:g} J", energy_tolerance, _within(vx, 840.0, ENERGY_TOLERANCE),
+                 "first energy where the fastest symmetric robust running is as fast in v_x as "
+                 "walking; v_x and Froude rank the gaits differently (running has smaller r)",
+                 "definition: v_x instead of the paper's Froude number")]
     if 830.0 in gaits:
         n = _segments(gaits[830.0], "walk")
         rows.append(_row("symmetric robust walking splits into two segments near 830 J",
-                         "2 segments", f"{n} segment(s) at 830 J", n == 2,
+                         "2 segments", f"{n} segment(s) at 830 J", "exact count", n == 2,
                          "connected runs of robust symmetric walking along r at Δα = 1°"))
     return rows
 
@@ -68,33 +99,38 @@ def _transition_claims(transitions):
     results = transitions["results"]
     rows = []
     fit, froude = results["fitting experiment"][0], results["const. Froude number"][0]
+    froude_tolerance = f"±{FROUDE_TOLERANCE:g} (one unit of the paper's last digit)"
     rows.append(_row("Froude number fitting the experiment's hip excursion", "0.16 → 0.08",
-                     f"{fit.start.froude:.2f} → {fit.target.froude:.2f}",
-                     abs(fit.start.froude - 0.16) < 0.03 and abs(fit.target.froude - 0.08) < 0.03,
+                     f"{fit.start.froude:.3f} → {fit.target.froude:.3f}", froude_tolerance,
+                     _within(fit.start.froude, 0.16, FROUDE_TOLERANCE)
+                     and _within(fit.target.froude, 0.08, FROUDE_TOLERANCE),
                      "symmetric robust start and target gaits of the planned transition"))
-    rows.append(_row("Froude number at constant Froude", "≈ 0.17", f"{froude.start.froude:.2f}",
-                     abs(froude.start.froude - 0.17) < 0.03, "start gait of the transition"))
-    rows.append(_row("hip excursion fitting the experiment", "5.2 → 8.3 cm",
-                     f"{100 * fit.start.hip_excursion:.1f} → {100 * fit.target.hip_excursion:.1f} cm",
-                     abs(100 * fit.start.hip_excursion - 5.2) < 1
-                     and abs(100 * fit.target.hip_excursion - 8.3) < 1,
-                     "peak-to-peak body height over a stride of each symmetric gait"))
-    rows.append(_row("hip excursion at constant Froude", "5.7 → 3.7 cm",
-                     f"{100 * froude.start.hip_excursion:.1f} → "
-                     f"{100 * froude.target.hip_excursion:.1f} cm",
-                     abs(100 * froude.start.hip_excursion - 5.7) < 1
-                     and abs(100 * froude.target.hip_excursion - 3.7) < 1,
-                     "same; the direction (decrease) is what the paper stresses"))
+    rows.append(_row("Froude number at constant Froude", "≈ 0.17",
+                     f"{froude.start.froude:.3f}", froude_tolerance,
+                     _within(froude.start.froude, 0.17, FROUDE_TOLERANCE),
+                     "start gait of the transition"))
+    hip_tolerance = f"±{100 * HIP_TOLERANCE:g} % of the paper's value"
+    for name, result, paper in (("fitting the experiment", fit, (5.2, 8.3)),
+                                ("at constant Froude", froude, (5.7, 3.7))):
+        ours = (100 * result.start.hip_amplitude, 100 * result.target.hip_amplitude)
+        rows.append(_row(f"hip excursion {name}", f"{paper[0]} → {paper[1]} cm",
+                         f"{ours[0]:.1f} → {ours[1]:.1f} cm", hip_tolerance,
+                         all(_within(o, p, HIP_TOLERANCE * p) for o, p in zip(ours, paper)),
+                         "amplitude (half the peak-to-peak body height over a stride) of the "
+                         "symmetric start and target gaits, the paper's definition"))
     steps = pd.concat([pair[k].steps for pair in results.values() for k in (0, 1)])
     walk, run = steps[steps.gait == "walk"].duty_factor, steps[steps.gait == "run"].duty_factor
     rows.append(_row("duty factor near 0.7 walking and 0.4 running", "0.7 / 0.4",
                      f"{walk.mean():.2f} / {run.mean():.2f}",
-                     abs(walk.mean() - 0.7) < 0.1 and abs(run.mean() - 0.4) < 0.1,
+                     f"±{DUTY_TOLERANCE:g} (half a unit of the paper's one decimal)",
+                     _within(walk.mean(), 0.7, DUTY_TOLERANCE)
+                     and _within(run.mean(), 0.4, DUTY_TOLERANCE),
                      "mean over all steps of the six transitions"))
     counts = [int((pair[k].steps.phase != "hold").sum()) for pair in results.values()
               for k in (0, 1)]
     rows.append(_row("transitions take 3 to 8 steps", "3–8", f"{min(counts)}–{max(counts)}",
-                     min(counts) >= 3 and max(counts) <= 8, "steps before the target is held"))
+                     "range: every count within 3–8", min(counts) >= 3 and max(counts) <= 8,
+                     "steps before the target is held"))
     table = transitions["table"]
     for row in table.itertuples():
         paper = PAPER_PHASES.get(row.strategy)
@@ -102,9 +138,11 @@ def _transition_claims(transitions):
             ours = (row.phase_walk_to_run, row.phase_run_to_walk)
             rows.append(_row(f"phase change, {row.strategy} (W→R, R→W)",
                              f"{paper[0]:.1f}°, {paper[1]:.1f}°",
-                             f"{ours[0]:+.1f}°, {ours[1]:+.1f}°",
-                             all(abs(a - b) < 15 for a, b in zip(ours, paper)),
-                             "Hilbert phase of the simulated hip height, 6 lead steps"))
+                             f"{ours[0]:+.1f}°, {ours[1]:+.1f}°", "—", None,
+                             "Hilbert phase of the simulated hip height, 6 lead steps",
+                             "the phase change swings by more than 100° with analysis choices "
+                             "the paper does not state (steps of steady gait, fit windows, "
+                             "time origin); a band over them is not computed yet"))
     return rows
 
 
@@ -114,6 +152,7 @@ def evaluate_claims(results: dict) -> pd.DataFrame:
             + _transition_claims(results.get("transitions")))
     hop = results.get("hopping")
     rows.append(_row("a robust hopping gait exists at 840 J", "exists",
-                     "found" if hop is not None else "not found", hop is not None,
-                     "closed W_α R_β cycle with both angles in admissible intervals"))
+                     "found" if hop is not None else "not found", "existence", hop is not None,
+                     "closed W_α R_β cycle with both angles in admissible intervals",
+                     "resolution or validity: see the hopping stage's line"))
     return pd.DataFrame(rows)

@@ -13,9 +13,12 @@ import typer
 from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
+from rich.text import Text
 
 from ._version import __version__
-from .params import TOUCHDOWN_RULES, SLIPParams, SolverOptions
+from .outputs import (NETCDF_SUFFIXES, TABLE_SUFFIXES, check_output_file, check_output_folder,
+                      figure_suffixes)
+from .params import TOUCHDOWN_RULES, SLIPParams, SolverOptions, parse_numbers
 
 app = typer.Typer(
     name="slipgait",
@@ -37,17 +40,34 @@ RULE_HELP = f"Swing-leg touchdown rule, one of {', '.join(TOUCHDOWN_RULES)}."
 
 
 def fail_cleanly(command):
-    """Turn a ValueError/TypeError from the API into a one-line message and exit code 2."""
+    """Turn a ValueError/TypeError from the API, or an OSError from writing a file, into a
+    one-line message (user text printed literally, never read as markup) and exit code 2."""
 
     @functools.wraps(command)
     def wrapper(*args, **kwargs):
         try:
             return command(*args, **kwargs)
-        except (ValueError, TypeError) as err:
-            error_console.print(f"[bold red]error:[/] {err}", highlight=False, soft_wrap=True)
+        except (ValueError, TypeError, OSError) as err:
+            message = str(err) if not isinstance(err, OSError) or err.strerror is None else (
+                f"{err.filename}: {err.strerror}" if err.filename else err.strerror)
+            error_console.print(Text("error: ", style="bold red") + Text(message),
+                                highlight=False, soft_wrap=True)
             raise typer.Exit(code=2) from err
 
     return wrapper
+
+
+def _say_written(message: str) -> None:
+    """Print a message naming written files literally and unwrapped, so a path can be copied."""
+    console.print(message, markup=False, highlight=False, soft_wrap=True)
+
+
+def _file(path: Path | None, option: str, suffixes: tuple[str, ...] | None = None):
+    """``path`` checked as an output file before the work starts (None passes through);
+    figures by default."""
+    if path is None:
+        return None
+    return check_output_file(path, option, suffixes or figure_suffixes())
 
 
 def _version(value: bool) -> None:
@@ -69,7 +89,11 @@ def build_params(m: float, k: float, r0: float, g: float, rule: str) -> SLIPPara
 
 def parse_angles(text: str, steps: int | None) -> list[float]:
     """Angles from ``"69"`` or ``"69,70,71"`` [deg]; a single angle is repeated ``steps`` times."""
-    angles = _parse_numbers(text, "--alpha")
+    from .step import MAX_SIMULATED_STEPS
+
+    if steps is not None and steps > MAX_SIMULATED_STEPS:
+        raise ValueError(f"`--steps` must be at most {MAX_SIMULATED_STEPS}, got {steps}.")
+    angles = list(parse_numbers(text, "--alpha", "deg"))
     if len(angles) == 1:
         return angles * (steps or 1)
     if steps is not None and steps != len(angles):
@@ -84,7 +108,7 @@ def simulate(
     r: float = typer.Option(..., "--r", help="Leg length (body height) on S [m]."),
     vy: float = typer.Option(0.0, "--vy", help="Vertical speed on S [m/s]."),
     alpha: str = typer.Option(..., "--alpha", "-a",
-                              help="Angle of attack from the horizontal [deg], in (0, 90]: one "
+                              help="Angle of attack from the horizontal [deg], in [0.01, 90]: one "
                                    "value for every step, or one per step, comma-separated."),
     steps: int = typer.Option(None, "--steps", "-n", min=1,
                               help="Number of steps (default: one per angle given)."),
@@ -104,15 +128,15 @@ def simulate(
     """Simulate steps from a state on the section S and print one row per step."""
     from .step import simulate as run
 
-    if out is not None and out.suffix not in (".csv", ".nc"):
-        raise ValueError(f"`--out` must end in .csv or .nc, got {str(out)!r}.")
+    out = _file(out, "--out", TABLE_SUFFIXES + NETCDF_SUFFIXES)
+    figure = _file(figure, "--figure")
     params = build_params(m, k, r0, g, touchdown_rule)
     traj = run(energy, r, vy, parse_angles(alpha, steps), params,
                SolverOptions(rtol=rtol, atol=atol))
     console.print(steps_table(traj.steps, energy))
     if out is not None:
         traj.to_csv(out) if out.suffix == ".csv" else traj.to_netcdf(out)
-        console.print(f"trajectory written to {out}")
+        _say_written(f"trajectory written to {out}")
     if figure is not None:
         save_trajectory_figure(traj, figure)
 
@@ -139,17 +163,16 @@ def maps(
     touchdown_rule: str = typer.Option("loading", help=RULE_HELP),
 ) -> None:
     """Compute (or load from the cache) return maps and print the outcome fractions."""
-    from .maps import compute_maps, outcome_fractions
+    from .maps import check_maps_target, compute_maps, outcome_fractions, write_maps
 
-    if out is not None and out.suffix != ".zarr":
-        raise ValueError(f"`--out` must end in .zarr, got {str(out)!r}.")
+    if out is not None:
+        check_maps_target(out, "--out")
     params = build_params(m, k, r0, g, touchdown_rule)
     ds = compute_maps(energies, _grid(grid), params, cache_dir=cache_dir, threads=threads,
                       progress=True)
     console.print(fractions_table(outcome_fractions(ds)))
     if out is not None:
-        ds.to_zarr(out, mode="w", zarr_format=2)
-        console.print(f"maps written to {out}")
+        _say_written(f"maps written to {write_maps(ds, out)}")
 
 
 @app.command()
@@ -181,7 +204,9 @@ def regions(
     from .maps import compute_maps
     from .regions import compute_regions
 
-    deltas = _parse_numbers(delta_alpha, "--delta-alpha")
+    deltas = parse_numbers(delta_alpha, "--delta-alpha", "deg")
+    out = _file(out, "--out", NETCDF_SUFFIXES)
+    figure = _file(figure, "--figure")
     params = build_params(m, k, r0, g, touchdown_rule)
     maps_ds = compute_maps(energies, _grid(grid), params, cache_dir=cache_dir, threads=threads,
                            progress=True)
@@ -189,12 +214,12 @@ def regions(
     console.print(areas_table(reg))
     if out is not None:
         reg.to_netcdf(out)
-        console.print(f"regions written to {out}")
+        _say_written(f"regions written to {out}")
     if figure is not None:
         from .figures.robust_areas import robust_areas_figure
 
         robust_areas_figure(reg).savefig(figure, dpi=150)
-        console.print(f"figure written to {figure}")
+        _say_written(f"figure written to {figure}")
 
 
 @app.command()
@@ -223,18 +248,20 @@ def gaits(
     factor, step length, period, stability multipliers, robustness."""
     from .gaits import symmetric_gaits
 
+    csv = _file(csv, "--csv", TABLE_SUFFIXES)
+    figure = _file(figure, "--figure")
     params = build_params(m, k, r0, g, touchdown_rule)
     table = symmetric_gaits(energy, gait, params, grid=_grid(grid), delta_alpha=delta_alpha)
     console.print(gaits_table(table, energy))
     if csv is not None:
         table.to_csv(csv, index=False)
-        console.print(f"table written to {csv}")
+        _say_written(f"table written to {csv}")
     if figure is not None:
         from .figures.froude_hip import froude_hip_figure
 
         froude_hip_figure(table, energy, robust_only=delta_alpha is not None).savefig(
             figure, dpi=150)
-        console.print(f"figure written to {figure}")
+        _say_written(f"figure written to {figure}")
 
 
 def gaits_table(table, energy: float) -> Table:
@@ -242,14 +269,16 @@ def gaits_table(table, energy: float) -> Table:
     out = Table(title=f"Symmetric gaits at E = {energy:g} J ({len(table)} found)")
     columns = [("gait", "gait", "{}"), ("r", "r [m]", "{:.4f}"), ("alpha", "α [deg]", "{:.3f}"),
                ("vx", "vx [m/s]", "{:.3f}"), ("froude", "Froude", "{:.3f}"),
-               ("hip_excursion", "hip [cm]", "{:.2f}"), ("duty_factor", "duty", "{:.3f}"),
+               ("hip_amplitude", "hip amp. [cm]", "{:.2f}"),
+               ("hip_excursion_pp", "hip p-p [cm]", "{:.2f}"), ("duty_factor", "duty", "{:.3f}"),
                ("step_length", "step [m]", "{:.3f}"), ("period", "period [s]", "{:.3f}"),
                ("max_multiplier", "|λ|max", "{:.3g}"), ("robust", "robust", "{}")]
     for _, header, _ in columns:
         out.add_column(escape(header), justify="right")
     for _, row in table.iterrows():
         values = dict(row)
-        values["hip_excursion"] = 100 * values["hip_excursion"]
+        values["hip_amplitude"] = 100 * values["hip_amplitude"]
+        values["hip_excursion_pp"] = 100 * values["hip_excursion_pp"]
         values["robust"] = "—" if values["robust"] is None else values["robust"]
         out.add_row(*(fmt.format(values[name]) for name, _, fmt in columns))
     return out
@@ -274,6 +303,7 @@ def analyze(
     """Phase change of the hip oscillation across a transition, and touchdown angles."""
     from .analysis import analyze_phase, detect_touchdowns, load_recording
 
+    figure = _file(figure, "--figure")
     rec = load_recording(recording, time_column, hip_column, angle_column)
     if rec.hip_height is not None:
         result = analyze_phase(rec, guard_s=guard)
@@ -286,7 +316,7 @@ def analyze(
             transition_point_figure(result).savefig(figure, dpi=150)
             second = figure.with_name(figure.stem + "_phase" + figure.suffix)
             phase_difference_figure(result).savefig(second, dpi=150)
-            console.print(f"figures written to {figure} and {second}")
+            _say_written(f"figures written to {figure} and {second}")
     if rec.limb_angle is not None:
         touch = detect_touchdowns(rec)
         table = Table(title="Touchdowns")
@@ -320,17 +350,19 @@ def transition(
     """Plan and execute a walk-run transition between symmetric robust gaits."""
     from .transitions import plan_transition
 
+    csv = _file(csv, "--csv", TABLE_SUFFIXES)
+    figure = _file(figure, "--figure")
     result = plan_transition(energy, delta_alpha, start, strategy, ratio, grid=_grid(grid))
     for name, gait in (("start", result.start), ("target", result.target)):
         console.print(f"{name}: symmetric {gait.gait}, r = {gait.r:.4f} m, alpha = "
                       f"{gait.alpha:.3f} deg, Froude {gait.froude:.3f}, hip excursion "
-                      f"{100 * gait.hip_excursion:.2f} cm, duty factor {gait.duty_factor:.3f}")
+                      f"{100 * gait.hip_amplitude:.2f} cm (amplitude), duty factor {gait.duty_factor:.3f}")
     console.print(f"mechanism {result.mechanism}, {len(result.steps)} steps")
     table = Table(title=f"Transition at E = {energy:g} J, Δα = {delta_alpha:g} deg")
     columns = [("index", "{}"), ("phase", "{}"), ("gait", "{}"), ("alpha", "{:.2f}"),
                ("interval_low", "{:.2f}"), ("interval_high", "{:.2f}"), ("r", "{:.4f}"),
                ("vy", "{:+.4f}"), ("vx", "{:.3f}"), ("froude", "{:.3f}"),
-               ("hip_excursion", "{:.4f}"), ("duty_factor", "{:.3f}")]
+               ("hip_amplitude", "{:.4f}"), ("duty_factor", "{:.3f}")]
     for name, _ in columns:
         table.add_column(escape(name), justify="right")
     for _, row in result.steps.iterrows():
@@ -338,7 +370,7 @@ def transition(
     console.print(table)
     if csv is not None:
         result.steps.to_csv(csv, index=False)
-        console.print(f"steps written to {csv}")
+        _say_written(f"steps written to {csv}")
     if figure is not None:
         save_trajectory_figure(result.trajectory, figure)
 
@@ -357,6 +389,7 @@ def hop(
     """Find a robust hopping cycle: a walking step then a running step back to the start."""
     from .transitions import find_hopping
 
+    figure = _file(figure, "--figure")
     cycle = find_hopping(energy, delta_alpha, grid=_grid(grid))
     console.print(f"start (r = {cycle.r:.5f} m, v_y = {cycle.vy:+.5f} m/s); walk at alpha = "
                   f"{cycle.alpha:.2f} deg in [{cycle.alpha_interval[0]:.2f}, "
@@ -381,6 +414,7 @@ def strategies(
     from .comparison import paper_transitions, phase_table, strategy_table
     from .maps import compute_maps
 
+    csv = _file(csv, "--csv", TABLE_SUFFIXES)
     the_grid = _grid(grid)
     maps = compute_maps([energy], the_grid, progress=True)
     table = strategy_table(paper_transitions(energy, delta_alpha, grid=the_grid, maps=maps))
@@ -399,7 +433,7 @@ def strategies(
     console.print(phases)
     if csv is not None:
         table.to_csv(csv, index=False)
-        console.print(f"table written to {csv}")
+        _say_written(f"table written to {csv}")
 
 
 @app.command()
@@ -440,8 +474,8 @@ def sweep(
     range at each value."""
     from .sweeps import sweep as run
 
-    if out is not None and out.suffix != ".nc":
-        raise ValueError(f"`--out` must end in .nc, got {str(out)!r}.")
+    out = _file(out, "--out", NETCDF_SUFFIXES)
+    figure = _file(figure, "--figure")
     params = build_params(m, k, r0, g, touchdown_rule)
     executor = "dask" if (dask or scheduler) else "local"
     result = run(param, values, energies, delta_alpha, _grid(grid), params,
@@ -450,12 +484,12 @@ def sweep(
     console.print(sweep_table(result))
     if out is not None:
         result.to_netcdf(out)
-        console.print(f"sweep written to {out}")
+        _say_written(f"sweep written to {out}")
     if figure is not None:
         from .figures.sweep import sweep_figure
 
         sweep_figure(result).savefig(figure, dpi=150)
-        console.print(f"figure written to {figure}")
+        _say_written(f"figure written to {figure}")
 
 
 def sweep_table(result) -> Table:
@@ -502,8 +536,10 @@ def montecarlo(
                                help="'interval': alpha uniform in an admissible interval of "
                                     "the region data; 'symmetric': uniform in alpha* +- "
                                     "delta/2 of the nearest symmetric gait."),
-    walkers: int = typer.Option(1000, "--walkers", min=1, help="Number of walkers."),
-    steps: int = typer.Option(100, "--steps", min=1, help="Steps each walker is asked to take."),
+    walkers: int = typer.Option(1000, "--walkers", min=1, help="Number of walkers (at most "
+                                                               "10 000 000)."),
+    steps: int = typer.Option(100, "--steps", min=1, help="Steps each walker is asked to take "
+                                                          "(at most 100 000)."),
     seed: int = typer.Option(1, "--seed", min=0, help="Seed: the same seed, the same result."),
     starts: str = typer.Option("stratified", "--starts",
                                help="'stratified' (a third of the walkers inside rho, in V "
@@ -529,8 +565,8 @@ def montecarlo(
     from .maps import parse_energies
     from .montecarlo import monte_carlo
 
-    if out is not None and out.suffix != ".nc":
-        raise ValueError(f"`--out` must end in .nc, got {str(out)!r}.")
+    out = _file(out, "--out", NETCDF_SUFFIXES)
+    figure, map_figure = _file(figure, "--figure"), _file(map_figure, "--map-figure")
     params = build_params(m, k, r0, g, touchdown_rule)
     results = [monte_carlo(float(E), gait, delta_alpha, policy, walkers, steps, seed,
                            _grid(grid), params, starts=starts, rule=rule, cache_dir=cache_dir,
@@ -542,17 +578,17 @@ def montecarlo(
             path = out if len(results) == 1 else out.with_stem(
                 f"{out.stem}-{result.attrs['energy']:g}J")
             result.to_netcdf(path)
-            console.print(f"walkers written to {path}")
+            _say_written(f"walkers written to {path}")
     if figure is not None:
         from .figures.survival import survival_figure
 
         survival_figure(results).savefig(figure, dpi=150)
-        console.print(f"figure written to {figure}")
+        _say_written(f"figure written to {figure}")
     if map_figure is not None:
         from .figures.survival import survival_map_figure
 
         survival_map_figure(results[0]).savefig(map_figure, dpi=150)
-        console.print(f"figure written to {map_figure}")
+        _say_written(f"figure written to {map_figure}")
 
 
 def _common_ends(ends) -> str:
@@ -592,7 +628,7 @@ def save_trajectory_figure(traj, path: Path) -> None:
     from .figures.trajectory import trajectory_figure
 
     trajectory_figure(traj).savefig(path, dpi=150)
-    console.print(f"figure written to {path}")
+    _say_written(f"figure written to {path}")
 
 
 @app.command()
@@ -602,10 +638,23 @@ def reproduce(
     quick: bool = typer.Option(False, "--quick",
                                help="Coarse grid everywhere: a preview in about two minutes."),
 ) -> None:
-    """Reproduce the paper: every figure (PNG, PDF), table (CSV, Markdown) and report.html."""
+    """Reproduce the paper: every figure (PNG, PDF), table (CSV, Markdown) and report.html.
+
+    Exits 1 when a stage failed (the report says which), 130 when interrupted (the report of
+    the finished stages is written first)."""
     from .report import reproduce as run
 
-    run(out, quick=quick, console=console)
+    try:
+        result = run(out, quick=quick, console=console)
+    except KeyboardInterrupt:
+        error_console.print(Text("interrupted: the report holds the finished stages",
+                                 style="bold red"))
+        raise typer.Exit(code=130) from None
+    if result.failed:
+        error_console.print(Text("error: ", style="bold red")
+                            + Text(f"stage(s) failed: {', '.join(result.failed)}; see "
+                                   f"{result.report}"))
+        raise typer.Exit(code=1)
 
 
 def _grid(name: str):
@@ -616,18 +665,6 @@ def _grid(name: str):
     if name not in presets:
         raise ValueError(f"`--grid` must be one of {sorted(presets)}, got {name!r}.")
     return presets[name]()
-
-
-def _parse_numbers(text: str, option: str) -> list[float]:
-    """Numbers from a comma-separated option value."""
-    try:
-        values = [float(part) for part in text.split(",") if part.strip()]
-    except ValueError as err:
-        raise ValueError(f"`{option}` must be numbers separated by commas, got {text!r}.") \
-            from err
-    if not values:
-        raise ValueError(f"`{option}` needs at least one number.")
-    return values
 
 
 def areas_table(reg) -> Table:

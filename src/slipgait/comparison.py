@@ -63,7 +63,7 @@ def strategy_row(name: str, walk_to_run: TransitionResult, run_to_walk: Transiti
     """One row of the strategy comparison: a mark and its number per column."""
     n_steps = [int((r.steps.phase != "hold").sum()) for r in (walk_to_run, run_to_walk)]
     froude = float(walk_to_run.start.froude)
-    hip_ratio = float(walk_to_run.target.hip_excursion / walk_to_run.start.hip_excursion)
+    hip_ratio = float(walk_to_run.target.hip_excursion_pp / walk_to_run.start.hip_excursion_pp)
     last = _last_contact_peaks(walk_to_run)
     peak_ratio = float(last.peak_ratio) if last is not None else np.nan
     alpha_change = np.diff(walk_to_run.steps["alpha"].to_numpy())

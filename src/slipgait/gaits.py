@@ -13,9 +13,9 @@ from scipy.optimize import brentq
 
 from .kernels.codes import Outcome
 from .maps import Grid
-from .observables import (duty_factor, froude_at_section, froude_mean_speed, hip_excursion,
+from .observables import (duty_factor, froude_at_section, froude_mean_speed, hip_amplitude, hip_excursion_pp,
                           step_lengths)
-from .params import SLIPParams, SolverOptions
+from .params import SLIPParams, SolverOptions, check_instance
 from .section import check_energy, r_range, vx_from_energy
 from .step import simulate, step, step_batch
 
@@ -27,8 +27,8 @@ FIXED_POINT_TOLERANCE = 1e-9
 """|r' − r| [m] below which a root of v_y' is a fixed point (others are not symmetric)."""
 JACOBIAN_STEP = 1e-6
 """Central-difference step in r [m] and v_y [m/s] for the stability multipliers."""
-COLUMNS = ["gait", "r", "alpha", "vx", "froude", "froude_mean_speed", "hip_excursion",
-           "duty_factor", "step_length", "period", "multiplier_1", "multiplier_2",
+COLUMNS = ["gait", "r", "alpha", "vx", "froude", "froude_mean_speed", "hip_amplitude",
+           "hip_excursion_pp", "duty_factor", "step_length", "period", "multiplier_1", "multiplier_2",
            "max_multiplier", "robust"]
 
 
@@ -89,7 +89,8 @@ def _gait_row(E, name, r, alpha, params, options, robust):
     multipliers = stability_multipliers(E, r, alpha, params, options)
     return {"gait": name, "r": r, "alpha": alpha, "vx": vx,
             "froude": float(froude_at_section(vx, r, params)),
-            "froude_mean_speed": froude_mean_speed(traj), "hip_excursion": hip_excursion(traj),
+            "froude_mean_speed": froude_mean_speed(traj), "hip_amplitude": hip_amplitude(traj),
+            "hip_excursion_pp": hip_excursion_pp(traj),
             "duty_factor": duty_factor(traj, 0), "step_length": float(step_lengths(traj)[0]),
             "period": float(traj.steps["duration"].iloc[0]),
             "multiplier_1": multipliers[0], "multiplier_2": multipliers[1],
@@ -106,11 +107,11 @@ def _regions_for_flag(E, grid, params, options, regions, delta_alpha):
 
         maps = compute_maps([E], grid, params, options, progress=True)
         return compute_regions(maps, delta_alpha).sel(energy=E).isel(delta_alpha=0)
-    if E not in regions["energy"].values:
-        raise ValueError(f"`regions` has no energy {E!r} J.")
-    one = regions.sel(energy=E)
+    from .maps import select
+
+    one = select(regions, "regions", energy=E)
     if delta_alpha is not None:
-        return one.sel(delta_alpha=delta_alpha)
+        return select(one, "regions", delta_alpha=delta_alpha)
     return one.isel(delta_alpha=0)
 
 
@@ -154,17 +155,18 @@ def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = Non
     pandas.DataFrame
         One row per gait: ``gait``, ``r`` [m], ``alpha`` [deg], ``vx`` [m/s] on S,
         ``froude`` (ω²·r0/g, ω = v_x/r), ``froude_mean_speed`` (v̄²/(g·r0)),
-        ``hip_excursion`` [m] (peak to peak), ``duty_factor`` (per foot over a stride),
+        ``hip_amplitude`` [m] (the paper's hip excursion: half the peak-to-peak height of the
+        body over a stride), ``hip_excursion_pp`` [m] (peak to peak), ``duty_factor`` (per foot over a stride),
         ``step_length`` [m], ``period`` [s] (one step), ``multiplier_1``, ``multiplier_2``
         (complex eigenvalues of the return map's Jacobian), ``max_multiplier`` (their largest
         modulus), ``robust``.
     """
-    params = params or SLIPParams()
+    params = check_instance(params, SLIPParams, "params")
     E = float(check_energy(E, params))
     names = _gait_names(gait)
     if not isinstance(n_r, int) or n_r < 2:
         raise ValueError(f"`n_r` must be an integer of at least 2, got {n_r!r}.")
-    grid = grid or Grid.paper()
+    grid = check_instance(grid, Grid, "grid")
     alphas = grid.alpha
     regions = _regions_for_flag(E, grid, params, options, regions, delta_alpha)
     low, high = r_range(E, params)
@@ -181,19 +183,43 @@ def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = Non
     return pd.DataFrame(rows, columns=COLUMNS)
 
 
-def transition_energy(gaits_by_energy: dict) -> float:
-    """Lowest energy [J] where the speeds of symmetric robust walking and running meet.
+TRANSITION_MEASURES = ("froude", "vx")
 
-    The paper's transition energy (§3.1): the first energy, in increasing order, at which the
-    fastest symmetric robust running is at least as fast as the fastest symmetric robust walking
-    (or robust walking is gone while robust running exists). ``gaits_by_energy`` maps energy
-    [J] → ``symmetric_gaits`` table with the ``robust`` flag; nan if the speeds never meet.
+
+def transition_energy(gaits_by_energy: dict, measure: str = "froude") -> float:
+    """Lowest energy [J] where symmetric robust running offers every speed of robust walking.
+
+    The paper's transition energy (§3.1, read off Fig. VxVblStbl(d), which plots Froude
+    numbers): at it "symmetric robust running and walking share all the possible velocities".
+
+    Parameters
+    ----------
+    gaits_by_energy : dict
+        Energy [J] → ``symmetric_gaits`` table with the ``robust`` flag.
+    measure : {"froude", "vx"}
+        ``"froude"`` (the paper's measure, ω²·r0/g with ω = v_x/r on S): the first energy, in
+        increasing order, at which the Froude range of symmetric robust walking lies inside that
+        of symmetric robust running. ``"vx"``: the first energy at which the fastest symmetric
+        robust running is at least as fast in v_x as the fastest robust walking. Either way, an
+        energy with robust running and no robust walking counts.
+
+    Returns
+    -------
+    float
+        The energy [J], or nan if it is never reached.
     """
+    if measure not in TRANSITION_MEASURES:
+        raise ValueError(f"`measure` must be one of {', '.join(TRANSITION_MEASURES)}, got "
+                         f"{measure!r}.")
     for E in sorted(gaits_by_energy):
         table = gaits_by_energy[E]
         robust = table[table.robust == True]  # noqa: E712  (None where not computed)
-        walk, run = robust[robust.gait == "walk"].vx, robust[robust.gait == "run"].vx
-        if len(run) and (not len(walk) or run.max() >= walk.max()):
+        walk = robust[robust.gait == "walk"][measure]
+        run = robust[robust.gait == "run"][measure]
+        if not len(run):
+            continue
+        if not len(walk) or (run.max() >= walk.max()
+                             and (measure == "vx" or run.min() <= walk.min())):
             return float(E)
     return float("nan")
 
@@ -204,7 +230,7 @@ def robust_froude_range(regions: xr.Dataset, params: SLIPParams | None = None) -
     Returns ``froude_min_<gait>`` and ``froude_max_<gait>`` on (energy, delta_alpha), nan where
     the region is empty (robust-region figure, panel d).
     """
-    params = params or SLIPParams()
+    params = check_instance(params, SLIPParams, "params")
     E = regions["energy"].values[:, None, None]
     r = regions["r"].values[:, :, None]
     vy = regions["vy"].values[:, None, :]

@@ -9,9 +9,14 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import json
+import math
 import os
+import re
 import shutil
+import socket
+import struct
 import tempfile
+import time
 import warnings
 from dataclasses import asdict, dataclass
 from pathlib import Path
@@ -22,9 +27,10 @@ import xarray as xr
 
 from ._version import __version__
 from .kernels.codes import Outcome
-from .params import SLIPParams, SolverOptions, check_number
+from .params import (SLIPParams, SolverOptions, as_real_array, check_instance, check_number,
+                     parse_numbers)
 from .section import check_energy, r_range, vy_limit
-from .step import step_angles
+from .step import ALPHA_MIN_DEG, step_angles
 
 CACHE_ENV = "SLIPGAIT_CACHE_DIR"
 """Environment variable that overrides the cache folder."""
@@ -32,11 +38,18 @@ ROWS_PER_BLOCK = 8
 """Grid rows in r computed per call of the kernels: the unit of progress (and of the progress
 bar), a few seconds of work on the paper grid."""
 MAP_VARIABLES = ("outcome", "r_next", "vy_next")
+MAP_COORDINATES = ("energy", "r", "vy", "alpha")
 EXECUTORS = ("local", "dask")
 SCHEDULER_TIMEOUT_S = 10
 """Seconds to wait for a Dask scheduler given by address before giving up."""
-CACHE_FORMAT = 2
-"""Layout of a stored energy map (part of the cache key): bump it when the layout changes."""
+CACHE_FORMAT = 3
+"""Layout of a stored energy map (part of the cache key): bump it when the layout changes.
+3: the checksum covers coordinates and attributes, and each entry stores its inputs."""
+TEMPORARY_MARK = ".tmp-"
+"""Infix of a store being written: ``map-<key>.zarr.tmp-<host>-<pid>-<random>``."""
+STALE_TEMPORARY_S = 3600.0
+"""Age [s] after which a temporary store whose writer cannot be seen alive (written on another
+host) is removed."""
 
 
 @dataclass(frozen=True)
@@ -52,9 +65,10 @@ class Grid:
     n_r, n_vy : int
         Points on the r and v_y axes, in [2, 2001].
     alpha_min, alpha_max : float
-        Range of the angle axis [deg], within (0, 90].
+        Range of the angle axis [deg], within [0.01, 90].
     alpha_step : float
-        Spacing of the angle axis [deg], in (0, 10].
+        Spacing of the angle axis [deg], in (0, 10]; the range must be a whole number of steps
+        (to 1e-9 of a step), so that the axis ends exactly at ``alpha_max``.
     """
 
     n_r: int = 121
@@ -68,12 +82,17 @@ class Grid:
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, int) or not 2 <= value <= 2001:
                 raise ValueError(f"`{name}` must be an integer in [2, 2001], got {value!r}.")
-        check_number("alpha_min", self.alpha_min, "deg", 0.0, 90.0)
-        check_number("alpha_max", self.alpha_max, "deg", 0.0, 90.0)
+        check_number("alpha_min", self.alpha_min, "deg", ALPHA_MIN_DEG * (1 - 1e-12), 90.0)
+        check_number("alpha_max", self.alpha_max, "deg", ALPHA_MIN_DEG * (1 - 1e-12), 90.0)
         check_number("alpha_step", self.alpha_step, "deg", 0.0, 10.0)
         if self.alpha_max < self.alpha_min:
             raise ValueError(f"`alpha_max` ({self.alpha_max!r} deg) must not be below "
                              f"`alpha_min` ({self.alpha_min!r} deg).")
+        steps = (self.alpha_max - self.alpha_min) / self.alpha_step
+        if abs(steps - round(steps)) > 1e-9:
+            raise ValueError(f"The angle range {self.alpha_min:g}–{self.alpha_max:g} deg is not "
+                             f"a whole number of `alpha_step` = {self.alpha_step:g} deg "
+                             f"({steps:.4g} steps); change `alpha_max` or `alpha_step`.")
 
     @classmethod
     def paper(cls) -> Grid:
@@ -102,19 +121,28 @@ def default_cache_dir() -> Path:
     return Path(os.environ.get(CACHE_ENV) or platformdirs.user_cache_dir("slipgait"))
 
 
-def map_key(E: float, grid: Grid, params: SLIPParams, options: SolverOptions) -> str:
-    """Cache key of one energy's map: a hash of every input and the package version."""
+def _map_inputs(E: float, grid: Grid, params: SLIPParams, options: SolverOptions) -> str:
+    """Every input of one energy's map and the package version, as canonical JSON."""
     inputs = {"E": float(E), "grid": asdict(grid), "params": params.as_dict(),
               "options": options.as_dict(), "version": __version__,
               "format": CACHE_FORMAT}
-    return hashlib.sha256(json.dumps(inputs, sort_keys=True).encode()).hexdigest()[:24]
+    return json.dumps(inputs, sort_keys=True)
+
+
+def map_key(E: float, grid: Grid, params: SLIPParams, options: SolverOptions) -> str:
+    """Cache key of one energy's map: a hash of every input and the package version."""
+    return hashlib.sha256(_map_inputs(E, grid, params, options).encode()).hexdigest()[:24]
 
 
 def _checksum(ds: xr.Dataset) -> str:
-    """Digest of the map arrays, stored with them and checked on load."""
+    """Digest of every byte a load uses: the map arrays, all coordinates and the attributes
+    (but the checksum itself), stored with them and checked on load."""
     digest = hashlib.sha256()
-    for name in MAP_VARIABLES:
+    for name in MAP_VARIABLES + MAP_COORDINATES:
+        digest.update(name.encode())
         digest.update(np.ascontiguousarray(ds[name].values).tobytes())
+    attrs = {key: value for key, value in ds.attrs.items() if key != "checksum"}
+    digest.update(json.dumps(attrs, sort_keys=True, default=str).encode())
     return digest.hexdigest()
 
 
@@ -186,12 +214,48 @@ def dask_client(scheduler: str | None):
                           dashboard_address=None) as cluster, Client(cluster) as client:
             yield client
         return
+    _probe_scheduler(scheduler)
     try:
         client = Client(scheduler, timeout=SCHEDULER_TIMEOUT_S)
     except (OSError, TimeoutError) as err:
         raise ValueError(f"Cannot reach the Dask scheduler at {scheduler!r}: {err}") from err
     with client:
         yield client
+
+
+MAX_HANDSHAKE_BYTES = 2**20
+"""Largest first message accepted from a scheduler [bytes]; Dask's handshake is about 100."""
+
+
+def _probe_scheduler(address: str) -> None:
+    """Check, within ``SCHEDULER_TIMEOUT_S``, that a ``tcp://`` address speaks Dask.
+
+    A Dask scheduler sends its handshake as soon as a connection is accepted, framed by an
+    8-byte little-endian length. distributed itself waits without bound for a server that
+    accepts and stays silent, and asks for exabytes of memory when one answers with other bytes
+    (an HTTP server, say); this probe turns both into one clear error. Other protocols (tls,
+    inproc) are left to distributed.
+    """
+    from distributed.comm.addressing import parse_address, parse_host_port
+
+    protocol, location = parse_address(address)
+    if protocol != "tcp":
+        return
+    failure = f"The Dask scheduler at {address!r}"
+    try:
+        with socket.create_connection(parse_host_port(location),
+                                      timeout=SCHEDULER_TIMEOUT_S) as probe:
+            probe.settimeout(SCHEDULER_TIMEOUT_S)
+            header = probe.recv(8, socket.MSG_WAITALL)
+    except TimeoutError as err:
+        raise ValueError(f"{failure} accepted the connection but sent no Dask handshake "
+                         f"within {SCHEDULER_TIMEOUT_S} s; is it a Dask scheduler?") from err
+    except (OSError, ValueError) as err:
+        raise ValueError(f"Cannot reach the Dask scheduler at {address!r}: {err}") from err
+    size = struct.unpack("Q", header)[0] if len(header) == 8 else 0
+    if not 0 < size <= MAX_HANDSHAKE_BYTES:
+        raise ValueError(f"{failure} answered, but not with a Dask handshake; is it a Dask "
+                         "scheduler?")
 
 
 def _compute_dask(energies, grid, params, options, threads, advance, scheduler):
@@ -238,30 +302,42 @@ def _maps_dataset(energies, r_axes, vy_axes, alpha, outcome, r_next, vy_next) ->
     )
 
 
-def _load_cached(path: Path) -> xr.Dataset | None:
-    """A stored energy map, or None (with a warning) if missing, unreadable or damaged."""
+def _load_cached(path: Path, inputs: str) -> xr.Dataset | None:
+    """A stored energy map made from ``inputs`` (``_map_inputs``), or None: missing, or (with a
+    warning, and removed) unreadable, damaged, or made from other inputs."""
     if not path.exists():
         return None
     try:
-        ds = xr.open_zarr(path).load()
-        problem = None if ds.attrs.get("checksum") == _checksum(ds) else "checksum mismatch"
+        ds = xr.open_zarr(path, consolidated=True).load()
+        if ds.attrs.get("inputs") != inputs:
+            problem = "made from other inputs than its name says"
+        elif ds.attrs.get("checksum") != _checksum(ds):
+            problem = "checksum mismatch"
+        else:
+            return ds
     except Exception as err:  # any failure to read is a damaged entry, never valid data
-        problem = f"unreadable: {err}"
-    if problem is None:
-        return ds
+        problem = f"unreadable: {type(err).__name__}: {err}"
     warnings.warn(f"Damaged cache entry {path} ({problem}); recomputing it.", RuntimeWarning,
                   stacklevel=3)
     shutil.rmtree(path, ignore_errors=True)
     return None
 
 
-def _store(ds: xr.Dataset, path: Path) -> None:
-    """Write an energy map atomically: to a temporary folder, then rename into place."""
+def _store(ds: xr.Dataset, path: Path, inputs: str) -> None:
+    """Write an energy map atomically: to a temporary folder, then rename into place.
+
+    Raises
+    ------
+    OSError
+        If the folder cannot be written (read-only, full); nothing is left behind.
+    """
     path.parent.mkdir(parents=True, exist_ok=True)
+    ds = ds.assign_attrs(inputs=inputs)
     ds = ds.assign_attrs(checksum=_checksum(ds))
-    tmp = Path(tempfile.mkdtemp(prefix=path.name + ".", dir=path.parent))
+    tmp = Path(tempfile.mkdtemp(dir=path.parent, prefix=(
+        f"{path.name}{TEMPORARY_MARK}{socket.gethostname()}-{os.getpid()}-")))
     try:
-        ds.to_zarr(tmp / "store.zarr", mode="w", zarr_format=2)
+        ds.to_zarr(tmp / "store.zarr", mode="w", zarr_format=2, consolidated=True)
         try:
             os.replace(tmp / "store.zarr", path)
         except OSError:  # another writer renamed its identical entry into place first
@@ -271,25 +347,62 @@ def _store(ds: xr.Dataset, path: Path) -> None:
         shutil.rmtree(tmp, ignore_errors=True)
 
 
-def parse_energies(energies) -> np.ndarray:
-    """Energies [J] from numbers or a string ``"780:900:10"`` (inclusive) or ``"780,800"``."""
-    if isinstance(energies, str):
-        text = energies.strip()
+def _process_running(pid: int) -> bool:
+    """Whether process ``pid`` exists on this host."""
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:  # it exists, under another user
+        return True
+    return True
+
+
+def _is_stale(tmp: Path) -> bool:
+    """Whether the temporary store ``tmp`` was left by a writer that is gone: one on this host
+    that no longer runs, or, from another host, one older than ``STALE_TEMPORARY_S``."""
+    writer = tmp.name.partition(TEMPORARY_MARK)[2].rpartition("-")[0]  # "<host>-<pid>"
+    host, _, pid = writer.rpartition("-")
+    if host == socket.gethostname() and pid.isdigit():
+        return not _process_running(int(pid))
+    return time.time() - tmp.stat().st_mtime > STALE_TEMPORARY_S
+
+
+def remove_stale_temporaries(folder: Path) -> list[Path]:
+    """Remove the temporary stores of interrupted writers (killed before they could clean up)
+    from the cache ``folder``; returns the removed paths."""
+    removed = []
+    for tmp in folder.glob(f"map-*.zarr{TEMPORARY_MARK}*"):
         try:
-            if ":" in text:
-                start, stop, step = (float(x) for x in text.split(":"))
-                if step <= 0:
-                    raise ValueError
-                values = np.arange(start, stop + step / 2, step)
-            else:
-                values = np.array([float(x) for x in text.split(",") if x.strip()])
-        except ValueError as err:
-            raise ValueError(f"`energies` must be 'start:stop:step' or comma-separated numbers "
-                             f"[J], got {energies!r}.") from err
+            stale = _is_stale(tmp)
+        except OSError:  # removed meanwhile by its writer
+            continue
+        if stale:
+            shutil.rmtree(tmp, ignore_errors=True)
+            removed.append(tmp)
+    return removed
+
+
+def parse_energies(energies) -> np.ndarray:
+    """Distinct energies [J] from numbers or a string ``"780:900:10"`` (inclusive) or
+    ``"780,800"``.
+
+    Raises
+    ------
+    ValueError
+        If the text is malformed (``params.parse_numbers``), no energy is given, or an energy
+        is given twice (each energy is one row of the maps).
+    """
+    if isinstance(energies, str):
+        values = parse_numbers(energies, "energies", "J")
     else:
-        values = np.atleast_1d(np.asarray(energies, dtype=float))
+        values = np.atleast_1d(as_real_array("energies", energies, "J"))
     if values.size == 0:
         raise ValueError("`energies` needs at least one energy [J].")
+    unique, counts = np.unique(values, return_counts=True)
+    if np.any(counts > 1):
+        raise ValueError(f"`energies` lists {unique[counts > 1][0]:g} J more than once; give "
+                         "each energy once.")
     return values
 
 
@@ -348,22 +461,23 @@ def compute_maps(energies, grid: Grid | None = None, params: SLIPParams | None =
         raise ValueError(f"`executor` must be one of {', '.join(EXECUTORS)}, got {executor!r}.")
     if scheduler is not None and executor != "dask":
         raise ValueError("`scheduler` needs executor='dask'.")
-    grid = grid or Grid.paper()
-    params = params or SLIPParams()
-    options = options or SolverOptions()
+    grid = check_instance(grid, Grid, "grid")
+    params = check_instance(params, SLIPParams, "params")
+    options = check_instance(options, SolverOptions, "options")
     values = check_energy(parse_energies(energies), params)
-    folder = Path(cache_dir) if cache_dir is not None else default_cache_dir()
-    # Filled energy by energy, so memory holds the output and one energy's map, no more.
     shape = (values.size, grid.n_r, grid.n_vy, grid.alpha.size)
+    _check_memory(shape)
+    folder = Path(cache_dir) if cache_dir is not None else default_cache_dir()
+    cache = _Cache(folder, grid, params, options) if use_cache else None
+    # Filled energy by energy, so memory holds the output and one energy's map, no more.
     arrays = {"outcome": np.empty(shape, dtype=np.int8), "r_next": np.empty(shape),
               "vy_next": np.empty(shape), "r": np.empty((values.size, grid.n_r)),
               "vy": np.empty((values.size, grid.n_vy))}
-    paths = {float(E): folder / f"map-{map_key(E, grid, params, options)}.zarr" for E in values}
     position = {float(E): index for index, E in enumerate(values)}
     with map_progress(len(values) * grid.n_r, enabled=progress) as advance:
         missing = []
-        for E, path in paths.items():
-            ds = _load_cached(path) if use_cache else None
+        for E in position:
+            ds = cache.load(E) if cache else None
             if ds is None:
                 missing.append(E)
                 continue
@@ -374,8 +488,8 @@ def compute_maps(energies, grid: Grid | None = None, params: SLIPParams | None =
         else:
             computed = _compute_local(missing, grid, params, options, threads, advance)
         for E, ds in computed:
-            if use_cache:
-                _store(ds, paths[E])
+            if cache:
+                cache.store(E, ds)
             _fill(arrays, position[E], ds)
             del ds  # not held while the next energy is computed
     result = _maps_dataset(values, arrays["r"], arrays["vy"], grid.alpha, arrays["outcome"],
@@ -383,10 +497,136 @@ def compute_maps(energies, grid: Grid | None = None, params: SLIPParams | None =
     return result.assign_attrs(_map_attrs(grid, params, options))
 
 
+class _Cache:
+    """The cache folder of one grid, parameter set and solver options: loads and stores energy
+    maps; a folder that cannot be written (read-only, full) degrades, with one warning, to
+    computing without storing."""
+
+    def __init__(self, folder: Path, grid: Grid, params: SLIPParams, options: SolverOptions):
+        self.folder, self.grid, self.params, self.options = folder, grid, params, options
+        self.writable = True
+        if folder.is_dir():
+            remove_stale_temporaries(folder)
+
+    def _entry(self, E: float) -> tuple[Path, str]:
+        key = map_key(E, self.grid, self.params, self.options)
+        return (self.folder / f"map-{key}.zarr",
+                _map_inputs(E, self.grid, self.params, self.options))
+
+    def load(self, E: float) -> xr.Dataset | None:
+        return _load_cached(*self._entry(E))
+
+    def store(self, E: float, ds: xr.Dataset) -> None:
+        if not self.writable:
+            return
+        try:
+            _store(ds, *self._entry(E))
+        except OSError as err:
+            self.writable = False
+            warnings.warn(f"Cannot write the map cache in {self.folder} ({err.strerror or err});"
+                          " computing without caching.", RuntimeWarning, stacklevel=3)
+
+
+def _check_memory(shape: tuple[int, ...]) -> None:
+    """Refuse an output that cannot fit in this machine's memory (17 bytes a grid point)."""
+    needed = 17 * math.prod(shape)
+    total = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+    if needed > total:
+        raise ValueError(f"The maps would need {needed / 1e9:.1f} GB ({shape[0]} energies × "
+                         f"{math.prod(shape[1:]):,} grid points), more than this machine's "
+                         f"{total / 1e9:.1f} GB of memory; give fewer energies or a coarser "
+                         "grid.")
+
+
 def _fill(arrays: dict, index: int, ds: xr.Dataset) -> None:
     """Copy one energy's map into row ``index`` of the output arrays."""
     for name, target in arrays.items():
         target[index] = ds[name].values[0]
+
+
+def write_maps(ds: xr.Dataset, path: str | Path) -> Path:
+    """Write maps to the zarr store ``path``, replacing only a map store written before.
+
+    The new store is written beside ``path`` and renamed into place, so an interrupted write
+    leaves the previous store whole.
+
+    Raises
+    ------
+    ValueError
+        If ``path`` does not end in ``.zarr``, or exists and is not a slipgait map store holding
+        nothing else (a user's folder, the cache folder): it is never deleted.
+    """
+    path = check_maps_target(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = Path(tempfile.mkdtemp(dir=path.parent, prefix=f"{path.name}{TEMPORARY_MARK}"))
+    try:
+        ds.to_zarr(tmp / "new.zarr", mode="w", zarr_format=2, consolidated=True)
+        if path.exists():
+            os.replace(path, tmp / "old.zarr")
+        os.replace(tmp / "new.zarr", path)
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+    return path
+
+
+def check_maps_target(path: str | Path, name: str = "out") -> Path:
+    """``path`` if ``write_maps`` may write there (see its Raises), checked before the work."""
+    from .outputs import check_output_folder
+
+    path = check_output_folder(path, name)
+    if path.suffix != ".zarr":
+        raise ValueError(f"`{name}` must end in .zarr, got {str(path)!r}.")
+    if path.exists() and not _is_map_store(path):
+        raise ValueError(f"`{name}` {str(path)!r} exists and is not a slipgait map store (or "
+                         "holds other files); it is left untouched: choose another path.")
+    return path
+
+
+_ZARR_CHUNK = re.compile(r"\d+(\.\d+)*")
+
+
+def _is_map_store(path: Path) -> bool:
+    """Whether ``path`` is a zarr store of maps written by slipgait and holds nothing else."""
+    try:
+        attrs = json.loads((path / ".zattrs").read_text())
+        if "slipgait_version" not in attrs or "grid_n_r" not in attrs:
+            return False
+        for entry in path.iterdir():
+            if entry.name in (".zattrs", ".zgroup", ".zmetadata") and entry.is_file():
+                continue
+            if entry.name not in MAP_VARIABLES + MAP_COORDINATES or not entry.is_dir():
+                return False
+            if not all(part.is_file() and (part.name in (".zarray", ".zattrs")
+                                           or _ZARR_CHUNK.fullmatch(part.name))
+                       for part in entry.iterdir()):
+                return False
+    except (OSError, ValueError):
+        return False
+    return True
+
+
+def select(ds, name: str, **indexers) -> xr.Dataset:
+    """``ds.sel(**indexers)`` of a Dataset passed as argument ``name``.
+
+    Raises
+    ------
+    TypeError
+        If ``ds`` is not an ``xarray.Dataset``.
+    ValueError
+        If it lacks a dimension or one of the values asked for (listing those it has).
+    """
+    if not isinstance(ds, xr.Dataset):
+        raise TypeError(f"`{name}` must be an xarray.Dataset (from compute_maps or "
+                        f"compute_regions), got {type(ds).__name__}.")
+    for dim, value in indexers.items():
+        if dim not in ds.dims:
+            raise ValueError(f"`{name}` has no `{dim}` dimension; pass the Dataset of "
+                             "compute_maps or compute_regions.")
+        have = ds[dim].values
+        if not np.all(np.isin(np.atleast_1d(value), have)):
+            raise ValueError(f"`{name}` has no {dim} = {value!r}; it has "
+                             f"{', '.join(f'{v:g}' for v in have)}.")
+    return ds.sel(**indexers)
 
 
 def stack_energies(datasets: list[xr.Dataset]) -> xr.Dataset:

@@ -15,8 +15,8 @@ import numpy as np
 import xarray as xr
 
 from .kernels import sets
-from .maps import Grid, compute_maps
-from .params import SLIPParams, SolverOptions
+from .maps import Grid, compute_maps, select
+from .params import SLIPParams, SolverOptions, check_instance
 from .regions import GAITS, MEMBERSHIP_RULES, compute_regions, contains, image_cells, run_points
 from .section import check_energy, is_feasible, r_range, vy_limit
 from .step import step_batch
@@ -52,9 +52,16 @@ def _gait_key(gait: str) -> str:
     return key
 
 
-def _check_count(name: str, value, low: int = 1) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < low:
-        raise ValueError(f"`{name}` must be an integer of at least {low}, got {value!r}.")
+MAX_WALKERS = 10_000_000
+"""Most walkers of one run (a few arrays of this length are held)."""
+MAX_STEPS = 100_000
+"""Most steps a walker is asked to take (1000 walkers of this many steps take about 20 min)."""
+
+
+def _check_count(name: str, value, low: int = 1, high: int = 2**63 - 1) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) \
+            or not low <= value <= high:
+        raise ValueError(f"`{name}` must be an integer in [{low}, {high}], got {value!r}.")
     return int(value)
 
 
@@ -71,7 +78,7 @@ def angle_tables(maps: xr.Dataset, regions: xr.Dataset, gait: str, delta_alpha: 
     image_i, image_j = image_cells(maps["r_next"].values[0], maps["vy_next"].values[0], r_axis,
                                    vy_axis, rule)
     code = MEMBERSHIP_RULES[rule]
-    one = regions.sel(delta_alpha=delta_alpha).isel(energy=0)
+    one = select(regions, "regions", delta_alpha=delta_alpha).isel(energy=0)
     targets = [sets.lands_in(good, image_i, image_j, code, one[f"{kind}_{gait}"].values)
                for kind in ("robust", "viable")]
     alpha = maps["alpha"].values
@@ -214,7 +221,8 @@ def monte_carlo(E: float, gait: str = "walk", delta_alpha: float = 1.0,
         state (``interval_angles``), α uniform in it. ``"symmetric"``: α uniform in
         [α* − Δα/2, α* + Δα/2] around the angle α* of the nearest symmetric gait.
     n_walkers, n_steps : int
-        Walkers, and steps each is asked to take.
+        Walkers (at most ``MAX_WALKERS``), and steps each is asked to take (at most
+        ``MAX_STEPS``).
     seed : int
         Seed of the random generator: the same seed gives the same result.
     grid, params, options : optional
@@ -250,11 +258,11 @@ def monte_carlo(E: float, gait: str = "walk", delta_alpha: float = 1.0,
     key = _gait_key(gait)
     if policy not in POLICIES:
         raise ValueError(f"`policy` must be one of {', '.join(POLICIES)}, got {policy!r}.")
-    n_walkers = _check_count("n_walkers", n_walkers)
-    n_steps = _check_count("n_steps", n_steps)
+    n_walkers = _check_count("n_walkers", n_walkers, high=MAX_WALKERS)
+    n_steps = _check_count("n_steps", n_steps, high=MAX_STEPS)
     seed = _check_count("seed", seed, low=0)
-    grid = grid or Grid.paper()
-    params = params or SLIPParams()
+    grid = check_instance(grid, Grid, "grid")
+    params = check_instance(params, SLIPParams, "params")
     E = float(check_energy(E, params))
     maps = compute_maps([E], grid, params, options, cache_dir=cache_dir, threads=threads,
                         progress=progress)

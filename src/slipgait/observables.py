@@ -37,10 +37,17 @@ def froude_mean_speed(traj: Trajectory) -> float:
     return float((distance / (traj.t[-1] - traj.t[0])) ** 2 / (traj.params.g * traj.params.r0))
 
 
-def hip_excursion(traj: Trajectory, step: int | None = None) -> float:
+def hip_excursion_pp(traj: Trajectory, step: int | None = None) -> float:
     """Peak-to-peak height of the body [m], over one step or the whole trajectory."""
     y = traj.y if step is None else traj.y[traj.step == step]
     return float(np.max(y) - np.min(y))
+
+
+def hip_amplitude(traj: Trajectory, step: int | None = None) -> float:
+    """Amplitude of the vertical oscillation of the hip [m]: half its peak-to-peak height
+    (``hip_excursion_pp``). This is the paper's "hip excursion" ("the amplitude of the vertical
+    oscillations of the hip", §3.3)."""
+    return 0.5 * hip_excursion_pp(traj, step)
 
 
 def step_lengths(traj: Trajectory) -> np.ndarray:

@@ -9,6 +9,8 @@ from __future__ import annotations
 import math
 from dataclasses import asdict, dataclass
 
+import numpy as np
+
 TOUCHDOWN_RULES = ("loading", "first-crossing", "falling")
 """Names of the swing-leg touchdown rules (DESIGN.md §1), in the order of their kernel codes."""
 
@@ -21,6 +23,74 @@ def check_number(name: str, value: float, unit: str, low: float, high: float) ->
         raise ValueError(
             f"`{name}` must be a finite number in ({low:g}, {high:g}] {unit}, got {value!r}."
         )
+
+
+def as_real_array(name: str, value, unit: str) -> np.ndarray:
+    """``value`` as a float array; ``TypeError`` naming it unless it holds real numbers.
+
+    Text (``E="820"``), booleans and other objects are refused rather than converted.
+    """
+    raw = np.asarray(value)
+    if raw.dtype.kind not in "iuf":
+        raise TypeError(f"`{name}` must be a real number or an array of them [{unit}], got "
+                        f"{value!r}.")
+    return raw.astype(float)
+
+
+MAX_LIST_ITEMS = 10_000
+"""Most numbers a list or range given as text may expand to (``parse_numbers``): a typo such as
+``780:900:1e-3`` is an error, not 120 001 maps."""
+
+
+def parse_numbers(text: str, name: str, unit: str) -> np.ndarray:
+    """Numbers from ``"780:900:10"`` (start:stop:step, inclusive) or ``"780, 800"``.
+
+    Parameters
+    ----------
+    text : str
+        The text given by the user.
+    name, unit : str
+        The argument's name and unit, for messages.
+
+    Raises
+    ------
+    ValueError
+        If an item is not a finite number, an item is empty (``"69,,70"``), the range is empty or
+        its step not positive, or the text expands to more than ``MAX_LIST_ITEMS`` numbers.
+    """
+    if not isinstance(text, str):
+        raise TypeError(f"`{name}` must be a string of numbers [{unit}], got {text!r}.")
+    form = f"`{name}` must be 'start:stop:step' or comma-separated numbers [{unit}]"
+    try:
+        if ":" in text:
+            start, stop, step = (float(part) for part in text.split(":"))
+            count = math.floor((stop - start) / step + 1e-9) + 1 if step > 0 else -1
+        else:
+            values = [float(part) for part in text.split(",")]
+            count = len(values)
+    except ValueError as err:  # a non-number or an empty item
+        raise ValueError(f"{form}, got {text!r}.") from err
+    if not 1 <= count <= MAX_LIST_ITEMS:
+        raise ValueError(f"{form} giving 1 to {MAX_LIST_ITEMS} values, got {text!r}"
+                         + (f" ({count} values)." if count > 0 else "."))
+    numbers = start + step * np.arange(count) if ":" in text else np.array(values)
+    if not np.all(np.isfinite(numbers)):
+        raise ValueError(f"{form} (finite), got {text!r}.")
+    return numbers
+
+
+def check_instance(value, kind: type, name: str, default=None):
+    """``value`` if it is a ``kind``; ``default()`` (or ``kind()``) for None; else ``TypeError``.
+
+    The one check of the parameter objects (``SLIPParams``, ``SolverOptions``, ``Grid``) that
+    public functions take, so that ``params="paper"`` is a clear error, not an AttributeError.
+    """
+    if value is None:
+        return (default or kind)()
+    if not isinstance(value, kind):
+        raise TypeError(f"`{name}` must be a {kind.__name__} (or None for the default), got "
+                        f"{value!r}.")
+    return value
 
 
 @dataclass(frozen=True)

@@ -64,6 +64,9 @@ def contains(mask, r, vy, r_axis, vy_axis, rule: str = "cell") -> np.ndarray:
 
 def _check_maps(maps: xr.Dataset) -> float:
     """Validate a maps Dataset; return its angle spacing [deg]."""
+    if not isinstance(maps, xr.Dataset):
+        raise TypeError(f"`maps` must be the xarray.Dataset of `compute_maps`, got "
+                        f"{type(maps).__name__}.")
     missing = {"outcome", "r_next", "vy_next"} - set(maps.data_vars)
     if missing:
         raise ValueError(f"`maps` lacks the variables {sorted(missing)}; pass the Dataset of "

@@ -8,13 +8,17 @@ its own: it calls the public API and the figure modules.
 from __future__ import annotations
 
 import base64
+import contextlib
 import dataclasses
 import html
+import signal
+import threading
 import time
 import traceback
 from pathlib import Path
 
 import pandas as pd
+from rich.text import Text
 
 from ._version import __version__
 from .params import SLIPParams, SolverOptions
@@ -27,7 +31,14 @@ MONTE_CARLO_WALKERS = 600
 
 
 class Pipeline:
-    """Runs named stages, keeping their results, wall times and failures."""
+    """Runs named stages, keeping their results, wall times and failures.
+
+    A stage ends ``ok``, with ``no result`` (the model has none to give, e.g. no hopping cycle
+    on this grid: a finding, said in one line), ``skipped`` (a stage it needs gave nothing) or
+    ``failed`` (an error: one line here, the traceback in ``stages.log``). An interrupt (Ctrl-C)
+    is remembered even if a library swallows its ``KeyboardInterrupt``: the next stage boundary
+    raises it again, so the run stops, keeps what is finished and says it was interrupted.
+    """
 
     def __init__(self, out: Path, console):
         self.out = out
@@ -35,22 +46,50 @@ class Pipeline:
         self.results: dict = {}
         self.stages: list[dict] = []
         self.files: list[Path] = []
+        self.interrupted = False
+        self.log = out / "stages.log"
 
-    def run(self, name: str, function, *args):
-        self.console.print(f"[bold]stage[/] {name} …")
+    @property
+    def failed(self) -> list[str]:
+        """Names of the stages that failed."""
+        return [stage["stage"] for stage in self.stages if stage["status"].startswith("failed")]
+
+    def check_interrupt(self) -> None:
+        """Raise ``KeyboardInterrupt`` if an interrupt arrived (even one swallowed since)."""
+        if self.interrupted:
+            raise KeyboardInterrupt
+
+    def run(self, name: str, function, *args, needs: tuple[str, ...] = ()):
+        """Run stage ``name`` as ``function(*args)``, unless a stage in ``needs`` gave nothing."""
+        from .transitions import NoTransition
+
+        self.check_interrupt()
+        self.console.print(Text.assemble(("stage ", "bold"), f"{name} …"))
         start = time.perf_counter()
+        result, missing = None, [need for need in needs if self.results.get(need) is None]
         try:
-            self.results[name] = function(*args)
-            status = "ok"
+            if missing:
+                status = f"skipped: needs {', '.join(missing)}"
+            else:
+                result = function(*args)
+                status = "ok"
+        except KeyboardInterrupt:
+            self.interrupted = True
+        except NoTransition as err:
+            status = f"no result: {err}"
         except Exception as err:  # a failed stage is reported; the others go on
-            self.results[name] = None
             status = f"failed: {type(err).__name__}: {err}"
-            self.console.print(f"[red]{name} {status}[/]")
-            self.console.print(traceback.format_exc(limit=3), markup=False)
+            with self.log.open("a", encoding="utf-8") as log:
+                log.write(f"--- stage {name}\n{traceback.format_exc()}\n")
         seconds = time.perf_counter() - start
+        if self.interrupted:  # what an interrupted stage returned may be partial
+            result, status = None, "interrupted"
+        self.results[name] = result
         self.stages.append({"stage": name, "status": status, "seconds": round(seconds, 1)})
-        self.console.print(f"  {name}: {status} ({seconds:.1f} s)")
-        return self.results[name]
+        style = "red" if status.startswith(("failed", "interrupted")) else None
+        self.console.print(Text(f"  {name}: {status} ({seconds:.1f} s)", style=style))
+        self.check_interrupt()
+        return result
 
     def figure(self, name: str, fig) -> None:
         """Write a figure as PNG and PDF under its paper label."""
@@ -67,36 +106,84 @@ class Pipeline:
         self.files += [csv, md]
 
 
-def reproduce(out: str | Path = "reproduction", quick: bool = False, console=None) -> Path:
+@dataclasses.dataclass(frozen=True)
+class Reproduction:
+    """What ``reproduce`` wrote and how its stages ended.
+
+    Attributes
+    ----------
+    report : Path
+        The HTML report.
+    failed : list of str
+        Names of the stages that failed (empty when all ran).
+    """
+
+    report: Path
+    failed: list
+
+
+@contextlib.contextmanager
+def _remember_interrupts(pipeline: Pipeline):
+    """Set ``pipeline.interrupted`` on SIGINT (then raise ``KeyboardInterrupt`` as usual)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def handler(signum, frame):
+        pipeline.interrupted = True
+        signal.default_int_handler(signum, frame)
+
+    previous = signal.signal(signal.SIGINT, handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+
+
+def reproduce(out: str | Path = "reproduction", quick: bool = False,
+              console=None) -> Reproduction:
     """Run the pipeline and write every figure, table and ``report.html`` to ``out``.
 
     Parameters
     ----------
     out : path
-        Output folder (created).
+        Output folder (created; its nearest existing parent must be writable).
     quick : bool
         Use ``Grid.quick()`` everywhere (a preview in about two minutes), else
         ``Grid.paper()``.
 
     Returns
     -------
-    Path
-        The report file.
+    Reproduction
+        The report file and the names of failed stages; the report says how each stage ended.
+
+    Raises
+    ------
+    KeyboardInterrupt
+        After an interrupt, once the report of the finished stages is written.
     """
     from rich.console import Console
 
     from .maps import Grid
+    from .outputs import check_output_folder
 
-    out = Path(out)
+    out = check_output_folder(out, "out")
     out.mkdir(parents=True, exist_ok=True)
     pipeline = Pipeline(out, console or Console())
+    pipeline.log.unlink(missing_ok=True)
     grid = Grid.quick() if quick else Grid.paper()
     params = SLIPParams()
     started = time.perf_counter()
-    stages(pipeline, grid, params)
+    with _remember_interrupts(pipeline):
+        try:
+            stages(pipeline, grid, params)
+        except KeyboardInterrupt:
+            pipeline.interrupted = True
     report = write_report(pipeline, grid, params, quick, time.perf_counter() - started)
-    pipeline.console.print(f"report written to {report}")
-    return report
+    pipeline.console.print(f"report written to {report}", markup=False, soft_wrap=True)
+    if pipeline.interrupted:
+        raise KeyboardInterrupt
+    return Reproduction(report, pipeline.failed)
 
 
 def stages(pipeline: Pipeline, grid, params: SLIPParams) -> None:
@@ -105,18 +192,30 @@ def stages(pipeline: Pipeline, grid, params: SLIPParams) -> None:
     from .regions import compute_regions
 
     maps = pipeline.run("maps", lambda: compute_maps(ENERGIES, grid, params, progress=True))
-    if maps is None:
-        return
-    regions = pipeline.run("regions", lambda: compute_regions(maps, DELTAS))
-    pipeline.run("region figures", _region_figures, pipeline, regions, params)
-    gaits = pipeline.run("symmetric gaits", _gaits, pipeline, regions, grid, params)
-    pipeline.run("gait figures", _gait_figures, pipeline, regions, gaits, params)
+    regions = pipeline.run("regions", lambda: compute_regions(maps, DELTAS), needs=("maps",))
+    pipeline.run("region figures", _region_figures, pipeline, regions, params,
+                 needs=("regions",))
+    gaits = pipeline.run("symmetric gaits", _gaits, pipeline, regions, grid, params,
+                         needs=("regions",))
+    pipeline.run("gait figures", _gait_figures, pipeline, regions, gaits, params,
+                 needs=("symmetric gaits",))
     transitions = pipeline.run("transitions", _transitions, pipeline, maps, regions, grid,
-                               params)
-    pipeline.run("hopping", _hopping, pipeline, maps, grid, params)
-    pipeline.run("phase analysis", _phase_figures, pipeline, transitions)
+                               params, needs=("regions",))
+    pipeline.run("hopping", _hopping, pipeline, maps, grid, params, needs=("maps",))
+    pipeline.run("phase analysis", _phase_figures, pipeline, transitions,
+                 needs=("transitions",))
     pipeline.run("sensitivity", _sensitivity, pipeline, params)
     pipeline.run("robustness by simulation", _monte_carlo, pipeline, grid, params)
+    pipeline.run("claims", _claims, pipeline)
+
+
+def _claims(pipeline):
+    """The claims table from the stages that ran (those that gave nothing are left out)."""
+    from .claims import evaluate_claims
+
+    table = evaluate_claims(pipeline.results)
+    pipeline.table("table_claims", table)
+    return table
 
 
 def _monte_carlo(pipeline, grid, params):
@@ -266,12 +365,25 @@ def _sensitivity(pipeline, params):
     return table
 
 
+def _banner(pipeline: Pipeline, quick: bool) -> list[str]:
+    """Warnings a reader must see first: interruption, failed stages, a preview grid."""
+    lines = []
+    if pipeline.interrupted:
+        lines.append("Interrupted: only the stages listed below ran.")
+    if pipeline.failed:
+        lines.append(f"Stages failed: {', '.join(pipeline.failed)} (tracebacks in "
+                     f"{pipeline.log.name}); what depends on them is missing.")
+    if quick:
+        lines.append("Preview on the quick grid (Grid.quick()): every verdict below is a "
+                     "preview; the paper grid gives the reproduction.")
+    return lines
+
+
 def write_report(pipeline: Pipeline, grid, params, quick: bool, seconds: float) -> Path:
     """Self-contained HTML: metadata, stage table, claims, tables, figures embedded."""
-    from .claims import evaluate_claims
-
-    claim_table = evaluate_claims(pipeline.results)
-    pipeline.table("table_claims", claim_table)
+    claim_table = pipeline.results.get("claims")
+    if claim_table is None:
+        claim_table = pd.DataFrame({"claim": ["(the claims stage gave no table)"]})
     meta = {"slipgait version": __version__, "parameters": params.as_dict(),
             "solver": SolverOptions().as_dict(), "grid": dataclasses.asdict(grid),
             "energies [J]": ENERGIES, "Δα [deg]": DELTAS, "quick": quick,
@@ -280,8 +392,10 @@ def write_report(pipeline: Pipeline, grid, params, quick: bool, seconds: float) 
              "<style>body{font-family:sans-serif;max-width:1100px;margin:auto}"
              "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:3px 6px}"
              "img{max-width:100%}</style></head><body>",
-             "<h1>slipgait: reproduction of Martinez Salazar, Carbajal &amp; Ivanenko</h1>",
-             "<h2>Run</h2><ul>"]
+             "<h1>slipgait: reproduction of Martinez Salazar, Carbajal &amp; Ivanenko</h1>"]
+    parts += [f"<p style='color:#a00'><b>{html.escape(line)}</b></p>"
+              for line in _banner(pipeline, quick)]
+    parts.append("<h2>Run</h2><ul>")
     parts += [f"<li><b>{html.escape(k)}</b>: {html.escape(str(v))}</li>" for k, v in meta.items()]
     parts.append("</ul><h2>Stages</h2>" + pd.DataFrame(pipeline.stages).to_html(index=False))
     parts.append("<h2>Claims of the paper beside ours</h2>" + claim_table.to_html(index=False))

@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-from .params import SLIPParams
+from .params import SLIPParams, as_real_array
 
 MAX_ENERGY_FACTOR = 10.0
 """Energies above this multiple of m·g·r0 are refused: far outside where the model is used."""
@@ -44,7 +44,7 @@ def check_energy(E, params: SLIPParams) -> np.ndarray:
         If any value is non-finite, at or below ``params.minimum_energy`` (S is empty), or
         above ``MAX_ENERGY_FACTOR·m·g·r0``.
     """
-    E = np.asarray(E, dtype=float)
+    E = as_real_array("E", E, "J")
     low = params.minimum_energy
     high = MAX_ENERGY_FACTOR * params.m * params.g * params.r0
     bad = ~np.isfinite(E) | (E <= low) | (E > high)

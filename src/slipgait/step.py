@@ -16,10 +16,17 @@ import numpy as np
 from .kernels.codes import Outcome
 from .kernels.recording import EVENT_COLUMNS, SAMPLE_COLUMNS
 from .kernels.stepmap import step_map, step_map_angles_batch, step_map_batch
-from .params import SLIPParams, SolverOptions
+from .params import SLIPParams, SolverOptions, as_real_array, check_instance
 from .section import check_energy, is_feasible, vx_from_energy
 from .trajectory import Trajectory, assemble_trajectory
 
+ALPHA_MIN_DEG = 0.01
+"""Smallest angle of attack [deg]. Below it the touchdown height r0·sin α (1.7e-4·r0 here)
+comes so close to the ground that touching down and falling (y ≤ 0) cannot be told apart at
+the integrator's tolerances: at 1e-15° a flight was placed below the ground and reported as
+``LIFTOFF_BEFORE_MIDSTANCE`` instead of ``FALL``."""
+MAX_SIMULATED_STEPS = 10_000
+"""Most steps of one ``simulate`` call (its recorded time series grows with every step)."""
 SAMPLE_ROWS_PER_STEP = 4096
 """Initial room for samples of one recorded step; grown on demand."""
 EVENT_ROWS_PER_STEP = 8
@@ -56,22 +63,22 @@ def alpha_to_radians(alpha) -> np.ndarray:
     Raises
     ------
     ValueError
-        If any angle is non-finite or outside (0, 90] deg.
+        If any angle is non-finite or outside [0.01, 90] deg.
     """
-    alpha = np.asarray(alpha, dtype=float)
-    bad = ~np.isfinite(alpha) | (alpha <= 0.0) | (alpha > 90.0)
+    alpha = as_real_array("alpha", alpha, "deg")
+    bad = ~np.isfinite(alpha) | (alpha < ALPHA_MIN_DEG) | (alpha > 90.0)
     if np.any(bad):
         value = float(alpha[bad].flat[0] if alpha.ndim else alpha)
         raise ValueError(
-            f"`alpha` must lie in (0, 90] deg (angle of the landing leg from the horizontal), "
-            f"got {value!r}."
+            f"`alpha` must lie in [{ALPHA_MIN_DEG:g}, 90] deg (angle of the landing leg from "
+            f"the horizontal), got {value!r}."
         )
     return np.radians(alpha)
 
 
 def _check_finite(name: str, value, unit: str) -> np.ndarray:
     """Return ``value`` as a float array; ``ValueError`` naming it if any element is not finite."""
-    array = np.asarray(value, dtype=float)
+    array = as_real_array(name, value, unit)
     if not np.all(np.isfinite(array)):
         bad = float(array[~np.isfinite(array)].flat[0])
         raise ValueError(f"`{name}` must be finite [{unit}], got {bad!r}.")
@@ -80,7 +87,7 @@ def _check_finite(name: str, value, unit: str) -> np.ndarray:
 
 def _kernel_arguments(params: SLIPParams, options: SolverOptions | None):
     """Unpack parameters and options into the kernels' float arrays."""
-    options = options or SolverOptions()
+    options = check_instance(options, SolverOptions, "options")
     model = np.array([params.m, params.k, params.r0, params.g])
     tol = np.array([options.rtol, options.atol, options.max_step_s, options.max_time_s])
     return model, params.touchdown_rule_code, tol
@@ -116,7 +123,7 @@ def step(E: float, r: float, vy: float, alpha: float, params: SLIPParams | None 
     vy : float
         Vertical speed on S [m/s].
     alpha : float
-        Angle of attack of the swing leg, from the horizontal [deg], in (0, 90].
+        Angle of attack of the swing leg, from the horizontal [deg], in [0.01, 90].
     params : SLIPParams, optional
         Model parameters; the paper preset by default.
     options : SolverOptions, optional
@@ -130,7 +137,7 @@ def step(E: float, r: float, vy: float, alpha: float, params: SLIPParams | None 
     ------
     ValueError
         For non-finite input, an energy out of range, a state outside the feasible region of S
-        at E, or ``alpha`` outside (0, 90] deg.
+        at E, or ``alpha`` outside [0.01, 90] deg.
 
     Examples
     --------
@@ -138,7 +145,7 @@ def step(E: float, r: float, vy: float, alpha: float, params: SLIPParams | None 
     >>> res.outcome
     <Outcome.WALK: 1>
     """
-    params = params or SLIPParams()
+    params = check_instance(params, SLIPParams, "params")
     E, r, vy = _validate_state(E, r, vy, params)
     alpha_rad = float(alpha_to_radians(alpha))
     vx = float(vx_from_energy(E, r, vy, params))
@@ -192,7 +199,7 @@ def step_batch(E, r, vy, alpha, params: SLIPParams | None = None,
     r, vy : array_like
         State on S: leg length [m] and vertical speed [m/s].
     alpha : array_like
-        Angle of attack from the horizontal [deg], in (0, 90].
+        Angle of attack from the horizontal [deg], in [0.01, 90].
     params, options : optional
         As for ``step``.
     threads : int, optional
@@ -212,9 +219,9 @@ def step_batch(E, r, vy, alpha, params: SLIPParams | None = None,
     Raises
     ------
     ValueError
-        For non-finite input, energies out of range, or angles outside (0, 90] deg.
+        For non-finite input, energies out of range, or angles outside [0.01, 90] deg.
     """
-    params = params or SLIPParams()
+    params = check_instance(params, SLIPParams, "params")
     E = check_energy(E, params)
     r = _check_finite("r", r, "m")
     vy = _check_finite("vy", vy, "m/s")
@@ -250,7 +257,7 @@ def step_angles(E: float, r, vy, alpha, params: SLIPParams | None = None,
     r, vy : array_like
         States on S [m, m/s], broadcast against each other.
     alpha : array_like, 1-D
-        Angles of attack [deg], each in (0, 90].
+        Angles of attack [deg], each in [0.01, 90].
     params, options, threads : optional
         As for ``step_batch``.
     capacity : int
@@ -262,7 +269,7 @@ def step_angles(E: float, r, vy, alpha, params: SLIPParams | None = None,
     outcome, r_next, vy_next : ndarray, shape ``broadcast(r, vy).shape + (alpha.size,)``
         As for ``step_batch``.
     """
-    params = params or SLIPParams()
+    params = check_instance(params, SLIPParams, "params")
     E = float(check_energy(E, params))
     r, vy = np.broadcast_arrays(_check_finite("r", r, "m"), _check_finite("vy", vy, "m/s"))
     alpha_rad = np.ascontiguousarray(np.atleast_1d(alpha_to_radians(alpha)), dtype=float)
@@ -298,7 +305,8 @@ def simulate(E: float, r: float, vy: float, alphas, params: SLIPParams | None = 
     r, vy : float
         Start state on S [m, m/s].
     alphas : sequence of float
-        Angle of attack of each step [deg], each in (0, 90].
+        Angle of attack of each step [deg], each in [0.01, 90]; at most
+        ``MAX_SIMULATED_STEPS`` steps.
     params, options : optional
         As for ``step``.
 
@@ -313,11 +321,12 @@ def simulate(E: float, r: float, vy: float, alphas, params: SLIPParams | None = 
     >>> list(traj.steps["outcome"])
     ['walk', 'walk']
     """
-    params = params or SLIPParams()
+    params = check_instance(params, SLIPParams, "params")
     E, r, vy = _validate_state(E, r, vy, params)
     alphas_rad = np.atleast_1d(alpha_to_radians(alphas))
-    if alphas_rad.ndim != 1 or alphas_rad.size == 0:
-        raise ValueError("`alphas` must be a non-empty sequence of angles [deg].")
+    if alphas_rad.ndim != 1 or not 1 <= alphas_rad.size <= MAX_SIMULATED_STEPS:
+        raise ValueError(f"`alphas` must be a sequence of 1 to {MAX_SIMULATED_STEPS} angles "
+                         f"[deg] (one per step), got {alphas_rad.size}.")
     vx = float(vx_from_energy(E, r, vy, params))
     records = []
     for alpha_rad in alphas_rad:

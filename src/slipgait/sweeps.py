@@ -16,7 +16,7 @@ import xarray as xr
 
 from .gaits import robust_froude_range, symmetric_gaits, transition_energy
 from .maps import EXECUTORS, Grid, compute_maps, dask_client, parse_energies
-from .params import SLIPParams, SolverOptions
+from .params import SLIPParams, SolverOptions, check_instance
 from .regions import compute_regions
 from .section import check_energy
 
@@ -99,8 +99,8 @@ def sweep(parameter: str, values, energies=PAPER_ENERGIES, delta_alpha: float = 
         np.asarray(values, dtype=float))
     if values.size == 0:
         raise ValueError("`values` needs at least one value.")
-    grid = grid or Grid.quick()
-    base = params or SLIPParams()
+    grid = check_instance(grid, Grid, "grid", Grid.quick)
+    base = check_instance(params, SLIPParams, "params")
     cases = _cases(parameter, values, energies, base, scale_energies)
     client = dask_client(scheduler) if executor == "dask" else contextlib.nullcontext()
     with client:

@@ -19,9 +19,9 @@ from scipy.sparse.csgraph import shortest_path
 
 from .gaits import symmetric_gaits
 from .kernels.codes import Outcome
-from .maps import Grid, compute_maps
-from .observables import froude_at_section, hip_excursion, step_duty_factor
-from .params import SLIPParams, SolverOptions
+from .maps import Grid, compute_maps, select
+from .observables import froude_at_section, hip_excursion_pp, step_duty_factor
+from .params import SLIPParams, SolverOptions, check_instance
 from .regions import compute_regions, contains, image_cells, run_points
 from .step import simulate, step_batch
 from .trajectory import Trajectory
@@ -52,7 +52,8 @@ class TransitionResult:
         One row per step: ``index``, ``phase`` (before, bridge, after, hold), ``gait``,
         ``alpha`` [deg], ``interval_low``, ``interval_high`` [deg] (the admissible interval
         holding α), ``r``, ``vy``, ``vx`` (state on S before the step), ``froude``,
-        ``hip_excursion`` [m], ``duty_factor``.
+        ``hip_amplitude`` and ``hip_excursion_pp`` [m] (half and whole peak-to-peak body height
+        over the step), ``duty_factor``.
     trajectory : Trajectory
         The simulated transition.
     start, target : pandas.Series
@@ -212,9 +213,9 @@ def _pairs(gaits: pd.DataFrame, start: str, target: str, strategy: str, ratio):
             if strategy == "froude":
                 value = abs(a.froude - b.froude)
             elif strategy == "hip":
-                value = abs(a.hip_excursion - b.hip_excursion)
+                value = abs(a.hip_excursion_pp - b.hip_excursion_pp)
             else:
-                value = abs(b.hip_excursion / a.hip_excursion - ratio)
+                value = abs(b.hip_excursion_pp / a.hip_excursion_pp - ratio)
             cost.append((value, i, j))
     cost.sort()
     return [(first.loc[i], second.loc[j], value) for value, i, j in cost]
@@ -265,13 +266,13 @@ def plan_transition(E: float, delta_alpha: float = 1.0, start: str = "walk",
         For bad arguments.
     """
     _check_request(start, strategy, ratio)
-    params = params or SLIPParams()
+    params = check_instance(params, SLIPParams, "params")
     if not np.isfinite(delta_alpha) or delta_alpha < 0:
         raise ValueError(f"`delta_alpha` must be a non-negative angle [deg], got {delta_alpha!r}.")
-    grid = grid or Grid.paper()
+    grid = check_instance(grid, Grid, "grid")
     if maps is None:
         maps = compute_maps([E], grid, params, options, progress=True)
-    one = maps.sel(energy=E)
+    one = select(maps, "maps", energy=E)
     all_regions = compute_regions(maps.sel(energy=[E]), delta_alpha)
     regions = all_regions.isel(energy=0, delta_alpha=0)
     target = "run" if start == "walk" else "walk"
@@ -334,7 +335,8 @@ def _observe(table: pd.DataFrame, traj: Trajectory, params: SLIPParams) -> pd.Da
     table = table.copy()
     table["vx"] = traj.steps["vx"].to_numpy()
     table["froude"] = froude_at_section(table["vx"], table["r"], params)
-    table["hip_excursion"] = [hip_excursion(traj, step) for step in table["index"]]
+    table["hip_excursion_pp"] = [hip_excursion_pp(traj, step) for step in table["index"]]
+    table["hip_amplitude"] = 0.5 * table["hip_excursion_pp"]
     table["duty_factor"] = [step_duty_factor(traj, step) for step in table["index"]]
     return table
 
@@ -405,11 +407,11 @@ def find_hopping(E: float, delta_alpha: float = 1.0, params: SLIPParams | None =
     """
     from scipy.optimize import root
 
-    params = params or SLIPParams()
-    grid = grid or Grid.paper()
+    params = check_instance(params, SLIPParams, "params")
+    grid = check_instance(grid, Grid, "grid")
     if maps is None:
         maps = compute_maps([E], grid, params, options, progress=True)
-    one = maps.sel(energy=E)
+    one = select(maps, "maps", energy=E)
     regions = compute_regions(maps.sel(energy=[E]), delta_alpha).isel(energy=0, delta_alpha=0)
     setting = _Setting(
         E=float(E), start="walk", target="run", alphas=one["alpha"].values,

@@ -102,3 +102,10 @@ def test_csv_recording_and_errors(tmp_path):
         make_recording(t[:10], hip_height=y[:10])
     with pytest.raises(ValueError, match="needs a `limb_angle` signal"):
         detect_touchdowns(make_recording(t, hip_height=y))
+
+
+def test_a_long_gap_in_the_time_series_is_refused_not_resampled():
+    t = np.arange(0.0, 1.0, 0.01)
+    t[50:] += 1e9  # one huge gap: resampling would ask for 1e11 samples
+    with pytest.raises(ValueError, match="gap of 1e\\+09 s at t = 0.49 s"):
+        make_recording(t, hip_height=np.ones_like(t))

@@ -1,3 +1,5 @@
+from pathlib import Path
+
 import pandas as pd
 import pytest
 import xarray as xr
@@ -32,14 +34,14 @@ def test_simulate_prints_steps_and_writes_files(tmp_path):
 
 
 @pytest.mark.parametrize("args, message", [
-    (["--alpha", "95"], "`alpha` must lie in (0, 90] deg"),
-    (["--alpha", "abc"], "`--alpha` must be numbers"),
+    (["--alpha", "95"], "`alpha` must lie in [0.01, 90] deg"),
+    (["--alpha", "abc"], "`--alpha` must be 'start:stop:step' or comma-separated"),
     (["--alpha", "69,70", "--steps", "3"], "`--steps` is 3"),
     (["--alpha", "69", "--energy", "100"], "`E` must be a finite energy"),
     (["--alpha", "69", "--r", "0.5"], "outside the feasible region"),
     (["--alpha", "69", "--k", "-5"], "`k` must be a finite number"),
     (["--alpha", "69", "--touchdown-rule", "maybe"], "`touchdown_rule` must be one of"),
-    (["--alpha", "69", "--out", "t.xlsx"], "`--out` must end in .csv or .nc"),
+    (["--alpha", "69", "--out", "t.xlsx"], "`--out` must end in .csv, .nc"),
 ])
 def test_bad_input_gives_one_line_and_exit_code_2(args, message):
     base = {"--energy": "820", "--r": "0.97"}
@@ -75,7 +77,7 @@ def test_maps_and_regions_commands(tmp_path):
 @pytest.mark.parametrize("args, message", [
     (["maps", "--grid", "huge"], "`--grid` must be one of"),
     (["maps", "--energies", "7x"], "`energies` must be"),
-    (["regions", "--delta-alpha", "a"], "`--delta-alpha` must be numbers"),
+    (["regions", "--delta-alpha", "a"], "`--delta-alpha` must be 'start:stop:step' or comma"),
     (["regions", "--energies", "800", "--grid", "quick", "--rule", "square"],
      "`rule` must be one of"),
 ])
@@ -170,3 +172,91 @@ def test_sweep_command(tmp_path):
     assert xr.open_dataset(out).sizes["value"] == 2 and png.stat().st_size > 10_000
     bad = runner.invoke(app, ["sweep", "--param", "g", "--values", "9,10"])
     assert bad.exit_code == 2 and "`parameter` must be one of" in bad.output
+
+
+SIMULATE = ["simulate", "-E", "820", "--r", "0.97", "--alpha", "69"]
+
+
+def _unwritable_outputs(tmp_path):
+    """Output paths that cannot be written, each with the words of its message."""
+    a_file = tmp_path / "file.txt"
+    a_file.write_text("x")
+    (tmp_path / "folder.png").mkdir()
+    return [(tmp_path / "missing" / "t.png", "does not exist"),
+            (a_file / "t.png", "is not a folder"),
+            (tmp_path / "folder.png", "is a folder"),
+            (tmp_path / "noext", "must end in"),
+            (Path(""), "needs a file name"),
+            (tmp_path / ".png", "needs a file name")]
+
+
+def test_unwritable_figures_fail_before_the_work(tmp_path):
+    for path, words in _unwritable_outputs(tmp_path):
+        result = runner.invoke(app, SIMULATE + ["--figure", str(path)])
+        assert result.exit_code == 2, (path, result.output)
+        assert words in result.output and "Steps at" not in result.output, path
+        assert len(result.output.strip().splitlines()) == 1
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["file.txt", "folder.png"]
+
+
+@pytest.mark.parametrize("command", [
+    ["regions", "-E", "800", "--grid", "quick", "--out"],
+    ["gaits", "-E", "840", "--gait", "walk", "--grid", "quick", "--csv"],
+    ["sweep", "--param", "k", "--values", "2e4", "-E", "800", "--out"],
+    ["montecarlo", "-E", "820", "--grid", "quick", "--walkers", "3", "--map-figure"],
+    ["transition", "--grid", "quick", "--csv"],
+    ["maps", "-E", "800", "--grid", "quick", "--out"],
+])
+def test_every_output_option_is_checked_before_the_work(command, tmp_path, monkeypatch):
+    import slipgait.maps
+
+    def no_work(*args, **kwargs):
+        raise AssertionError("computed before checking the output")
+
+    monkeypatch.setattr(slipgait.maps, "compute_maps", no_work)
+    result = runner.invoke(app, command + [str(tmp_path / "missing" / "x.nc")])
+    assert result.exit_code == 2, result.output
+    assert "does not exist" in result.output or "must end in" in result.output
+
+
+def test_maps_out_never_deletes_a_users_folder(tmp_path):
+    mine = tmp_path / "mine.zarr"
+    mine.mkdir()
+    (mine / "notes.txt").write_text("keep")
+    result = runner.invoke(app, ["maps", "-E", "800", "--grid", "quick", "--cache-dir",
+                                 str(tmp_path / "cache"), "--out", str(mine)])
+    assert result.exit_code == 2 and "not a slipgait map store" in result.output
+    assert (mine / "notes.txt").read_text() == "keep"
+
+
+def test_written_paths_are_the_printed_ones(tmp_path):
+    png = tmp_path / "walk.png"
+    result = runner.invoke(app, SIMULATE + ["--figure", str(png)])
+    assert result.exit_code == 0 and f"figure written to {png}" in result.output
+    assert png.exists()
+
+
+@pytest.mark.parametrize("value", ["[/x]", "[bold]69[/bold]", "69 [m]"])
+def test_user_text_is_printed_literally(value):
+    result = runner.invoke(app, ["simulate", "-E", "820", "--r", "0.97", "--alpha", value])
+    assert result.exit_code == 2, result.output
+    assert value in result.output and "Traceback" not in result.output
+
+
+@pytest.mark.parametrize("args, message", [
+    (["simulate", "-E", "820", "--r", "0.97", "--alpha", "69,,70"], "comma-separated"),
+    (["simulate", "-E", "820", "--r", "0.97", "--alpha", "69", "--steps",
+      "99999999999999999999"], "`--steps` must be at most 10000"),
+    (["maps", "--grid", "quick", "-E", "840,840"], "840 J more than once"),
+    (["maps", "--grid", "quick", "-E", "780:900:1e-3"], "120001 values"),
+    (["montecarlo", "--walkers", str(10**12)], "`n_walkers` must be an integer in"),
+    (["montecarlo", "--steps", str(10**12)], "`n_steps` must be an integer in"),
+    (["sweep", "--param", "k", "--values", "2e4,,3e4"], "comma-separated"),
+    (["analyze", ""], "is not a regular file"),
+    (["analyze", "/dev/zero"], "is not a regular file"),
+])
+def test_bad_values_are_one_clear_line(args, message, tmp_path):
+    result = runner.invoke(app, args + (["--cache-dir", str(tmp_path)]
+                                        if args[0] in ("maps", "montecarlo", "sweep") else []))
+    assert result.exit_code == 2, result.output
+    assert message in result.output and "Traceback" not in result.output

@@ -1,8 +1,10 @@
 """The Dask executor of ``compute_maps``: same Dataset as the local one, even when a worker dies,
 and a cache that concurrent writers cannot tear."""
 
+import contextlib
 import os
 import signal
+import socket
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -87,9 +89,10 @@ def test_unreachable_scheduler_is_a_clear_error(monkeypatch):
 def test_concurrent_writers_of_one_entry_leave_it_whole(local_maps, tmp_path):
     one = local_maps.isel(energy=[0])
     path = tmp_path / "map-same.zarr"
+    inputs = '{"any": "inputs"}'
     with ThreadPoolExecutor(4) as pool:
-        list(pool.map(lambda _: maps_module._store(one, path), range(8)))
-    loaded = maps_module._load_cached(path)
+        list(pool.map(lambda _: maps_module._store(one, path, inputs), range(8)))
+    loaded = maps_module._load_cached(path, inputs)
     assert loaded is not None  # the checksum verifies
     xr.testing.assert_identical(loaded.drop_attrs(), one.drop_attrs())
     assert [p.name for p in tmp_path.iterdir()] == ["map-same.zarr"]  # no leftovers
@@ -103,3 +106,48 @@ def test_sweep_on_dask_equals_local(cluster, tmp_path):
                    cache_dir=tmp_path / "dask", executor="dask",
                    scheduler=cluster.scheduler_address)
     xr.testing.assert_identical(local, remote)
+
+
+@contextlib.contextmanager
+def _server(reply: bytes | None):
+    """A TCP server on loopback that accepts and then stays silent (``reply=None``) or sends
+    ``reply``: not a Dask scheduler. Closed afterwards."""
+    listener = socket.create_server(("127.0.0.1", 0))
+    stop = threading.Event()
+
+    def serve():
+        listener.settimeout(0.1)
+        connections = []
+        while not stop.is_set():
+            try:
+                connection, _ = listener.accept()
+            except TimeoutError:
+                continue
+            connections.append(connection)
+            if reply is not None:
+                connection.sendall(reply)
+        for connection in connections:
+            connection.close()
+
+    thread = threading.Thread(target=serve, daemon=True)
+    thread.start()
+    try:
+        yield f"tcp://127.0.0.1:{listener.getsockname()[1]}"
+    finally:
+        stop.set()
+        thread.join()
+        listener.close()
+
+
+@pytest.mark.parametrize("reply, message", [
+    (None, "sent no Dask handshake within 1 s"),
+    (b"HTTP/1.1 400 Bad Request\r\n\r\n", "not with a Dask handshake"),
+])
+def test_a_server_that_is_not_dask_is_a_clear_error_within_the_timeout(monkeypatch, reply,
+                                                                       message):
+    monkeypatch.setattr(maps_module, "SCHEDULER_TIMEOUT_S", 1)
+    with _server(reply) as address:
+        start = time.monotonic()
+        with pytest.raises(ValueError, match=message):
+            compute_maps([800.0], GRID, executor="dask", scheduler=address, use_cache=False)
+        assert time.monotonic() - start < 5

@@ -20,11 +20,18 @@ def regions(tmp_path_factory):
     return compute_regions(maps, [1.0, 2.0])
 
 
+DIMENSIONLESS = ("step number", "steps", "duty factor", "Froude number", "vertical GRF / (m g)",
+                 "fraction still in the gait")
+"""Axis labels of dimensionless quantities: no unit, and never "[1]"."""
+
+
 def _check(fig, tmp_path, n_axes):
     axes = [ax for ax in fig.axes if ax.get_xlabel()]
     assert len(axes) >= n_axes
-    for ax in axes:
-        assert "[" in ax.get_xlabel()  # units in brackets
+    for ax in fig.axes:
+        for label in (ax.get_xlabel(), ax.get_ylabel()):
+            assert "[1]" not in label
+            assert not label or "[" in label or label.startswith(DIMENSIONLESS), label
     fig.savefig(tmp_path / "figure.png")
     assert (tmp_path / "figure.png").stat().st_size > 5_000
 

@@ -33,7 +33,7 @@ def test_observables_are_plausible(gaits_840):
     run = gaits_840[gaits_840.gait == "run"]
     assert walk.duty_factor.between(0.5, 1.0).all()  # double support: each foot > half
     assert run.duty_factor.between(0.0, 0.5).all()   # flight: each foot < half
-    assert (gaits_840.hip_excursion > 0).all()
+    assert (gaits_840.hip_excursion_pp > 0).all()
     np.testing.assert_allclose(gaits_840.step_length / gaits_840.period,
                                np.sqrt(gaits_840.froude_mean_speed * 9.81), rtol=1e-9)
 

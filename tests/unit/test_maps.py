@@ -1,4 +1,7 @@
+import errno
 import os
+import shutil
+import socket
 import warnings
 from pathlib import Path
 
@@ -145,3 +148,137 @@ def test_presets_and_validation():
         parse_energies("780:x")
     with pytest.raises(ValueError, match="`E` must be a finite energy"):
         compute_maps([500.0], TINY)
+
+
+def test_an_energy_given_twice_is_refused():
+    with pytest.raises(ValueError, match="lists 840 J more than once"):
+        compute_maps([840.0, 840.0], TINY)
+    with pytest.raises(ValueError, match="more than once"):
+        parse_energies("840,850,840")
+
+
+def test_ranges_too_long_or_with_empty_items_are_refused():
+    with pytest.raises(ValueError, match="giving 1 to 10000 values.*120001 values"):
+        parse_energies("780:900:1e-3")
+    with pytest.raises(ValueError, match="comma-separated numbers"):
+        parse_energies("780,,800")
+    with pytest.raises(TypeError, match="`energies` must be a real number"):
+        compute_maps(["780"], TINY)
+
+
+def test_an_output_larger_than_memory_is_refused_before_allocating():
+    huge = Grid(n_r=2001, n_vy=2001, alpha_step=0.01)
+    with pytest.raises(ValueError, match="more than this machine's .* memory"):
+        compute_maps([800.0], huge)
+
+
+def test_angle_axis_must_end_on_alpha_max():
+    with pytest.raises(ValueError, match="not a whole number of `alpha_step`"):
+        Grid(alpha_min=45.0, alpha_max=46.0, alpha_step=0.6)
+    assert Grid(alpha_min=45.0, alpha_max=46.2, alpha_step=0.6).alpha[-1] == 46.2
+
+
+def test_wrong_types_are_named():
+    with pytest.raises(TypeError, match="`grid` must be a Grid"):
+        compute_maps([800.0], "quick")
+    with pytest.raises(TypeError, match="`params` must be a SLIPParams"):
+        compute_maps([800.0], TINY, params="paper")
+
+
+def _swap_in_other_energy(store, tmp_path):
+    """Put the entry of another energy under this entry's key."""
+    other = compute_maps([810.0], TINY, cache_dir=tmp_path / "other")
+    other_store = next((tmp_path / "other").glob("map-*.zarr"))
+    shutil.rmtree(store)
+    shutil.copytree(other_store, store)
+    return other
+
+
+def _flip_r_bytes(store, tmp_path):
+    chunk = store / "r" / "0.0"
+    data = bytearray(chunk.read_bytes())
+    data[-1] ^= 0xFF
+    chunk.write_bytes(bytes(data))
+
+
+@pytest.mark.parametrize("damage", [
+    lambda store, tmp_path: (store / "r" / "0.0").unlink(),
+    _flip_r_bytes,
+    lambda store, tmp_path: (store / "vy" / "0.0").write_bytes(
+        (store / "r" / "0.0").read_bytes()),
+    lambda store, tmp_path: (store / ".zmetadata").unlink(),
+    _swap_in_other_energy,
+], ids=["r chunk deleted", "r bytes flipped", "vy replaced by r", "metadata deleted",
+        "another energy's entry"])
+def test_every_damage_to_an_entry_is_noticed(tmp_path, damage):
+    clean = compute_maps([800.0], TINY, cache_dir=tmp_path / "cache")
+    store = next((tmp_path / "cache").glob("map-*.zarr"))
+    damage(store, tmp_path)
+    with pytest.warns(RuntimeWarning, match="Damaged cache entry"):
+        again = compute_maps([800.0], TINY, cache_dir=tmp_path / "cache")
+    xr.testing.assert_identical(clean, again)
+
+
+def test_stale_temporaries_are_removed_and_live_ones_kept(tmp_path):
+    host = socket.gethostname()
+    dead = tmp_path / f"map-abc.zarr.tmp-{host}-{2**22 + 1}-x1"  # above Linux's largest pid
+    live = tmp_path / f"map-abc.zarr.tmp-{host}-{os.getpid()}-x2"
+    foreign_old = tmp_path / "map-abc.zarr.tmp-elsewhere-1-x3"
+    for folder in (dead, live, foreign_old):
+        folder.mkdir()
+    os.utime(foreign_old, (0, 0))
+    compute_maps([800.0], TINY, cache_dir=tmp_path)
+    assert not dead.exists() and not foreign_old.exists() and live.exists()
+
+
+@pytest.mark.parametrize("unwritable", ["read-only folder", "file in place of the folder"])
+def test_unwritable_cache_degrades_to_computing_with_one_warning(tmp_path, unwritable):
+    cache = tmp_path / "cache"
+    if unwritable == "read-only folder":
+        if os.geteuid() == 0:
+            pytest.skip("root writes into read-only folders")
+        cache.mkdir(mode=0o555)
+    else:
+        cache.write_text("not a folder")
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        ds = compute_maps([800.0, 810.0], TINY, cache_dir=cache)
+    assert sum("Cannot write the map cache" in str(w.message) for w in caught) == 1
+    assert ds.sizes["energy"] == 2
+
+
+def test_a_full_disk_degrades_to_computing_with_one_warning(tmp_path, monkeypatch):
+    def full(*args, **kwargs):
+        raise OSError(errno.ENOSPC, os.strerror(errno.ENOSPC))
+
+    monkeypatch.setattr(xr.Dataset, "to_zarr", full)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        ds = compute_maps([800.0, 810.0], TINY, cache_dir=tmp_path)
+    messages = [str(w.message) for w in caught if "Cannot write the map cache" in str(w.message)]
+    assert len(messages) == 1 and "No space left on device" in messages[0]
+    assert ds.sizes["energy"] == 2 and list(tmp_path.iterdir()) == []
+
+
+def test_write_maps_never_deletes_what_it_did_not_write(tmp_path):
+    ds = compute_maps([800.0], TINY, cache_dir=tmp_path / "cache")
+    user = tmp_path / "mine.zarr"
+    user.mkdir()
+    (user / "notes.txt").write_text("keep me")
+    with pytest.raises(ValueError, match="is not a slipgait map store"):
+        maps_module.write_maps(ds, user)
+    assert (user / "notes.txt").read_text() == "keep me"
+    with pytest.raises(ValueError, match="must end in .zarr"):
+        maps_module.write_maps(ds, tmp_path / "cache")
+    cache_as_store = tmp_path / "cache.zarr"
+    shutil.copytree(tmp_path / "cache", cache_as_store)
+    with pytest.raises(ValueError, match="is not a slipgait map store"):
+        maps_module.write_maps(ds, cache_as_store)
+    ours = maps_module.write_maps(ds, tmp_path / "maps.zarr")
+    maps_module.write_maps(ds, ours)  # our own store is replaced
+    xr.testing.assert_identical(xr.open_zarr(ours).load(), ds)
+    (ours / "notes.txt").write_text("added by the user")
+    with pytest.raises(ValueError, match="holds other files"):
+        maps_module.write_maps(ds, ours)
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["cache", "cache.zarr", "maps.zarr",
+                                                          "mine.zarr"]

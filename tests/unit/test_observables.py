@@ -6,7 +6,8 @@ import pytest
 
 from slipgait import SLIPParams, Trajectory
 from slipgait.observables import (contact_intervals, duty_factor, froude_at_section,
-                                  froude_mean_speed, grf_peaks, hip_excursion, step_lengths)
+                                  froude_mean_speed, grf_peaks, hip_amplitude, hip_excursion_pp,
+                                  step_lengths)
 
 P = SLIPParams()
 
@@ -46,7 +47,8 @@ def test_duty_factor_of_hand_built_contacts():
 
 def test_hip_excursion_and_step_length():
     traj = hand_built()
-    assert hip_excursion(traj) == pytest.approx(0.06, abs=1e-6)
+    assert hip_excursion_pp(traj) == pytest.approx(0.06, abs=1e-6)
+    assert hip_amplitude(traj) == pytest.approx(0.03, abs=1e-6)  # the paper's: half of it
     np.testing.assert_allclose(step_lengths(traj), [1.5, 1.5])
 
 

@@ -1,5 +1,8 @@
 """End-to-end: ``slipgait reproduce --quick`` writes every figure, table and a report."""
 
+import os
+import signal
+import time
 from html.parser import HTMLParser
 
 import pandas as pd
@@ -58,7 +61,74 @@ def test_report_parses_and_embeds_figures(output):
 def test_claims_have_a_verdict_each(output):
     claims = pd.read_csv(output / "table_claims.csv")
     assert len(claims) >= 10
-    assert set(claims.verdict) <= {"agrees", "differs"}
-    assert claims.why.notna().all()
+    assert set(claims.verdict) <= {"agrees", "differs", "not comparable"}
+    assert claims.why.notna().all() and claims.tolerance.notna().all()
+    assert claims[claims.verdict != "agrees"].cause.notna().all()
+    assert claims.claim.str.contains("Froude number as in Fig. VxVblStbl d").any()
     sensitivity = pd.read_csv(output / "table_touchdown_rule_sensitivity.csv")
     assert set(sensitivity.touchdown_rule) == {"loading", "first-crossing", "falling"}
+
+
+def _reproduce_with(stages, tmp_path, monkeypatch):
+    """Run ``slipgait reproduce`` with its stages replaced by ``stages(pipeline)``."""
+    import slipgait.report as report
+
+    monkeypatch.setattr(report, "stages", lambda pipeline, grid, params: stages(pipeline))
+    return CliRunner().invoke(app, ["reproduce", "--quick", "--out", str(tmp_path)])
+
+
+def test_a_failed_stage_exits_non_zero_and_the_report_says_which(tmp_path, monkeypatch):
+    from slipgait.transitions import NoTransition
+
+    def absent():
+        raise NoTransition("no cycle here")
+
+    def stages(pipeline):
+        pipeline.run("regions", lambda: 1 / 0)
+        pipeline.run("region figures", lambda: 2, needs=("regions",))
+        pipeline.run("hopping", absent)
+
+    result = _reproduce_with(stages, tmp_path, monkeypatch)
+    assert result.exit_code == 1 and "stage(s) failed: regions" in result.output
+    assert "Traceback" not in result.output
+    text = (tmp_path / "report.html").read_text(encoding="utf-8")
+    assert "Stages failed: regions" in text and "skipped: needs regions" in text
+    assert "no result: no cycle here" in text and "Preview on the quick grid" in text
+    assert "ZeroDivisionError" in (tmp_path / "stages.log").read_text()
+
+
+def test_only_findings_without_result_exit_zero(tmp_path, monkeypatch):
+    from slipgait.transitions import NoTransition
+
+    def absent():
+        raise NoTransition("no cycle here")
+
+    result = _reproduce_with(lambda pipeline: pipeline.run("hopping", absent), tmp_path,
+                             monkeypatch)
+    assert result.exit_code == 0, result.output
+
+
+@pytest.mark.parametrize("swallowed", [False, True])
+def test_an_interrupt_stops_the_run_keeps_the_report_and_exits_130(tmp_path, monkeypatch,
+                                                                   swallowed):
+    ran = []
+
+    def interrupt():
+        try:
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(1.0)
+        except KeyboardInterrupt:
+            if not swallowed:
+                raise
+        return 1  # a library that swallowed the interrupt
+
+    def stages(pipeline):
+        pipeline.run("first", lambda: ran.append("first") or 1)
+        pipeline.run("second", interrupt)
+        pipeline.run("third", lambda: ran.append("third"))
+
+    result = _reproduce_with(stages, tmp_path, monkeypatch)
+    assert result.exit_code == 130 and "interrupted" in result.output
+    assert ran == ["first"]
+    text = (tmp_path / "report.html").read_text(encoding="utf-8")
+    assert "Interrupted" in text and "first" in text and "third" not in text

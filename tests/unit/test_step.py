@@ -117,8 +117,14 @@ def test_walking_identical_under_all_rules():
 
 
 @pytest.mark.parametrize("kwargs, error, match", [
-    (dict(alpha=95.0), ValueError, r"`alpha` must lie in \(0, 90\] deg .*got 95.0"),
-    (dict(alpha=0.0), ValueError, r"`alpha` must lie in \(0, 90\] deg"),
+    (dict(alpha=95.0), ValueError, r"`alpha` must lie in \[0.01, 90\] deg .*got 95.0"),
+    (dict(alpha=0.0), ValueError, r"`alpha` must lie in \[0.01, 90\] deg"),
+    (dict(alpha=0.0099), ValueError, r"`alpha` must lie in \[0.01, 90\] deg"),
+    (dict(E="820"), TypeError, r"`E` must be a real number"),
+    (dict(r="0.97"), TypeError, r"`r` must be a real number"),
+    (dict(alpha=True), TypeError, r"`alpha` must be a real number"),
+    (dict(params="paper"), TypeError, r"`params` must be a SLIPParams"),
+    (dict(options={}), TypeError, r"`options` must be a SolverOptions"),
     (dict(alpha=float("nan")), ValueError, r"`alpha` must lie"),
     (dict(r=float("inf")), ValueError, r"`r` must be finite \[m\]"),
     (dict(vy=float("nan")), ValueError, r"`vy` must be finite \[m/s\]"),
@@ -134,7 +140,7 @@ def test_bad_input_raises(kwargs, error, match):
 
 
 def test_bad_batch_input_raises():
-    with pytest.raises(ValueError, match=r"`alpha` must lie in \(0, 90\] deg"):
+    with pytest.raises(ValueError, match=r"`alpha` must lie in \[0.01, 90\] deg"):
         sg.step_batch(820.0, [0.97, 0.98], 0.0, [69.0, -1.0])
     with pytest.raises(ValueError, match=r"`threads` must be an integer"):
         sg.step_batch(820.0, 0.97, 0.0, 69.0, threads=0)

@@ -93,7 +93,7 @@ def test_exports_round_trip(tmp_path, walking_fixed_point):
 
 
 def test_simulate_rejects_bad_angles():
-    with pytest.raises(ValueError, match=r"`alpha` must lie in \(0, 90\] deg"):
+    with pytest.raises(ValueError, match=r"`alpha` must lie in \[0.01, 90\] deg"):
         sg.simulate(820.0, 0.97, 0.0, [69.0, 120.0])
-    with pytest.raises(ValueError, match="non-empty sequence"):
+    with pytest.raises(ValueError, match="sequence of 1 to 10000 angles"):
         sg.simulate(820.0, 0.97, 0.0, [])

@@ -13,6 +13,11 @@ MIN_SAMPLES = 32
 """Shortest record accepted [samples]: the Hilbert transform and the fits need a few periods."""
 UNIFORM_TOLERANCE = 1e-3
 """Relative spread of the sampling intervals above which a record is resampled."""
+MAX_GAP_INTERVALS = 10.0
+"""Longest sampling interval accepted, in median intervals: a longer gap cannot be bridged by
+interpolation (and a huge one would be resampled into billions of samples)."""
+MAX_RECORDING_BYTES = 2**30
+"""Largest CSV file read [bytes] (1 GiB; hours of motion capture at 1 kHz are far smaller)."""
 
 
 @dataclass(frozen=True)
@@ -59,7 +64,8 @@ def make_recording(t, hip_height=None, limb_angle=None) -> Recording:
     Raises
     ------
     ValueError
-        For fewer than MIN_SAMPLES samples, non-increasing time, NaN gaps or no signal.
+        For fewer than MIN_SAMPLES samples, non-increasing time, a sampling gap longer than
+        MAX_GAP_INTERVALS median intervals, NaN gaps or no signal.
     """
     t = np.asarray(t, dtype=float)
     if t.ndim != 1 or t.size < MIN_SAMPLES:
@@ -72,6 +78,11 @@ def make_recording(t, hip_height=None, limb_angle=None) -> Recording:
                for name, values in (("hip_height", hip_height), ("limb_angle", limb_angle))
                if values is not None}
     steps = np.diff(t)
+    if steps.max() > MAX_GAP_INTERVALS * np.median(steps):
+        where = int(np.argmax(steps))
+        raise ValueError(f"The recording has a gap of {steps[where]:.4g} s at t = {t[where]:.4g} "
+                         f"s, more than {MAX_GAP_INTERVALS:g} times its median sampling interval "
+                         f"({np.median(steps):.4g} s); analyse the parts on each side apart.")
     if np.ptp(steps) > UNIFORM_TOLERANCE * np.median(steps):
         uniform = np.arange(t[0], t[-1], np.median(steps))
         warnings.warn(f"Non-uniform sampling (intervals {steps.min():.4g}–{steps.max():.4g} s); "
@@ -91,11 +102,17 @@ def load_recording(path, time: str = "time", hip_height: str | None = None,
 
     Signals are read from the columns named ``hip_height`` and ``limb_angle`` when present, or
     from the columns given. A named column that is missing raises a ``ValueError`` listing the
-    columns present.
+    columns present; so does a path that is not a readable regular CSV file of at most
+    ``MAX_RECORDING_BYTES``.
     """
     path = Path(path)
-    if not path.exists():
+    if not str(path).strip() or not path.exists():
         raise ValueError(f"No such recording: {str(path)!r}.")
+    if not path.is_file():
+        raise ValueError(f"The recording {str(path)!r} is not a regular file.")
+    if path.stat().st_size > MAX_RECORDING_BYTES:
+        raise ValueError(f"The recording {str(path)!r} is larger than "
+                         f"{MAX_RECORDING_BYTES / 2**30:g} GiB.")
     table = pd.read_csv(path)
     chosen = {"time": time, "hip_height": hip_height, "limb_angle": limb_angle}
     missing = [column for column in chosen.values()

@@ -26,7 +26,7 @@ def angle_sequence_figure(results: dict, measured: dict | None = None) -> Figure
         if measured and title in measured:
             values = np.asarray(measured[title])
             ax.plot(np.arange(values.size), values, "o:", color="0.5", label="measured")
-        ax.set(xlabel="step number [1]", ylabel="change of the angle of attack [deg]", title=title)
+        ax.set(xlabel="step number", ylabel="change of the angle of attack [deg]", title=title)
         ax.axhline(0.0, color="0.7", lw=0.8)
         ax.legend(fontsize="small")
     return fig

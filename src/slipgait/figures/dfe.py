@@ -19,10 +19,10 @@ def dfe_figure(results: dict) -> Figure:
     axes = fig.subplots(1, len(results), squeeze=False)[0]
     for ax, (title, result) in zip(axes, results.items()):
         steps = result.steps
-        ax.plot(steps["index"], 100 * steps["hip_excursion"], "o-", color=RUN_COLOUR)
-        ax.set(xlabel="step number [1]", ylabel="hip excursion [cm]", title=title)
+        ax.plot(steps["index"], 100 * steps["hip_amplitude"], "o-", color=RUN_COLOUR)
+        ax.set(xlabel="step number", ylabel="hip excursion (amplitude) [cm]", title=title)
         ax.tick_params(axis="y", colors=RUN_COLOUR)
         duty = ax.twinx()
         duty.plot(steps["index"], steps["duty_factor"], "s-", color="k")
-        duty.set(ylabel="duty factor [1]", ylim=(0.0, 1.0))
+        duty.set(ylabel="duty factor", ylim=(0.0, 1.0))
     return fig

@@ -25,7 +25,7 @@ def froude_range_figure(froude: xr.Dataset) -> Figure:
         ax.plot([], [], style, color="k", label=f"robust {'walking' if gait == 'walk' else 'running'}")
     for colour, delta in zip(delta_colours(deltas), deltas):
         ax.plot([], [], color=colour, label=f"Δα = {delta:g}°")
-    ax.set(xlabel="energy E [J]", ylabel="Froude number ω² r0 / g [1]",
+    ax.set(xlabel="energy E [J]", ylabel="Froude number ω² r0 / g",
            title="(d) Froude range of robust gaits on S (dots: maximum)")
     ax.legend(fontsize="small", ncols=2)
     ax.grid(alpha=0.3)

@@ -39,6 +39,6 @@ def grf_transitions_figure(results: dict) -> Figure:
                 first = int(switch["index"].iloc[0])
                 ax.axvline(traj.events[traj.events.step == first].t.iloc[0], color="k",
                            ls=":", lw=1)
-            ax.set(xlabel="time t [s]", ylabel="vertical GRF / (m g) [1]")
+            ax.set(xlabel="time t [s]", ylabel="vertical GRF / (m g)")
     axes[0, 0].legend(fontsize="small", loc="upper right")
     return fig

@@ -35,7 +35,7 @@ def survival_figure(results) -> Figure:
             curve = result["survival"].sel(start_class=name).values
             ax.step(result["step"].values, curve, style, where="post", color=colour,
                     label=f"{label} (n = {n}): {100 * curve[-1]:.1f} %")
-        ax.set(xlabel="steps [count]", ylabel="fraction still in the gait [1]", ylim=(-0.02, 1.02),
+        ax.set(xlabel="steps", ylabel="fraction still in the gait", ylim=(-0.02, 1.02),
                title=_title(result))
         ax.grid(alpha=0.3)
         ax.legend(fontsize="small", loc="center right")

@@ -28,7 +28,7 @@ def trajectory_figure(traj: Trajectory) -> Figure:
     shade_phases(force, traj.t, traj.phase)
     for leg in LEGS:
         force.plot(traj.t, traj.grf_y[:, leg], color=LEG_COLOURS[leg], label=f"leg {leg}")
-    force.set(xlabel="time t [s]", ylabel="vertical GRF / (m g) [1]",
+    force.set(xlabel="time t [s]", ylabel="vertical GRF / (m g)",
               title="Vertical ground reaction force per leg")
     force.legend(loc="upper right", fontsize="small")
     return fig

@@ -1,0 +1,83 @@
+"""Output paths checked before any work starts: a missing folder, a folder in place of a file, an
+unknown suffix or a read-only target is a one-line error up front, not a traceback after a long
+computation. Knows nothing of what is written.
+"""
+
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+TABLE_SUFFIXES = (".csv",)
+NETCDF_SUFFIXES = (".nc",)
+
+
+def figure_suffixes() -> tuple[str, ...]:
+    """File suffixes matplotlib can write (``.png``, ``.pdf``, ``.svg``, …)."""
+    from matplotlib.backend_bases import FigureCanvasBase
+
+    return tuple(f".{name}" for name in sorted(FigureCanvasBase.get_supported_filetypes()))
+
+
+def _writable_folder(folder: Path, name: str) -> None:
+    """Raise ``ValueError`` unless ``folder`` is an existing folder we may write into."""
+    if not folder.exists():
+        raise ValueError(f"`{name}`: the folder {str(folder)!r} does not exist; create it first.")
+    if not folder.is_dir():
+        raise ValueError(f"`{name}`: {str(folder)!r} is not a folder.")
+    if not os.access(folder, os.W_OK | os.X_OK):
+        raise ValueError(f"`{name}`: the folder {str(folder)!r} is not writable.")
+
+
+def check_output_file(path: str | Path, name: str, suffixes: tuple[str, ...]) -> Path:
+    """The file ``path`` to write, after checking it can be written as given.
+
+    Parameters
+    ----------
+    path : path
+        Where the file goes; its folder must exist.
+    name : str
+        The option or argument, for messages (e.g. ``"--figure"``).
+    suffixes : tuple of str
+        Allowed suffixes (``(".csv",)``; ``figure_suffixes()`` for figures): the suffix picks
+        the format, so a path without one is refused rather than silently extended.
+
+    Raises
+    ------
+    ValueError
+        If the name is empty, the suffix is not allowed, ``path`` is a folder, or its folder is
+        missing or not writable.
+    """
+    path = Path(path)
+    if not str(path).strip() or not path.name or path.name.startswith("."):
+        raise ValueError(f"`{name}` needs a file name, got {str(path)!r}.")
+    if path.suffix.lower() not in suffixes:
+        raise ValueError(f"`{name}` must end in {', '.join(suffixes)}, got {str(path)!r}.")
+    if path.is_dir():
+        raise ValueError(f"`{name}`: {str(path)!r} is a folder, not a file.")
+    _writable_folder(path.parent, name)
+    if path.exists() and not os.access(path, os.W_OK):
+        raise ValueError(f"`{name}`: {str(path)!r} is not writable.")
+    return path
+
+
+def check_output_folder(path: str | Path, name: str) -> Path:
+    """The folder ``path`` to write into (created later if missing), after checking that it,
+    or the nearest folder above it that exists, is a writable folder.
+
+    Raises
+    ------
+    ValueError
+        If ``path`` is empty or a file, or cannot be created or written.
+    """
+    path = Path(path)
+    if not str(path).strip():
+        raise ValueError(f"`{name}` needs a folder name, got {str(path)!r}.")
+    existing = path
+    while not existing.exists() and existing != existing.parent:
+        existing = existing.parent
+    if existing != path and not existing.is_dir():
+        raise ValueError(f"`{name}`: {str(existing)!r} is a file, so {str(path)!r} cannot be "
+                         "created.")
+    _writable_folder(existing, name)
+    return path

@@ -1,0 +1,46 @@
+"""Wrong types and foreign Datasets given to the public API: a TypeError or ValueError naming
+the argument, never an AttributeError, KeyError or MemoryError from deep inside."""
+
+import pytest
+
+import slipgait as sg
+from slipgait.gaits import symmetric_gaits
+from slipgait.maps import Grid
+from slipgait.montecarlo import monte_carlo
+from slipgait.transitions import find_hopping, plan_transition
+
+TINY = Grid(n_r=9, n_vy=9, alpha_min=60.0, alpha_max=90.0, alpha_step=2.0)
+
+
+@pytest.fixture(scope="module")
+def maps(tmp_path_factory):
+    return sg.compute_maps([840.0], TINY, cache_dir=tmp_path_factory.mktemp("cache"))
+
+
+@pytest.mark.parametrize("call, error, match", [
+    (lambda m: sg.compute_regions("x", 1.0), TypeError, "`maps` must be the xarray.Dataset"),
+    (lambda m: plan_transition(840.0, maps="x"), TypeError, "`maps` must be an xarray.Dataset"),
+    (lambda m: find_hopping(840.0, maps=m.drop_vars("energy").rename(energy="E")), ValueError,
+     "`maps` has no `energy` dimension"),
+    (lambda m: plan_transition(850.0, maps=m, grid=TINY), ValueError,
+     "`maps` has no energy = 850.0; it has 840"),
+    (lambda m: symmetric_gaits(840.0, "walk", grid=TINY,
+                               regions=sg.compute_regions(m, 2.0), delta_alpha=1.0),
+     ValueError, "`regions` has no delta_alpha = 1.0; it has 2"),
+    (lambda m: symmetric_gaits(840.0, "walk", params="paper"), TypeError,
+     "`params` must be a SLIPParams"),
+    (lambda m: monte_carlo(820.0, grid="quick"), TypeError, "`grid` must be a Grid"),
+    (lambda m: sg.step_batch("820", 0.97, 0.0, 69.0), TypeError, "`E` must be a real number"),
+    (lambda m: sg.simulate(820.0, 0.97, 0.0, [69.0] * 10_001), ValueError,
+     "sequence of 1 to 10000 angles"),
+])
+def test_wrong_inputs_are_named(maps, call, error, match):
+    with pytest.raises(error, match=match):
+        call(maps)
+
+
+def test_smallest_angle_falls_and_is_not_misclassified():
+    from slipgait.step import ALPHA_MIN_DEG
+
+    for E, r, vy in [(820.0, 0.97, 0.3), (880.0, 0.9, 0.3), (820.0, 0.97, -0.2)]:
+        assert sg.step(E, r, vy, ALPHA_MIN_DEG).outcome == sg.Outcome.FALL

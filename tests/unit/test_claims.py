@@ -1,0 +1,74 @@
+"""The claims logic on hand-built inputs: each verdict is reachable, tolerances are shown, and
+the transition energy follows the paper's measure (Froude number)."""
+
+import numpy as np
+import pandas as pd
+import pytest
+import xarray as xr
+
+from slipgait.claims import evaluate_claims
+from slipgait.gaits import transition_energy
+
+
+def _gaits(walk_froude, run_froude, walk_vx=(), run_vx=()):
+    """A symmetric-gait table with robust walking and running at the given values."""
+    rows = [{"gait": "walk", "froude": f, "vx": v, "robust": True}
+            for f, v in zip(walk_froude, walk_vx or walk_froude)]
+    rows += [{"gait": "run", "froude": f, "vx": v, "robust": True}
+             for f, v in zip(run_froude, run_vx or run_froude)]
+    return pd.DataFrame(rows, columns=["gait", "froude", "vx", "robust"])
+
+
+def test_transition_energy_is_where_running_covers_walkings_froude_range():
+    tables = {820.0: _gaits([0.10, 0.30], [0.05, 0.20]),   # walking reaches faster
+              830.0: _gaits([0.02, 0.15], [0.05, 0.20]),   # running fastest, not slowest
+              840.0: _gaits([0.06, 0.15], [0.05, 0.20]),   # walking's range inside running's
+              850.0: _gaits([], [0.05, 0.20])}
+    assert transition_energy(tables, "froude") == 840.0
+    assert transition_energy(tables, "vx") == 830.0  # maxima meet: the older, v_x rule
+    assert np.isnan(transition_energy({820.0: tables[820.0]}))
+    with pytest.raises(ValueError, match="`measure` must be one of"):
+        transition_energy(tables, "speed")
+
+
+def test_v_x_and_froude_can_rank_the_gaits_differently():
+    # running at small r: a lower v_x can be a higher Froude number ω² r0 / g, ω = v_x / r
+    tables = {840.0: _gaits([0.10, 0.12], [0.09, 0.14], walk_vx=[1.3, 1.4], run_vx=[1.0, 1.2])}
+    assert transition_energy(tables, "froude") == 840.0
+    assert np.isnan(transition_energy(tables, "vx"))
+
+
+def _regions(grounded_fraction, interval):
+    delta = xr.DataArray([0.25, 1.0], dims="delta_alpha")
+    data = {"fraction_robust_grounded_run": xr.full_like(delta, grounded_fraction),
+            **{f"max_interval_{g}": xr.DataArray([interval]) for g in
+               ("walk", "run", "grounded_run")}}
+    return xr.Dataset(data, coords={"delta_alpha": delta})
+
+
+@pytest.mark.parametrize("fraction, interval, verdicts", [
+    (0.05, 23.4, ["agrees", "agrees"]),
+    (0.20, 20.6, ["differs", "differs"]),
+])
+def test_region_claims_verdicts_follow_their_tolerances(fraction, interval, verdicts):
+    table = evaluate_claims({"regions": _regions(fraction, interval)})
+    assert list(table.verdict[:2]) == verdicts
+    assert table.loc[1, "tolerance"].startswith("±1°")
+    assert (table.loc[:1, "cause"] == "").tolist() == [v == "agrees" for v in verdicts]
+
+
+def test_a_missing_hopping_cycle_differs_with_a_cause_and_gait_claims_show_tolerances():
+    table = evaluate_claims({})
+    assert list(table.verdict) == ["differs"]
+    assert table.cause.iloc[0]
+    gaits = {840.0: _gaits([0.06, 0.15], [0.05, 0.20])}
+    rows = evaluate_claims({"symmetric gaits": gaits})
+    assert rows.verdict.iloc[0] == "agrees" and "±10 J" in rows.tolerance.iloc[0]
+    assert "v_x" in rows.claim.iloc[1]
+
+
+def test_not_comparable_carries_its_reason():
+    from slipgait.claims import _row
+
+    row = _row("phase change", "36°", "+141°", "—", None, "Hilbert phase", "swings with choices")
+    assert row["verdict"] == "not comparable" and row["cause"] == "swings with choices"

@@ -1,0 +1,40 @@
+"""Output paths are checked before any work: each bad path has its own clear message."""
+
+import os
+
+import pytest
+
+from slipgait.outputs import check_output_file, check_output_folder, figure_suffixes
+
+
+def test_figure_suffixes_are_matplotlibs():
+    assert {".png", ".pdf", ".svg"} <= set(figure_suffixes())
+
+
+def test_a_good_file_passes_and_bad_ones_are_named(tmp_path):
+    assert check_output_file(tmp_path / "a.csv", "--csv", (".csv",)) == tmp_path / "a.csv"
+    (tmp_path / "plain").write_text("x")
+    for path, match in [(tmp_path / "a.txt", "must end in .csv"),
+                        (tmp_path / "no" / "a.csv", "does not exist"),
+                        (tmp_path / "plain" / "a.csv", "is not a folder")]:
+        with pytest.raises(ValueError, match=f"`--csv`.*{match}"):
+            check_output_file(path, "--csv", (".csv",))
+
+
+def test_folders_may_be_created_below_a_writable_one(tmp_path):
+    assert check_output_folder(tmp_path / "new" / "deeper", "--out") == tmp_path / "new" / "deeper"
+    (tmp_path / "plain").write_text("x")
+    with pytest.raises(ValueError, match="is a file"):
+        check_output_folder(tmp_path / "plain" / "out", "--out")
+    with pytest.raises(ValueError, match="is not a folder"):
+        check_output_folder(tmp_path / "plain", "--out")
+
+
+@pytest.mark.skipif(os.geteuid() == 0, reason="root writes into read-only folders")
+def test_read_only_folders_are_refused(tmp_path):
+    tmp_path.chmod(0o555)
+    try:
+        with pytest.raises(ValueError, match="is not writable"):
+            check_output_file(tmp_path / "a.png", "--figure", figure_suffixes())
+    finally:
+        tmp_path.chmod(0o755)

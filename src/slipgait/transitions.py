@@ -376,6 +376,12 @@ CLOSURE_TOLERANCE = 1e-9
 """|H(x) − x| [m, m/s] below which a hopping cycle counts as closed."""
 HOP_CANDIDATES = 40
 """Grid candidates, best closing first, solved for a cycle before giving up."""
+MIN_PHASE_S = 0.02
+"""Shortest single stance, double stance or flight phase of a valid hopping cycle [s]: a phase
+of a few milliseconds (a running stance of 3 ms was found at β = 89.8°) is a degenerate
+grazing of the boundary between two gaits, not a hop."""
+CONTACT_EVENTS = ("touchdown", "rear_liftoff", "liftoff", "flight_touchdown")
+"""Events that start a new phase (single stance, double stance, flight)."""
 
 
 def _hop_angles(setting, r, vy, gait, destination):
@@ -396,9 +402,12 @@ def find_hopping(E: float, delta_alpha: float = 1.0, params: SLIPParams | None =
 
     Candidates start in robust walking that can step into robust running
     (``mechanism2_walk_to_run``) and pass through robust running that can step back
-    (``mechanism2_run_to_walk``); both angles must lie in admissible intervals. The pair of
-    angles whose grid cycle closes best is kept, and the cycle's state is then solved so that
-    R_β(W_α(x)) = x.
+    (``mechanism2_run_to_walk``); both angles must lie in admissible intervals. Candidate angle
+    pairs are tried in order of how well their grid cycle closes; for each, the state is solved
+    so that R_β(W_α(x)) = x, and the first cycle that is valid is returned. Valid: it closes
+    (``CLOSURE_TOLERANCE``), both angles are admissible on the cycle's own states with
+    intervals that lie inside the angle axis (not cut by its ends), and every single stance,
+    double stance and flight phase lasts at least ``MIN_PHASE_S``.
 
     Raises
     ------
@@ -442,7 +451,9 @@ def find_hopping(E: float, delta_alpha: float = 1.0, params: SLIPParams | None =
         if cycle is not None:
             return cycle
     raise NoTransition(f"None of the {min(len(candidates), HOP_CANDIDATES)} best hopping "
-                       f"candidates at E = {E:g} J closes with both angles admissible.")
+                       f"candidates at E = {E:g} J gives a valid cycle (closed, both angles' "
+                       f"admissible intervals inside the angle axis, every phase at least "
+                       f"{1000 * MIN_PHASE_S:g} ms).")
 
 
 def _closed_cycle(setting, r, vy, alpha, beta, root):
@@ -473,9 +484,20 @@ def _hop_cycle(setting, x, alpha, beta, closure) -> HopCycle | None:
     b = int(np.argmin(np.abs(setting.alphas - beta)))
     if a not in walk or b not in run:
         return None
+    intervals = (_run_bounds(good_walk, a, setting.alphas),
+                 _run_bounds(good_run, b, setting.alphas))
+    if not all(setting.alphas[0] < low and high < setting.alphas[-1] for low, high in intervals):
+        return None  # an interval cut by an end of the angle axis may be longer than it seems
     traj = simulate(setting.E, float(x[0]), float(x[1]), [alpha, beta, alpha, beta],
                     setting.params, setting.options)
-    return HopCycle(float(x[0]), float(x[1]), float(alpha), float(beta),
-                    _run_bounds(good_walk, a, setting.alphas),
-                    _run_bounds(good_run, b, setting.alphas), (float(r1[a]), float(vy1[a])),
-                    closure, traj)
+    if shortest_phase(traj) < MIN_PHASE_S:
+        return None
+    return HopCycle(float(x[0]), float(x[1]), float(alpha), float(beta), *intervals,
+                    (float(r1[a]), float(vy1[a])), closure, traj)
+
+
+def shortest_phase(traj: Trajectory) -> float:
+    """Duration [s] of the shortest complete phase (single stance, double stance, flight)
+    between two events that change the contacts, in a trajectory."""
+    times = traj.events[traj.events.kind.isin(CONTACT_EVENTS)]["t"].to_numpy()
+    return float(np.min(np.diff(times))) if times.size > 1 else float("inf")

@@ -68,18 +68,33 @@ HOP_GRID = Grid(n_r=61, n_vy=61, alpha_min=55.0, alpha_max=90.0, alpha_step=0.2)
 """The one-step transition regions need a finer grid than GRID to hold a hopping cycle."""
 
 
-def test_hopping_cycle_closes(tmp_path):
-    from slipgait.transitions import find_hopping
+@pytest.fixture(scope="module")
+def hop_maps(tmp_path_factory):
+    return compute_maps([E], HOP_GRID, cache_dir=tmp_path_factory.mktemp("hop"))
 
-    hop_maps = compute_maps([E], HOP_GRID, cache_dir=tmp_path)
+
+def test_hopping_cycle_closes_and_is_valid(hop_maps):
+    from slipgait.transitions import MIN_PHASE_S, find_hopping, shortest_phase
+
     hop = find_hopping(E, 1.0, grid=HOP_GRID, maps=hop_maps)
     assert hop.closure < 1e-9
     assert hop.alpha_interval[0] <= hop.alpha <= hop.alpha_interval[1]
     assert hop.beta_interval[0] <= hop.beta <= hop.beta_interval[1]
+    for low, high in (hop.alpha_interval, hop.beta_interval):  # not cut by the axis' ends
+        assert HOP_GRID.alpha_min < low and high < HOP_GRID.alpha_max
+    assert shortest_phase(hop.trajectory) >= MIN_PHASE_S
     steps = hop.trajectory.steps
     assert list(steps.outcome) == ["walk", "run", "walk", "run"]
     assert steps.r_next.iloc[-1] == pytest.approx(hop.r, abs=1e-8)
     assert steps.vy_next.iloc[-1] == pytest.approx(hop.vy, abs=1e-8)
+
+
+def test_degenerate_cycles_are_refused_with_the_reason(hop_maps, monkeypatch):
+    import slipgait.transitions as transitions
+
+    monkeypatch.setattr(transitions, "MIN_PHASE_S", 10.0)  # no phase lasts 10 s
+    with pytest.raises(NoTransition, match="gives a valid cycle .* every phase at least 10000"):
+        transitions.find_hopping(E, 1.0, grid=HOP_GRID, maps=hop_maps)
 
 
 def test_no_hopping_at_low_energy():

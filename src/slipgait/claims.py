@@ -52,22 +52,27 @@ def _segments(table: pd.DataFrame, gait: str) -> int:
     return int(starts.sum())
 
 
-def _region_claims(regions):
+def _region_claims(regions, refinement):
     if regions is None:
         return []
     big = regions.delta_alpha > 0.5
     grounded = 100 * float(regions.fraction_robust_grounded_run.where(big).max())
-    largest = float(max(regions[f"max_interval_{g}"].max() for g in ("walk", "run",
-                                                                        "grounded_run")))
-    return [
-        _row("grounded running covers less than 15 % of S for Δα > 0.5°", "< 15 %",
-             f"≤ {grounded:.1f} %", "bound: ours below 15 %", grounded < 15,
-             "largest robust grounded running area over all energies and Δα > 0.5°"),
-        _row("largest admissible angle interval", "23°", f"{largest:.1f}°",
-             f"±{INTERVAL_TOLERANCE:g}° (a whole degree read off the figure)",
-             _within(largest, 23.0, INTERVAL_TOLERANCE),
-             "longest run of one gait's angles over all grid states (δα grid step)"),
-    ]
+    rows = [_row("grounded running covers less than 15 % of S for Δα > 0.5°", "< 15 %",
+                 f"≤ {grounded:.1f} %", "bound: ours below 15 %", grounded < 15,
+                 "largest robust grounded running area over all energies and Δα > 0.5°")]
+    if refinement is not None:
+        grid, finest = refinement.iloc[0], refinement.iloc[-1]
+        largest = float(finest.interval)
+        rows.append(_row(
+            "largest admissible angle interval", "23°", f"{largest:.1f}°",
+            f"±{INTERVAL_TOLERANCE:g}° (a whole degree read off the figure)",
+            _within(largest, 23.0, INTERVAL_TOLERANCE),
+            f"longest run of one gait's angles ({finest.gait}, {finest.energy:g} J): "
+            f"{grid.interval:.1f}° on the grid, {largest:.1f}° with angles and states "
+            f"{finest.factor:g}× finer around it",
+            f"not resolution (refining {finest.factor:g}× changes it by "
+            f"{largest - grid.interval:+.1f}°); {UNMEASURED}"))
+    return rows
 
 
 def _gait_claims(gaits):
@@ -125,8 +130,9 @@ def _transition_claims(transitions):
                      f"±{DUTY_TOLERANCE:g} (half a unit of the paper's one decimal)",
                      _within(walk.mean(), 0.7, DUTY_TOLERANCE)
                      and _within(run.mean(), 0.4, DUTY_TOLERANCE),
-                     "mean over all steps of the six transitions"))
-    counts = [int((pair[k].steps.phase != "hold").sum()) for pair in results.values()
+                     "mean over every walking and every running step of the six transitions, their "
+                     "steady lead and hold steps included"))
+    counts = [len(pair[k].transition) for pair in results.values()
               for k in (0, 1)]
     rows.append(_row("transitions take 3 to 8 steps", "3–8", f"{min(counts)}–{max(counts)}",
                      "range: every count within 3–8", min(counts) >= 3 and max(counts) <= 8,
@@ -135,20 +141,39 @@ def _transition_claims(transitions):
     for row in table.itertuples():
         paper = PAPER_PHASES.get(row.strategy)
         if paper:
-            ours = (row.phase_walk_to_run, row.phase_run_to_walk)
-            rows.append(_row(f"phase change, {row.strategy} (W→R, R→W)",
-                             f"{paper[0]:.1f}°, {paper[1]:.1f}°",
-                             f"{ours[0]:+.1f}°, {ours[1]:+.1f}°", "—", None,
-                             "Hilbert phase of the simulated hip height, 6 lead steps",
-                             "the phase change swings by more than 100° with analysis choices "
-                             "the paper does not state (steps of steady gait, fit windows, "
-                             "time origin); a band over them is not computed yet"))
+            bands = [(row.phase_walk_to_run_low, row.phase_walk_to_run_high),
+                     (row.phase_run_to_walk_low, row.phase_run_to_walk_high)]
+            rows.append(_phase_row(row, paper, bands))
     return rows
+
+
+def _phase_row(row, paper: tuple[float, float], bands: list[tuple[float, float]]) -> dict:
+    """A phase-change claim judged by the band of our value over the analysis choices: not
+    comparable when a band is wider than ``PHASE_BAND_LIMIT_DEG``, else agrees when each
+    paper value lies in its band (values compared modulo 360°)."""
+    from .comparison import PHASE_BAND_LIMIT_DEG
+
+    widths = [high - low for low, high in bands]
+    inside = [any(low <= value + turn <= high for turn in (-360.0, 0.0, 360.0))
+              for value, (low, high) in zip(paper, bands)]
+    comparable = max(widths) <= PHASE_BAND_LIMIT_DEG
+    return _row(f"phase change, {row.strategy} (W→R, R→W)",
+                f"{paper[0]:.1f}°, {paper[1]:.1f}°",
+                f"{row.phase_walk_to_run:+.1f}° [{bands[0][0]:+.0f}, {bands[0][1]:+.0f}], "
+                f"{row.phase_run_to_walk:+.1f}° [{bands[1][0]:+.0f}, {bands[1][1]:+.0f}]",
+                f"band over the analysis choices (must be ≤ {PHASE_BAND_LIMIT_DEG:g}° wide)",
+                all(inside) if comparable else None,
+                "Hilbert phase of the simulated hip height: central choice [band over 2–4 "
+                "steady steps kept, fit guard 0.5–1.5 steps, origin at the frequency peak or the "
+                "gait change]",
+                f"the band is {max(widths):.0f}° wide: the value is fixed by analysis choices "
+                "the paper does not state" if not comparable else UNMEASURED)
 
 
 def evaluate_claims(results: dict) -> pd.DataFrame:
     """Claims table from the pipeline's stage results (missing stages are skipped)."""
-    rows = (_region_claims(results.get("regions")) + _gait_claims(results.get("symmetric gaits"))
+    rows = (_region_claims(results.get("regions"), results.get("interval refinement"))
+            + _gait_claims(results.get("symmetric gaits"))
             + _transition_claims(results.get("transitions")))
     hop = results.get("hopping")
     rows.append(_row("a robust hopping gait exists at 840 J", "exists",

@@ -425,11 +425,14 @@ def strategies(
         marks.add_row(*(escape(str(row[c])) for c in ("strategy", "steps", "v_x", "Δr", "F_y",
                                                        "Δα", "Δφ")))
     console.print(marks)
-    phases = Table(title="Phase change of the hip oscillation [deg]")
-    for column in ("strategy", "W→R [deg]", "R→W [deg]"):
+    phases = Table(title="Phase change of the hip oscillation [deg]: central choice and band "
+                         "over the analysis choices")
+    columns = ("strategy", "W→R [deg]", "W→R band [deg]", "R→W [deg]", "R→W band [deg]")
+    for column in columns:
         phases.add_column(escape(column), justify="right")
     for _, row in phase_table(table).iterrows():
-        phases.add_row(row["strategy"], f"{row['W→R [deg]']:+.1f}", f"{row['R→W [deg]']:+.1f}")
+        phases.add_row(*(f"{row[c]:+.1f}" if isinstance(row[c], float) else str(row[c])
+                         for c in columns))
     console.print(phases)
     if csv is not None:
         table.to_csv(csv, index=False)

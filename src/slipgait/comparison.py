@@ -10,9 +10,9 @@ import numpy as np
 import pandas as pd
 
 from .analysis import analyze_phase
+from .analysis.phase import wrap_degrees
 from .analysis.recording import Recording
 from .observables import grf_peaks
-from .step import simulate
 from .transitions import TransitionResult
 
 EXPERIMENT_FROUDE = 0.5
@@ -23,28 +23,65 @@ EXPERIMENT_PHASE_DEG = {"walk": -35.0, "run": 86.8}
 """Measured phase changes, walk→run and run→walk (paper table SummPhaseDiff, experiment row)."""
 STEP_RANGE = (3, 8)
 """Transition lengths the paper reports as reproducing the experiment [steps]."""
-LEAD_STEPS = 6
-"""Steps on the start gait simulated before a transition for the phase analysis."""
 SAMPLE_RATE_HZ = 200.0
 """Uniform resampling of simulated hip height for the phase analysis."""
 
 
-def transition_hip_signal(result: TransitionResult, lead_steps: int = LEAD_STEPS) -> Recording:
-    """Hip height of the transition with ``lead_steps`` steps of the start gait before it,
-    resampled uniformly; the transition instant (first step of the other gait) is returned in
-    the recording's ``t`` origin: t = 0 at the start of the lead steps."""
-    start = result.start
-    alphas = [float(start.alpha)] * lead_steps + list(result.steps["alpha"])
-    traj = simulate(result.trajectory.E, float(start.r), 0.0, alphas, result.trajectory.params)
-    t = np.arange(traj.t[0], traj.t[-1], 1.0 / SAMPLE_RATE_HZ)
+PHASE_LEAD_STEPS = (2, 3, 4)
+"""Steady start steps kept before the transition in the phase analysis (the paper does not
+say how many it used); the central choice is all of them (``transitions.LEAD_STEPS``)."""
+PHASE_GUARD_PERIODS = (0.5, 1.0, 1.5)
+"""Half-width of the window left out of the phase fits around the transition, in mean step
+durations; central 1."""
+PHASE_ORIGINS = ("frequency peak", "gait change")
+"""Transition instant of the phase fits: the peak of the instantaneous frequency (appendix C)
+or the start of the first step of the other gait; central the frequency peak."""
+PHASE_BAND_LIMIT_DEG = 90.0
+"""A phase change whose band over the choices above is wider than this is not comparable: it
+is fixed by choices the paper does not state rather than by the transition."""
+
+
+def transition_hip_signal(result: TransitionResult, lead_steps: int | None = None
+                          ) -> Recording:
+    """Hip height of the transition with the last ``lead_steps`` of its steady lead steps (all
+    by default), resampled uniformly (t = 0 where the trajectory starts)."""
+    traj = result.trajectory
+    leads = int((result.steps.phase == "lead").sum())
+    dropped = 0 if lead_steps is None else max(leads - lead_steps, 0)
+    t0 = float(traj.steps["duration"].iloc[:dropped].sum())
+    t = np.arange(t0, traj.t[-1], 1.0 / SAMPLE_RATE_HZ)
     return Recording(t=t, hip_height=np.interp(t, traj.t, traj.y))
 
 
-def phase_change(result: TransitionResult) -> float:
-    """Phase change [deg] of the hip oscillation across a simulated transition."""
-    recording = transition_hip_signal(result)
-    period = float(result.steps.shape[0] and result.trajectory.steps["duration"].mean())
-    return analyze_phase(recording, guard_s=period, edge_s=0.5 * period).phase_change_deg
+def _gait_change_time(result: TransitionResult) -> float:
+    """Start [s] of the first step of the other gait."""
+    other = result.steps[result.steps.gait != result.steps.gait.iloc[0]]
+    first_other = int(other["index"].iloc[0])
+    return float(result.trajectory.steps["duration"].iloc[:first_other].sum())
+
+
+def phase_change(result: TransitionResult, lead_steps: int | None = None,
+                 guard_periods: float = 1.0, origin: str = "frequency peak") -> float:
+    """Phase change [deg] of the hip oscillation across a simulated transition, for one choice
+    of the analysis (see ``PHASE_LEAD_STEPS``, ``PHASE_GUARD_PERIODS``, ``PHASE_ORIGINS``)."""
+    recording = transition_hip_signal(result, lead_steps)
+    period = float(result.trajectory.steps["duration"].mean())
+    instant = _gait_change_time(result) if origin == "gait change" else None
+    return analyze_phase(recording, guard_s=guard_periods * period, edge_s=0.5 * period,
+                         transition_time=instant).phase_change_deg
+
+
+def phase_change_band(result: TransitionResult) -> dict:
+    """The phase change [deg] at the central choice and its band over every declared choice.
+
+    Returns ``{"central", "low", "high"}``; values are unwrapped around the central one, so
+    the band is an interval of at most 360°.
+    """
+    central = phase_change(result)
+    values = [central + wrap_degrees(phase_change(result, lead, guard, origin) - central)
+              for lead in PHASE_LEAD_STEPS for guard in PHASE_GUARD_PERIODS
+              for origin in PHASE_ORIGINS]
+    return {"central": central, "low": float(min(values)), "high": float(max(values))}
 
 
 def _last_contact_peaks(result: TransitionResult):
@@ -61,13 +98,14 @@ def _last_contact_peaks(result: TransitionResult):
 def strategy_row(name: str, walk_to_run: TransitionResult, run_to_walk: TransitionResult
                  ) -> dict:
     """One row of the strategy comparison: a mark and its number per column."""
-    n_steps = [int((r.steps.phase != "hold").sum()) for r in (walk_to_run, run_to_walk)]
+    n_steps = [len(r.transition) for r in (walk_to_run, run_to_walk)]
     froude = float(walk_to_run.start.froude)
-    hip_ratio = float(walk_to_run.target.hip_excursion_pp / walk_to_run.start.hip_excursion_pp)
+    hip_ratio = float(walk_to_run.target.hip_amplitude / walk_to_run.start.hip_amplitude)
     last = _last_contact_peaks(walk_to_run)
     peak_ratio = float(last.peak_ratio) if last is not None else np.nan
-    alpha_change = np.diff(walk_to_run.steps["alpha"].to_numpy())
-    phases = {"walk": phase_change(walk_to_run), "run": phase_change(run_to_walk)}
+    alpha_change = np.diff(walk_to_run.transition["alpha"].to_numpy())
+    bands = {"walk": phase_change_band(walk_to_run), "run": phase_change_band(run_to_walk)}
+    phases = {gait: band["central"] for gait, band in bands.items()}
     same_direction = all(np.sign(phases[g]) == np.sign(EXPERIMENT_PHASE_DEG[g]) for g in phases)
     return {
         "strategy": name,
@@ -80,11 +118,13 @@ def strategy_row(name: str, walk_to_run: TransitionResult, run_to_walk: Transiti
         "F_y": f"{'✓' if peak_ratio > 1 else '✗'} (" + (
             f"last walking contact peaks 1st/2nd {peak_ratio:.2f}" if np.isfinite(peak_ratio)
             else "last walking contact has a single peak") + ")",
-        "Δα": f"{'✓' if np.ptp(walk_to_run.steps['alpha']) > 0 else '✗'} "
+        "Δα": f"{'✓' if np.ptp(walk_to_run.transition['alpha']) > 0 else '✗'} "
               f"(α steps {np.round(alpha_change, 1).tolist()})",
         "Δφ": f"{'✓' if same_direction else '✗'} (W→R {phases['walk']:+.1f}°, "
               f"R→W {phases['run']:+.1f}°)",
-        "phase_walk_to_run": phases["walk"], "phase_run_to_walk": phases["run"],
+        **{f"phase_{direction}{suffix}": bands[gait][key]
+           for gait, direction in (("walk", "walk_to_run"), ("run", "run_to_walk"))
+           for suffix, key in (("", "central"), ("_low", "low"), ("_high", "high"))},
     }
 
 
@@ -118,9 +158,14 @@ def strategy_table(results: dict) -> pd.DataFrame:
 
 
 def phase_table(strategies: pd.DataFrame) -> pd.DataFrame:
-    """Phase changes per strategy beside the experiment (paper table SummPhaseDiff)."""
+    """Phase changes per strategy beside the experiment (paper table SummPhaseDiff): the
+    central choice and the band over the declared analysis choices."""
     rows = [{"strategy": row.strategy, "W→R [deg]": row.phase_walk_to_run,
-             "R→W [deg]": row.phase_run_to_walk} for row in strategies.itertuples()]
+             "W→R band [deg]": f"{row.phase_walk_to_run_low:+.0f} to {row.phase_walk_to_run_high:+.0f}",
+             "R→W [deg]": row.phase_run_to_walk,
+             "R→W band [deg]": f"{row.phase_run_to_walk_low:+.0f} to {row.phase_run_to_walk_high:+.0f}"}
+            for row in strategies.itertuples()]
     rows.append({"strategy": "experiment (paper, quoted)", "W→R [deg]": EXPERIMENT_PHASE_DEG["walk"],
-                 "R→W [deg]": EXPERIMENT_PHASE_DEG["run"]})
+                 "W→R band [deg]": "", "R→W [deg]": EXPERIMENT_PHASE_DEG["run"],
+                 "R→W band [deg]": ""})
     return pd.DataFrame(rows)

@@ -29,7 +29,7 @@ JACOBIAN_STEP = 1e-6
 """Central-difference step in r [m] and v_y [m/s] for the stability multipliers."""
 COLUMNS = ["gait", "r", "alpha", "vx", "froude", "froude_mean_speed", "hip_amplitude",
            "hip_excursion_pp", "duty_factor", "step_length", "period", "multiplier_1", "multiplier_2",
-           "max_multiplier", "robust"]
+           "max_multiplier", "on_boundary", "robust"]
 
 
 def _gait_names(gait: str) -> list[str]:
@@ -67,26 +67,53 @@ def symmetric_angles(E: float, r: float, outcome: Outcome, alphas: np.ndarray,
 
 
 def stability_multipliers(E: float, r: float, alpha: float, params: SLIPParams,
-                          options: SolverOptions | None = None) -> np.ndarray:
-    """Eigenvalues of the Jacobian of (r, v_y) ↦ (r', v_y') at a state, by central differences.
+                          options: SolverOptions | None = None) -> tuple[np.ndarray, bool]:
+    """Eigenvalues of the Jacobian of (r, v_y) ↦ (r', v_y') at a state, never differenced
+    across an outcome boundary.
 
-    Returns two complex multipliers; the gait is stable when both have modulus below 1.
+    Along each axis the derivative is a central difference (step ``JACOBIAN_STEP``) when the
+    steps on both sides have the outcome of the state itself, else a second-order one-sided
+    difference on the side that does (points at h and 2h); with neither side it is nan.
+
+    Returns
+    -------
+    multipliers : ndarray of complex, shape (2,)
+        The gait is stable when both have modulus below 1 (nan when an axis has no side
+        within the gait).
+    on_boundary : bool
+        Whether a side of the state lies across an outcome boundary (within 2h).
     """
     h = JACOBIAN_STEP
-    E_arr = np.full(4, E)
-    r_arr = np.array([r + h, r - h, r, r])
-    vy_arr = np.array([0.0, 0.0, h, -h])
-    _, r1, vy1 = step_batch(E_arr, r_arr, vy_arr, alpha, params, options)
-    jacobian = np.array([[(r1[0] - r1[1]) / (2 * h), (r1[2] - r1[3]) / (2 * h)],
-                         [(vy1[0] - vy1[1]) / (2 * h), (vy1[2] - vy1[3]) / (2 * h)]])
-    return np.linalg.eigvals(jacobian).astype(complex)
+    offsets = np.array([[0.0, 0.0]] + [[sign * k * h * (axis == 0), sign * k * h * (axis == 1)]
+                                       for axis in (0, 1) for sign in (1, -1) for k in (1, 2)])
+    codes, r1, vy1 = step_batch(E, r + offsets[:, 0], offsets[:, 1], alpha, params, options)
+    images = np.stack([r1, vy1])  # (component, point)
+    columns, on_boundary = [], False
+    for axis in (0, 1):
+        plus, minus = 1 + 4 * axis + np.array([0, 1]), 1 + 4 * axis + np.array([2, 3])
+        plus_ok, minus_ok = (np.all(codes[side] == codes[0]) for side in (plus, minus))
+        on_boundary |= not (plus_ok and minus_ok)
+        if plus_ok and minus_ok:
+            columns.append((images[:, plus[0]] - images[:, minus[0]]) / (2 * h))
+        elif plus_ok:
+            columns.append((-3 * images[:, 0] + 4 * images[:, plus[0]] - images[:, plus[1]])
+                           / (2 * h))
+        elif minus_ok:
+            columns.append((3 * images[:, 0] - 4 * images[:, minus[0]] + images[:, minus[1]])
+                           / (2 * h))
+        else:
+            columns.append(np.full(2, np.nan))
+    jacobian = np.column_stack(columns)
+    if not np.all(np.isfinite(jacobian)):
+        return np.full(2, np.nan, dtype=complex), True
+    return np.linalg.eigvals(jacobian).astype(complex), bool(on_boundary)
 
 
 def _gait_row(E, name, r, alpha, params, options, robust):
     """Table row of one symmetric gait: observables over one stride (two steps)."""
     traj = simulate(E, r, 0.0, [alpha, alpha], params, options)
     vx = float(vx_from_energy(E, r, 0.0, params))
-    multipliers = stability_multipliers(E, r, alpha, params, options)
+    multipliers, on_boundary = stability_multipliers(E, r, alpha, params, options)
     return {"gait": name, "r": r, "alpha": alpha, "vx": vx,
             "froude": float(froude_at_section(vx, r, params)),
             "froude_mean_speed": froude_mean_speed(traj), "hip_amplitude": hip_amplitude(traj),
@@ -94,7 +121,8 @@ def _gait_row(E, name, r, alpha, params, options, robust):
             "duty_factor": duty_factor(traj, 0), "step_length": float(step_lengths(traj)[0]),
             "period": float(traj.steps["duration"].iloc[0]),
             "multiplier_1": multipliers[0], "multiplier_2": multipliers[1],
-            "max_multiplier": float(np.max(np.abs(multipliers))), "robust": robust}
+            "max_multiplier": float(np.max(np.abs(multipliers))), "on_boundary": on_boundary,
+            "robust": robust}
 
 
 def _regions_for_flag(E, grid, params, options, regions, delta_alpha):
@@ -158,8 +186,10 @@ def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = Non
         ``hip_amplitude`` [m] (the paper's hip excursion: half the peak-to-peak height of the
         body over a stride), ``hip_excursion_pp`` [m] (peak to peak), ``duty_factor`` (per foot over a stride),
         ``step_length`` [m], ``period`` [s] (one step), ``multiplier_1``, ``multiplier_2``
-        (complex eigenvalues of the return map's Jacobian), ``max_multiplier`` (their largest
-        modulus), ``robust``.
+        (complex eigenvalues of the return map's Jacobian, never differenced across an outcome
+        boundary: see ``stability_multipliers``), ``max_multiplier`` (their largest modulus),
+        ``on_boundary`` (a neighbouring state within 2e-6 has another outcome: the gait sits on
+        the boundary between two gaits, its multipliers are one-sided), ``robust``.
     """
     params = check_instance(params, SLIPParams, "params")
     E = float(check_energy(E, params))

@@ -15,6 +15,7 @@ import xarray as xr
 from .kernels import sets
 from .kernels.codes import Outcome
 from .maps import stack_energies
+from .section import is_feasible
 
 GAITS = {"walk": Outcome.WALK, "grounded_run": Outcome.GROUNDED_RUN, "run": Outcome.RUN}
 """Gait names used in mask names (``viable_walk``...) and their outcome codes."""
@@ -244,3 +245,61 @@ def _energy_dataset(masks, feasible, intervals, r_axis, vy_axis, deltas) -> xr.D
                                                 "long_name": "smallest admissible interval"}),
         "r": ("r_index", r_axis, {"units": "m", "long_name": "leg length on S"}),
         "vy": ("vy_index", vy_axis, {"units": "m/s", "long_name": "vertical speed on S"})})
+
+
+REFINEMENTS = (1, 2, 5, 10)
+"""Factors by which ``refine_max_interval`` divides the grid's angle and state spacings."""
+REFINE_HALF_WIDTH = 2
+"""Half-width of the refined state patch around the best grid state, in grid cells."""
+
+
+def refine_max_interval(maps: xr.Dataset, regions: xr.Dataset, params=None, options=None,
+                        factors=REFINEMENTS):
+    """The largest admissible interval of any gait, refined around the state that attains it.
+
+    The grid's largest interval (``max_interval_<gait>``, over all energies and gaits) is found
+    at one grid state; around it a patch of ±``REFINE_HALF_WIDTH`` cells in r and v_y is
+    sampled ``factor`` times finer, and the angles around the run ``factor`` times finer, and
+    the longest run of that gait's angles from any state of the patch is measured again.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per factor: ``factor``, ``angle_step`` [deg], ``r_step`` [m], ``vy_step``
+        [m/s], ``interval`` [deg] (longest run, (n − 1)·δα), ``gait``, ``energy`` [J], and the
+        state ``r`` [m], ``vy`` [m/s] attaining it.
+    """
+    import pandas as pd
+
+    from .params import SLIPParams, check_instance
+    from .step import step_batch
+
+    params = check_instance(params, SLIPParams, "params")
+    gait, E = max(((g, float(E)) for g in GAITS for E in regions.energy.values),
+                  key=lambda key: float(regions[f"max_interval_{key[0]}"].sel(energy=key[1])))
+    one = regions.sel(energy=E).isel(delta_alpha=0)
+    i, j = np.unravel_index(int(np.nanargmax(one[f"interval_{gait}"].values)),
+                            one[f"interval_{gait}"].shape)
+    r_axis, vy_axis = one["r"].values, one["vy"].values
+    dr, dvy = r_axis[1] - r_axis[0], vy_axis[1] - vy_axis[0]
+    da = float(maps["alpha"].values[1] - maps["alpha"].values[0])
+    low = float(one[f"interval_{gait}_start"].values[i, j]) - 2 * da
+    high = float(one[f"interval_{gait}_end"].values[i, j]) + 2 * da
+    rows = []
+    for factor in factors:
+        points = 2 * REFINE_HALF_WIDTH * factor + 1
+        r = r_axis[i] + dr * np.linspace(-REFINE_HALF_WIDTH, REFINE_HALF_WIDTH, points)
+        vy = vy_axis[j] + dvy * np.linspace(-REFINE_HALF_WIDTH, REFINE_HALF_WIDTH, points)
+        alpha = np.arange(max(low, maps["alpha"].values[0]), min(high, 90.0) + 1e-9,
+                          da / factor)
+        rr, vv = np.meshgrid(r, vy, indexing="ij")
+        feasible = is_feasible(E, rr, vv, params)
+        codes, _, _ = step_batch(E, rr[feasible][:, None], vv[feasible][:, None], alpha,
+                                 params, options)
+        length, _ = sets.longest_runs((codes == GAITS[gait])[:, None, :].copy())
+        best = int(np.argmax(length[:, 0]))
+        rows.append({"factor": factor, "angle_step": da / factor, "r_step": dr / factor,
+                     "vy_step": dvy / factor, "gait": gait, "energy": E,
+                     "interval": (int(length[best, 0]) - 1) * da / factor,
+                     "r": float(rr[feasible][best]), "vy": float(vv[feasible][best])})
+    return pd.DataFrame(rows)

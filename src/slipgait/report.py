@@ -27,6 +27,9 @@ ENERGIES = "780:900:10"
 DELTAS = [0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 5.0]
 TRANSITION_ENERGY = 840.0
 TRANSITION_DELTA = 1.0
+TRANSITION_REGION_ENERGIES = (830.0, 840.0)
+"""The two energies of fig. TrnstionRegion(a): the paper finds transition regions from 830 to
+840 J."""
 MONTE_CARLO_WALKERS = 600
 
 
@@ -195,13 +198,16 @@ def stages(pipeline: Pipeline, grid, params: SLIPParams) -> None:
     regions = pipeline.run("regions", lambda: compute_regions(maps, DELTAS), needs=("maps",))
     pipeline.run("region figures", _region_figures, pipeline, regions, params,
                  needs=("regions",))
+    pipeline.run("interval refinement", _interval_refinement, pipeline, maps, regions, params,
+                 needs=("regions",))
     gaits = pipeline.run("symmetric gaits", _gaits, pipeline, regions, grid, params,
                          needs=("regions",))
     pipeline.run("gait figures", _gait_figures, pipeline, regions, gaits, params,
                  needs=("symmetric gaits",))
-    transitions = pipeline.run("transitions", _transitions, pipeline, maps, regions, grid,
-                               params, needs=("regions",))
-    pipeline.run("hopping", _hopping, pipeline, maps, grid, params, needs=("maps",))
+    transitions = pipeline.run("transitions", _transitions, pipeline, maps, regions, gaits,
+                               grid, params, needs=("symmetric gaits",))
+    pipeline.run("hopping", _hopping, pipeline, maps, regions, grid, params,
+                 needs=("regions",))
     pipeline.run("phase analysis", _phase_figures, pipeline, transitions,
                  needs=("transitions",))
     pipeline.run("sensitivity", _sensitivity, pipeline, params)
@@ -235,6 +241,15 @@ def _monte_carlo(pipeline, grid, params):
     return results
 
 
+def _interval_refinement(pipeline, maps, regions, params):
+    """The largest admissible interval refined around the state that attains it."""
+    from .regions import refine_max_interval
+
+    table = refine_max_interval(maps, regions, params)
+    pipeline.table("table_largest_interval_refinement", table)
+    return table
+
+
 def _region_figures(pipeline, regions, params):
     from .figures.robust_areas import robust_areas_figure
     from .figures.viability import viability_figure
@@ -259,36 +274,53 @@ def _gaits(pipeline, regions, grid, params):
     return tables
 
 
+def _illustrated_steps(gaits, params) -> dict:
+    """One step of the fastest symmetric robust walking and running at the transition energy
+    (the section S illustration)."""
+    from .step import simulate
+
+    table = gaits[TRANSITION_ENERGY]
+    robust = table[table.robust == True]  # noqa: E712
+    steps = {}
+    for gait in ("walk", "run"):
+        rows = robust[robust.gait == gait]
+        if len(rows):
+            row = rows.loc[rows.froude.idxmax()]
+            steps[f"{gait}ing step at E = {TRANSITION_ENERGY:g} J, α = {row.alpha:.1f}°"] = \
+                simulate(TRANSITION_ENERGY, float(row.r), 0.0, [float(row.alpha)], params)
+    return steps
+
+
 def _gait_figures(pipeline, regions, gaits, params):
-    from .figures.froude_hip import froude_hip_figure
+    from .figures.section_s import section_s_figure
     from .figures.froude_range import froude_range_figure
     from .figures.region_plane import region_plane_figure
     from .gaits import robust_froude_range
     from .section import apex, feasible_boundary
 
     pipeline.figure("fig_VxVblStbl_d", froude_range_figure(robust_froude_range(regions, params)))
+    pipeline.figure("fig_SectionS", section_s_figure(_illustrated_steps(gaits, params)))
     shown = [800.0, 830.0, 840.0]
     pipeline.figure("fig_VxVblStbl_efg", region_plane_figure(
         regions, shown, TRANSITION_DELTA,
         boundaries={E: feasible_boundary(E, params) for E in shown},
         apexes={E: apex(E, params)[:2] for E in shown},
         symmetric={E: gaits[E].r.values for E in shown if E in gaits}))
-    pipeline.figure("fig_TrnstionRegion_b", froude_hip_figure(gaits[TRANSITION_ENERGY],
-                                                              TRANSITION_ENERGY))
 
 
-def _transitions(pipeline, maps, regions, grid, params):
+def _transitions(pipeline, maps, regions, gaits, grid, params):
     from .comparison import paper_transitions, phase_table, strategy_table
     from .figures.angle_sequence import angle_sequence_figure
     from .figures.dfe import dfe_figure
+    from .figures.froude_hip import froude_hip_figure
     from .figures.grf_transitions import grf_transitions_figure
-    from .figures.region_plane import region_plane_figure
+    from .figures.transition_regions import transition_regions_figure
 
     results = paper_transitions(TRANSITION_ENERGY, TRANSITION_DELTA, params=params, grid=grid,
                                 maps=maps)
     table = strategy_table(results)
-    pipeline.table("table_StrategiesComp", table.drop(columns=["phase_walk_to_run",
-                                                               "phase_run_to_walk"]))
+    pipeline.table("table_StrategiesComp",
+                   table.drop(columns=[c for c in table.columns if c.startswith("phase_")]))
     pipeline.table("table_SummPhaseDiff", phase_table(table))
     names = list(results)
     panels = {(name, start): results[name][k] for name in names
@@ -300,27 +332,31 @@ def _transitions(pipeline, maps, regions, grid, params):
         {f"walk → run, {n}": results[n][0] for n in names}))
     pipeline.figure("fig_angleR2W", angle_sequence_figure(
         {f"run → walk, {n}": results[n][1] for n in names}))
-    hip = results[names[1]]
-    pipeline.figure("fig_TrnstionRegion_a", region_plane_figure(
-        regions, [TRANSITION_ENERGY], TRANSITION_DELTA,
-        paths={TRANSITION_ENERGY: [_path(hip[0]), _path(hip[1])]}))
+    hip = results["const. hip excursion"]
+    pipeline.figure("fig_TrnstionRegion_a", transition_regions_figure(
+        regions, TRANSITION_REGION_ENERGIES, TRANSITION_DELTA,
+        examples={f"walk → run, constant hip excursion (mechanism {hip[0].mechanism})":
+                  hip[0].path(),
+                  f"run → walk, constant hip excursion (mechanism {hip[1].mechanism})":
+                  hip[1].path()},
+        example_energy=TRANSITION_ENERGY))
+    arrows = {"constant hip excursion": hip[0], "constant Froude number":
+              results["const. Froude number"][0], "fitted to the experiment":
+              results["fitting experiment"][0]}
+    pipeline.figure("fig_TrnstionRegion_b", froude_hip_figure(
+        gaits[TRANSITION_ENERGY], TRANSITION_ENERGY,
+        arrows={name: (result.start, result.target) for name, result in arrows.items()}))
     return {"results": results, "table": table}
 
 
-def _path(result) -> pd.DataFrame:
-    """States on S visited by a transition, ending with the state after its last step."""
-    steps = result.trajectory.steps
-    return pd.DataFrame({"r": list(steps.r) + [steps.r_next.iloc[-1]],
-                         "vy": list(steps.vy) + [steps.vy_next.iloc[-1]]})
-
-
-def _hopping(pipeline, maps, grid, params):
-    from .figures.trajectory import trajectory_figure
+def _hopping(pipeline, maps, regions, grid, params):
+    from .figures.hopping import hopping_figure
     from .transitions import find_hopping
 
     cycle = find_hopping(TRANSITION_ENERGY, TRANSITION_DELTA, params=params, grid=grid,
                          maps=maps)
-    pipeline.figure("fig_GRFHopping", trajectory_figure(cycle.trajectory))
+    one = regions.sel(energy=TRANSITION_ENERGY, delta_alpha=TRANSITION_DELTA)
+    pipeline.figure("fig_GRFHopping", hopping_figure(one, cycle))
     return cycle
 
 

@@ -20,7 +20,7 @@ from scipy.sparse.csgraph import shortest_path
 from .gaits import symmetric_gaits
 from .kernels.codes import Outcome
 from .maps import Grid, compute_maps, select
-from .observables import froude_at_section, hip_excursion_pp, step_duty_factor
+from .observables import froude_at_section, hip_amplitude, hip_excursion_pp, step_duty_factor
 from .params import SLIPParams, SolverOptions, check_instance
 from .regions import compute_regions, contains, image_cells, run_points
 from .step import simulate, step_batch
@@ -34,6 +34,10 @@ MAX_STEPS = 40
 """Longest transition tried [steps]."""
 HOLD_STEPS = 3
 """Steps taken on the target gait after reaching it."""
+LEAD_STEPS = 4
+"""Steps of the steady start gait simulated before the transition (phase ``lead``), so that
+every series shows the gait before it changes (paper fig. DFE: "several steps before and
+after each transition")."""
 PAIRS_TRIED = 25
 """Start/target pairs tried, best first by the strategy, before giving up."""
 
@@ -49,7 +53,8 @@ class TransitionResult:
     Attributes
     ----------
     steps : pandas.DataFrame
-        One row per step: ``index``, ``phase`` (before, bridge, after, hold), ``gait``,
+        One row per step: ``index``, ``phase`` (lead: the steady start gait; before, bridge,
+        after: the transition; hold: the steady target gait), ``gait``,
         ``alpha`` [deg], ``interval_low``, ``interval_high`` [deg] (the admissible interval
         holding α), ``r``, ``vy``, ``vx`` (state on S before the step), ``froude``,
         ``hip_amplitude`` and ``hip_excursion_pp`` [m] (half and whole peak-to-peak body height
@@ -70,6 +75,19 @@ class TransitionResult:
     target: pd.Series
     mechanism: int
     strategy: str
+
+    @property
+    def transition(self) -> pd.DataFrame:
+        """The steps of the transition proper: neither the steady lead nor the hold steps."""
+        return self.steps[~self.steps.phase.isin(("lead", "hold"))]
+
+    def path(self) -> pd.DataFrame:
+        """States on S (columns ``r`` [m], ``vy`` [m/s]) from the symmetric start gait through
+        the transition and the hold steps, ending with the state after the last step."""
+        steps = self.steps[self.steps.phase != "lead"]
+        last = self.trajectory.steps.iloc[-1]
+        return pd.DataFrame({"r": [*steps.r, float(last.r_next)],
+                             "vy": [*steps.vy, float(last.vy_next)]})
 
 
 @dataclass(frozen=True)
@@ -158,35 +176,44 @@ def _nearest_point(setting: _Setting, r: float, vy: float) -> tuple[int, int]:
             int(np.argmin(np.abs(setting.vy_axis - vy))))
 
 
-def _choose(setting, distance, phase, r, vy, target_state):
+def _choose(setting, distance, phase, r, vy, target_state, hip_target=None):
     """Best admissible move from the continuous state (r, vy) in ``phase``.
 
     Scans every grid angle on the actual state; keeps angles inside runs (≥ Δα) whose steps
-    have the move's gait and land in its destination set; takes the one whose image is fewest
-    planned steps from the target, then nearest to it. Returns (alpha, low, high, gait,
-    next_phase, r', vy') or None.
+    have the move's gait and land in its destination set; takes one whose image is fewest
+    planned steps from the target; among those, the one whose step's hip amplitude is nearest
+    ``hip_target`` [m] when given (the constant-hip strategy), then the one whose image is
+    nearest the target. Returns (alpha, low, high, gait, next_phase, r', vy') or None.
     """
-    best, best_key = None, None
     scale = np.array([setting.r_axis[1] - setting.r_axis[0],
                       setting.vy_axis[1] - setting.vy_axis[0]])
     codes, r1, vy1 = step_batch(setting.E, r, vy, setting.alphas, setting.params,
                                 setting.options)
+    candidates = []  # (planned steps to go, miss, angle index, good angles, gait, next phase)
     for move_phase, gait, destination, next_phase in _moves(setting):
         if move_phase != phase:
             continue
         good = (codes == GAIT_CODES[gait]) & contains(setting.sets[destination], r1, vy1,
                                                       setting.r_axis, setting.vy_axis)
-        usable = _in_runs(good[None], setting.run_points)[0]
-        for a in np.flatnonzero(usable):
+        for a in np.flatnonzero(_in_runs(good[None], setting.run_points)[0]):
             i, j = _nearest_point(setting, r1[a], vy1[a])
             miss = np.hypot(*((np.array([r1[a], vy1[a]]) - target_state) / scale))
-            key = (distance[next_phase, i, j], miss)
-            if best_key is None or key < best_key:
-                low, high = _run_bounds(good, a, setting.alphas)
-                best_key = key
-                best = (float(setting.alphas[a]), low, high, gait, next_phase, float(r1[a]),
-                        float(vy1[a]))
-    return best
+            candidates.append((distance[next_phase, i, j], miss, a, good, gait, next_phase))
+    if not candidates:
+        return None
+    fewest = min(candidate[0] for candidate in candidates)
+    shortest = [candidate for candidate in candidates if candidate[0] == fewest]
+
+    def key(candidate):
+        if hip_target is None:
+            return candidate[1]
+        step = simulate(setting.E, r, vy, [float(setting.alphas[candidate[2]])],
+                        setting.params, setting.options)
+        return (abs(hip_amplitude(step) - hip_target), candidate[1])
+
+    _, _, a, good, gait, next_phase = min(shortest, key=key)
+    low, high = _run_bounds(good, a, setting.alphas)
+    return (float(setting.alphas[a]), low, high, gait, next_phase, float(r1[a]), float(vy1[a]))
 
 
 def _run_bounds(good, a, alphas):
@@ -200,28 +227,37 @@ def _run_bounds(good, a, alphas):
     return float(alphas[low]), float(alphas[high])
 
 
-def _pairs(gaits: pd.DataFrame, start: str, target: str, strategy: str, ratio):
-    """Start/target symmetric robust gait pairs, best first by the strategy."""
+def _pairs(gaits: pd.DataFrame, start: str, target: str, strategy: str, ratio,
+           start_froude: float | None):
+    """Start/target symmetric robust gait pairs in the order they are tried.
+
+    The start gait comes first by a rule shared by all strategies: the fastest symmetric
+    robust gait of the start kind in Froude number (or the one nearest ``start_froude``), then
+    the next; for each start, the targets best first by the strategy.
+    """
     robust = gaits[gaits["robust"] == True]  # noqa: E712
     first, second = robust[robust.gait == start], robust[robust.gait == target]
     if first.empty or second.empty:
         missing = start if first.empty else target
         raise NoTransition(f"There is no symmetric robust {missing} gait at this energy and Δα.")
+    rank = -first.froude if start_froude is None else (first.froude - start_froude).abs()
     cost = []
-    for i, a in first.iterrows():
+    for order, i in enumerate(rank.sort_values(kind="stable").index):
+        a = first.loc[i]
         for j, b in second.iterrows():
             if strategy == "froude":
                 value = abs(a.froude - b.froude)
             elif strategy == "hip":
-                value = abs(a.hip_excursion_pp - b.hip_excursion_pp)
+                value = abs(a.hip_amplitude - b.hip_amplitude)
             else:
-                value = abs(b.hip_excursion_pp / a.hip_excursion_pp - ratio)
-            cost.append((value, i, j))
+                value = abs(b.hip_amplitude / a.hip_amplitude - ratio)
+            cost.append((order, value, j))
     cost.sort()
-    return [(first.loc[i], second.loc[j], value) for value, i, j in cost]
+    return [(first.loc[rank.sort_values(kind="stable").index[order]], second.loc[j], value)
+            for order, value, j in cost]
 
 
-def _check_request(start, strategy, ratio):
+def _check_request(start, strategy, ratio, start_froude):
     if start not in GAIT_CODES:
         raise ValueError(f"`start` must be 'walk' or 'run', got {start!r}.")
     if strategy not in STRATEGIES:
@@ -229,13 +265,16 @@ def _check_request(start, strategy, ratio):
     if strategy == "hip-ratio" and (ratio is None or not np.isfinite(ratio) or ratio <= 0):
         raise ValueError("The 'hip-ratio' strategy needs a positive `ratio` (target hip "
                          f"excursion / start hip excursion), got {ratio!r}.")
+    if start_froude is not None and not (np.isfinite(start_froude) and start_froude > 0):
+        raise ValueError(f"`start_froude` must be a positive Froude number, got "
+                         f"{start_froude!r}.")
 
 
 def plan_transition(E: float, delta_alpha: float = 1.0, start: str = "walk",
                     strategy: str = "froude", ratio: float | None = None,
                     params: SLIPParams | None = None, options: SolverOptions | None = None,
-                    grid: Grid | None = None, maps: xr.Dataset | None = None
-                    ) -> TransitionResult:
+                    grid: Grid | None = None, maps: xr.Dataset | None = None,
+                    start_froude: float | None = None) -> TransitionResult:
     """Plan and execute a transition between symmetric robust gaits at energy E.
 
     Parameters
@@ -247,16 +286,23 @@ def plan_transition(E: float, delta_alpha: float = 1.0, start: str = "walk",
     start : {"walk", "run"}
         Gait to start from; the target is the other one.
     strategy : {"froude", "hip", "hip-ratio"}
-        Pair the start and target gaits by equal Froude number, equal hip excursion, or a
+        Choose the target gait by equal Froude number, equal hip excursion (amplitude), or a
         given ratio of hip excursions (target / start, ``ratio``).
     params, options, grid : optional
         Model, solver and grid of the maps and regions (cached as by ``compute_maps``).
     maps : xarray.Dataset, optional
         Return maps holding E (computed when not given).
+    start_froude : float, optional
+        Start from the symmetric robust gait of the start kind whose Froude number is nearest
+        this value; by default the fastest one (highest Froude number), for every strategy, so
+        that the strategies' Froude numbers compare with the paper's (which start near the top
+        of the robust walking range). Should no admissible path leave it, the next start gait
+        in that order is tried.
 
     Returns
     -------
     TransitionResult
+        Its steps begin with ``LEAD_STEPS`` steps of the steady start gait (phase ``lead``).
 
     Raises
     ------
@@ -265,7 +311,7 @@ def plan_transition(E: float, delta_alpha: float = 1.0, start: str = "walk",
     ValueError
         For bad arguments.
     """
-    _check_request(start, strategy, ratio)
+    _check_request(start, strategy, ratio, start_froude)
     params = check_instance(params, SLIPParams, "params")
     if not np.isfinite(delta_alpha) or delta_alpha < 0:
         raise ValueError(f"`delta_alpha` must be a non-negative angle [deg], got {delta_alpha!r}.")
@@ -288,7 +334,8 @@ def plan_transition(E: float, delta_alpha: float = 1.0, start: str = "walk",
         params=params, options=options)
     gaits = symmetric_gaits(E, "all", params, options, n_r=grid.n_r, grid=grid,
                             regions=all_regions)
-    for first, second, _ in _pairs(gaits, start, target, strategy, ratio)[:PAIRS_TRIED]:
+    for first, second, _ in _pairs(gaits, start, target, strategy, ratio,
+                                   start_froude)[:PAIRS_TRIED]:
         distance = _distance_to(setting, _nearest_point(setting, second.r, 0.0))
         i, j = _nearest_point(setting, first.r, 0.0)
         if np.isfinite(distance[BEFORE, i, j]):
@@ -304,14 +351,24 @@ def _execute(setting, distance, first, second, strategy) -> TransitionResult:
     target_state = np.array([float(second.r), 0.0])
     tolerance = np.array([setting.r_axis[1] - setting.r_axis[0],
                           setting.vy_axis[1] - setting.vy_axis[0]])
-    rows, mechanism, hold, arrived = [], 2, 0, False
+    rows = []
+    for index in range(LEAD_STEPS):  # the steady start gait, stepped as simulated
+        low, high = _interval_at(setting, r, vy, float(first.alpha))
+        rows.append({"index": index, "phase": "lead", "gait": setting.start,
+                     "alpha": float(first.alpha), "interval_low": low, "interval_high": high,
+                     "r": r, "vy": vy})
+        _, r_next, vy_next = step_batch(setting.E, r, vy, float(first.alpha), setting.params,
+                                        setting.options)
+        r, vy = float(r_next), float(vy_next)
+    mechanism, hold, arrived = 2, 0, False
     for _ in range(MAX_STEPS + HOLD_STEPS):
         arrived = arrived or (phase == AFTER
                               and bool(np.all(np.abs([r, vy] - target_state) <= tolerance)))
         hold += arrived
         if hold > HOLD_STEPS:
             break
-        move = _choose(setting, distance, phase, r, vy, target_state)
+        move = _choose(setting, distance, phase, r, vy, target_state,
+                       float(first.hip_amplitude) if strategy == "hip" else None)
         if move is None:
             raise NoTransition(f"Lost the plan at step {len(rows)}: no admissible step from "
                                f"(r = {r:.4f} m, v_y = {vy:+.4f} m/s).")
@@ -328,6 +385,19 @@ def _execute(setting, distance, first, second, strategy) -> TransitionResult:
                     setting.options)
     return TransitionResult(_observe(table, traj, setting.params), traj, first, second,
                             mechanism, strategy)
+
+
+def _interval_at(setting, r, vy, alpha) -> tuple[float, float]:
+    """The admissible interval [deg] holding ``alpha`` for staying in the robust start gait
+    from (r, vy), or (nan, nan) if ``alpha`` lies in none."""
+    codes, r1, vy1 = step_batch(setting.E, r, vy, setting.alphas, setting.params,
+                                setting.options)
+    good = (codes == GAIT_CODES[setting.start]) & contains(
+        setting.sets["robust_start"], r1, vy1, setting.r_axis, setting.vy_axis)
+    a = int(np.argmin(np.abs(setting.alphas - alpha)))
+    if not _in_runs(good[None], setting.run_points)[0][a]:
+        return float("nan"), float("nan")
+    return _run_bounds(good, a, setting.alphas)
 
 
 def _observe(table: pd.DataFrame, traj: Trajectory, params: SLIPParams) -> pd.DataFrame:

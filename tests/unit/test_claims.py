@@ -51,7 +51,10 @@ def _regions(grounded_fraction, interval):
     (0.20, 20.6, ["differs", "differs"]),
 ])
 def test_region_claims_verdicts_follow_their_tolerances(fraction, interval, verdicts):
-    table = evaluate_claims({"regions": _regions(fraction, interval)})
+    refinement = pd.DataFrame({"factor": [1, 10], "interval": [interval - 0.1, interval],
+                               "gait": "walk", "energy": 810.0})
+    table = evaluate_claims({"regions": _regions(fraction, interval),
+                             "interval refinement": refinement})
     assert list(table.verdict[:2]) == verdicts
     assert table.loc[1, "tolerance"].startswith("±1°")
     assert (table.loc[:1, "cause"] == "").tolist() == [v == "agrees" for v in verdicts]
@@ -72,3 +75,21 @@ def test_not_comparable_carries_its_reason():
 
     row = _row("phase change", "36°", "+141°", "—", None, "Hilbert phase", "swings with choices")
     assert row["verdict"] == "not comparable" and row["cause"] == "swings with choices"
+
+
+@pytest.mark.parametrize("bands, verdict", [
+    ([(20.0, 50.0), (30.0, 60.0)], "agrees"),
+    ([(60.0, 90.0), (30.0, 60.0)], "differs"),
+    ([(-60.0, 120.0), (30.0, 60.0)], "not comparable"),
+    ([(380.0, 400.0), (30.0, 60.0)], "agrees"),  # 36.3° is 396.3° modulo 360°
+])
+def test_phase_claims_follow_their_bands(bands, verdict):
+    from types import SimpleNamespace
+
+    from slipgait.claims import _phase_row
+
+    row = SimpleNamespace(strategy="const. Froude number", phase_walk_to_run=35.0,
+                          phase_run_to_walk=40.0)
+    result = _phase_row(row, (36.3, 35.3), bands)
+    assert result["verdict"] == verdict
+    assert (result["cause"] != "") == (verdict != "agrees")

@@ -3,8 +3,8 @@
 import numpy as np
 import pytest
 
-from slipgait.comparison import (EXPERIMENT_PHASE_DEG, phase_table, strategy_table,
-                                 transition_hip_signal)
+from slipgait.comparison import (EXPERIMENT_PHASE_DEG, phase_change, phase_change_band,
+                                 phase_table, strategy_table, transition_hip_signal)
 from slipgait.maps import Grid, compute_maps
 from slipgait.transitions import plan_transition
 
@@ -18,11 +18,21 @@ def pair(tmp_path_factory):
                  for start in ("walk", "run"))
 
 
-def test_hip_signal_covers_lead_steps_and_transition(pair):
-    recording = transition_hip_signal(pair[0], lead_steps=4)
-    assert np.allclose(np.diff(recording.t), np.diff(recording.t)[0])
-    total = 4 * pair[0].start.period + pair[0].trajectory.t[-1]
-    assert recording.t[-1] == pytest.approx(total, abs=0.05)
+def test_hip_signal_keeps_the_lead_steps_asked_for(pair):
+    whole = transition_hip_signal(pair[0])
+    assert np.allclose(np.diff(whole.t), np.diff(whole.t)[0])
+    assert whole.t[0] == 0.0 and whole.t[-1] == pytest.approx(pair[0].trajectory.t[-1],
+                                                               abs=0.01)
+    two = transition_hip_signal(pair[0], lead_steps=2)  # two of the four steady steps dropped
+    assert two.t[0] == pytest.approx(2 * pair[0].start.period, rel=1e-6)
+
+
+def test_phase_band_holds_every_choice_and_the_central_one(pair):
+    band = phase_change_band(pair[0])
+    assert band["low"] <= band["central"] <= band["high"]
+    assert band["central"] == phase_change(pair[0])
+    other = phase_change(pair[0], lead_steps=2, guard_periods=1.5, origin="gait change")
+    assert any(band["low"] <= other + turn <= band["high"] for turn in (-360, 0, 360))
 
 
 def test_tables_have_a_number_behind_each_mark(pair):
@@ -31,6 +41,7 @@ def test_tables_have_a_number_behind_each_mark(pair):
     for column in ("steps", "v_x", "Δr", "F_y", "Δα", "Δφ"):
         assert row[column][0] in "✓✗" and "(" in row[column]
     assert -180 < row.phase_walk_to_run <= 180
+    assert row.phase_walk_to_run_low <= row.phase_walk_to_run <= row.phase_walk_to_run_high
     phases = phase_table(table)
     assert phases.iloc[-1]["W→R [deg]"] == EXPERIMENT_PHASE_DEG["walk"]
     assert phases.iloc[-1].strategy.endswith("(paper, quoted)")

@@ -1,5 +1,6 @@
 """Figures build from real data and carry labelled axes (each module is a pure function)."""
 
+import numpy as np
 import pytest
 
 import slipgait as sg
@@ -80,23 +81,101 @@ def test_phase_figures(tmp_path):
     _check(phase_difference_figure(result), tmp_path, 1)
 
 
-def test_transition_figures(tmp_path):
-    from slipgait.figures.angle_sequence import angle_sequence_figure
-    from slipgait.figures.dfe import dfe_figure
-    from slipgait.figures.grf_transitions import grf_transitions_figure
+@pytest.fixture(scope="module")
+def transitions_840(tmp_path_factory):
     from slipgait.transitions import plan_transition
 
     grid = Grid(n_r=41, n_vy=41, alpha_min=55.0, alpha_max=90.0, alpha_step=0.25)
-    maps = compute_maps([840.0], grid, cache_dir=tmp_path / "cache")
+    maps = compute_maps([830.0, 840.0], grid, cache_dir=tmp_path_factory.mktemp("cache"))
     walk = plan_transition(840.0, 1.0, "walk", "froude", grid=grid, maps=maps)
     run = plan_transition(840.0, 1.0, "run", "froude", grid=grid, maps=maps)
-    _check(grf_transitions_figure({("froude", "walk"): walk, ("froude", "run"): run}),
-           tmp_path, 2)
-    _check(dfe_figure({"constant Froude": walk}), tmp_path, 1)
-    _check(angle_sequence_figure({"walk → run": walk, "run → walk": run}), tmp_path, 2)
-    regions = compute_regions(maps, 1.0)
-    _check(region_plane_figure(regions, [840.0], 1.0, paths={840.0: [walk.steps]}),
-           tmp_path, 1)
+    return walk, run, compute_regions(maps, 1.0)
+
+
+def _transition_span(ax):
+    """The x range of the shaded 'transition' span of a per-step axis."""
+    span = next(p for p in ax.patches if p.get_label() == "transition")
+    return span.get_x(), span.get_x() + span.get_width()
+
+
+def test_per_step_figures_show_steady_steps_around_the_shaded_transition(transitions_840,
+                                                                         tmp_path):
+    from slipgait.figures.angle_sequence import angle_sequence_figure
+    from slipgait.figures.dfe import dfe_figure
+    from slipgait.transitions import HOLD_STEPS, LEAD_STEPS
+
+    walk, run, _ = transitions_840
+    fig = dfe_figure({"constant Froude": walk})
+    _check(fig, tmp_path, 1)
+    hip = fig.axes[0].lines[0].get_ydata()
+    assert len(hip) == len(walk.steps)
+    assert np.ptp(hip[:LEAD_STEPS]) < 1e-6  # steady before
+    low, high = _transition_span(fig.axes[0])
+    assert low == LEAD_STEPS - 0.5 and high == len(walk.steps) - HOLD_STEPS - 0.5
+    fig = angle_sequence_figure({"walk → run": walk, "run → walk": run})
+    _check(fig, tmp_path, 2)
+    for ax in fig.axes:
+        change = ax.lines[0].get_ydata()
+        np.testing.assert_array_equal(change[:LEAD_STEPS], 0.0)  # the start gait's own angle
+
+
+def test_grf_transition_figure_shows_strides_before_the_change(transitions_840, tmp_path):
+    from slipgait.figures.grf_transitions import grf_transitions_figure
+    from slipgait.transitions import LEAD_STEPS
+
+    walk, run, _ = transitions_840
+    fig = grf_transitions_figure({("froude", "walk"): walk, ("froude", "run"): run})
+    _check(fig, tmp_path, 2)
+    switch = fig.axes[0].lines[-1].get_xdata()[0]  # the dotted line at the gait change
+    assert switch >= walk.trajectory.steps.duration.iloc[:LEAD_STEPS].sum() - 1e-9
+
+
+def test_transition_regions_figure_hatches_both_mechanisms_and_numbers_states(transitions_840,
+                                                                              tmp_path):
+    from slipgait.figures.transition_regions import transition_regions_figure
+
+    walk, run, regions = transitions_840
+    fig = transition_regions_figure(regions, [830.0, 840.0], 1.0,
+                                    examples={"walk → run": walk.path(), "run → walk": run.path()},
+                                    example_energy=840.0)
+    _check(fig, tmp_path, 3)
+    assert [ax.get_title() for ax in fig.axes] == ["E = 830 J", "E = 840 J",
+                                                   "examples at E = 840 J"]
+    hatched = {c.hatches[0] for ax in fig.axes for c in ax.collections
+               if getattr(c, "hatches", [None])[0] and any(len(p.vertices) for p in c.get_paths())}
+    assert {"////", 4 * "\\", "----"} <= hatched  # both one-step directions, and mechanism 1
+    one = regions.sel(energy=840.0, delta_alpha=1.0)
+    assert one.mechanism2_walk_to_run.any() and one.mechanism2_run_to_walk.any()
+    labels = [t for t in fig.axes[-1].texts]
+    assert labels[0].get_text().startswith("1")
+    positions = [tuple(np.round(t.xy, 4)) for t in labels]
+    assert len(positions) == len(set(positions))  # no labels piled on one state
+
+
+def test_froude_hip_figure_draws_an_arrow_per_strategy(transitions_840, tmp_path):
+    from slipgait.figures.froude_hip import froude_hip_figure
+    from slipgait.gaits import symmetric_gaits
+
+    walk, run, regions = transitions_840
+    table = symmetric_gaits(840.0, "all", n_r=15, grid=GRID, regions=regions.sel(energy=[840.0]),
+                            delta_alpha=1.0)
+    fig = froude_hip_figure(table, 840.0, arrows={"constant Froude number": (walk.start,
+                                                                            walk.target)})
+    _check(fig, tmp_path, 1)
+    arrows = [t for t in fig.axes[0].texts if t.arrow_patch is not None]
+    assert len(arrows) == 1
+    assert tuple(arrows[0].xy) == (100 * walk.target.hip_amplitude, walk.target.froude)
+
+
+def test_section_s_figure_marks_S_and_the_phases(tmp_path):
+    from slipgait.figures.section_s import section_s_figure
+
+    walk = sg.simulate(840.0, 0.97, 0.0, [69.0])
+    fig = section_s_figure({"walking": walk})
+    _check(fig, tmp_path, 1)
+    texts = [t.get_text() for t in fig.axes[0].texts]
+    assert texts.count("S") == 2 and "touchdown" in texts
+    assert len(fig.axes[0].patches) >= 1  # the double stance shaded
 
 
 def test_survival_figures(tmp_path):
@@ -118,3 +197,19 @@ def test_sweep_figures(tmp_path):
     for parameter, values in (("k", [18000.0, 22000.0]), ("energy", [800.0, 840.0])):
         result = sweep(parameter, values, "800,840", grid=GRID, cache_dir=cache)
         _check(sweep_figure(result), tmp_path, 3)
+
+
+def test_hopping_figure_shows_the_regions_and_the_alternating_states(tmp_path):
+    from slipgait.figures.hopping import hopping_figure
+    from slipgait.transitions import find_hopping
+
+    grid = Grid(n_r=61, n_vy=61, alpha_min=55.0, alpha_max=90.0, alpha_step=0.2)
+    maps = compute_maps([840.0], grid, cache_dir=tmp_path / "cache")
+    cycle = find_hopping(840.0, 1.0, grid=grid, maps=maps)
+    one = compute_regions(maps, 1.0).isel(energy=0, delta_alpha=0)
+    fig = hopping_figure(one, cycle)
+    _check(fig, tmp_path, 2)
+    plane, force = fig.axes[:2]
+    arrows = [t for t in plane.texts if t.arrow_patch is not None]
+    assert {tuple(a.xy) for a in arrows} == {(cycle.r, cycle.vy), tuple(cycle.middle)}
+    assert len(force.lines) == 2 and force.get_xlabel() == "time t [s]"

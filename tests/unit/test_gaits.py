@@ -51,8 +51,26 @@ def test_multipliers_match_an_independent_estimate(gaits_840):
     jacobian = np.array([[(dr.r - base.r) / h, (dv.r - base.r) / h],
                          [(dr.vy - base.vy) / h, (dv.vy - base.vy) / h]])
     independent = np.sort_complex(np.linalg.eigvals(jacobian))
-    ours = np.sort_complex(stability_multipliers(840.0, row.r, row.alpha, sg.SLIPParams()))
-    np.testing.assert_allclose(ours, independent, atol=1e-3)
+    multipliers, on_boundary = stability_multipliers(840.0, row.r, row.alpha, sg.SLIPParams())
+    np.testing.assert_allclose(np.sort_complex(multipliers), independent, atol=1e-3)
+    assert not on_boundary
+
+
+def test_multipliers_are_never_differenced_across_an_outcome_boundary():
+    """At α = 75° and 840 J the step from (r, 0) turns from running to grounded running near
+    r = 0.9306 m: locate it, then take multipliers a hair inside the running side."""
+    from scipy.optimize import brentq
+
+    p, alpha = sg.SLIPParams(), 75.0
+    code = lambda r: float(sg.step(840.0, r, 0.0, alpha).outcome == sg.Outcome.RUN) - 0.5
+    boundary = brentq(code, 0.9300, 0.9315, xtol=1e-12)
+    inside = boundary - 5e-7 if code(boundary - 5e-7) > 0 else boundary + 5e-7
+    near, flagged = stability_multipliers(840.0, inside, alpha, p)
+    away = inside + 2e-5 * np.sign(inside - boundary)  # well inside running: central
+    reference, away_flagged = stability_multipliers(840.0, away, alpha, p)
+    assert flagged and not away_flagged
+    assert np.all(np.isfinite(near)) and np.max(np.abs(near)) < 10
+    np.testing.assert_allclose(np.sort(np.abs(near)), np.sort(np.abs(reference)), atol=0.05)
 
 
 def test_robust_flag_from_regions(tmp_path):

@@ -5,6 +5,7 @@ import pytest
 import xarray as xr
 
 from slipgait import Outcome
+from slipgait.maps import Grid, compute_maps
 from slipgait.regions import compute_regions, image_cells, run_points
 
 W, R, F = int(Outcome.WALK), int(Outcome.RUN), int(Outcome.FALL)
@@ -104,3 +105,16 @@ def test_bad_arguments_raise(bad, match):
 def test_not_a_map_raises():
     with pytest.raises(ValueError, match="lacks the variables"):
         compute_regions(xr.Dataset({"x": ("a", [1, 2])}), 1.0)
+
+
+def test_refined_largest_interval_starts_from_the_grid_value(tmp_path):
+    from slipgait.regions import refine_max_interval
+
+    grid = Grid(n_r=15, n_vy=15, alpha_min=60.0, alpha_max=90.0, alpha_step=1.0)
+    maps = compute_maps([800.0, 840.0], grid, cache_dir=tmp_path)
+    regions = compute_regions(maps, [1.0])
+    table = refine_max_interval(maps, regions, factors=(1, 2))
+    best = max(float(regions[f"max_interval_{g}"].max()) for g in ("walk", "run", "grounded_run"))
+    assert table.interval.iloc[0] == pytest.approx(best)
+    assert list(table.angle_step) == [1.0, 0.5]
+    assert set(table.columns) >= {"gait", "energy", "r", "vy", "r_step", "vy_step"}

@@ -3,7 +3,8 @@ import pytest
 
 import slipgait as sg
 from slipgait.maps import Grid, compute_maps
-from slipgait.transitions import HOLD_STEPS, NoTransition, plan_transition
+from slipgait.gaits import symmetric_gaits
+from slipgait.transitions import HOLD_STEPS, LEAD_STEPS, NoTransition, plan_transition
 
 GRID = Grid(n_r=41, n_vy=41, alpha_min=55.0, alpha_max=90.0, alpha_step=0.25)
 E = 840.0
@@ -48,6 +49,40 @@ def test_ends_on_the_target_fixed_point(transition):
     assert transition.steps.gait.iloc[-1] == target.gait
     assert transition.mechanism in (1, 2)
     assert transition.trajectory.completed
+
+
+def test_steady_lead_steps_come_first(transition):
+    lead = transition.steps.iloc[:LEAD_STEPS]
+    assert (lead.phase == "lead").all() and (lead.alpha == transition.start.alpha).all()
+    np.testing.assert_allclose(lead.r, transition.start.r, atol=1e-8)
+    np.testing.assert_allclose(lead.vy, 0.0, atol=1e-8)
+    assert not transition.transition.phase.isin(["lead", "hold"]).any()
+    assert len(transition.transition) == len(transition.steps) - LEAD_STEPS - HOLD_STEPS
+
+
+@pytest.fixture(scope="module")
+def robust_walks(maps):
+    regions = sg.compute_regions(maps, 1.0)
+    table = symmetric_gaits(E, "walk", grid=GRID, regions=regions, delta_alpha=1.0)
+    return table[table.robust == True]  # noqa: E712
+
+
+@pytest.mark.parametrize("strategy, ratio", [("froude", None), ("hip", None),
+                                             ("hip-ratio", 1.6)])
+def test_every_strategy_starts_from_the_same_stated_gait(maps, robust_walks, strategy, ratio):
+    result = plan_transition(E, 1.0, "walk", strategy, ratio, grid=GRID, maps=maps)
+    fastest = robust_walks.froude.max()
+    assert result.start.froude == pytest.approx(fastest)  # the rule: fastest in Froude first
+
+
+def test_start_froude_picks_the_nearest_start_gait(maps, robust_walks):
+    wanted = float(robust_walks.froude.median())
+    result = plan_transition(E, 1.0, "walk", "froude", grid=GRID, maps=maps,
+                             start_froude=wanted)
+    nearest = robust_walks.froude.iloc[int(np.argmin(np.abs(robust_walks.froude - wanted)))]
+    assert result.start.froude == pytest.approx(nearest)
+    with pytest.raises(ValueError, match="`start_froude` must be a positive"):
+        plan_transition(E, 1.0, "walk", grid=GRID, maps=maps, start_froude=-1.0)
 
 
 def test_impossible_request_says_why(maps):
@@ -103,3 +138,21 @@ def test_no_hopping_at_low_energy():
     low = compute_maps([780.0], GRID, use_cache=False)
     with pytest.raises(NoTransition, match="no robust hopping|no one-step"):
         find_hopping(780.0, 1.0, grid=GRID, maps=low)
+
+
+def test_constant_hip_strategy_keeps_the_hip_excursion_closest_among_shortest_plans(
+        maps, monkeypatch):
+    import slipgait.transitions as transitions
+
+    def deviation(result):
+        steps = result.steps[result.steps.phase != "lead"]
+        return float(np.max(np.abs(steps.hip_amplitude - result.start.hip_amplitude)))
+
+    kept = plan_transition(E, 1.0, "walk", "hip", grid=GRID, maps=maps)
+    original = transitions._choose
+    monkeypatch.setattr(transitions, "_choose",
+                        lambda *args: original(*args[:6]))  # without the hip target
+    plain = plan_transition(E, 1.0, "walk", "hip", grid=GRID, maps=maps)
+    assert kept.start.r == plain.start.r and kept.target.r == plain.target.r
+    assert len(kept.transition) == len(plain.transition)  # still a shortest plan
+    assert deviation(kept) <= deviation(plain)

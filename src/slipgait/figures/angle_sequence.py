@@ -6,9 +6,12 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
+from .style import mark_transition
+
 
 def angle_sequence_figure(results: dict, measured: dict | None = None) -> Figure:
-    """α − α(start gait) per step for each transition, measured changes dotted if given.
+    """α − α(start gait) per step for each transition (steady start steps, the transition
+    shaded, steady target steps), measured changes dotted if given.
 
     Parameters
     ----------
@@ -20,8 +23,9 @@ def angle_sequence_figure(results: dict, measured: dict | None = None) -> Figure
     fig = Figure(figsize=(5.5 * len(results), 3.8), layout="constrained")
     axes = fig.subplots(1, len(results), squeeze=False)[0]
     for ax, (title, result) in zip(axes, results.items()):
+        mark_transition(ax, result.steps)
         alpha = result.steps["alpha"].to_numpy()
-        ax.plot(np.arange(alpha.size), alpha - float(result.start.alpha), "o-", color="k",
+        ax.plot(result.steps["index"], alpha - float(result.start.alpha), "o-", color="k",
                 label="model")
         if measured and title in measured:
             values = np.asarray(measured[title])

@@ -1,28 +1,39 @@
-"""Hip excursion and duty factor over the steps of transitions (paper fig. DFE)."""
+"""Hip excursion and duty factor over the steps of transitions (paper fig. DFE): steady steps
+of the start gait, the transition (shaded), steady steps of the target gait."""
 
 from __future__ import annotations
 
 from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
+from matplotlib.patches import Patch
 
 from .region_plane import RUN_COLOUR
+from .style import TRANSITION_COLOUR, mark_transition
 
 
 def dfe_figure(results: dict) -> Figure:
-    """One panel per transition: hip excursion [cm] (left) and duty factor (right) per step.
+    """One panel per transition: hip excursion [cm] (left axis, blue) and duty factor (right
+    axis, black) per step, the transition's own steps shaded.
 
     Parameters
     ----------
     results : dict
         ``{title: TransitionResult}``, e.g. constant hip excursion and constant Froude number.
     """
-    fig = Figure(figsize=(5.5 * len(results), 3.8), layout="constrained")
+    fig = Figure(figsize=(5.5 * len(results), 4.0), layout="constrained")
     axes = fig.subplots(1, len(results), squeeze=False)[0]
     for ax, (title, result) in zip(axes, results.items()):
         steps = result.steps
+        mark_transition(ax, steps)
         ax.plot(steps["index"], 100 * steps["hip_amplitude"], "o-", color=RUN_COLOUR)
         ax.set(xlabel="step number", ylabel="hip excursion (amplitude) [cm]", title=title)
         ax.tick_params(axis="y", colors=RUN_COLOUR)
+        ax.yaxis.label.set_color(RUN_COLOUR)
         duty = ax.twinx()
         duty.plot(steps["index"], steps["duty_factor"], "s-", color="k")
         duty.set(ylabel="duty factor", ylim=(0.0, 1.0))
+    fig.legend(handles=[Line2D([], [], color=RUN_COLOUR, marker="o", label="hip excursion"),
+                        Line2D([], [], color="k", marker="s", label="duty factor"),
+                        Patch(color=TRANSITION_COLOUR, label="transition steps")],
+               loc="outside lower center", ncols=3, fontsize="small")
     return fig

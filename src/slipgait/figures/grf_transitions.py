@@ -40,5 +40,6 @@ def grf_transitions_figure(results: dict) -> Figure:
                 ax.axvline(traj.events[traj.events.step == first].t.iloc[0], color="k",
                            ls=":", lw=1)
             ax.set(xlabel="time t [s]", ylabel="vertical GRF / (m g)")
-    axes[0, 0].legend(fontsize="small", loc="upper right")
+    handles, labels = axes[0, 0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncols=len(labels), fontsize="small")
     return fig

@@ -30,7 +30,7 @@ def _fill(ax, r, vy, mask, colour, hatch=None):
 
 def region_plane_figure(regions: xr.Dataset, energies, delta_alpha: float,
                         boundaries: dict | None = None, apexes: dict | None = None,
-                        symmetric: dict | None = None, paths: dict | None = None) -> Figure:
+                        symmetric: dict | None = None) -> Figure:
     """Robust and transition regions in the (r, v_y) plane, one panel per energy.
 
     Parameters
@@ -47,9 +47,6 @@ def region_plane_figure(regions: xr.Dataset, energies, delta_alpha: float,
         Energy → (r, vy) of the apex (``section.apex``).
     symmetric : dict, optional
         Energy → r values [m] of symmetric gaits (drawn on v_y = 0).
-    paths : dict, optional
-        Energy → up to two transitions, each a table with columns ``r``, ``vy`` (states on S),
-        drawn as numbered polylines, solid then dashed (transition-region figure, panel a).
     """
     energies = list(energies)
     fig = Figure(figsize=(4.2 * len(energies), 4.0), layout="constrained")
@@ -71,12 +68,6 @@ def region_plane_figure(regions: xr.Dataset, energies, delta_alpha: float,
             ax.plot(*apexes[E], marker="*", color="k", ms=12, ls="none")
         if symmetric and E in symmetric:
             ax.plot(symmetric[E], np.zeros_like(symmetric[E]), "k.", ms=3)
-        for path, (style, colour) in zip((paths or {}).get(E, []),
-                                         (("-o", "k"), ("--s", "0.35"))):
-            ax.plot(path["r"], path["vy"], style, color=colour, ms=3, lw=1)
-            for number, (r, vy) in enumerate(zip(path["r"], path["vy"]), start=1):
-                ax.annotate(str(number), (r, vy), fontsize=7, xytext=(3, 3),
-                            textcoords="offset points")
         ax.set(title=f"E = {E:g} J, Δα = {delta_alpha:g}°", xlabel="r [m]")
     axes[0].set_ylabel("v_y [m/s]")
     handles = [Patch(color=RUN_COLOUR, alpha=0.55, label="robust running"),

@@ -23,3 +23,16 @@ def shade_phases(ax, time, phase):
         labelled.add(kind)
         ax.axvspan(time[start], time[min(stop, len(time) - 1)], color=PHASE_COLOURS[kind],
                    lw=0, zorder=0, label=label)
+
+
+TRANSITION_COLOUR = "0.88"
+"""Background of the steps of a transition proper in per-step figures."""
+
+
+def mark_transition(ax, steps) -> None:
+    """Shade the steps of the transition proper (neither ``lead`` nor ``hold``) on a per-step
+    axis whose x is the step index, so the steady steps before and after stand apart."""
+    inside = steps[~steps.phase.isin(("lead", "hold"))]["index"]
+    if len(inside):
+        ax.axvspan(inside.min() - 0.5, inside.max() + 0.5, color=TRANSITION_COLOUR, lw=0,
+                   zorder=0, label="transition")

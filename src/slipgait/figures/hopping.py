@@ -1,0 +1,57 @@
+"""Hopping figure (paper fig. GRFHopping): (a) the transition regions in S at the cycle's
+energy with arrows between the two states the cycle alternates, (b) the vertical ground
+reaction force of each leg over two cycles, phases shaded."""
+
+from __future__ import annotations
+
+import xarray as xr
+from matplotlib.figure import Figure
+from matplotlib.patches import Patch
+
+from ..trajectory import LEGS
+from .region_plane import RUN_COLOUR, WALK_COLOUR, _fill
+from .style import LEG_COLOURS, shade_phases
+
+
+def hopping_figure(regions_one: xr.Dataset, cycle) -> Figure:
+    """Regions with the cycle's states (a) and its vertical GRF per leg (b).
+
+    Parameters
+    ----------
+    regions_one : xarray.Dataset
+        ``compute_regions`` at the cycle's energy and Δα (one energy, one Δα).
+    cycle : transitions.HopCycle
+        The hopping cycle.
+    """
+    fig = Figure(figsize=(11, 4.4), layout="constrained")
+    plane, force = fig.subplots(1, 2, width_ratios=(1, 1.5))
+    r, vy = regions_one["r"].values, regions_one["vy"].values
+    _fill(plane, r, vy, regions_one["robust_run"].values, RUN_COLOUR)
+    _fill(plane, r, vy, regions_one["robust_walk"].values, WALK_COLOUR)
+    _fill(plane, r, vy, regions_one["mechanism2_walk_to_run"].values, "k", hatch="////")
+    _fill(plane, r, vy, regions_one["mechanism2_run_to_walk"].values, "k", hatch="\\\\\\\\")
+    start, middle = (cycle.r, cycle.vy), cycle.middle
+    for tail, head, label in ((start, middle, f"walk, α = {cycle.alpha:.1f}°"),
+                              (middle, start, f"run, β = {cycle.beta:.1f}°")):
+        plane.annotate("", head, tail, arrowprops={"arrowstyle": "->", "lw": 1.5,
+                                                   "color": "k",
+                                                   "connectionstyle": "arc3,rad=0.3"})
+        plane.annotate(label, tail, fontsize=8, xytext=(6, -10), textcoords="offset points")
+    plane.plot(*zip(start, middle), "ko", ms=4)
+    plane.set(title=f"(a) transition regions in S, E = {cycle.trajectory.E:g} J",
+              xlabel="r [m]", ylabel="v_y [m/s]")
+    plane.legend(handles=[Patch(color=RUN_COLOUR, alpha=0.55, label="robust running"),
+                          Patch(color=WALK_COLOUR, alpha=0.55, label="robust walking"),
+                          Patch(facecolor="none", edgecolor="k", hatch="////",
+                                label="one step to robust running"),
+                          Patch(facecolor="none", edgecolor="k", hatch="\\\\\\\\",
+                                label="one step to robust walking")],
+                 fontsize="x-small", loc="lower left")
+    traj = cycle.trajectory
+    shade_phases(force, traj.t, traj.phase)
+    for leg in LEGS:
+        force.plot(traj.t, traj.grf_y[:, leg], color=LEG_COLOURS[leg], label=f"leg {leg}")
+    force.set(title="(b) vertical ground reaction force per leg, two cycles",
+              xlabel="time t [s]", ylabel="vertical GRF / (m g)")
+    force.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
+    return fig

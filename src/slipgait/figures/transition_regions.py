@@ -1,0 +1,118 @@
+"""Transition-region figure, panel (a) (paper fig. TrnstionRegion a): robust running and walking
+filled, one-step robust → robust transitions hatched diagonally, robust walking that can step
+into the non-robust transition region hatched horizontally (that region, the bridge of
+mechanism 1, outlined), at two energies; a right panel with two example transitions numbered
+as in the paper's text, a star on each state inside a transition region.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import xarray as xr
+from matplotlib.figure import Figure
+from matplotlib.patches import Patch
+
+from .region_plane import RUN_COLOUR, WALK_COLOUR, _fill
+
+TRANSITION_SETS = ("mechanism1_bridge", "mechanism1_entry", "mechanism2_walk_to_run",
+                   "mechanism2_run_to_walk")
+"""Sets whose states get a star in the numbered paths."""
+PATH_STYLES = (("-o", "k"), ("--s", "0.3"))
+
+
+def _draw_sets(ax, one: xr.Dataset) -> None:
+    """Robust regions filled, the transition sets hatched, the bridge outlined."""
+    r, vy = one["r"].values, one["vy"].values
+    _fill(ax, r, vy, one["robust_run"].values, RUN_COLOUR)
+    _fill(ax, r, vy, one["robust_walk"].values, WALK_COLOUR)
+    _fill(ax, r, vy, one["mechanism2_walk_to_run"].values, "k", hatch="////")
+    _fill(ax, r, vy, one["mechanism2_run_to_walk"].values, "k", hatch="\\\\\\\\")
+    _fill(ax, r, vy, one["mechanism1_entry"].values, "k", hatch="----")
+    if one["mechanism1_bridge"].values.any():
+        ax.contour(r, vy, one["mechanism1_bridge"].values.T.astype(float), levels=[0.5],
+                   colors=WALK_COLOUR, linewidths=1.2, linestyles="--")
+
+
+def _labels(states: np.ndarray, first: int, cell: np.ndarray) -> list[tuple[str, int]]:
+    """Number consecutive states from ``first``; states within 1.5 grid cells of the previous
+    one share a label "a–b" (no labels piled on each other). Returns (label, index of the
+    state it is drawn at)."""
+    groups = [[0]]
+    for k in range(1, len(states)):
+        close = np.all(np.abs(states[k] - states[groups[-1][-1]]) <= 1.5 * cell)
+        groups[-1].append(k) if close else groups.append([k])
+    labels = []
+    for group in groups:
+        a, b = first + group[0], first + group[-1]
+        labels.append((str(a) if a == b else f"{a}–{b}", group[-1]))
+    return labels
+
+
+def _in_sets(one: xr.Dataset, r: float, vy: float) -> bool:
+    """Whether the grid point nearest (r, vy) lies in a transition set."""
+    i = int(np.argmin(np.abs(one["r"].values - r)))
+    j = int(np.argmin(np.abs(one["vy"].values - vy)))
+    return any(bool(one[name].values[i, j]) for name in TRANSITION_SETS)
+
+
+def transition_regions_figure(regions: xr.Dataset, energies, delta_alpha: float,
+                              examples: dict | None = None, example_energy: float | None = None
+                              ) -> Figure:
+    """Transition regions at ``energies`` and, right, numbered example transitions.
+
+    Parameters
+    ----------
+    regions : xarray.Dataset
+        Output of ``compute_regions`` holding ``energies`` and ``delta_alpha``.
+    energies : sequence of float
+        Energies [J] of the left panels (the paper shows two).
+    delta_alpha : float
+        Δα [deg].
+    examples : dict, optional
+        ``{title: table of states with columns r, vy}``, at most two, drawn in order in the
+        right panel and numbered on: the states of each transition from its symmetric start to
+        its symmetric target (e.g. ``TransitionResult.path()``).
+    example_energy : float, optional
+        Energy [J] of the examples (default: the last of ``energies``).
+    """
+    energies = list(energies)
+    panels = len(energies) + bool(examples)
+    fig = Figure(figsize=(4.3 * panels, 4.4), layout="constrained")
+    axes = fig.subplots(1, panels, squeeze=False, sharey=True)[0]
+    for ax, E in zip(axes, energies):
+        _draw_sets(ax, regions.sel(energy=E, delta_alpha=delta_alpha))
+        ax.set(title=f"E = {E:g} J", xlabel="r [m]")
+    if examples:
+        E = energies[-1] if example_energy is None else example_energy
+        one = regions.sel(energy=E, delta_alpha=delta_alpha)
+        ax = axes[-1]
+        _draw_sets(ax, one)
+        cell = np.array([np.diff(one["r"].values[:2])[0], np.diff(one["vy"].values[:2])[0]])
+        number, previous_end = 1, None
+        for (title, path), (style, colour) in zip(examples.items(), PATH_STYLES):
+            states = path[["r", "vy"]].to_numpy()
+            if previous_end is not None and np.all(np.abs(states[0] - previous_end) <= 1.5 * cell):
+                number -= 1  # starts where the previous example ended: the same number
+            ax.plot(states[:, 0], states[:, 1], style, color=colour, ms=3.5, lw=1.2,
+                    label=title)
+            for label, k in _labels(states, number, cell):
+                star = "*" if _in_sets(one, *states[k]) else ""
+                ax.annotate(label + star, states[k], fontsize=8, xytext=(4, 4),
+                            textcoords="offset points", color=colour, weight="bold")
+            number, previous_end = number + len(states), states[-1]
+        ax.set(title=f"examples at E = {E:g} J", xlabel="r [m]")
+        ax.legend(fontsize="small", loc="lower left")
+    axes[0].set_ylabel("v_y [m/s]")
+    fig.suptitle(f"Viable transitions, Δα = {delta_alpha:g}°")
+    handles = [Patch(color=RUN_COLOUR, alpha=0.55, label="robust running"),
+               Patch(color=WALK_COLOUR, alpha=0.55, label="robust walking"),
+               Patch(facecolor="none", edgecolor="k", hatch="////",
+                     label="one step to robust running"),
+               Patch(facecolor="none", edgecolor="k", hatch="\\\\\\\\",
+                     label="one step to robust walking"),
+               Patch(facecolor="none", edgecolor="k", hatch="----",
+                     label="one step to the non-robust transition region"),
+               Patch(facecolor="none", edgecolor=WALK_COLOUR, ls="--",
+                     label="non-robust transition region (mechanism 1)")]
+    fig.legend(handles=handles, loc="outside lower center", ncols=3, fontsize="small")
+    return fig

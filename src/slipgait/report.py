@@ -282,11 +282,11 @@ def _illustrated_steps(gaits, params) -> dict:
     table = gaits[TRANSITION_ENERGY]
     robust = table[table.robust == True]  # noqa: E712
     steps = {}
-    for gait in ("walk", "run"):
+    for gait, name in (("walk", "walking"), ("run", "running")):
         rows = robust[robust.gait == gait]
         if len(rows):
             row = rows.loc[rows.froude.idxmax()]
-            steps[f"{gait}ing step at E = {TRANSITION_ENERGY:g} J, α = {row.alpha:.1f}°"] = \
+            steps[f"{name} step at E = {TRANSITION_ENERGY:g} J, α = {row.alpha:.1f}°"] = \
                 simulate(TRANSITION_ENERGY, float(row.r), 0.0, [float(row.alpha)], params)
     return steps
 

@@ -82,10 +82,11 @@ class TransitionResult:
         return self.steps[~self.steps.phase.isin(("lead", "hold"))]
 
     def path(self) -> pd.DataFrame:
-        """States on S (columns ``r`` [m], ``vy`` [m/s]) from the symmetric start gait through
-        the transition and the hold steps, ending with the state after the last step."""
-        steps = self.steps[self.steps.phase != "lead"]
-        last = self.trajectory.steps.iloc[-1]
+        """States on S (columns ``r`` [m], ``vy`` [m/s]) of the transition proper: the state
+        before each of its steps (the first is the symmetric start gait), then the state its
+        last step reaches, within a grid cell of the symmetric target gait."""
+        steps = self.transition
+        last = self.trajectory.steps.iloc[int(steps["index"].iloc[-1])]
         return pd.DataFrame({"r": [*steps.r, float(last.r_next)],
                              "vy": [*steps.vy, float(last.vy_next)]})
 

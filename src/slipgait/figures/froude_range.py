@@ -12,7 +12,7 @@ STYLES = {"walk": "--", "run": "-"}
 
 def froude_range_figure(froude: xr.Dataset) -> Figure:
     """Plot ``gaits.robust_froude_range`` output: min and max Froude number per gait."""
-    fig = Figure(figsize=(6.5, 4.2), layout="constrained")
+    fig = Figure(figsize=(7.5, 4.2), layout="constrained")
     ax = fig.subplots()
     energy = froude["energy"].values
     deltas = froude["delta_alpha"].values
@@ -27,7 +27,7 @@ def froude_range_figure(froude: xr.Dataset) -> Figure:
         ax.plot([], [], color=colour, label=f"Δα = {delta:g}°")
     ax.set(xlabel="energy E [J]", ylabel="Froude number ω² r0 / g",
            title="(d) Froude range of robust gaits on S (dots: maximum)")
-    ax.legend(fontsize="small", ncols=2)
+    ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
     ax.grid(alpha=0.3)
     shown = np.concatenate([froude[v].values.ravel() for v in froude.data_vars
                             if "grounded" not in v])

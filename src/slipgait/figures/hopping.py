@@ -23,7 +23,7 @@ def hopping_figure(regions_one: xr.Dataset, cycle) -> Figure:
     cycle : transitions.HopCycle
         The hopping cycle.
     """
-    fig = Figure(figsize=(11, 4.4), layout="constrained")
+    fig = Figure(figsize=(11, 5.0), layout="constrained")
     plane, force = fig.subplots(1, 2, width_ratios=(1, 1.5))
     r, vy = regions_one["r"].values, regions_one["vy"].values
     _fill(plane, r, vy, regions_one["robust_run"].values, RUN_COLOUR)
@@ -46,7 +46,7 @@ def hopping_figure(regions_one: xr.Dataset, cycle) -> Figure:
                                 label="one step to robust running"),
                           Patch(facecolor="none", edgecolor="k", hatch="\\\\\\\\",
                                 label="one step to robust walking")],
-                 fontsize="x-small", loc="lower left")
+                 fontsize="x-small", loc="upper center", bbox_to_anchor=(0.5, -0.14), ncols=2)
     traj = cycle.trajectory
     shade_phases(force, traj.t, traj.phase)
     for leg in LEGS:

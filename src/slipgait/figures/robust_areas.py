@@ -7,18 +7,18 @@ robust gaits and transitions, with and without grounded running (paper fig. VxVb
 import numpy as np
 import xarray as xr
 from matplotlib import colormaps
-from matplotlib.colors import Normalize
 from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
 
 GAIT_STYLES = {"walk": "-", "run": "--", "grounded_run": "-."}
 DELTA_COLOURS = "copper"
 
 
 def delta_colours(deltas):
-    """Colour of each Δα on the copper scale (dark = small Δα)."""
-    norm = Normalize(vmin=float(np.min(deltas)), vmax=float(np.max(deltas)) + 1e-12)
+    """Colour of each Δα: evenly spaced along the paper's copper scale by rank (dark = small Δα), so
+    that neighbouring values such as 0.25° and 0.5° can be told apart."""
     cmap = colormaps[DELTA_COLOURS]
-    return [cmap(0.85 * norm(d)) for d in deltas]
+    return [cmap(x) for x in np.linspace(0.1, 1.0, len(deltas))]
 
 
 def robust_areas_figure(regions: xr.Dataset) -> Figure:
@@ -33,7 +33,7 @@ def robust_areas_figure(regions: xr.Dataset) -> Figure:
     -------
     matplotlib.figure.Figure
     """
-    fig = Figure(figsize=(13, 4.2), layout="constrained")
+    fig = Figure(figsize=(13, 5.0), layout="constrained")
     axes = fig.subplots(1, 3, sharey=True)
     energy = regions["energy"].values
     deltas = regions["delta_alpha"].values
@@ -60,13 +60,13 @@ def robust_areas_figure(regions: xr.Dataset) -> Figure:
 
 
 def _legends(axes, colours, deltas):
-    """Line styles name the gaits, colours the Δα."""
-    for gait, style in GAIT_STYLES.items():
-        axes[0].plot([], [], style, color="k", label=gait.replace("_", " "))
-    axes[0].legend(loc="upper left", fontsize="small", title="gait")
-    for colour, delta in zip(colours, deltas):
-        axes[1].plot([], [], color=colour, label=f"{delta:g}°")
-    axes[1].legend(loc="upper left", fontsize="small", title="Δα")
-    axes[2].plot([], [], "-.", color="k", label="all gaits")
-    axes[2].plot([], [], "-", color="k", label="walking and running")
-    axes[2].legend(loc="upper left", fontsize="small")
+    """One legend below the panels: line styles name the gaits and the coverage, colours the
+    Δα (never over the data)."""
+    fig = axes[0].figure
+    handles = [Line2D([], [], ls=style, color="k", label=gait.replace("_", " "))
+               for gait, style in GAIT_STYLES.items()]
+    handles += [Line2D([], [], color=colour, lw=2.5, label=f"Δα = {delta:g}°")
+                for colour, delta in zip(colours, deltas)]
+    handles += [Line2D([], [], ls="-.", color="0.4", label="(c) all gaits"),
+                Line2D([], [], ls="-", color="0.4", label="(c) walking and running")]
+    fig.legend(handles=handles, loc="outside lower center", ncols=7, fontsize="small")

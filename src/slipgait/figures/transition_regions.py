@@ -17,7 +17,8 @@ from .region_plane import RUN_COLOUR, WALK_COLOUR, _fill
 TRANSITION_SETS = ("mechanism1_bridge", "mechanism1_entry", "mechanism2_walk_to_run",
                    "mechanism2_run_to_walk")
 """Sets whose states get a star in the numbered paths."""
-PATH_STYLES = (("-o", "k"), ("--s", "0.3"))
+PATH_STYLES = (("-o", "k", (5, 4)), ("--s", "0.3", (5, -11)))
+"""Line style, colour and label offset [points] of the two example paths."""
 
 
 def _draw_sets(ax, one: xr.Dataset) -> None:
@@ -71,7 +72,7 @@ def transition_regions_figure(regions: xr.Dataset, energies, delta_alpha: float,
     examples : dict, optional
         ``{title: table of states with columns r, vy}``, at most two, drawn in order in the
         right panel and numbered on: the states of each transition from its symmetric start to
-        its symmetric target (e.g. ``TransitionResult.path()``).
+        its arrival at the symmetric target (``TransitionResult.path()``).
     example_energy : float, optional
         Energy [J] of the examples (default: the last of ``energies``).
     """
@@ -89,7 +90,7 @@ def transition_regions_figure(regions: xr.Dataset, energies, delta_alpha: float,
         _draw_sets(ax, one)
         cell = np.array([np.diff(one["r"].values[:2])[0], np.diff(one["vy"].values[:2])[0]])
         number, previous_end = 1, None
-        for (title, path), (style, colour) in zip(examples.items(), PATH_STYLES):
+        for (title, path), (style, colour, offset) in zip(examples.items(), PATH_STYLES):
             states = path[["r", "vy"]].to_numpy()
             if previous_end is not None and np.all(np.abs(states[0] - previous_end) <= 1.5 * cell):
                 number -= 1  # starts where the previous example ended: the same number
@@ -97,7 +98,7 @@ def transition_regions_figure(regions: xr.Dataset, energies, delta_alpha: float,
                     label=title)
             for label, k in _labels(states, number, cell):
                 star = "*" if _in_sets(one, *states[k]) else ""
-                ax.annotate(label + star, states[k], fontsize=8, xytext=(4, 4),
+                ax.annotate(label + star, states[k], fontsize=8, xytext=offset,
                             textcoords="offset points", color=colour, weight="bold")
             number, previous_end = number + len(states), states[-1]
         ax.set(title=f"examples at E = {E:g} J", xlabel="r [m]")

@@ -176,8 +176,13 @@ def evaluate_claims(results: dict) -> pd.DataFrame:
             + _gait_claims(results.get("symmetric gaits"))
             + _transition_claims(results.get("transitions")))
     hop = results.get("hopping")
-    rows.append(_row("a robust hopping gait exists at 840 J", "exists",
-                     "found" if hop is not None else "not found", "existence", hop is not None,
-                     "closed W_α R_β cycle with both angles in admissible intervals",
+    found = "not found" if hop is None else (
+        f"found: α = {hop.alpha:.1f}° in [{hop.alpha_interval[0]:.1f}, "
+        f"{hop.alpha_interval[1]:.1f}], β = {hop.beta:.1f}° in [{hop.beta_interval[0]:.1f}, "
+        f"{hop.beta_interval[1]:.1f}]")
+    rows.append(_row("a robust hopping gait exists at 840 J", "exists", found, "existence",
+                     hop is not None,
+                     "closed W_α R_β cycle, both angles' admissible intervals inside the angle "
+                     "axis, every phase ≥ 20 ms",
                      "resolution or validity: see the hopping stage's line"))
     return pd.DataFrame(rows)

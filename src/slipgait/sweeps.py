@@ -172,8 +172,8 @@ def _sweep_dataset(parameter: str, values: np.ndarray, rows: list[dict]) -> xr.D
     else:
         crossings = np.array([transition_energy(row["tables"]) for row in rows])
     data["transition_energy"] = ("value", crossings,
-                                 {"units": "J", "long_name": "speeds of symmetric robust "
-                                                             "walking and running meet"})
+                                 {"units": "J", "long_name": "symmetric robust running "
+                                                             "covers walking's Froude range"})
     ds = xr.Dataset(data, coords={
         "value": ("value", values, {"units": unit, "long_name": description}),
         "energy": (dims, np.stack([row["energy"] for row in rows]),

@@ -23,7 +23,7 @@ def sweep_figure(ds: xr.Dataset) -> Figure:
     else:
         first.plot(values, ds["transition_energy"].values, "o-", color="k")
         first.set(xlabel=f"{name} [{unit}]", ylabel="transition energy [J]",
-                  title="(a) where robust walking and running speeds meet")
+                  title="(a) transition energy (Froude ranges)")
         first.grid(alpha=0.3)
     for label, colour, curve in _curves(ds):
         energy = curve("energy")

@@ -17,7 +17,7 @@ from rich.text import Text
 
 from ._version import __version__
 from .outputs import (NETCDF_SUFFIXES, TABLE_SUFFIXES, check_output_file, check_output_folder,
-                      figure_suffixes)
+                      figure_suffixes, write_table_csv)
 from .params import TOUCHDOWN_RULES, SLIPParams, SolverOptions, parse_numbers
 
 app = typer.Typer(
@@ -254,8 +254,7 @@ def gaits(
     table = symmetric_gaits(energy, gait, params, grid=_grid(grid), delta_alpha=delta_alpha)
     console.print(gaits_table(table, energy))
     if csv is not None:
-        table.to_csv(csv, index=False)
-        _say_written(f"table written to {csv}")
+        _say_written(f"table written to {write_table_csv(table, csv)}")
     if figure is not None:
         from .figures.froude_hip import froude_hip_figure
 
@@ -369,7 +368,7 @@ def transition(
         table.add_row(*(fmt.format(row[name]) for name, fmt in columns))
     console.print(table)
     if csv is not None:
-        result.steps.to_csv(csv, index=False)
+        write_table_csv(result.steps, csv)
         _say_written(f"steps written to {csv}")
     if figure is not None:
         save_trajectory_figure(result.trajectory, figure)
@@ -435,8 +434,7 @@ def strategies(
                          for c in columns))
     console.print(phases)
     if csv is not None:
-        table.to_csv(csv, index=False)
-        _say_written(f"table written to {csv}")
+        _say_written(f"table written to {write_table_csv(table, csv)}")
 
 
 @app.command()

@@ -1,12 +1,14 @@
-"""Output paths checked before any work starts: a missing folder, a folder in place of a file, an
+"""Output paths checked before any work starts (a missing folder, a folder in place of a file, an
 unknown suffix or a read-only target is a one-line error up front, not a traceback after a long
-computation. Knows nothing of what is written.
+computation), and tables written as CSV that any reader parses as numbers.
 """
 
 from __future__ import annotations
 
 import os
 from pathlib import Path
+
+import pandas as pd
 
 TABLE_SUFFIXES = (".csv",)
 NETCDF_SUFFIXES = (".nc",)
@@ -81,3 +83,23 @@ def check_output_folder(path: str | Path, name: str) -> Path:
                          "created.")
     _writable_folder(existing, name)
     return path
+
+
+def real_columns(frame: pd.DataFrame) -> pd.DataFrame:
+    """``frame`` with each complex column replaced by its ``<name>_real`` and ``<name>_imag``
+    parts, so that a CSV holds numbers, never text such as ``(1.81+0j)``."""
+    columns = {}
+    for name in frame.columns:
+        values = frame[name]
+        if values.map(lambda v: isinstance(v, complex)).any():
+            parts = values.to_numpy(dtype=complex)
+            columns[f"{name}_real"], columns[f"{name}_imag"] = parts.real, parts.imag
+        else:
+            columns[name] = values
+    return pd.DataFrame(columns, index=frame.index)
+
+
+def write_table_csv(frame: pd.DataFrame, path: str | Path) -> Path:
+    """Write a table as CSV with numbers only in its numeric columns (``real_columns``)."""
+    real_columns(frame).to_csv(path, index=False)
+    return Path(path)

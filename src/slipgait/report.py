@@ -7,10 +7,8 @@ its own: it calls the public API and the figure modules.
 
 from __future__ import annotations
 
-import base64
 import contextlib
 import dataclasses
-import html
 import signal
 import threading
 import time
@@ -21,6 +19,7 @@ import pandas as pd
 from rich.text import Text
 
 from ._version import __version__
+from .outputs import real_columns, write_table_csv
 from .params import SLIPParams, SolverOptions
 
 ENERGIES = "780:900:10"
@@ -104,8 +103,8 @@ class Pipeline:
     def table(self, name: str, frame: pd.DataFrame) -> None:
         """Write a table as CSV and Markdown."""
         csv, md = self.out / f"{name}.csv", self.out / f"{name}.md"
-        frame.to_csv(csv, index=False)
-        md.write_text(frame.to_markdown(index=False))
+        write_table_csv(frame, csv)
+        md.write_text(real_columns(frame).to_markdown(index=False))
         self.files += [csv, md]
 
 
@@ -416,37 +415,23 @@ def _banner(pipeline: Pipeline, quick: bool) -> list[str]:
 
 
 def write_report(pipeline: Pipeline, grid, params, quick: bool, seconds: float) -> Path:
-    """Self-contained HTML: metadata, stage table, claims, tables, figures embedded."""
-    claim_table = pipeline.results.get("claims")
-    if claim_table is None:
-        claim_table = pd.DataFrame({"claim": ["(the claims stage gave no table)"]})
-    meta = {"slipgait version": __version__, "parameters": params.as_dict(),
-            "solver": SolverOptions().as_dict(), "grid": dataclasses.asdict(grid),
-            "energies [J]": ENERGIES, "Δα [deg]": DELTAS, "quick": quick,
-            "wall time [s]": round(seconds, 1)}
-    parts = ["<html><head><meta charset='utf-8'><title>slipgait reproduction</title>",
-             "<style>body{font-family:sans-serif;max-width:1100px;margin:auto}"
-             "table{border-collapse:collapse}td,th{border:1px solid #ccc;padding:3px 6px}"
-             "img{max-width:100%}</style></head><body>",
-             "<h1>slipgait: reproduction of Martinez Salazar, Carbajal &amp; Ivanenko</h1>"]
-    parts += [f"<p style='color:#a00'><b>{html.escape(line)}</b></p>"
-              for line in _banner(pipeline, quick)]
-    parts.append("<h2>Run</h2><ul>")
-    parts += [f"<li><b>{html.escape(k)}</b>: {html.escape(str(v))}</li>" for k, v in meta.items()]
-    parts.append("</ul><h2>Stages</h2>" + pd.DataFrame(pipeline.stages).to_html(index=False))
-    parts.append("<h2>Claims of the paper beside ours</h2>" + claim_table.to_html(index=False))
-    for path in pipeline.files:
-        if path.suffix == ".csv" and path.stem.startswith("table_") and path.stem != "table_claims":
-            frame = pd.read_csv(path)
-            parts.append(f"<h2>{html.escape(path.stem)}</h2>"
-                         + frame.head(60).to_html(index=False, float_format="%.4g"))
-    for path in pipeline.files:
-        if path.suffix == ".png":
-            data = base64.b64encode(path.read_bytes()).decode()
-            parts.append(f"<h2>{html.escape(path.stem)}</h2>"
-                         f"<img alt='{html.escape(path.stem)}' src='data:image/png;base64,{data}'>")
-    parts.append("</body></html>")
-    report = pipeline.out / "report.html"
-    report.write_text("\n".join(parts), encoding="utf-8")
-    return report
+    """The report page (``report_page.render_report``): banner, claims, figures and tables in
+    the paper's order, the stages and every input."""
+    from .report_page import render_report
 
+    claims = pipeline.results.get("claims")
+    if claims is None:
+        claims = pd.DataFrame({"claim": ["(the claims stage gave no table)"]})
+    banner = [("grid", f"{'Grid.quick() — a preview' if quick else 'Grid.paper()'}: "
+                       f"{grid.n_r} × {grid.n_vy} states, α {grid.alpha_min:g}–"
+                       f"{grid.alpha_max:g}° every {grid.alpha_step:g}°"),
+              ("model", f"m = {params.m:g} kg, k = {params.k:g} N/m, r0 = {params.r0:g} m, "
+                        f"g = {params.g:g} m/s² (the paper preset)"),
+              ("touchdown rule", params.touchdown_rule),
+              ("energies, Δα", f"{ENERGIES} J; Δα ∈ {{{', '.join(f'{d:g}' for d in DELTAS)}}}°"),
+              ("slipgait", __version__),
+              ("wall time", f"{seconds / 60:.1f} min ({seconds:.0f} s)")]
+    inputs = [("parameters", str(params.as_dict())), ("solver", str(SolverOptions().as_dict())),
+              ("grid", str(dataclasses.asdict(grid)))]
+    return render_report(pipeline.out / "report.html", claims, pipeline.files, pipeline.stages,
+                         banner, _banner(pipeline, quick), inputs)

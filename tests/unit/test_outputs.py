@@ -38,3 +38,16 @@ def test_read_only_folders_are_refused(tmp_path):
             check_output_file(tmp_path / "a.png", "--figure", figure_suffixes())
     finally:
         tmp_path.chmod(0o755)
+
+
+def test_complex_columns_are_written_as_real_and_imaginary_numbers(tmp_path):
+    import pandas as pd
+
+    from slipgait.outputs import write_table_csv
+
+    frame = pd.DataFrame({"gait": ["walk", "run"], "multiplier_1": [1.81 + 0j, 0.5 - 0.25j],
+                          "period": [0.4, 0.3]})
+    back = pd.read_csv(write_table_csv(frame, tmp_path / "g.csv"))
+    assert list(back.columns) == ["gait", "multiplier_1_real", "multiplier_1_imag", "period"]
+    assert back.multiplier_1_real.tolist() == [1.81, 0.5]
+    assert back.multiplier_1_imag.tolist() == [0.0, -0.25]

@@ -58,6 +58,23 @@ def test_report_parses_and_embeds_figures(output):
         assert stage in text
 
 
+def test_report_reads_in_the_papers_order_with_labels_and_complete_tables(output):
+    text = (output / "report.html").read_text(encoding="utf-8")
+    assert text.index('id="contents"') < text.index('id="claims"') < text.index("<figure")
+    order = [text.index(f'id="{name}"') for name in ("fig_SectionS", "fig_VxVblStbl_abc",
+                                                     "fig_Viability3", "fig_TrnstionRegion_a",
+                                                     "fig_GRFHopping" if 'id="fig_GRFHopping"'
+                                                     in text else "fig_DFE",
+                                                     "fig_angleW2R", "fig_TransPoint")]
+    assert order == sorted(order)
+    for label in ("Fig. VxVblStbl (a)–(c).", "Fig. TrnstionRegion (b).", "Table SummPhaseDiff."):
+        assert label in text
+    areas = pd.read_csv(output / "table_region_areas.csv")
+    assert f"({len(areas)} rows)" in text and len(areas) == 13 * 8  # no table cut short
+    assert "Grid.quick() — a preview" in text and "touchdown rule" in text
+    assert 'class="agrees"' in text and "(1.8" not in text  # no raw complex numbers
+
+
 def test_claims_have_a_verdict_each(output):
     claims = pd.read_csv(output / "table_claims.csv")
     assert len(claims) >= 10

@@ -1,0 +1,200 @@
+"""The HTML page of ``reproduce``: a banner with the run's inputs, a table of contents, the claims
+table first, then every figure and table in the paper's order under its paper label and a
+caption, tables complete (scrollable) with numbers formatted. Rendered from the jinja2
+template ``templates/report.html.j2``; computes nothing, reads what the pipeline wrote.
+"""
+
+from __future__ import annotations
+
+import base64
+import html
+import math
+from dataclasses import dataclass
+from pathlib import Path
+
+import pandas as pd
+from markupsafe import Markup
+
+SECTIONS = [
+    ("model", "The model and the section S", "Appendix A, fig. SectionS",
+     [("fig_SectionS", "Fig. SectionS.", "A walking and a running step of the fastest "
+       "symmetric robust gaits at 840 J: the phases (single stance, double stance, flight) and "
+       "the section S, single stance with the stance leg vertical, where each step starts and "
+       "ends.")]),
+    ("robust", "Robust regions", "§3.1, fig. VxVblStbl",
+     [("fig_VxVblStbl_abc", "Fig. VxVblStbl (a)–(c).", "Areas on S against energy, one curve "
+       "per Δα (copper scale, small Δα dark): (a) robust running (dashed), walking (solid), "
+       "grounded running (dash-dotted); (b) viable transitions to each robust gait; (c) the part "
+       "of S covered by robust gaits and transitions, all gaits (dash-dotted) and walking and "
+       "running (solid)."),
+      ("fig_VxVblStbl_d", "Fig. VxVblStbl (d).", "Smallest and largest Froude number ω²·r0/g "
+       "of robust walking (dashed) and running (solid) on S against energy, per Δα."),
+      ("fig_VxVblStbl_efg", "Fig. VxVblStbl (e)–(g).", "Robust running (blue) and walking "
+       "(magenta) in the (r, v_y) plane at 800, 830 and 840 J, viable transitions hatched, the "
+       "apex of S starred, symmetric gaits on v_y = 0."),
+      ("table_region_areas", "Region areas.", "Robust and transition areas as fractions of the "
+       "feasible area of S, every energy and Δα."),
+      ("table_largest_interval_refinement", "Largest admissible interval.", "The longest run "
+       "of one gait's angles, refined around the state that attains it (angles and states 2, 5 "
+       "and 10 times finer than the grid).")]),
+    ("viability", "Viability regions", "Appendix, figs. Viability3 and Viability4",
+     [("fig_Viability3", "Fig. Viability3.", "Viable running (left) and walking (right) from "
+       "780 to 810 J, darker for larger Δα."),
+      ("fig_Viability4", "Fig. Viability4.", "The same from 820 to 880 J.")]),
+    ("transitions", "Walk–run transitions", "§3.2–3.3, figs. TrnstionRegion, DFE, "
+     "GRFTransition, table StrategiesComp",
+     [("fig_TrnstionRegion_a", "Fig. TrnstionRegion (a).", "Transition regions at 830 and "
+       "840 J: robust regions filled, one-step robust → robust transitions hatched diagonally, "
+       "entry to the non-robust transition region (mechanism 1) hatched horizontally and that "
+       "region outlined; right, the constant-hip walk → run and run → walk transitions numbered "
+       "as in the paper's text, a star on each state inside a transition region."),
+      ("fig_TrnstionRegion_b", "Fig. TrnstionRegion (b).", "Froude number against hip "
+       "excursion (amplitude) of the symmetric robust gaits at 840 J; arrows (1) constant hip "
+       "excursion, (2) constant Froude number, (3) fitted to the experiment, between the gaits "
+       "each strategy picks."),
+      ("fig_DFE", "Fig. DFE.", "Hip excursion (blue) and duty factor (black) per step of the "
+       "constant-hip (a) and constant-Froude (b) walk → run transitions: steady steps, the "
+       "transition (shaded), steady steps."),
+      ("fig_GRFTransition", "Fig. GRFTransition.", "Vertical ground reaction force per leg, "
+       "normalised by the weight, during the six transitions: rows constant Froude number, "
+       "constant hip excursion, fitted to the experiment; columns walk → run and run → walk."),
+      ("table_StrategiesComp", "Table StrategiesComp.", "The strategies against the "
+       "experiment, each mark with the number behind it."),
+      ("table_symmetric_gaits_840J", "Symmetric gaits at 840 J.", "Every symmetric gait with "
+       "its angle, speed, Froude numbers, hip amplitude and peak-to-peak excursion, duty factor, "
+       "step length, period, stability multipliers (never differenced across an outcome "
+       "boundary) and robustness at Δα = 1°.")]),
+    ("hopping", "Hopping", "§3.4, fig. GRFHopping",
+     [("fig_GRFHopping", "Fig. GRFHopping.", "(a) The one-step transition regions at 840 J "
+       "with the two states the hopping cycle alternates; (b) the vertical ground reaction "
+       "force per leg over two cycles, flight shaded.")]),
+    ("angles", "Angle of attack during transitions", "Appendix B, figs. angleW2R and angleR2W",
+     [("fig_angleW2R", "Fig. angleW2R.", "Change of the angle of attack per step in the three "
+       "walk → run transitions, relative to the steady start gait."),
+      ("fig_angleR2W", "Fig. angleR2W.", "The same for run → walk.")]),
+    ("phase", "Phase of the hip oscillation", "Appendix C, figs. TransPoint and PhaseDiff, "
+     "table SummPhaseDiff",
+     [("fig_TransPoint", "Fig. TransPoint.", "Hilbert analysis of a simulated walk → run "
+       "transition: hip height and instantaneous frequency, whose peak marks the transition."),
+      ("fig_PhaseDiff", "Fig. PhaseDiff.", "Phase before and after the transition with the "
+       "straight-line fits whose difference is the phase change."),
+      ("table_SummPhaseDiff", "Table SummPhaseDiff.", "Phase changes of our transitions, the "
+       "central analysis choice and the band over the choices the paper does not state, beside "
+       "the experiment.")]),
+    ("beyond", "Beyond the paper", "",
+     [("table_touchdown_rule_sensitivity", "Touchdown-rule sensitivity.", "Robust areas and the "
+       "transition energy under each swing-leg touchdown rule (quick grid)."),
+      ("fig_beyond_montecarlo_survival", "Robustness by simulation.", "Walkers choosing noisy "
+       "angles from the admissible intervals: the fraction still in the gait after each step, "
+       "by where they started (inside ρ, in V ∖ ρ, outside V)."),
+      ("table_montecarlo_survival", "Monte Carlo survival.", "Survival after 100 steps per "
+       "start class.")]),
+]
+"""The page's sections in the paper's order: (anchor, title, paper reference, items), each item
+(output name, paper label, caption). An output not listed still appears, under "Other
+outputs"."""
+TEMPLATE = "report.html.j2"
+
+
+@dataclass(frozen=True)
+class Item:
+    """One figure or table on the page."""
+
+    kind: str
+    name: str
+    label: str
+    caption: str
+    data: str = ""
+    html: str = ""
+    rows: int = 0
+
+
+def format_value(value) -> str:
+    """A cell's text: 4 significant digits for real numbers, |z| ∠ arg for complex ones, a dash
+    for missing values, the text itself otherwise."""
+    if isinstance(value, complex):
+        return f"{abs(value):.4g} ∠ {math.degrees(math.atan2(value.imag, value.real)):.1f}°"
+    if isinstance(value, float):
+        return "—" if math.isnan(value) else f"{value:.4g}"
+    return str(value)
+
+
+def table_html(frame: pd.DataFrame, row_class: str | None = None) -> str:
+    """The complete table as HTML, cells escaped, numbers right-aligned; ``row_class`` names a
+    column whose value classes each row (the claims' verdict)."""
+    head = "".join(f"<th>{html.escape(str(column))}</th>" for column in frame.columns)
+    rows = []
+    for record in frame.itertuples(index=False):
+        values = dict(zip(frame.columns, record))
+        css = f' class="{values[row_class].replace(" ", "-")}"' if row_class else ""
+        cells = []
+        for column, value in values.items():
+            number = isinstance(value, (int, float, complex)) and not isinstance(value, bool)
+            kind = "num" if number else str(column)
+            cells.append(f'<td class="{html.escape(kind)}">{html.escape(format_value(value))}'
+                         "</td>")
+        rows.append(f"<tr{css}>{''.join(cells)}</tr>")
+    return f"<table><thead><tr>{head}</tr></thead><tbody>{''.join(rows)}</tbody></table>"
+
+
+def _item(path_by_name: dict, name: str, label: str, caption: str) -> Item | None:
+    """The figure (PNG embedded) or table (CSV read back) called ``name``, if it was written."""
+    if f"{name}.png" in path_by_name:
+        data = base64.b64encode(path_by_name[f"{name}.png"].read_bytes()).decode()
+        return Item("figure", name, label, caption, data=data)
+    if f"{name}.csv" in path_by_name:
+        frame = pd.read_csv(path_by_name[f"{name}.csv"])
+        return Item("table", name, label, caption, html=Markup(table_html(frame)),
+                    rows=len(frame))
+    return None
+
+
+def _sections(files: list[Path]) -> list[dict]:
+    """The sections with the outputs that exist, and the unlisted ones under "Other outputs"."""
+    path_by_name = {path.name: path for path in files}
+    listed, sections = set(), []
+    for anchor, title, reference, entries in SECTIONS:
+        items = [item for entry in entries if (item := _item(path_by_name, *entry))]
+        listed |= {entry[0] for entry in entries}
+        if items:
+            sections.append({"anchor": anchor, "title": title, "text": reference,
+                             "items": items})
+    others = sorted({path.stem for path in files if path.suffix in (".png", ".csv")}
+                    - listed - {"table_claims"})
+    if others:
+        sections.append({"anchor": "other", "title": "Other outputs", "text": "",
+                         "items": [_item(path_by_name, name, name, "") for name in others]})
+    return sections
+
+
+def render_report(path: Path, claims: pd.DataFrame, files: list[Path], stages: list[dict],
+                  banner: list[tuple[str, str]], warnings: list[str],
+                  inputs: list[tuple[str, str]]) -> Path:
+    """Write the report page to ``path``.
+
+    Parameters
+    ----------
+    path : Path
+        The HTML file to write.
+    claims : pandas.DataFrame
+        The claims table (``claims.evaluate_claims``).
+    files : list of Path
+        Every figure (PNG) and table (CSV) the pipeline wrote.
+    stages : list of dict
+        Stage, status and seconds of each stage.
+    banner, inputs : list of (str, str)
+        Key facts of the run shown first (grid, preset, rule, version, time) and every input.
+    warnings : list of str
+        Lines a reader must see first (failed stages, interruption, preview grid).
+    """
+    from jinja2 import Environment, PackageLoader, select_autoescape
+
+    environment = Environment(loader=PackageLoader("slipgait", "templates"),
+                              autoescape=select_autoescape(["html", "j2"]))
+    row_class = "verdict" if "verdict" in claims.columns else None
+    page = environment.get_template(TEMPLATE).render(
+        claims=Markup(table_html(claims, row_class)), sections=_sections(files),
+        stages=Markup(table_html(pd.DataFrame(stages))), banner=banner, warnings=warnings,
+        inputs=inputs)
+    path.write_text(page, encoding="utf-8")
+    return path

@@ -135,8 +135,11 @@ def simulate(
                SolverOptions(rtol=rtol, atol=atol))
     console.print(steps_table(traj.steps, energy))
     if out is not None:
-        traj.to_csv(out) if out.suffix == ".csv" else traj.to_netcdf(out)
-        _say_written(f"trajectory written to {out}")
+        if out.suffix == ".csv":
+            _say_written("trajectory written to " + ", ".join(map(str, traj.to_csv(out))))
+        else:
+            traj.to_netcdf(out)
+            _say_written(f"trajectory written to {out}")
     if figure is not None:
         save_trajectory_figure(traj, figure)
 

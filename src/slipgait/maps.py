@@ -27,6 +27,7 @@ import xarray as xr
 
 from ._version import __version__
 from .kernels.codes import Outcome
+from .outputs import enum_flags
 from .params import (SLIPParams, SolverOptions, as_real_array, check_instance, check_number,
                      parse_numbers)
 from .section import check_energy, r_range, vy_limit
@@ -289,7 +290,8 @@ def _maps_dataset(energies, r_axes, vy_axes, alpha, outcome, r_next, vy_next) ->
     """Wrap map arrays (n_E, n_r, n_vy, n_alpha) with coordinates, units and names."""
     dims = ("energy", "r_index", "vy_index", "alpha")
     return xr.Dataset(
-        {"outcome": (dims, outcome, {"long_name": "outcome code of the step (slipgait.Outcome)"}),
+        {"outcome": (dims, outcome, {"long_name": "outcome code of the step (slipgait.Outcome)",
+                                     **enum_flags(Outcome)}),
          "r_next": (dims, r_next, {"units": "m", "long_name": "leg length on S after the step"}),
          "vy_next": (dims, vy_next,
                      {"units": "m/s", "long_name": "vertical speed on S after the step"})},

@@ -15,7 +15,9 @@ import numpy as np
 import xarray as xr
 
 from .kernels import sets
+from .kernels.codes import Outcome
 from .maps import Grid, compute_maps, select
+from .outputs import cf_flags
 from .params import SLIPParams, SolverOptions, check_instance
 from .regions import GAITS, MEMBERSHIP_RULES, compute_regions, contains, image_cells, run_points
 from .section import check_energy, is_feasible, r_range, vy_limit
@@ -346,7 +348,9 @@ def _result(E, gait, delta_alpha, policy, n_steps, seed, starts, rule, grid, par
                           {"long_name": "start region of the walker, index into start_class"}),
          "steps": (walker, steps, {"long_name": f"steps taken in {gait}"}),
          "end_code": (walker, end_code.astype(np.int8),
-                      {"long_name": "0 survived, -1 no angle, else Outcome of the last step"}),
+                      {"long_name": "0 survived, -1 no angle, else Outcome of the last step",
+                       **cf_flags({"survived": SURVIVED, "no_angle": NO_ANGLE}
+                                  | {o.name.lower(): int(o) for o in Outcome})}),
          "walkers": ("start_class", n, {"long_name": "walkers starting in the class"}),
          "survival": (("start_class", "step"), curves,
                       {"long_name": "fraction of walkers still in the gait"}),

@@ -103,3 +103,23 @@ def write_table_csv(frame: pd.DataFrame, path: str | Path) -> Path:
     """Write a table as CSV with numbers only in its numeric columns (``real_columns``)."""
     real_columns(frame).to_csv(path, index=False)
     return Path(path)
+
+
+def cf_flags(codes: dict[str, int]) -> dict:
+    """CF attributes (conventions §3.5) that let any netCDF reader decode a categorical
+    variable: ``flag_values`` and the matching space-separated ``flag_meanings``.
+
+    Parameters
+    ----------
+    codes : dict
+        Meaning (one word, e.g. ``"grounded_run"``) → integer code.
+    """
+    import numpy as np
+
+    return {"flag_values": np.array(list(codes.values()), dtype=np.int8),
+            "flag_meanings": " ".join(codes)}
+
+
+def enum_flags(enum) -> dict:
+    """``cf_flags`` of an ``IntEnum`` (``Outcome``, ``Phase``, ``EventKind``): lower-case names."""
+    return cf_flags({member.name.lower(): int(member) for member in enum})

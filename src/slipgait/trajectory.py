@@ -7,12 +7,14 @@ t = 0) into one continuous record with two physical legs that alternate as stanc
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 import xarray as xr
 
 from .kernels.codes import EventKind, Outcome, Phase
+from .outputs import enum_flags
 from .params import SLIPParams
 
 LEGS = (0, 1)
@@ -97,27 +99,46 @@ class Trajectory:
             columns[f"grf_y_{leg}"] = self.grf_y[:, leg]
         return pd.DataFrame(columns)
 
-    def to_csv(self, path) -> None:
-        """Write the samples table (``to_dataframe``) as CSV."""
-        self.to_dataframe().to_csv(path, index=False)
+    def to_csv(self, path) -> list[Path]:
+        """Write the samples (``to_dataframe``) to ``path`` and, beside it, the steps
+        (``<stem>_steps.csv``), the events (``<stem>_events.csv``) and the units and meaning of
+        every column of the three (``<stem>_columns.csv``). Returns the four paths."""
+        path = Path(path)
+        tables = {path: self.to_dataframe(),
+                  path.with_name(f"{path.stem}_steps.csv"): self.steps,
+                  path.with_name(f"{path.stem}_events.csv"): self.events}
+        for target, frame in tables.items():
+            frame.to_csv(target, index=False)
+        columns = path.with_name(f"{path.stem}_columns.csv")
+        pd.DataFrame([{"file": target.name, "column": name, "units": unit, "meaning": text}
+                      for target, frame in tables.items() for name in frame.columns
+                      for unit, text in [_column_description(name)]]).to_csv(columns,
+                                                                              index=False)
+        return [*tables, columns]
 
     def to_xarray(self) -> xr.Dataset:
-        """Samples as an ``xarray.Dataset`` on dims (time, leg), with units and parameters."""
-        per_sample = {"x": (self.x, "m", "body horizontal position"),
-                      "y": (self.y, "m", "body height"),
-                      "vx": (self.vx, "m/s", "forward speed"),
-                      "vy": (self.vy, "m/s", "vertical speed"),
-                      "phase": (self.phase, "1", "contact phase: 0 flight, 1 single, 2 double"),
-                      "step": (self.step, "1", "step index")}
-        per_leg = {"foot_x": (self.foot_x, "m", "foot position (nan in swing)"),
-                   "force_x": (self.force_x, "N", "horizontal leg force on the body"),
-                   "force_y": (self.force_y, "N", "vertical leg force on the body"),
-                   "grf_y": (self.grf_y, "1", "vertical ground reaction force / (m g)")}
-        data = {name: ("time", value, {"units": unit, "long_name": text})
-                for name, (value, unit, text) in per_sample.items()}
-        data.update({name: (("time", "leg"), value, {"units": unit, "long_name": text})
-                     for name, (value, unit, text) in per_leg.items()})
-        ds = xr.Dataset(data, coords={"time": ("time", self.t, {"units": "s"}),
+        """Samples on a unique, increasing ``time`` (at an event the state after it is kept)
+        and legs, with the steps (dim ``step_index``) and events (dim ``event``) as their own
+        variables; units, ``long_name`` and CF flags on every variable; parameters as attrs."""
+        keep = np.r_[np.diff(self.t) > 0, True]  # the last sample of each time stamp
+        data = {name: (("time", "leg") if values.ndim == 2 else "time", values[keep],
+                       _attributes(name))
+                for name, values in (("x", self.x), ("y", self.y), ("vx", self.vx),
+                                     ("vy", self.vy), ("phase", self.phase),
+                                     ("step", self.step), ("foot_x", self.foot_x),
+                                     ("force_x", self.force_x), ("force_y", self.force_y),
+                                     ("grf_y", self.grf_y))}
+        for name in ("alpha", "code", "r", "vy", "vx", "r_next", "vy_next", "vx_next",
+                     "duration"):
+            data[f"step_{name}"] = ("step_index", self.steps[name].to_numpy(),
+                                    _attributes(f"step_{name}"))
+        kinds = [EventKind[kind.upper()].value for kind in self.events["kind"]]
+        data["event_kind"] = ("event", np.array(kinds, dtype=np.int8), _attributes("event_kind"))
+        for name in ("step", "t", "x", "y", "vx", "vy"):
+            data[f"event_{name}"] = ("event", self.events[name].to_numpy(),
+                                     _attributes(f"event_{name}"))
+        ds = xr.Dataset(data, coords={"time": ("time", self.t[keep], {"units": "s",
+                                                                       "long_name": "time"}),
                                       "leg": list(LEGS)})
         ds.attrs.update({"energy_J": self.E, **{f"param_{k}": v
                                                 for k, v in self.params.as_dict().items()}})
@@ -126,6 +147,43 @@ class Trajectory:
     def to_netcdf(self, path) -> None:
         """Write ``to_xarray()`` to a netCDF file."""
         self.to_xarray().to_netcdf(path)
+
+
+COLUMNS = {
+    "t": ("s", "time"), "x": ("m", "body horizontal position"), "y": ("m", "body height"),
+    "vx": ("m/s", "forward speed"), "vy": ("m/s", "vertical speed"),
+    "phase": ("1", "contact phase"), "step": ("1", "step index"),
+    "foot_x": ("m", "foot position (nan in swing)"),
+    "force_x": ("N", "horizontal leg force on the body"),
+    "force_y": ("N", "vertical leg force on the body"),
+    "grf_y": ("1", "vertical ground reaction force / (m g)"),
+    "alpha": ("deg", "angle of attack of the step"), "outcome": ("1", "gait or failure"),
+    "code": ("1", "Outcome code of the step"), "r": ("m", "leg length on S at the step's start"),
+    "r_next": ("m", "leg length on S after the step"),
+    "vy_next": ("m/s", "vertical speed on S after the step"),
+    "vx_next": ("m/s", "forward speed on S after the step"),
+    "duration": ("s", "time from S to the next S"), "kind": ("1", "event kind"),
+}
+"""Units and meaning of every trajectory column, per-leg columns by their stem."""
+
+
+def _column_description(name: str) -> tuple[str, str]:
+    """(units, meaning) of a trajectory column such as ``grf_y_1`` or ``r_next``."""
+    return COLUMNS[name[:-2] if name.endswith(("_0", "_1")) else name]
+
+
+FLAGS = {"phase": Phase, "code": Outcome, "kind": EventKind}
+"""Categorical columns and the codes behind them (CF flags in netCDF)."""
+
+
+def _attributes(name: str) -> dict:
+    """netCDF attributes of a trajectory variable (``x``, ``step_r_next``, ``event_kind``...):
+    units, long_name, and CF flags for categorical codes."""
+    table, stem = next(((prefix, name[len(prefix) + 1:]) for prefix in ("step", "event")
+                        if name.startswith(prefix + "_")), ("", name))
+    units, text = COLUMNS[stem]
+    attrs = {"units": units, "long_name": f"{table}: {text}" if table else text}
+    return attrs | (enum_flags(FLAGS[stem]) if stem in FLAGS else {})
 
 
 def assemble_trajectory(E: float, records, params: SLIPParams) -> Trajectory:

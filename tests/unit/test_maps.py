@@ -39,6 +39,8 @@ def test_dataset_layout_and_values_equal_step_batch(tmp_path):
     assert ds.attrs["param_k"] == 20_000.0 and ds.attrs["grid_alpha_step"] == 2.0
     assert ds.attrs["param_touchdown_rule"] == "loading" and "slipgait_version" in ds.attrs
     assert ds["r"].attrs["units"] == "m" and ds["alpha"].attrs["units"] == "deg"
+    meanings = ds["outcome"].attrs["flag_meanings"].split()  # CF flags decode the codes
+    assert dict(zip(meanings, ds["outcome"].attrs["flag_values"]))["grounded_run"] == 2
     rng = np.random.default_rng(0)
     for _ in range(25):
         e, i, j, a = (int(rng.integers(n)) for n in (2, 9, 9, 16))

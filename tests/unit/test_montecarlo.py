@@ -109,6 +109,10 @@ def test_walks_end_by_gait_change_failure_or_completion(cache):
     assert np.all((steps == 12) == (ends == 0))
     assert np.all(ends[steps < 12] != 0)
     assert set(np.unique(ends)) - {0, NO_ANGLE} <= set(range(2, 18))  # never "walk"
+    flags = result["end_code"].attrs
+    decode = dict(zip(flags["flag_values"].tolist(), flags["flag_meanings"].split()))
+    assert decode[0] == "survived" and decode[NO_ANGLE] == "no_angle" and decode[10] == "fall"
+    assert set(np.unique(ends)) <= set(decode)
     curves = result["survival"].values
     assert np.all(np.diff(curves, axis=1) <= 0) and np.all(curves[:, 0] == 1.0)
     rates = result["survival_rate"].values

@@ -87,7 +87,9 @@ def test_exports_round_trip(tmp_path, walking_fixed_point):
     np.testing.assert_allclose(table["grf_y_1"], tr.grf_y[:, 1])
     tr.to_netcdf(tmp_path / "t.nc")
     ds = xr.open_dataset(tmp_path / "t.nc")
-    np.testing.assert_allclose(ds["y"].values, tr.y)
+    after_events = np.r_[np.diff(tr.t) > 0, True]  # one sample per instant: the later one
+    np.testing.assert_allclose(ds["y"].values, tr.y[after_events])
+    np.testing.assert_allclose(ds["time"].values, np.unique(tr.t))
     assert ds["grf_y"].attrs["units"] == "1" and ds.attrs["param_k"] == 20_000.0
     ds.close()
 
@@ -97,3 +99,33 @@ def test_simulate_rejects_bad_angles():
         sg.simulate(820.0, 0.97, 0.0, [69.0, 120.0])
     with pytest.raises(ValueError, match="sequence of 1 to 10000 angles"):
         sg.simulate(820.0, 0.97, 0.0, [])
+
+
+def test_netcdf_time_is_unique_and_carries_steps_events_and_flags(tmp_path):
+    traj = sg.simulate(820.0, 0.97, 0.0, [69.0] * 6)
+    assert np.any(np.diff(traj.t) == 0)  # the samples repeat event instants...
+    traj.to_netcdf(tmp_path / "walk.nc")
+    ds = xr.open_dataset(tmp_path / "walk.nc")
+    assert np.all(np.diff(ds.time.values) > 0)  # ...the exported time index does not
+    assert float(ds.sel(time=0.5, method="nearest").time) == pytest.approx(0.5, abs=0.02)
+    ds.interp(time=[0.25, 0.75])  # raises on a non-unique index
+    assert ds.sizes["step_index"] == 6 and ds.sizes["event"] == len(traj.events)
+    np.testing.assert_array_equal(ds.step_alpha.values, 69.0)
+    for name, meaning in (("phase", "double_stance"), ("step_code", "walk"),
+                          ("event_kind", "touchdown")):
+        assert meaning in ds[name].attrs["flag_meanings"].split()
+        assert len(ds[name].attrs["flag_values"]) == len(ds[name].attrs["flag_meanings"].split())
+
+
+def test_csv_export_writes_steps_events_and_the_units_of_every_column(tmp_path):
+    traj = sg.simulate(820.0, 0.97, 0.0, [69.0] * 2)
+    paths = traj.to_csv(tmp_path / "walk.csv")
+    assert [p.name for p in paths] == ["walk.csv", "walk_steps.csv", "walk_events.csv",
+                                       "walk_columns.csv"]
+    columns = pd.read_csv(paths[-1])
+    for path in paths[:3]:
+        header = pd.read_csv(path, nrows=0).columns
+        described = columns[columns.file == path.name]
+        assert list(described.column) == list(header) and described.units.notna().all()
+    assert columns.set_index("column").loc["grf_y_1", "units"] == "1"
+    assert pd.read_csv(paths[1]).alpha.tolist() == [69.0, 69.0]

@@ -1,28 +1,51 @@
 """slipgait: the bipedal spring-loaded inverted pendulum, its step map, robust gaits and
-walk-run transitions (Martinez Salazar, Carbajal & Ivanenko)."""
+walk-run transitions (Martinez Salazar, Carbajal & Ivanenko).
+
+The public names are re-exported lazily (PEP 562), so that ``import slipgait.cli`` (and
+``slipgait --help``) does not load numba, xarray and pandas before they are needed.
+"""
+
+import sys
+import types
+from importlib import import_module
 
 from ._version import __version__
-from .kernels.codes import EventKind, Outcome, Phase
-from .maps import Grid, compute_maps
-from .params import SLIPParams, SolverOptions
-from .regions import compute_regions
-from .step import StepResult, simulate, step, step_angles, step_batch
-from .trajectory import Trajectory
 
-__all__ = [
-    "EventKind",
-    "Grid",
-    "Outcome",
-    "Phase",
-    "SLIPParams",
-    "SolverOptions",
-    "StepResult",
-    "Trajectory",
-    "__version__",
-    "compute_maps",
-    "compute_regions",
-    "simulate",
-    "step",
-    "step_angles",
-    "step_batch",
-]
+_EXPORTS = {
+    "EventKind": ".kernels.codes", "Outcome": ".kernels.codes", "Phase": ".kernels.codes",
+    "Grid": ".maps", "compute_maps": ".maps",
+    "SLIPParams": ".params", "SolverOptions": ".params",
+    "compute_regions": ".regions",
+    "StepResult": ".step", "simulate": ".step", "step": ".step", "step_angles": ".step",
+    "step_batch": ".step",
+    "Trajectory": ".trajectory",
+}
+"""Public name → the module that defines it."""
+
+__all__ = sorted([*_EXPORTS, "__version__"])
+
+
+def __getattr__(name: str):
+    if name not in _EXPORTS:
+        raise AttributeError(f"module 'slipgait' has no attribute {name!r}")
+    value = getattr(import_module(_EXPORTS[name], __name__), name)
+    globals()[name] = value  # later look-ups skip this function
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted([*globals(), *_EXPORTS])
+
+
+class _Package(types.ModuleType):
+    """The package module. Importing a submodule binds it to its name here (``slipgait.step``
+    the module), which would hide the function ``step`` of the same name; such a binding is
+    ignored, so the public name stays the function, as with eager imports."""
+
+    def __setattr__(self, name: str, value) -> None:
+        if name in _EXPORTS and isinstance(value, types.ModuleType):
+            return
+        super().__setattr__(name, value)
+
+
+sys.modules[__name__].__class__ = _Package

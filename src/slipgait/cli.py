@@ -227,6 +227,58 @@ def regions(
 
 @app.command()
 @fail_cleanly
+def plane(
+    energies: str = typer.Option("800,830,840", "--energies", "-E",
+                                 help="Energies [J], one panel each: 'start:stop:step' "
+                                      "(inclusive) or a comma-separated list (at most 6)."),
+    delta_alpha: float = typer.Option(1.0, "--delta-alpha", "-d",
+                                      help="Smallest admissible angle interval [deg]."),
+    figure: Path = typer.Option(Path("regions_plane.png"), "--figure", "-f",
+                                help="Figure file; the suffix picks the format."),
+    grid: str = typer.Option("paper", "--grid", help="State/angle grid: 'paper' or 'quick'."),
+    rule: str = typer.Option("cell", "--rule", help="Image membership: 'cell' or 'nearest'."),
+    threads: int = typer.Option(None, "--threads", min=1, help="Numba threads."),
+    cache_dir: Path = typer.Option(None, "--cache-dir", help="Cache folder for the maps."),
+    m: float = typer.Option(80.0, help=MASS_HELP),
+    k: float = typer.Option(20_000.0, help=STIFFNESS_HELP),
+    r0: float = typer.Option(1.0, help=REST_LENGTH_HELP),
+    g: float = typer.Option(9.81, help=GRAVITY_HELP),
+    touchdown_rule: str = typer.Option("loading", help=RULE_HELP),
+) -> None:
+    """Draw robust and transition regions in the (r, v_y) plane of S at chosen energies, with
+    the boundary of S, its apex and the symmetric gaits (paper fig. VxVblStbl e-g)."""
+    from .figures.region_plane import region_plane_figure
+    from .gaits import symmetric_gaits
+    from .maps import compute_maps, parse_energies
+    from .regions import compute_regions
+    from .section import apex, feasible_boundary
+
+    figure = _file(figure, "--figure")
+    values = [float(E) for E in parse_energies(energies)]
+    if len(values) > MAX_PLANE_PANELS:
+        raise ValueError(f"`--energies` gives {len(values)} panels; at most "
+                         f"{MAX_PLANE_PANELS} fit one figure.")
+    params = build_params(m, k, r0, g, touchdown_rule)
+    the_grid = _grid(grid)
+    maps_ds = compute_maps(values, the_grid, params, cache_dir=cache_dir, threads=threads,
+                           progress=True)
+    regions_ds = compute_regions(maps_ds, [delta_alpha], rule=rule)
+    symmetric = {E: symmetric_gaits(E, "all", params, grid=the_grid,
+                                    regions=regions_ds.sel(energy=[E])).r.values
+                 for E in values}
+    region_plane_figure(regions_ds, values, delta_alpha,
+                        boundaries={E: feasible_boundary(E, params) for E in values},
+                        apexes={E: apex(E, params)[:2] for E in values},
+                        symmetric=symmetric).savefig(figure, dpi=150)
+    _say_written(f"figure written to {figure}")
+
+
+MAX_PLANE_PANELS = 6
+"""Most energies (panels) of one ``plane`` figure."""
+
+
+@app.command()
+@fail_cleanly
 def gaits(
     energy: float = typer.Option(..., "--energy", "-E", help="Total energy E [J]."),
     gait: str = typer.Option("all", "--gait",

@@ -8,8 +8,6 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-import pandas as pd
-
 TABLE_SUFFIXES = (".csv",)
 NETCDF_SUFFIXES = (".nc",)
 
@@ -85,9 +83,11 @@ def check_output_folder(path: str | Path, name: str) -> Path:
     return path
 
 
-def real_columns(frame: pd.DataFrame) -> pd.DataFrame:
+def real_columns(frame: pd.DataFrame) -> pd.DataFrame:  # noqa: F821 (pandas loads lazily)
     """``frame`` with each complex column replaced by its ``<name>_real`` and ``<name>_imag``
     parts, so that a CSV holds numbers, never text such as ``(1.81+0j)``."""
+    import pandas as pd
+
     columns = {}
     for name in frame.columns:
         values = frame[name]
@@ -99,7 +99,7 @@ def real_columns(frame: pd.DataFrame) -> pd.DataFrame:
     return pd.DataFrame(columns, index=frame.index)
 
 
-def write_table_csv(frame: pd.DataFrame, path: str | Path) -> Path:
+def write_table_csv(frame: pd.DataFrame, path: str | Path) -> Path:  # noqa: F821
     """Write a table as CSV with numbers only in its numeric columns (``real_columns``)."""
     real_columns(frame).to_csv(path, index=False)
     return Path(path)

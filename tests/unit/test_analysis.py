@@ -1,5 +1,7 @@
 """Signal analysis on synthetic signals with known ground truth."""
 
+import warnings
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -50,17 +52,20 @@ def test_wrap_degrees():
 
 def limb_trace(touchdown_deg, fs=FS, stance=0.65, swing=0.45, liftoff_deg=-30.0):
     """Limb angle from the vertical: linear backward rotation in stance, a cosine swing that
-    ends at rest at each stride's touchdown angle."""
+    ends at rest at each stride's touchdown angle; ``stance`` and ``swing`` [s] per stride or
+    one for all."""
+    strides = len(touchdown_deg)
+    stance, swing = np.broadcast_to(stance, strides), np.broadcast_to(swing, strides)
     t_all, a_all, t0 = [], [], 0.0
     for k, td in enumerate(touchdown_deg):
-        ts = np.arange(0.0, stance, 1 / fs)
+        ts = np.arange(0.0, stance[k], 1 / fs)
         start = touchdown_deg[k - 1] if k else td
-        a_all.append(start + (liftoff_deg - start) * ts / stance)
+        a_all.append(start + (liftoff_deg - start) * ts / stance[k])
         t_all.append(t0 + ts)
-        tw = np.arange(0.0, swing, 1 / fs)
-        a_all.append(liftoff_deg + (td - liftoff_deg) * 0.5 * (1 - np.cos(np.pi * tw / swing)))
-        t_all.append(t0 + stance + tw)
-        t0 += stance + swing
+        tw = np.arange(0.0, swing[k], 1 / fs)
+        a_all.append(liftoff_deg + (td - liftoff_deg) * 0.5 * (1 - np.cos(np.pi * tw / swing[k])))
+        t_all.append(t0 + stance[k] + tw)
+        t0 += stance[k] + swing[k]
     return np.concatenate(t_all), np.concatenate(a_all)
 
 
@@ -74,6 +79,31 @@ def test_touchdown_angles_recovered():
     np.testing.assert_allclose(found[: truth.size - 1], truth[: truth.size - 1], atol=0.5)
     np.testing.assert_allclose(result.alpha, 90.0 - found)
     np.testing.assert_allclose(result.alpha_change[:3].mean(), 0.0, atol=1e-12)
+
+
+def test_slow_walking_swings_before_fast_running_ones_are_all_found():
+    """Walk → run: walking swings (0.6 s) are far slower than running ones (0.15 s); a threshold
+    relative to the fastest swings missed every walking touchdown."""
+    truth = np.array([18.0, 18.5, 19.0, 18.0, 25.0, 26.0, 25.5, 26.5, 25.0])
+    swing = np.where(np.arange(truth.size) < 4, 0.6, 0.15)
+    stance = np.where(np.arange(truth.size) < 4, 0.7, 0.25)
+    t, angle = limb_trace(truth, stance=stance, swing=swing)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # a plausible sequence: no warning
+        result = detect_touchdowns(t=t, limb_angle=angle)
+    np.testing.assert_allclose(result.touchdown_angles[:4], truth[:4], atol=0.5)
+    assert result.touchdown_angles.size >= truth.size - 1
+    np.testing.assert_allclose(result.alpha_change[:3].mean(), 0.0, atol=1e-12)
+
+
+def test_an_implausible_touchdown_sequence_is_warned_about():
+    truth = np.full(10, 20.0)
+    t, angle = limb_trace(truth)
+    gap = (t > 4.0) & (t < 7.5)  # the limb drifts slowly: no swing for three strides
+    ends = angle[np.searchsorted(t, [4.0, 7.5])]
+    angle = np.where(gap, np.interp(t, [4.0, 7.5], ends), angle)
+    with pytest.warns(UserWarning, match="irregular touchdown intervals"):
+        detect_touchdowns(t=t, limb_angle=angle)
 
 
 def test_non_uniform_sampling_is_resampled_with_a_warning():

@@ -260,3 +260,42 @@ def test_bad_values_are_one_clear_line(args, message, tmp_path):
                                         if args[0] in ("maps", "montecarlo", "sweep") else []))
     assert result.exit_code == 2, result.output
     assert message in result.output and "Traceback" not in result.output
+
+
+def test_the_command_line_starts_without_the_heavy_libraries():
+    """``slipgait --help`` needs neither numba, xarray nor pandas (the API loads lazily); the
+    start-up time itself is measured in benchmarks/bench_cli_help.py."""
+    import subprocess
+    import sys
+
+    code = ("import sys, slipgait.cli; "
+            "print(sorted(m for m in ('numba', 'xarray', 'pandas') if m in sys.modules))")
+    loaded = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                            check=True).stdout.strip()
+    assert loaded == "[]"
+    import slipgait
+
+    assert slipgait.Outcome.WALK == 1 and "compute_maps" in dir(slipgait)
+
+
+def test_plane_command_draws_the_regions_at_chosen_energies(tmp_path, monkeypatch):
+    import slipgait.figures.region_plane as region_plane
+
+    drawn = {}
+    original = region_plane.region_plane_figure
+
+    def spy(regions, energies, delta_alpha, **kwargs):
+        fig = original(regions, energies, delta_alpha, **kwargs)
+        drawn.update(energies=energies, panels=len([ax for ax in fig.axes if ax.get_title()]),
+                     boundaries=sorted(kwargs["boundaries"]))
+        return fig
+
+    monkeypatch.setattr(region_plane, "region_plane_figure", spy)
+    png = tmp_path / "plane.png"
+    result = runner.invoke(app, ["plane", "-E", "800,840", "--grid", "quick", "--figure",
+                                 str(png), "--cache-dir", str(tmp_path / "cache")])
+    assert result.exit_code == 0, result.output
+    assert png.stat().st_size > 10_000 and f"figure written to {png}" in result.output
+    assert drawn == {"energies": [800.0, 840.0], "panels": 2, "boundaries": [800.0, 840.0]}
+    too_many = runner.invoke(app, ["plane", "-E", "780:900:10", "--grid", "quick"])
+    assert too_many.exit_code == 2 and "at most 6" in too_many.output

@@ -7,6 +7,7 @@ the angle there, measured from the vertical, becomes the angle of attack from th
 
 from __future__ import annotations
 
+import warnings
 from dataclasses import dataclass
 
 import numpy as np
@@ -14,8 +15,15 @@ from scipy.signal import find_peaks
 
 from .recording import Recording, make_recording
 
+SWING_PROMINENCE = 0.15
+"""A swing is a peak of forward angular velocity standing out by this fraction of the trace's
+velocity range, 1st to 99th percentile (``scipy.signal.find_peaks`` prominence): each swing is judged by its own height,
+so slow walking swings before fast running ones are found too."""
 SWING_FRACTION = 0.5
-"""A swing is where the angular velocity exceeds this fraction of its 95th percentile."""
+"""A swing ends where its angular velocity falls below this fraction of its own peak."""
+INTERVAL_SPREAD = (0.5, 1.8)
+"""Touchdown intervals outside these multiples of their median make the sequence implausible
+(a missed swing, a held limb): it is reported with a warning."""
 LINE_SAMPLES = 4
 """Samples on each side of a touchdown used to refine its angle by two straight lines."""
 
@@ -66,6 +74,38 @@ def _refined_angle(t, angle, i):
     return float(np.polyval(stance, t_kink)), float(t_kink)
 
 
+def _swing_ends(velocity: np.ndarray) -> np.ndarray:
+    """Last sample of each swing: after each prominent peak of forward angular velocity, the
+    sample before it falls below ``SWING_FRACTION`` of that peak."""
+    spread = np.percentile(velocity, 99) - np.percentile(velocity, 1)  # robust to spikes
+    swings, _ = find_peaks(velocity, prominence=SWING_PROMINENCE * spread)
+    ends = []
+    for peak in swings[velocity[swings] > 0]:
+        below = np.flatnonzero(velocity[peak:] < SWING_FRACTION * velocity[peak])
+        ends.append(peak + below[0] - 1 if below.size else velocity.size - 2)
+    return np.unique(ends)
+
+
+def _check_plausible(times: np.ndarray) -> None:
+    """Warn when a touchdown interval stands out from both its neighbours (longer than
+    ``INTERVAL_SPREAD[1]`` times the longer one: a missed swing or a held limb; shorter than
+    ``INTERVAL_SPREAD[0]`` times the shorter one: a spurious touchdown). A change of gait,
+    where the intervals change once and stay, is not flagged."""
+    if times.size < 3:
+        return
+    intervals = np.diff(times)
+    before, after = np.r_[intervals[1], intervals[:-1]], np.r_[intervals[1:], intervals[-2]]
+    low, high = INTERVAL_SPREAD
+    odd = (intervals > high * np.maximum(before, after)) | \
+          (intervals < low * np.minimum(before, after))
+    if odd.any():
+        first = int(np.flatnonzero(odd)[0])
+        warnings.warn(f"irregular touchdown intervals: {int(odd.sum())} of {intervals.size} "
+                      f"differ from both neighbours by more than {low:g}–{high:g}× (the first "
+                      f"after t = {times[first]:.3g} s, {intervals[first]:.3g} s long); check "
+                      "the detected touchdowns.", UserWarning, stacklevel=3)
+
+
 def detect_touchdowns(recording: Recording | None = None, *, t=None, limb_angle=None,
                       reference_steps: int = 3) -> TouchdownAnalysis:
     """Touchdowns and angles of attack from a limb-angle trace.
@@ -92,8 +132,7 @@ def detect_touchdowns(recording: Recording | None = None, *, t=None, limb_angle=
     t, angle = recording.t, recording.limb_angle
     velocity = np.gradient(angle, t)
     deceleration = -np.gradient(velocity, t)
-    swinging = velocity > SWING_FRACTION * np.percentile(velocity, 95)
-    ends = np.flatnonzero(swinging[:-1] & ~swinging[1:])  # last swing sample of each swing
+    ends = _swing_ends(velocity)
     peaks, _ = find_peaks(deceleration)
     times, angles = [], []
     backward = np.flatnonzero(velocity < 0)
@@ -110,6 +149,7 @@ def detect_touchdowns(recording: Recording | None = None, *, t=None, limb_angle=
     if len(times) < 2:
         raise ValueError(f"Found {len(times)} touchdown(s); the limb-angle trace needs at least "
                          "two swings (angle from the vertical, positive forward).")
+    _check_plausible(np.array(times))
     touchdown_angles = np.array(angles)
     alpha = 90.0 - touchdown_angles
     reference = alpha[:min(reference_steps, alpha.size)].mean()

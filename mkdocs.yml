@@ -1,0 +1,44 @@
+site_name: slipgait
+site_description: The bipedal SLIP model of Martinez Salazar, Carbajal & Ivanenko — step maps, robust gaits, walk-run transitions
+repo_name: slipgait
+docs_dir: docs
+site_dir: build/site
+theme:
+  name: material
+  features:
+    - navigation.sections
+    - content.code.copy
+nav:
+  - Home: index.md
+  - Getting started: getting-started.md
+  - The model and its conventions: model.md
+  - "Tutorial: robust walking at 840 J": tutorial.ipynb
+  - API reference:
+      - Parameters and the section S: api/params.md
+      - The step map: api/step.md
+      - Return maps and regions: api/maps.md
+      - Gaits and observables: api/gaits.md
+      - Transitions and hopping: api/transitions.md
+      - Signal analysis: api/analysis.md
+      - Reproducing the paper: api/report.md
+plugins:
+  - search
+  - mkdocs-jupyter:
+      execute: true
+      allow_errors: false
+      include_source: true
+  - mkdocstrings:
+      handlers:
+        python:
+          paths: [src]
+          options:
+            docstring_style: numpy
+            show_root_heading: true
+            show_source: false
+            members_order: source
+            filters: ["!^_"]
+markdown_extensions:
+  - admonition
+  - tables
+  - toc:
+      permalink: true

@@ -5,6 +5,8 @@ Reads the results of the ``report`` pipeline's stages; computes only comparisons
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 import pandas as pd
 
@@ -23,6 +25,90 @@ ENERGY_TOLERANCE = 10.0
 """Transition energy: ±10 J, one step of the paper's energy grid (780–900 J every 10 J)."""
 INTERVAL_TOLERANCE = 1.0
 """Largest interval: ±1°, the paper's value is a whole degree read off its figure."""
+
+
+@dataclass(frozen=True)
+class Quantity:
+    """A number the paper states and the tolerance that judges ours.
+
+    Attributes
+    ----------
+    paper : float
+        The paper's value [unit].
+    tolerance : float
+        Largest |ours − paper| that agrees [unit] (the reasons are the constants above).
+    unit : str
+        Unit of both.
+    description : str
+        What is measured.
+    """
+
+    paper: float
+    tolerance: float
+    unit: str
+    description: str
+
+
+QUANTITIES = {
+    "largest_interval": Quantity(23.0, INTERVAL_TOLERANCE, "deg",
+                                 "largest admissible angle interval (refined)"),
+    "transition_energy": Quantity(840.0, ENERGY_TOLERANCE, "J",
+                                  "first energy where robust running covers walking's Froude "
+                                  "range"),
+    "froude_fit_start": Quantity(0.16, FROUDE_TOLERANCE, "1",
+                                 "Froude number of the start gait, fitting the experiment"),
+    "froude_fit_target": Quantity(0.08, FROUDE_TOLERANCE, "1",
+                                  "Froude number of the target gait, fitting the experiment"),
+    "froude_constant": Quantity(0.17, FROUDE_TOLERANCE, "1",
+                                "Froude number at constant Froude"),
+    "hip_fit_start": Quantity(5.2, HIP_TOLERANCE * 5.2, "cm",
+                              "hip excursion (amplitude) of the start gait, fitting"),
+    "hip_fit_target": Quantity(8.3, HIP_TOLERANCE * 8.3, "cm",
+                               "hip excursion (amplitude) of the target gait, fitting"),
+    "hip_constant_start": Quantity(5.7, HIP_TOLERANCE * 5.7, "cm",
+                                   "hip excursion (amplitude) of the start gait, const. Froude"),
+    "hip_constant_target": Quantity(3.7, HIP_TOLERANCE * 3.7, "cm",
+                                    "hip excursion (amplitude) of the target gait, const. "
+                                    "Froude"),
+    "duty_walk": Quantity(0.7, DUTY_TOLERANCE, "1", "mean duty factor of walking steps"),
+    "duty_run": Quantity(0.4, DUTY_TOLERANCE, "1", "mean duty factor of running steps"),
+}
+"""The claims that carry a number, by name: the claims table judges them, the calibration fits
+them (``calibration``)."""
+
+
+def measure_quantities(results: dict) -> dict[str, float]:
+    """Our value of every ``QUANTITIES`` entry from the pipeline's stage results (nan where the
+    stage it needs gave nothing): ``"interval refinement"``, ``"symmetric gaits"`` and
+    ``"transitions"`` (``{"results": paper_transitions(...)}``)."""
+    values = dict.fromkeys(QUANTITIES, float("nan"))
+    refinement = results.get("interval refinement")
+    if refinement is not None:
+        values["largest_interval"] = float(refinement.interval.iloc[-1])
+    if results.get("symmetric gaits"):
+        values["transition_energy"] = transition_energy(results["symmetric gaits"], "froude")
+    if results.get("transitions") is not None:
+        pairs = results["transitions"]["results"]
+        fit, froude = pairs["fitting experiment"][0], pairs["const. Froude number"][0]
+        values |= {"froude_fit_start": float(fit.start.froude),
+                   "froude_fit_target": float(fit.target.froude),
+                   "froude_constant": float(froude.start.froude),
+                   "hip_fit_start": 100 * float(fit.start.hip_amplitude),
+                   "hip_fit_target": 100 * float(fit.target.hip_amplitude),
+                   "hip_constant_start": 100 * float(froude.start.hip_amplitude),
+                   "hip_constant_target": 100 * float(froude.target.hip_amplitude)}
+        steps = pd.concat([pair[k].steps for pair in pairs.values() for k in (0, 1)])
+        for gait in ("walk", "run"):
+            values[f"duty_{gait}"] = float(steps[steps.gait == gait].duty_factor.mean())
+    return values
+
+
+def _agrees(values: dict, *names: str) -> bool:
+    """Whether each named quantity lies within its tolerance of the paper's value."""
+    return all(_within(values[name], QUANTITIES[name].paper, QUANTITIES[name].tolerance)
+               for name in names)
+
+
 PAPER_PHASES = {"const. Froude number": (36.3, 35.3), "const. hip excursion": (55.3, 51.5),
                 "fitting experiment": (109.0, 110.9)}
 """Paper table SummPhaseDiff: simulated phase changes W→R, R→W [deg]."""
@@ -52,7 +138,7 @@ def _segments(table: pd.DataFrame, gait: str) -> int:
     return int(starts.sum())
 
 
-def _region_claims(regions, refinement):
+def _region_claims(regions, refinement, values):
     if regions is None:
         return []
     big = regions.delta_alpha > 0.5
@@ -62,11 +148,11 @@ def _region_claims(regions, refinement):
                  "largest robust grounded running area over all energies and Δα > 0.5°")]
     if refinement is not None:
         grid, finest = refinement.iloc[0], refinement.iloc[-1]
-        largest = float(finest.interval)
+        largest = values["largest_interval"]
         rows.append(_row(
             "largest admissible angle interval", "23°", f"{largest:.1f}°",
             f"±{INTERVAL_TOLERANCE:g}° (a whole degree read off the figure)",
-            _within(largest, 23.0, INTERVAL_TOLERANCE),
+            _agrees(values, "largest_interval"),
             f"longest run of one gait's angles ({finest.gait}, {finest.energy:g} J): "
             f"{grid.interval:.1f}° on the grid, {largest:.1f}° with angles and states "
             f"{finest.factor:g}× finer around it",
@@ -75,14 +161,14 @@ def _region_claims(regions, refinement):
     return rows
 
 
-def _gait_claims(gaits):
+def _gait_claims(gaits, values):
     if not gaits:
         return []
     energy_tolerance = f"±{ENERGY_TOLERANCE:g} J (one step of the energy grid)"
-    froude, vx = transition_energy(gaits, "froude"), transition_energy(gaits, "vx")
+    froude, vx = values["transition_energy"], transition_energy(gaits, "vx")
     rows = [_row("robust running shares all speeds of robust walking (transition energy, "
                  "Froude number as in Fig. VxVblStbl d)", "≈ 840 J", f"{froude:g} J",
-                 energy_tolerance, _within(froude, 840.0, ENERGY_TOLERANCE),
+                 energy_tolerance, _agrees(values, "transition_energy"),
                  "first energy where the Froude range of symmetric robust walking lies inside "
                  "that of running (the paper: they 'share all the possible velocities')"),
             _row("the same in forward speed v_x (not the paper's measure)", "≈ 840 J",
@@ -98,38 +184,32 @@ def _gait_claims(gaits):
     return rows
 
 
-def _transition_claims(transitions):
+def _transition_claims(transitions, values):
     if transitions is None:
         return []
     results = transitions["results"]
     rows = []
-    fit, froude = results["fitting experiment"][0], results["const. Froude number"][0]
     froude_tolerance = f"±{FROUDE_TOLERANCE:g} (one unit of the paper's last digit)"
     rows.append(_row("Froude number fitting the experiment's hip excursion", "0.16 → 0.08",
-                     f"{fit.start.froude:.3f} → {fit.target.froude:.3f}", froude_tolerance,
-                     _within(fit.start.froude, 0.16, FROUDE_TOLERANCE)
-                     and _within(fit.target.froude, 0.08, FROUDE_TOLERANCE),
+                     f"{values['froude_fit_start']:.3f} → {values['froude_fit_target']:.3f}",
+                     froude_tolerance, _agrees(values, "froude_fit_start", "froude_fit_target"),
                      "symmetric robust start and target gaits of the planned transition"))
     rows.append(_row("Froude number at constant Froude", "≈ 0.17",
-                     f"{froude.start.froude:.3f}", froude_tolerance,
-                     _within(froude.start.froude, 0.17, FROUDE_TOLERANCE),
-                     "start gait of the transition"))
+                     f"{values['froude_constant']:.3f}", froude_tolerance,
+                     _agrees(values, "froude_constant"), "start gait of the transition"))
     hip_tolerance = f"±{100 * HIP_TOLERANCE:g} % of the paper's value"
-    for name, result, paper in (("fitting the experiment", fit, (5.2, 8.3)),
-                                ("at constant Froude", froude, (5.7, 3.7))):
-        ours = (100 * result.start.hip_amplitude, 100 * result.target.hip_amplitude)
-        rows.append(_row(f"hip excursion {name}", f"{paper[0]} → {paper[1]} cm",
-                         f"{ours[0]:.1f} → {ours[1]:.1f} cm", hip_tolerance,
-                         all(_within(o, p, HIP_TOLERANCE * p) for o, p in zip(ours, paper)),
+    for name, key in (("fitting the experiment", "fit"), ("at constant Froude", "constant")):
+        start, target = f"hip_{key}_start", f"hip_{key}_target"
+        rows.append(_row(f"hip excursion {name}",
+                         f"{QUANTITIES[start].paper} → {QUANTITIES[target].paper} cm",
+                         f"{values[start]:.1f} → {values[target]:.1f} cm", hip_tolerance,
+                         _agrees(values, start, target),
                          "amplitude (half the peak-to-peak body height over a stride) of the "
                          "symmetric start and target gaits, the paper's definition"))
-    steps = pd.concat([pair[k].steps for pair in results.values() for k in (0, 1)])
-    walk, run = steps[steps.gait == "walk"].duty_factor, steps[steps.gait == "run"].duty_factor
     rows.append(_row("duty factor near 0.7 walking and 0.4 running", "0.7 / 0.4",
-                     f"{walk.mean():.2f} / {run.mean():.2f}",
+                     f"{values['duty_walk']:.2f} / {values['duty_run']:.2f}",
                      f"±{DUTY_TOLERANCE:g} (half a unit of the paper's one decimal)",
-                     _within(walk.mean(), 0.7, DUTY_TOLERANCE)
-                     and _within(run.mean(), 0.4, DUTY_TOLERANCE),
+                     _agrees(values, "duty_walk", "duty_run"),
                      "mean over every walking and every running step of the six transitions, their "
                      "steady lead and hold steps included"))
     counts = [len(pair[k].transition) for pair in results.values()
@@ -172,9 +252,10 @@ def _phase_row(row, paper: tuple[float, float], bands: list[tuple[float, float]]
 
 def evaluate_claims(results: dict) -> pd.DataFrame:
     """Claims table from the pipeline's stage results (missing stages are skipped)."""
-    rows = (_region_claims(results.get("regions"), results.get("interval refinement"))
-            + _gait_claims(results.get("symmetric gaits"))
-            + _transition_claims(results.get("transitions")))
+    values = measure_quantities(results)
+    rows = (_region_claims(results.get("regions"), results.get("interval refinement"), values)
+            + _gait_claims(results.get("symmetric gaits"), values)
+            + _transition_claims(results.get("transitions"), values))
     hop = results.get("hopping")
     found = "not found" if hop is None else (
         f"found: α = {hop.alpha:.1f}° in [{hop.alpha_interval[0]:.1f}, "

@@ -548,6 +548,63 @@ def sweep(
         _say_written(f"figure written to {figure}")
 
 
+@app.command()
+@fail_cleanly
+def calibrate(
+    values: str = typer.Option("10000:40000:2500", "--values", "-v",
+                               help="Values of the parameter: 'start:stop:step' (inclusive) or "
+                                    "a comma-separated list [N/m for k]."),
+    param: str = typer.Option("k", "--param", "-p", help="Parameter to calibrate: k [N/m]."),
+    grid: str = typer.Option("quick", "--grid", help="Grid of the maps: 'quick' (a screening, "
+                                                     "the default) or 'paper'."),
+    out: Path = typer.Option(None, "--out", "-o", help="Write the calibration to a .nc file."),
+    figure: Path = typer.Option(None, "--figure", "-f",
+                                help="Write the misfit of each claim against the parameter."),
+    threads: int = typer.Option(None, "--threads", min=1, help="Numba threads."),
+    cache_dir: Path = typer.Option(None, "--cache-dir", help="Cache folder for the maps."),
+) -> None:
+    """Which value of an unstated parameter reproduces the paper? Fit the training claims,
+    validate on the held-out ones, print every claim at the best value and at the default."""
+    from .calibration import calibrate as run
+
+    out = _file(out, "--out", NETCDF_SUFFIXES)
+    figure = _file(figure, "--figure")
+    result = run(values, param, _grid(grid), cache_dir=cache_dir, threads=threads,
+                 progress=True)
+    console.print(calibration_table(result))
+    if out is not None:
+        result.to_netcdf(out)
+        _say_written(f"calibration written to {out}")
+    if figure is not None:
+        from .figures.calibration import calibration_figure
+
+        calibration_figure(result).savefig(figure, dpi=150)
+        _say_written(f"figure written to {figure}")
+
+
+def calibration_table(result) -> Table:
+    """Rich table of a calibration: every claim at the best and the default value."""
+    best, default = float(result["best"]), result.attrs["default_value"]
+    unit = result["value"].attrs["units"]
+    table = Table(title=f"Calibration of {result.attrs['parameter']}: best {best:g} {unit} "
+                        f"(interval {float(result['interval_low']):g}–"
+                        f"{float(result['interval_high']):g} {unit}); default {default:g}")
+    for column in ("claim", "subset", "paper", f"ours at {best:g}", "misfit", "at default",
+                   "misfit at default", "held out"):
+        table.add_column(escape(column), justify="right")
+    at_default = default in result["value"].values
+    for claim in result["claim"].values:
+        row = result.sel(claim=claim)
+        now = row.sel(value=best)
+        then = row.sel(value=default) if at_default else None
+        table.add_row(str(claim), str(row["subset"].values), f"{float(row['paper']):g}",
+                      _number(float(now["ours"]), ".3g"), _number(float(now["misfit"]), "+.2f"),
+                      "—" if then is None else _number(float(then["ours"]), ".3g"),
+                      "—" if then is None else _number(float(then["misfit"]), "+.2f"),
+                      result.attrs.get(f"held_out_{claim}", ""))
+    return table
+
+
 def sweep_table(result) -> Table:
     """Rich table of a sweep: per value, the transition energy and the robust-area ranges."""
     name, unit = result["value"].attrs["long_name"], result["value"].attrs["units"]

@@ -39,7 +39,7 @@ LEAD_STEPS = 4
 every series shows the gait before it changes (paper fig. DFE: "several steps before and
 after each transition")."""
 PAIRS_TRIED = 25
-"""Start/target pairs tried, best first by the strategy, before giving up."""
+"""Targets tried for each start gait, best first by the strategy, before the next start."""
 
 
 class NoTransition(ValueError):
@@ -131,8 +131,9 @@ def _in_runs(good: np.ndarray, points: int) -> np.ndarray:
     return covered
 
 
-def _distance_to(setting: _Setting, target_point: tuple[int, int]) -> np.ndarray:
-    """Fewest steps from each (phase, i, j) node to the target grid point on the target gait.
+def _transition_graph(setting: _Setting):
+    """The graph of admissible moves between (phase, i, j) nodes, edges pointing backwards
+    (from image to source) so that one search from a target gives every node's distance.
 
     Edges come from the stored maps: an angle inside an admissible run whose image lies in the
     move's destination set leads to the image's nearest grid point.
@@ -153,8 +154,13 @@ def _distance_to(setting: _Setting, target_point: tuple[int, int]) -> np.ndarray
     src, dst = np.concatenate(sources), np.concatenate(targets)
     keys = np.unique(src.astype(np.int64) * 3 * nodes + dst)
     src, dst = keys // (3 * nodes), keys % (3 * nodes)
-    graph = coo_matrix((np.ones(src.size), (dst, src)), shape=(3 * nodes, 3 * nodes)).tocsr()
-    goal = AFTER * nodes + target_point[0] * n_vy + target_point[1]
+    return coo_matrix((np.ones(src.size), (dst, src)), shape=(3 * nodes, 3 * nodes)).tocsr()
+
+
+def _distance_to(setting: _Setting, graph, target_point: tuple[int, int]) -> np.ndarray:
+    """Fewest steps from each (phase, i, j) node to the target grid point on the target gait."""
+    n_r, n_vy = setting.r_axis.size, setting.vy_axis.size
+    goal = AFTER * n_r * n_vy + target_point[0] * n_vy + target_point[1]
     distance = shortest_path(graph, method="D", unweighted=True, indices=goal)
     return distance.reshape(3, n_r, n_vy)
 
@@ -335,15 +341,21 @@ def plan_transition(E: float, delta_alpha: float = 1.0, start: str = "walk",
         params=params, options=options)
     gaits = symmetric_gaits(E, "all", params, options, n_r=grid.n_r, grid=grid,
                             regions=all_regions)
-    for first, second, _ in _pairs(gaits, start, target, strategy, ratio,
-                                   start_froude)[:PAIRS_TRIED]:
-        distance = _distance_to(setting, _nearest_point(setting, second.r, 0.0))
+    graph, distances, tried = _transition_graph(setting), {}, {}
+    for first, second, _ in _pairs(gaits, start, target, strategy, ratio, start_froude):
+        tried[first.r] = tried.get(first.r, 0) + 1
+        if tried[first.r] > PAIRS_TRIED:
+            continue  # this start's best targets are all unreachable: the next start
+        goal = _nearest_point(setting, second.r, 0.0)
+        if goal not in distances:
+            distances[goal] = _distance_to(setting, graph, goal)
         i, j = _nearest_point(setting, first.r, 0.0)
-        if np.isfinite(distance[BEFORE, i, j]):
-            return _execute(setting, distance, first, second, strategy)
+        if np.isfinite(distances[goal][BEFORE, i, j]):
+            return _execute(setting, distances[goal], first, second, strategy)
     raise NoTransition(f"No admissible path at E = {E:g} J and Δα = {delta_alpha:g}° joins "
                        f"a symmetric robust {start} gait to a symmetric robust {target} gait "
-                       f"(tried the {PAIRS_TRIED} best pairs by '{strategy}').")
+                       f"(tried the {PAIRS_TRIED} best targets by '{strategy}' of each of "
+                       f"{len(tried)} start gaits).")
 
 
 def _execute(setting, distance, first, second, strategy) -> TransitionResult:

@@ -299,3 +299,23 @@ def test_plane_command_draws_the_regions_at_chosen_energies(tmp_path, monkeypatc
     assert drawn == {"energies": [800.0, 840.0], "panels": 2, "boundaries": [800.0, 840.0]}
     too_many = runner.invoke(app, ["plane", "-E", "780:900:10", "--grid", "quick"])
     assert too_many.exit_code == 2 and "at most 6" in too_many.output
+
+
+def test_calibrate_command_prints_every_claim_and_writes_the_figure(tmp_path, monkeypatch):
+    import slipgait.calibration as calibration
+    from slipgait.claims import QUANTITIES
+
+    def synthetic(params, grid=None, **kwargs):
+        drift = (params.k - 25_000.0) / 5000.0
+        return {name: q.paper + drift * q.tolerance for name, q in QUANTITIES.items()}
+
+    monkeypatch.setattr(calibration, "evaluate_claims_at", synthetic)
+    out, png = tmp_path / "cal.nc", tmp_path / "cal.png"
+    result = runner.invoke(app, ["calibrate", "--values", "15000:35000:5000", "--out", str(out),
+                                 "--figure", str(png)], env={"COLUMNS": "200"})
+    assert result.exit_code == 0, result.output
+    assert "best 25000" in result.output and "froude_fit_start" in result.output
+    assert xr.open_dataset(out).sizes == {"value": 5, "claim": len(QUANTITIES)}
+    assert png.stat().st_size > 10_000
+    bad = runner.invoke(app, ["calibrate", "--values", "20000"])
+    assert bad.exit_code == 2 and "needs 2 to 50 distinct values" in bad.output

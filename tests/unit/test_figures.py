@@ -213,3 +213,26 @@ def test_hopping_figure_shows_the_regions_and_the_alternating_states(tmp_path):
     arrows = [t for t in plane.texts if t.arrow_patch is not None]
     assert {tuple(a.xy) for a in arrows} == {(cycle.r, cycle.vy), tuple(cycle.middle)}
     assert len(force.lines) == 2 and force.get_xlabel() == "time t [s]"
+
+
+def test_calibration_figure_marks_subsets_the_agreement_band_and_the_best_value(tmp_path):
+    from slipgait.calibration import HELD_OUT, calibrate
+    from slipgait.claims import QUANTITIES
+    from slipgait.figures.calibration import calibration_figure
+
+    def synthetic(params):
+        drift = (params.k - 25_000.0) / 5000.0
+        return {name: q.paper + drift * q.tolerance for name, q in QUANTITIES.items()}
+
+    result = calibrate("15000:35000:2500", evaluate=synthetic)
+    fig = calibration_figure(result)
+    _check(fig, tmp_path, 2)
+    claims_ax = fig.axes[0]
+    lines = [line for line in claims_ax.lines if not line.get_label().startswith("_")]
+    assert len(lines) == len(QUANTITIES)
+    dashed = {line.get_label() for line in lines if line.get_linestyle() == "--"}
+    assert dashed == {f"{name} (held out)" for name in HELD_OUT}
+    from matplotlib.colors import same_color
+
+    assert any(float(np.asarray(line.get_xdata())[0]) == 25_000.0 for line in claims_ax.lines
+               if same_color(line.get_color(), "#1b6e20"))  # the best value

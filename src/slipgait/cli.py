@@ -750,6 +750,10 @@ def reproduce(
     out: Path = typer.Option(Path("reproduction"), "--out", "-o", help="Output folder."),
     quick: bool = typer.Option(False, "--quick",
                                help="Coarse grid everywhere: a preview in about two minutes."),
+    preset: str = typer.Option("paper", "--preset",
+                               help="Model parameters: 'paper' (80 kg, 20 kN/m, 1 m) or "
+                                    "'paper-calibrated' (the calibrated leg stiffness; the "
+                                    "numeric claims are shown beside the paper preset's)."),
 ) -> None:
     """Reproduce the paper: every figure (PNG, PDF), table (CSV, Markdown) and report.html.
 
@@ -758,7 +762,7 @@ def reproduce(
     from .report import reproduce as run
 
     try:
-        result = run(out, quick=quick, console=console)
+        result = run(out, quick=quick, console=console, preset=preset)
     except KeyboardInterrupt:
         error_console.print(Text("interrupted: the report holds the finished stages",
                                  style="bold red"))

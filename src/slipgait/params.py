@@ -37,6 +37,10 @@ def as_real_array(name: str, value, unit: str) -> np.ndarray:
     return raw.astype(float)
 
 
+PRESETS = {"paper": {}, "paper-calibrated": {"k": 18_000.0}}
+"""Named parameter sets: field → value, the rest from the defaults. ``paper-calibrated`` is the
+best leg stiffness of the calibration (``slipgait calibrate``; screening 10–40 kN/m and
+16–22 kN/m on the quick grid, confirmed on the paper grid: see the README)."""
 MAX_LIST_ITEMS = 10_000
 """Most numbers a list or range given as text may expand to (``parse_numbers``): a typo such as
 ``780:900:1e-3`` is an error, not 120 001 maps."""
@@ -156,6 +160,21 @@ class SLIPParams:
     def paper(cls) -> SLIPParams:
         """The preset of the paper: 80 kg, 20 000 N/m, 1 m, 9.81 m/s^2."""
         return cls()
+
+    @classmethod
+    def preset(cls, name: str) -> SLIPParams:
+        """A named parameter set of ``PRESETS``: ``"paper"`` (the default, never tuned) or
+        ``"paper-calibrated"`` (the leg stiffness that best reproduces the paper's claims,
+        from the calibration study in the README).
+
+        Raises
+        ------
+        ValueError
+            For an unknown name.
+        """
+        if name not in PRESETS:
+            raise ValueError(f"`preset` must be one of {', '.join(PRESETS)}, got {name!r}.")
+        return cls(**PRESETS[name])
 
     @property
     def touchdown_rule_code(self) -> int:

@@ -143,7 +143,7 @@ def _remember_interrupts(pipeline: Pipeline):
 
 
 def reproduce(out: str | Path = "reproduction", quick: bool = False,
-              console=None) -> Reproduction:
+              console=None, preset: str = "paper") -> Reproduction:
     """Run the pipeline and write every figure, table and ``report.html`` to ``out``.
 
     Parameters
@@ -153,6 +153,11 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
     quick : bool
         Use ``Grid.quick()`` everywhere (a preview in about two minutes), else
         ``Grid.paper()``.
+    preset : str
+        Model parameters, ``SLIPParams.preset(preset)``: ``"paper"`` (default) or
+        ``"paper-calibrated"``. With another preset than ``"paper"`` the numeric claims are
+        also measured with the paper preset and shown side by side
+        (``table_claims_by_preset``).
 
     Returns
     -------
@@ -169,19 +174,22 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
     from .maps import Grid
     from .outputs import check_output_folder
 
+    params = SLIPParams.preset(preset)
     out = check_output_folder(out, "out")
     out.mkdir(parents=True, exist_ok=True)
     pipeline = Pipeline(out, console or Console())
     pipeline.log.unlink(missing_ok=True)
     grid = Grid.quick() if quick else Grid.paper()
-    params = SLIPParams()
     started = time.perf_counter()
     with _remember_interrupts(pipeline):
         try:
             stages(pipeline, grid, params)
+            if preset != "paper":
+                pipeline.run("claims by preset", _claims_by_preset, pipeline, grid, preset,
+                             needs=("claims",))
         except KeyboardInterrupt:
             pipeline.interrupted = True
-    report = write_report(pipeline, grid, params, quick, time.perf_counter() - started)
+    report = write_report(pipeline, grid, params, quick, time.perf_counter() - started, preset)
     pipeline.console.print(f"report written to {report}", markup=False, soft_wrap=True)
     if pipeline.interrupted:
         raise KeyboardInterrupt
@@ -212,6 +220,28 @@ def stages(pipeline: Pipeline, grid, params: SLIPParams) -> None:
     pipeline.run("sensitivity", _sensitivity, pipeline, params)
     pipeline.run("robustness by simulation", _monte_carlo, pipeline, grid, params)
     pipeline.run("claims", _claims, pipeline)
+
+
+def _claims_by_preset(pipeline, grid, preset):
+    """The numeric claims with this run's preset beside the paper preset's, each judged."""
+    from .calibration import evaluate_claims_at
+    from .claims import QUANTITIES, measure_quantities
+    from .regions import REFINEMENTS
+
+    ours = measure_quantities(pipeline.results)
+    default = evaluate_claims_at(SLIPParams(), grid, refinement_factors=REFINEMENTS)
+    rows = []
+    for name, quantity in QUANTITIES.items():
+        row = {"claim": quantity.description, "unit": quantity.unit, "paper": quantity.paper,
+               "tolerance": quantity.tolerance}
+        for label, values in ((preset, ours), ("paper", default)):
+            row[f"ours ({label})"] = values[name]
+            row[f"agrees ({label})"] = bool(abs(values[name] - quantity.paper)
+                                            <= quantity.tolerance)
+        rows.append(row)
+    table = pd.DataFrame(rows)
+    pipeline.table("table_claims_by_preset", table)
+    return table
 
 
 def _claims(pipeline):
@@ -414,7 +444,8 @@ def _banner(pipeline: Pipeline, quick: bool) -> list[str]:
     return lines
 
 
-def write_report(pipeline: Pipeline, grid, params, quick: bool, seconds: float) -> Path:
+def write_report(pipeline: Pipeline, grid, params, quick: bool, seconds: float,
+                 preset: str = "paper") -> Path:
     """The report page (``report_page.render_report``): banner, claims, figures and tables in
     the paper's order, the stages and every input."""
     from .report_page import render_report
@@ -426,7 +457,7 @@ def write_report(pipeline: Pipeline, grid, params, quick: bool, seconds: float) 
                        f"{grid.n_r} × {grid.n_vy} states, α {grid.alpha_min:g}–"
                        f"{grid.alpha_max:g}° every {grid.alpha_step:g}°"),
               ("model", f"m = {params.m:g} kg, k = {params.k:g} N/m, r0 = {params.r0:g} m, "
-                        f"g = {params.g:g} m/s² (the paper preset)"),
+                        f"g = {params.g:g} m/s² (preset {preset!r})"),
               ("touchdown rule", params.touchdown_rule),
               ("energies, Δα", f"{ENERGIES} J; Δα ∈ {{{', '.join(f'{d:g}' for d in DELTAS)}}}°"),
               ("slipgait", __version__),

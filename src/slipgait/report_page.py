@@ -82,7 +82,9 @@ SECTIONS = [
        "central analysis choice and the band over the choices the paper does not state, beside "
        "the experiment.")]),
     ("beyond", "Beyond the paper", "",
-     [("table_touchdown_rule_sensitivity", "Touchdown-rule sensitivity.", "Robust areas and the "
+     [("table_claims_by_preset", "Claims by preset.", "The numeric claims measured with this "
+       "run's preset beside the paper preset (written only when another preset is chosen)."),
+      ("table_touchdown_rule_sensitivity", "Touchdown-rule sensitivity.", "Robust areas and the "
        "transition energy under each swing-leg touchdown rule (quick grid)."),
       ("fig_beyond_montecarlo_survival", "Robustness by simulation.", "Walkers choosing noisy "
        "angles from the admissible intervals: the fraction still in the gait after each step, "

@@ -52,3 +52,13 @@ def test_params_are_frozen():
 def test_invalid_solver_options_raise(field, value):
     with pytest.raises(ValueError, match=f"`{field}` must be"):
         SolverOptions(**{field: value})
+
+
+def test_named_presets():
+    from slipgait.params import PRESETS
+
+    assert SLIPParams.preset("paper") == SLIPParams()
+    calibrated = SLIPParams.preset("paper-calibrated")
+    assert calibrated.k == PRESETS["paper-calibrated"]["k"] and calibrated.m == SLIPParams().m
+    with pytest.raises(ValueError, match="`preset` must be one of paper, paper-calibrated"):
+        SLIPParams.preset("fast")

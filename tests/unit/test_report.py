@@ -149,3 +149,31 @@ def test_an_interrupt_stops_the_run_keeps_the_report_and_exits_130(tmp_path, mon
     assert ran == ["first"]
     text = (tmp_path / "report.html").read_text(encoding="utf-8")
     assert "Interrupted" in text and "first" in text and "third" not in text
+
+
+def test_another_preset_shows_the_numeric_claims_beside_the_paper_preset(tmp_path, monkeypatch):
+    import slipgait.calibration as calibration
+    import slipgait.report as report
+    from slipgait.claims import QUANTITIES
+
+    seen = []
+
+    def stages(pipeline, grid, params):
+        seen.append(params.k)
+        pipeline.run("claims", lambda: pd.DataFrame({"claim": ["x"], "verdict": ["agrees"]}))
+
+    def default_claims(params, grid, **kwargs):
+        return {name: q.paper for name, q in QUANTITIES.items()}
+
+    monkeypatch.setattr(report, "stages", stages)
+    monkeypatch.setattr(calibration, "evaluate_claims_at", default_claims)
+    result = CliRunner().invoke(app, ["reproduce", "--quick", "--preset", "paper-calibrated",
+                                      "--out", str(tmp_path)])
+    assert result.exit_code == 0, result.output
+    assert seen == [report.SLIPParams.preset("paper-calibrated").k]
+    table = pd.read_csv(tmp_path / "table_claims_by_preset.csv")
+    assert len(table) == len(QUANTITIES) and table["agrees (paper)"].all()
+    assert "ours (paper-calibrated)" in table.columns
+    assert "preset &#39;paper-calibrated&#39;" in (tmp_path / "report.html").read_text()
+    bad = CliRunner().invoke(app, ["reproduce", "--preset", "fast", "--out", str(tmp_path / "x")])
+    assert bad.exit_code == 2 and not (tmp_path / "x").exists()

@@ -8,6 +8,7 @@ import numpy as np
 import xarray as xr
 from matplotlib import colormaps
 from matplotlib.figure import Figure
+from matplotlib.ticker import MaxNLocator
 
 
 def calibration_figure(result: xr.Dataset) -> Figure:
@@ -18,7 +19,7 @@ def calibration_figure(result: xr.Dataset) -> Figure:
     result : xarray.Dataset
         The calibration (dims value, claim).
     """
-    fig = Figure(figsize=(12, 4.8), layout="constrained")
+    fig = Figure(figsize=(13.5, 4.8), layout="constrained")
     claims_ax, objective_ax = fig.subplots(1, 2, width_ratios=(1.6, 1))
     value = result["value"]
     label = f"{value.attrs['long_name']} {result.attrs['parameter']} [{value.attrs['units']}]"
@@ -33,16 +34,15 @@ def calibration_figure(result: xr.Dataset) -> Figure:
                   title="(a) each claim against the parameter")
     finite = result["objective"].where(np.isfinite(result["objective"]))
     objective_ax.plot(value, finite, "ko-")
-    objective_ax.set(xlabel=label, ylabel="RMS misfit of the training claims [tolerances]",
-                     title="(b) training objective")
+    objective_ax.set(xlabel=label, ylabel="RMS misfit of the training claims [tolerances]")
     for ax in (claims_ax, objective_ax):
         ax.axvspan(float(result["interval_low"]), float(result["interval_high"]), color="#c9e3c9",
                    alpha=0.7, zorder=0)
         ax.axvline(float(result["best"]), color="#1b6e20", lw=1.5)
         ax.axvline(result.attrs["default_value"], color="0.4", ls=":", lw=1.2)
         ax.grid(alpha=0.3)
-    objective_ax.text(0.02, 0.97, f"best {float(result['best']):g} (green), interval shaded; "
-                                  f"default {result.attrs['default_value']:g} dotted",
-                      transform=objective_ax.transAxes, va="top", fontsize="small")
+    objective_ax.set_title("(b) training objective\n(best: green; interval: shaded; default: "
+                           "dotted)", fontsize="medium")
+    objective_ax.xaxis.set_major_locator(MaxNLocator(5))
     claims_ax.legend(fontsize="x-small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
     return fig

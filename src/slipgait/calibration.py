@@ -98,7 +98,7 @@ def evaluate_claims_at(params: SLIPParams, grid=None, options: SolverOptions | N
     ``transition_grid`` (``grid`` by default).
     """
     from .comparison import paper_transitions
-    from .gaits import symmetric_gaits
+    from .gaits import symmetric_gaits_by_energy
     from .maps import Grid, compute_maps
     from .regions import compute_regions, refine_max_interval
     from .report import ENERGIES, TRANSITION_DELTA, TRANSITION_ENERGY
@@ -109,11 +109,8 @@ def evaluate_claims_at(params: SLIPParams, grid=None, options: SolverOptions | N
     regions = compute_regions(maps, [TRANSITION_DELTA])
     results = {"interval refinement": refine_max_interval(maps, regions, params, options,
                                                           factors=refinement_factors),
-               "symmetric gaits": {float(E): symmetric_gaits(float(E), "all", params, options,
-                                                             n_r=grid.n_r, grid=grid,
-                                                             regions=regions,
-                                                             delta_alpha=TRANSITION_DELTA)
-                                   for E in regions.energy.values}}
+               "symmetric gaits": symmetric_gaits_by_energy(regions, params, options, grid,
+                                                            TRANSITION_DELTA)}
     transition_grid = check_instance(transition_grid, Grid, "transition_grid", lambda: grid)
     at_transition = maps.sel(energy=[TRANSITION_ENERGY]) if transition_grid == grid else \
         compute_maps([TRANSITION_ENERGY], transition_grid, params, options,

@@ -13,8 +13,8 @@ from scipy.optimize import brentq
 
 from .kernels.codes import Outcome
 from .maps import Grid
-from .observables import (duty_factor, froude_at_section, froude_mean_speed, hip_amplitude, hip_excursion_pp,
-                          step_lengths)
+from .observables import (duty_factor, froude_at_section, froude_mean_speed, hip_amplitude,
+                          hip_excursion_pp, step_lengths)
 from .params import SLIPParams, SolverOptions, check_instance
 from .section import check_energy, r_range, vx_from_energy
 from .step import simulate, step, step_batch
@@ -211,6 +211,17 @@ def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = Non
                 rows.append(_gait_row(E, name, float(r), alpha, params, options,
                                       _robust_at(regions, name, float(r))))
     return pd.DataFrame(rows, columns=COLUMNS)
+
+
+def symmetric_gaits_by_energy(regions: xr.Dataset, params: SLIPParams | None = None,
+                              options: SolverOptions | None = None, grid: Grid | None = None,
+                              delta_alpha: float | None = None) -> dict[float, pd.DataFrame]:
+    """``symmetric_gaits`` of every gait at each energy of ``regions`` [J], flagged robust from
+    them (at ``delta_alpha``, or their first Δα), scanning ``grid.n_r`` leg lengths."""
+    grid = check_instance(grid, Grid, "grid")
+    return {float(E): symmetric_gaits(float(E), "all", params, options, n_r=grid.n_r, grid=grid,
+                                      regions=regions, delta_alpha=delta_alpha)
+            for E in regions["energy"].values}
 
 
 TRANSITION_MEASURES = ("froude", "vx")

@@ -293,12 +293,9 @@ def _region_figures(pipeline, regions, params):
 
 
 def _gaits(pipeline, regions, grid, params):
-    from .gaits import symmetric_gaits
+    from .gaits import symmetric_gaits_by_energy
 
-    tables = {}
-    for E in regions.energy.values:
-        tables[float(E)] = symmetric_gaits(float(E), "all", params, n_r=grid.n_r, grid=grid,
-                                           regions=regions, delta_alpha=TRANSITION_DELTA)
+    tables = symmetric_gaits_by_energy(regions, params, grid=grid, delta_alpha=TRANSITION_DELTA)
     pipeline.table("table_symmetric_gaits_840J", tables[TRANSITION_ENERGY])
     return tables
 
@@ -404,7 +401,7 @@ def _phase_figures(pipeline, transitions):
 
 def _sensitivity(pipeline, params):
     """Robust areas and the walk/run speed crossing under each touchdown rule (quick grid)."""
-    from .gaits import symmetric_gaits, transition_energy
+    from .gaits import symmetric_gaits_by_energy, transition_energy
     from .maps import Grid, compute_maps
     from .params import TOUCHDOWN_RULES
     from .regions import compute_regions
@@ -414,10 +411,7 @@ def _sensitivity(pipeline, params):
     for rule in TOUCHDOWN_RULES:
         variant = dataclasses.replace(params, touchdown_rule=rule)
         regions = compute_regions(compute_maps(ENERGIES, grid, variant), TRANSITION_DELTA)
-        crossing = transition_energy({float(E): symmetric_gaits(float(E), "all", variant,
-                                                              n_r=grid.n_r, grid=grid,
-                                                              regions=regions)
-                                    for E in regions.energy.values})
+        crossing = transition_energy(symmetric_gaits_by_energy(regions, variant, grid=grid))
         for E in regions.energy.values:
             one = regions.sel(energy=E).isel(delta_alpha=0)
             rows.append({"touchdown_rule": rule, "energy": float(E),

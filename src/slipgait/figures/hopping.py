@@ -9,7 +9,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Patch
 
 from ..trajectory import LEGS
-from .region_plane import RUN_COLOUR, WALK_COLOUR, _fill
+from .region_plane import RUN_COLOUR, WALK_COLOUR, fill_mask
 from .style import LEG_COLOURS, shade_phases
 
 
@@ -26,10 +26,10 @@ def hopping_figure(regions_one: xr.Dataset, cycle) -> Figure:
     fig = Figure(figsize=(11, 5.0), layout="constrained")
     plane, force = fig.subplots(1, 2, width_ratios=(1, 1.5))
     r, vy = regions_one["r"].values, regions_one["vy"].values
-    _fill(plane, r, vy, regions_one["robust_run"].values, RUN_COLOUR)
-    _fill(plane, r, vy, regions_one["robust_walk"].values, WALK_COLOUR)
-    _fill(plane, r, vy, regions_one["mechanism2_walk_to_run"].values, "k", hatch="////")
-    _fill(plane, r, vy, regions_one["mechanism2_run_to_walk"].values, "k", hatch="\\\\\\\\")
+    fill_mask(plane, r, vy, regions_one["robust_run"].values, RUN_COLOUR)
+    fill_mask(plane, r, vy, regions_one["robust_walk"].values, WALK_COLOUR)
+    fill_mask(plane, r, vy, regions_one["mechanism2_walk_to_run"].values, "k", hatch="////")
+    fill_mask(plane, r, vy, regions_one["mechanism2_run_to_walk"].values, "k", hatch="\\\\\\\\")
     start, middle = (cycle.r, cycle.vy), cycle.middle
     for tail, head, label in ((start, middle, f"walk, α = {cycle.alpha:.1f}°"),
                               (middle, start, f"run, β = {cycle.beta:.1f}°")):

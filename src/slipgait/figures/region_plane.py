@@ -17,7 +17,7 @@ RUN_COLOUR = "#3b7dd8"
 WALK_COLOUR = "#c2378f"
 
 
-def _fill(ax, r, vy, mask, colour, hatch=None):
+def fill_mask(ax, r, vy, mask, colour, hatch=None):
     """Shade grid points of ``mask`` (n_r, n_vy) as cells."""
     values = np.where(mask, 1.0, np.nan).T
     if hatch is None:
@@ -54,11 +54,11 @@ def region_plane_figure(regions: xr.Dataset, energies, delta_alpha: float,
     for ax, E in zip(axes, energies):
         one = regions.sel(energy=E).sel(delta_alpha=delta_alpha)
         r, vy = one["r"].values, one["vy"].values
-        _fill(ax, r, vy, one["robust_run"].values, RUN_COLOUR)
-        _fill(ax, r, vy, one["robust_walk"].values, WALK_COLOUR)
-        _fill(ax, r, vy, one["transition_to_run"].values & one["viable_walk"].values,
+        fill_mask(ax, r, vy, one["robust_run"].values, RUN_COLOUR)
+        fill_mask(ax, r, vy, one["robust_walk"].values, WALK_COLOUR)
+        fill_mask(ax, r, vy, one["transition_to_run"].values & one["viable_walk"].values,
               RUN_COLOUR, hatch="////")
-        _fill(ax, r, vy, one["transition_to_walk"].values & one["viable_run"].values,
+        fill_mask(ax, r, vy, one["transition_to_walk"].values & one["viable_run"].values,
               WALK_COLOUR, hatch="\\\\\\\\")
         if boundaries and E in boundaries:
             rb, vb = boundaries[E]

@@ -12,7 +12,7 @@ import xarray as xr
 from matplotlib.figure import Figure
 from matplotlib.patches import Patch
 
-from .region_plane import RUN_COLOUR, WALK_COLOUR, _fill
+from .region_plane import RUN_COLOUR, WALK_COLOUR, fill_mask
 
 TRANSITION_SETS = ("mechanism1_bridge", "mechanism1_entry", "mechanism2_walk_to_run",
                    "mechanism2_run_to_walk")
@@ -24,11 +24,11 @@ PATH_STYLES = (("-o", "k", (5, 4)), ("--s", "0.3", (5, -11)))
 def _draw_sets(ax, one: xr.Dataset) -> None:
     """Robust regions filled, the transition sets hatched, the bridge outlined."""
     r, vy = one["r"].values, one["vy"].values
-    _fill(ax, r, vy, one["robust_run"].values, RUN_COLOUR)
-    _fill(ax, r, vy, one["robust_walk"].values, WALK_COLOUR)
-    _fill(ax, r, vy, one["mechanism2_walk_to_run"].values, "k", hatch="////")
-    _fill(ax, r, vy, one["mechanism2_run_to_walk"].values, "k", hatch="\\\\\\\\")
-    _fill(ax, r, vy, one["mechanism1_entry"].values, "k", hatch="----")
+    fill_mask(ax, r, vy, one["robust_run"].values, RUN_COLOUR)
+    fill_mask(ax, r, vy, one["robust_walk"].values, WALK_COLOUR)
+    fill_mask(ax, r, vy, one["mechanism2_walk_to_run"].values, "k", hatch="////")
+    fill_mask(ax, r, vy, one["mechanism2_run_to_walk"].values, "k", hatch="\\\\\\\\")
+    fill_mask(ax, r, vy, one["mechanism1_entry"].values, "k", hatch="----")
     if one["mechanism1_bridge"].values.any():
         ax.contour(r, vy, one["mechanism1_bridge"].values.T.astype(float), levels=[0.5],
                    colors=WALK_COLOUR, linewidths=1.2, linestyles="--")

@@ -6,6 +6,7 @@ No computation here. Bad input ends with a one-line message on stderr and exit c
 from __future__ import annotations
 
 import functools
+import inspect
 from pathlib import Path
 
 import numpy as np
@@ -82,9 +83,31 @@ def main(version: bool = typer.Option(False, "--version", callback=_version, is_
     """Bipedal SLIP model of Martinez Salazar, Carbajal & Ivanenko."""
 
 
-def build_params(m: float, k: float, r0: float, g: float, rule: str) -> SLIPParams:
-    """The ``SLIPParams`` of the common model options."""
-    return SLIPParams(m=m, k=k, r0=r0, g=g, touchdown_rule=rule)
+MODEL = None
+"""Marks the ``params`` argument of a command: ``with_model_options`` replaces it by the model
+options --m, --k, --r0, --g and --touchdown-rule and passes the ``SLIPParams`` they make."""
+MODEL_OPTIONS = {"m": MASS_HELP, "k": STIFFNESS_HELP, "r0": REST_LENGTH_HELP, "g": GRAVITY_HELP,
+                 "touchdown_rule": RULE_HELP}
+
+
+def with_model_options(command):
+    """Give ``command`` the model options, one definition for every command: defaults from
+    ``SLIPParams()`` (the paper preset), the command itself receives ``params``."""
+    defaults = SLIPParams()
+    signature = inspect.signature(command)
+    kept = [p for p in signature.parameters.values() if p.name != "params"]
+    added = [inspect.Parameter(name, inspect.Parameter.KEYWORD_ONLY,
+                               default=typer.Option(getattr(defaults, name), help=text),
+                               annotation=type(getattr(defaults, name)))
+             for name, text in MODEL_OPTIONS.items()]
+
+    @functools.wraps(command)
+    def wrapper(*args, **kwargs):
+        fields = {name: kwargs.pop(name) for name in MODEL_OPTIONS}
+        return command(*args, params=SLIPParams(**fields), **kwargs)
+
+    wrapper.__signature__ = signature.replace(parameters=kept + added)
+    return wrapper
 
 
 def parse_angles(text: str, steps: int | None) -> list[float]:
@@ -103,6 +126,7 @@ def parse_angles(text: str, steps: int | None) -> list[float]:
 
 @app.command()
 @fail_cleanly
+@with_model_options
 def simulate(
     energy: float = typer.Option(..., "--energy", "-E", help="Total energy E [J]."),
     r: float = typer.Option(..., "--r", help="Leg length (body height) on S [m]."),
@@ -117,11 +141,7 @@ def simulate(
     figure: Path = typer.Option(None, "--figure", "-f",
                                 help="Write a figure (body path, vertical GRF per leg, phases "
                                      "shaded); the suffix picks the format (.png, .pdf, .svg)."),
-    m: float = typer.Option(80.0, help=MASS_HELP),
-    k: float = typer.Option(20_000.0, help=STIFFNESS_HELP),
-    r0: float = typer.Option(1.0, help=REST_LENGTH_HELP),
-    g: float = typer.Option(9.81, help=GRAVITY_HELP),
-    touchdown_rule: str = typer.Option("loading", help=RULE_HELP),
+    params: SLIPParams = MODEL,
     rtol: float = typer.Option(1e-10, help="Relative tolerance of the integrator."),
     atol: float = typer.Option(1e-12, help="Absolute tolerance of the integrator."),
 ) -> None:
@@ -130,7 +150,6 @@ def simulate(
 
     out = _file(out, "--out", TABLE_SUFFIXES + NETCDF_SUFFIXES)
     figure = _file(figure, "--figure")
-    params = build_params(m, k, r0, g, touchdown_rule)
     traj = run(energy, r, vy, parse_angles(alpha, steps), params,
                SolverOptions(rtol=rtol, atol=atol))
     console.print(steps_table(traj.steps, energy))
@@ -146,6 +165,7 @@ def simulate(
 
 @app.command()
 @fail_cleanly
+@with_model_options
 def maps(
     energies: str = typer.Option("780:900:10", "--energies", "-E",
                                  help="Energies [J]: 'start:stop:step' (inclusive) or a "
@@ -159,18 +179,13 @@ def maps(
     cache_dir: Path = typer.Option(None, "--cache-dir",
                                    help="Cache folder (default: $SLIPGAIT_CACHE_DIR or the "
                                         "user cache folder)."),
-    m: float = typer.Option(80.0, help=MASS_HELP),
-    k: float = typer.Option(20_000.0, help=STIFFNESS_HELP),
-    r0: float = typer.Option(1.0, help=REST_LENGTH_HELP),
-    g: float = typer.Option(9.81, help=GRAVITY_HELP),
-    touchdown_rule: str = typer.Option("loading", help=RULE_HELP),
+    params: SLIPParams = MODEL,
 ) -> None:
     """Compute (or load from the cache) return maps and print the outcome fractions."""
     from .maps import check_maps_target, compute_maps, outcome_fractions, write_maps
 
     if out is not None:
         check_maps_target(out, "--out")
-    params = build_params(m, k, r0, g, touchdown_rule)
     ds = compute_maps(energies, _grid(grid), params, cache_dir=cache_dir, threads=threads,
                       progress=True)
     console.print(fractions_table(outcome_fractions(ds)))
@@ -180,6 +195,7 @@ def maps(
 
 @app.command()
 @fail_cleanly
+@with_model_options
 def regions(
     energies: str = typer.Option("780:900:10", "--energies", "-E",
                                  help="Energies [J]: 'start:stop:step' (inclusive) or a "
@@ -197,11 +213,7 @@ def regions(
                                      "delta alpha); the suffix picks the format."),
     threads: int = typer.Option(None, "--threads", min=1, help="Numba threads."),
     cache_dir: Path = typer.Option(None, "--cache-dir", help="Cache folder for the maps."),
-    m: float = typer.Option(80.0, help=MASS_HELP),
-    k: float = typer.Option(20_000.0, help=STIFFNESS_HELP),
-    r0: float = typer.Option(1.0, help=REST_LENGTH_HELP),
-    g: float = typer.Option(9.81, help=GRAVITY_HELP),
-    touchdown_rule: str = typer.Option("loading", help=RULE_HELP),
+    params: SLIPParams = MODEL,
 ) -> None:
     """Viable, robust and transition regions; prints their areas as % of the feasible S."""
     from .maps import compute_maps
@@ -210,7 +222,6 @@ def regions(
     deltas = parse_numbers(delta_alpha, "--delta-alpha", "deg")
     out = _file(out, "--out", NETCDF_SUFFIXES)
     figure = _file(figure, "--figure")
-    params = build_params(m, k, r0, g, touchdown_rule)
     maps_ds = compute_maps(energies, _grid(grid), params, cache_dir=cache_dir, threads=threads,
                            progress=True)
     reg = compute_regions(maps_ds, deltas, rule=rule)
@@ -227,6 +238,7 @@ def regions(
 
 @app.command()
 @fail_cleanly
+@with_model_options
 def plane(
     energies: str = typer.Option("800,830,840", "--energies", "-E",
                                  help="Energies [J], one panel each: 'start:stop:step' "
@@ -239,11 +251,7 @@ def plane(
     rule: str = typer.Option("cell", "--rule", help="Image membership: 'cell' or 'nearest'."),
     threads: int = typer.Option(None, "--threads", min=1, help="Numba threads."),
     cache_dir: Path = typer.Option(None, "--cache-dir", help="Cache folder for the maps."),
-    m: float = typer.Option(80.0, help=MASS_HELP),
-    k: float = typer.Option(20_000.0, help=STIFFNESS_HELP),
-    r0: float = typer.Option(1.0, help=REST_LENGTH_HELP),
-    g: float = typer.Option(9.81, help=GRAVITY_HELP),
-    touchdown_rule: str = typer.Option("loading", help=RULE_HELP),
+    params: SLIPParams = MODEL,
 ) -> None:
     """Draw robust and transition regions in the (r, v_y) plane of S at chosen energies, with
     the boundary of S, its apex and the symmetric gaits (paper fig. VxVblStbl e-g)."""
@@ -258,7 +266,6 @@ def plane(
     if len(values) > MAX_PLANE_PANELS:
         raise ValueError(f"`--energies` gives {len(values)} panels; at most "
                          f"{MAX_PLANE_PANELS} fit one figure.")
-    params = build_params(m, k, r0, g, touchdown_rule)
     the_grid = _grid(grid)
     maps_ds = compute_maps(values, the_grid, params, cache_dir=cache_dir, threads=threads,
                            progress=True)
@@ -279,6 +286,7 @@ MAX_PLANE_PANELS = 6
 
 @app.command()
 @fail_cleanly
+@with_model_options
 def gaits(
     energy: float = typer.Option(..., "--energy", "-E", help="Total energy E [J]."),
     gait: str = typer.Option("all", "--gait",
@@ -293,11 +301,7 @@ def gaits(
     csv: Path = typer.Option(None, "--csv", help="Write the table to this CSV file."),
     figure: Path = typer.Option(None, "--figure", "-f",
                                 help="Write Froude number vs hip excursion of the gaits."),
-    m: float = typer.Option(80.0, help=MASS_HELP),
-    k: float = typer.Option(20_000.0, help=STIFFNESS_HELP),
-    r0: float = typer.Option(1.0, help=REST_LENGTH_HELP),
-    g: float = typer.Option(9.81, help=GRAVITY_HELP),
-    touchdown_rule: str = typer.Option("loading", help=RULE_HELP),
+    params: SLIPParams = MODEL,
 ) -> None:
     """Symmetric gaits on the v_y = 0 line of S: angle, speed, Froude, hip excursion, duty
     factor, step length, period, stability multipliers, robustness."""
@@ -305,7 +309,6 @@ def gaits(
 
     csv = _file(csv, "--csv", TABLE_SUFFIXES)
     figure = _file(figure, "--figure")
-    params = build_params(m, k, r0, g, touchdown_rule)
     table = symmetric_gaits(energy, gait, params, grid=_grid(grid), delta_alpha=delta_alpha)
     console.print(gaits_table(table, energy))
     if csv is not None:
@@ -494,6 +497,7 @@ def strategies(
 
 @app.command()
 @fail_cleanly
+@with_model_options
 def sweep(
     param: str = typer.Option(..., "--param", "-p",
                               help="Parameter to sweep: k [N/m], m [kg], r0 [m] or energy [J]."),
@@ -520,11 +524,7 @@ def sweep(
                                 help="Write the sweep figure (suffix picks the format)."),
     threads: int = typer.Option(None, "--threads", min=1, help="Numba threads."),
     cache_dir: Path = typer.Option(None, "--cache-dir", help="Cache folder for the maps."),
-    m: float = typer.Option(80.0, help=MASS_HELP),
-    k: float = typer.Option(20_000.0, help=STIFFNESS_HELP),
-    r0: float = typer.Option(1.0, help=REST_LENGTH_HELP),
-    g: float = typer.Option(9.81, help=GRAVITY_HELP),
-    touchdown_rule: str = typer.Option("loading", help=RULE_HELP),
+    params: SLIPParams = MODEL,
 ) -> None:
     """Sweep stiffness, mass, leg length or energy: transition energy, robust areas, Froude
     range at each value."""
@@ -532,7 +532,6 @@ def sweep(
 
     out = _file(out, "--out", NETCDF_SUFFIXES)
     figure = _file(figure, "--figure")
-    params = build_params(m, k, r0, g, touchdown_rule)
     executor = "dask" if (dask or scheduler) else "local"
     result = run(param, values, energies, delta_alpha, _grid(grid), params,
                  scale_energies=scale_energies, executor=executor, scheduler=scheduler,
@@ -638,6 +637,7 @@ def _span(values, spec: str) -> str:
 
 @app.command()
 @fail_cleanly
+@with_model_options
 def montecarlo(
     energy: str = typer.Option("820", "--energy", "-E",
                                help="Total energy [J], or several: 'start:stop:step' or a "
@@ -668,11 +668,7 @@ def montecarlo(
                                     help="Write the map of survival over S (first energy)."),
     threads: int = typer.Option(None, "--threads", min=1, help="Numba threads."),
     cache_dir: Path = typer.Option(None, "--cache-dir", help="Cache folder for the maps."),
-    m: float = typer.Option(80.0, help=MASS_HELP),
-    k: float = typer.Option(20_000.0, help=STIFFNESS_HELP),
-    r0: float = typer.Option(1.0, help=REST_LENGTH_HELP),
-    g: float = typer.Option(9.81, help=GRAVITY_HELP),
-    touchdown_rule: str = typer.Option("loading", help=RULE_HELP),
+    params: SLIPParams = MODEL,
 ) -> None:
     """Check robustness by simulation: walkers pick noisy angles; who keeps the gait?"""
     from .maps import parse_energies
@@ -680,7 +676,6 @@ def montecarlo(
 
     out = _file(out, "--out", NETCDF_SUFFIXES)
     figure, map_figure = _file(figure, "--figure"), _file(map_figure, "--map-figure")
-    params = build_params(m, k, r0, g, touchdown_rule)
     results = [monte_carlo(float(E), gait, delta_alpha, policy, walkers, steps, seed,
                            _grid(grid), params, starts=starts, rule=rule, cache_dir=cache_dir,
                            threads=threads, progress=True)

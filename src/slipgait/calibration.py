@@ -89,13 +89,15 @@ def screening_transition_grid():
 
 def evaluate_claims_at(params: SLIPParams, grid=None, options: SolverOptions | None = None,
                        cache_dir=None, threads: int | None = None, refinement_factors=(1,),
-                       transition_grid=None) -> dict[str, float]:
+                       transition_grid=None, executor: str = "local",
+                       scheduler: str | None = None) -> dict[str, float]:
     """Our value of every numeric claim for one parameter set (nan where a stage finds none).
 
     Runs what ``reproduce`` runs for these claims: the return maps at the paper's energies on
     ``grid``, the regions at Δα = 1°, the largest interval refined by ``refinement_factors``,
     the symmetric gaits at every energy; and the paper's transitions at 840 J on
-    ``transition_grid`` (``grid`` by default).
+    ``transition_grid`` (``grid`` by default). The maps run on ``executor`` ("local" or
+    "dask", with ``scheduler``) as in ``compute_maps``.
     """
     from .comparison import paper_transitions
     from .gaits import symmetric_gaits_by_energy
@@ -105,7 +107,9 @@ def evaluate_claims_at(params: SLIPParams, grid=None, options: SolverOptions | N
     from .transitions import NoTransition
 
     grid = check_instance(grid, Grid, "grid", Grid.quick)
-    maps = compute_maps(ENERGIES, grid, params, options, cache_dir=cache_dir, threads=threads)
+    where = {"cache_dir": cache_dir, "threads": threads, "executor": executor,
+             "scheduler": scheduler}
+    maps = compute_maps(ENERGIES, grid, params, options, **where)
     regions = compute_regions(maps, [TRANSITION_DELTA])
     results = {"interval refinement": refine_max_interval(maps, regions, params, options,
                                                           factors=refinement_factors),
@@ -113,8 +117,7 @@ def evaluate_claims_at(params: SLIPParams, grid=None, options: SolverOptions | N
                                                             TRANSITION_DELTA)}
     transition_grid = check_instance(transition_grid, Grid, "transition_grid", lambda: grid)
     at_transition = maps.sel(energy=[TRANSITION_ENERGY]) if transition_grid == grid else \
-        compute_maps([TRANSITION_ENERGY], transition_grid, params, options,
-                     cache_dir=cache_dir, threads=threads)
+        compute_maps([TRANSITION_ENERGY], transition_grid, params, options, **where)
     try:
         results["transitions"] = {"results": paper_transitions(
             TRANSITION_ENERGY, TRANSITION_DELTA, params=params, options=options,
@@ -150,7 +153,7 @@ def calibrate(values, parameter: str = "k", grid=None, params: SLIPParams | None
         Show a progress bar over the values.
     **evaluate_options
         Passed to ``evaluate_claims_at`` (``cache_dir``, ``threads``, ``options``,
-        ``refinement_factors``).
+        ``refinement_factors``, ``executor``, ``scheduler``).
 
     Returns
     -------

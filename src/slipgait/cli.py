@@ -559,6 +559,11 @@ def calibrate(
     out: Path = typer.Option(None, "--out", "-o", help="Write the calibration to a .nc file."),
     figure: Path = typer.Option(None, "--figure", "-f",
                                 help="Write the misfit of each claim against the parameter."),
+    scheduler: str = typer.Option(None, "--scheduler",
+                                  help="Dask scheduler address (tcp://host:port) for the maps. "
+                                       "Default: local."),
+    dask: bool = typer.Option(False, "--dask", help="Use Dask without a scheduler: a "
+                                                    "LocalCluster on this machine."),
     threads: int = typer.Option(None, "--threads", min=1, help="Numba threads."),
     cache_dir: Path = typer.Option(None, "--cache-dir", help="Cache folder for the maps."),
 ) -> None:
@@ -569,7 +574,8 @@ def calibrate(
     out = _file(out, "--out", NETCDF_SUFFIXES)
     figure = _file(figure, "--figure")
     result = run(values, param, _grid(grid), cache_dir=cache_dir, threads=threads,
-                 progress=True)
+                 progress=True, executor="dask" if (dask or scheduler) else "local",
+                 scheduler=scheduler)
     console.print(calibration_table(result))
     if out is not None:
         result.to_netcdf(out)
@@ -590,7 +596,7 @@ def calibration_table(result) -> Table:
                         f"{float(result['interval_high']):g} {unit}); default {default:g}")
     for column in ("claim", "subset", "paper", f"ours at {best:g}", "misfit", "at default",
                    "misfit at default", "held out"):
-        table.add_column(escape(column), justify="right")
+        table.add_column(escape(column), justify="right", overflow="fold")  # never cut to "…"
     at_default = default in result["value"].values
     for claim in result["claim"].values:
         row = result.sel(claim=claim)

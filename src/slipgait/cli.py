@@ -17,8 +17,8 @@ from rich.table import Table
 from rich.text import Text
 
 from ._version import __version__
-from .outputs import (NETCDF_SUFFIXES, TABLE_SUFFIXES, check_output_file, check_output_folder,
-                      figure_suffixes, write_table_csv)
+from .outputs import (NETCDF_SUFFIXES, TABLE_SUFFIXES, check_output_file, figure_suffixes,
+                      write_table_csv)
 from .params import TOUCHDOWN_RULES, SLIPParams, SolverOptions, parse_numbers
 
 app = typer.Typer(

@@ -63,6 +63,17 @@ def _say_written(message: str) -> None:
     console.print(message, markup=False, highlight=False, soft_wrap=True)
 
 
+def _save(dataset, out: Path | None, what: str, figure: Path | None, draw) -> None:
+    """Write ``dataset`` to the netCDF file ``out`` and ``draw(dataset)`` to ``figure``, each
+    when given, and say so."""
+    if out is not None:
+        dataset.to_netcdf(out)
+        _say_written(f"{what} written to {out}")
+    if figure is not None:
+        draw(dataset).savefig(figure, dpi=150)
+        _say_written(f"figure written to {figure}")
+
+
 def _file(path: Path | None, option: str, suffixes: tuple[str, ...] | None = None):
     """``path`` checked as an output file before the work starts (None passes through);
     figures by default."""
@@ -226,14 +237,9 @@ def regions(
                            progress=True)
     reg = compute_regions(maps_ds, deltas, rule=rule)
     console.print(areas_table(reg))
-    if out is not None:
-        reg.to_netcdf(out)
-        _say_written(f"regions written to {out}")
-    if figure is not None:
-        from .figures.robust_areas import robust_areas_figure
+    from .figures.robust_areas import robust_areas_figure
 
-        robust_areas_figure(reg).savefig(figure, dpi=150)
-        _say_written(f"figure written to {figure}")
+    _save(reg, out, "regions", figure, robust_areas_figure)
 
 
 @app.command()
@@ -537,14 +543,9 @@ def sweep(
                  scale_energies=scale_energies, executor=executor, scheduler=scheduler,
                  cache_dir=cache_dir, threads=threads, progress=True)
     console.print(sweep_table(result))
-    if out is not None:
-        result.to_netcdf(out)
-        _say_written(f"sweep written to {out}")
-    if figure is not None:
-        from .figures.sweep import sweep_figure
+    from .figures.sweep import sweep_figure
 
-        sweep_figure(result).savefig(figure, dpi=150)
-        _say_written(f"figure written to {figure}")
+    _save(result, out, "sweep", figure, sweep_figure)
 
 
 @app.command()
@@ -577,14 +578,9 @@ def calibrate(
                  progress=True, executor="dask" if (dask or scheduler) else "local",
                  scheduler=scheduler)
     console.print(calibration_table(result))
-    if out is not None:
-        result.to_netcdf(out)
-        _say_written(f"calibration written to {out}")
-    if figure is not None:
-        from .figures.calibration import calibration_figure
+    from .figures.calibration import calibration_figure
 
-        calibration_figure(result).savefig(figure, dpi=150)
-        _say_written(f"figure written to {figure}")
+    _save(result, out, "calibration", figure, calibration_figure)
 
 
 def calibration_table(result) -> Table:

@@ -260,7 +260,7 @@ def _monte_carlo(pipeline, grid, params):
     from .montecarlo import monte_carlo
 
     results = [monte_carlo(E, gait, TRANSITION_DELTA, "interval", MONTE_CARLO_WALKERS, 100,
-                           seed=1, grid=grid, params=params)
+                           seed=1, grid=grid, params=params, progress=True)
                for gait, E in (("walk", 820.0), ("run", 860.0))]
     pipeline.figure("fig_beyond_montecarlo_survival", survival_figure(results))
     rows = [{"gait": r.attrs["gait"], "energy": r.attrs["energy"], "start": str(name),
@@ -410,7 +410,8 @@ def _sensitivity(pipeline, params):
     rows = []
     for rule in TOUCHDOWN_RULES:
         variant = dataclasses.replace(params, touchdown_rule=rule)
-        regions = compute_regions(compute_maps(ENERGIES, grid, variant), TRANSITION_DELTA)
+        regions = compute_regions(compute_maps(ENERGIES, grid, variant, progress=True),
+                                  TRANSITION_DELTA)
         crossing = transition_energy(symmetric_gaits_by_energy(regions, variant, grid=grid))
         for E in regions.energy.values:
             one = regions.sel(energy=E).isel(delta_alpha=0)

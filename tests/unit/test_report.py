@@ -37,6 +37,7 @@ def output(tmp_path_factory):
     result = CliRunner().invoke(app, ["reproduce", "--quick", "--out", str(out)],
                                 env={"SLIPGAIT_CACHE_DIR": str(cache), "COLUMNS": "120"})
     assert result.exit_code == 0, result.output
+    (out / "console.txt").write_text(result.output, encoding="utf-8")
     return out
 
 
@@ -177,3 +178,10 @@ def test_another_preset_shows_the_numeric_claims_beside_the_paper_preset(tmp_pat
     assert "preset &#39;paper-calibrated&#39;" in (tmp_path / "report.html").read_text()
     bad = CliRunner().invoke(app, ["reproduce", "--preset", "fast", "--out", str(tmp_path / "x")])
     assert bad.exit_code == 2 and not (tmp_path / "x").exists()
+
+
+def test_long_stages_show_progress(output):
+    text = (output / "console.txt").read_text(encoding="utf-8")
+    for stage, bar in (("sensitivity", "return maps"), ("robustness by simulation", "walkers")):
+        start = text.index(f"stage {stage}")
+        assert bar in text[start:text.index(f"{stage}: ok", start)], stage

@@ -439,20 +439,30 @@ def compute_maps(energies, grid: Grid | None = None, params: SLIPParams | None =
         default the current ``distributed.Client`` or, if none, a LocalCluster of one worker
         process per core for this call.
 
+    Raises
+    ------
+    ValueError
+        For an energy given twice or out of range, an output larger than this machine's
+        memory, an unknown executor, or an unreachable (or non-Dask) scheduler.
+    TypeError
+        For a ``grid``, ``params`` or ``options`` of the wrong type.
+
     Returns
     -------
     xarray.Dataset
         Dims ``(energy, r_index, vy_index, alpha)``; variables ``outcome`` (int8 ``Outcome``
-        codes, ``INFEASIBLE`` outside S), ``r_next`` [m], ``vy_next`` [m/s] (nan where the
+        codes with CF flags, ``INFEASIBLE`` outside S), ``r_next`` [m], ``vy_next`` [m/s] (nan where the
         step failed); coordinates ``r(energy, r_index)`` [m], ``vy(energy, vy_index)`` [m/s],
         ``alpha`` [deg], ``energy`` [J]; attrs with every input.
 
     Notes
     -----
     Each energy is stored as its own zarr store, named by a hash of all inputs and the package
-    version, written atomically with a checksum. Identical inputs load instead of recomputing,
-    changed inputs never reuse stale data, an interrupted run keeps the energies it finished,
-    and a damaged entry is recomputed with a warning. With Dask the blocks come back to this
+    version, written atomically with a checksum of every byte a load uses and the inputs that
+    made it. Identical inputs load instead of recomputing, changed inputs never reuse stale
+    data, an interrupted run keeps the energies it finished (the temporary stores of killed
+    writers are removed by the next run), a damaged entry is recomputed with a warning, and a
+    cache folder that cannot be written gives one warning and no caching. With Dask the blocks come back to this
     process, which alone writes the cache (workers need no shared disk); concurrent writers of
     one entry (several processes or sweeps) cannot tear it: each writes a private temporary
     store and renames it into place, the first one winning.

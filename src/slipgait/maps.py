@@ -439,14 +439,6 @@ def compute_maps(energies, grid: Grid | None = None, params: SLIPParams | None =
         default the current ``distributed.Client`` or, if none, a LocalCluster of one worker
         process per core for this call.
 
-    Raises
-    ------
-    ValueError
-        For an energy given twice or out of range, an output larger than this machine's
-        memory, an unknown executor, or an unreachable (or non-Dask) scheduler.
-    TypeError
-        For a ``grid``, ``params`` or ``options`` of the wrong type.
-
     Returns
     -------
     xarray.Dataset
@@ -454,6 +446,14 @@ def compute_maps(energies, grid: Grid | None = None, params: SLIPParams | None =
         codes with CF flags, ``INFEASIBLE`` outside S), ``r_next`` [m], ``vy_next`` [m/s] (nan where the
         step failed); coordinates ``r(energy, r_index)`` [m], ``vy(energy, vy_index)`` [m/s],
         ``alpha`` [deg], ``energy`` [J]; attrs with every input.
+
+    Raises
+    ------
+    ValueError
+        For an energy given twice or out of range, an output larger than this machine's
+        memory, an unknown executor, or an unreachable (or non-Dask) scheduler.
+    TypeError
+        For a ``grid``, ``params`` or ``options`` of the wrong type.
 
     Notes
     -----

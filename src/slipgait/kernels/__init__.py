@@ -2,4 +2,46 @@
 
 Plain functions of floats and float64 arrays in SI units and radians; no xarray, files or
 exceptions for physics. Set ``NUMBA_DISABLE_JIT=1`` to run them as plain Python for debugging.
+
+numba's on-disk cache checks only the file that defines a function, so a function of
+``stepmap.py`` cached before an edit of ``integrator.py`` would keep running the old
+integrator. Importing this package therefore drops the cached machine code in its
+``__pycache__`` whenever any kernel source differs from the one it was compiled from
+(``_drop_stale_cache``). A cache placed elsewhere with ``NUMBA_CACHE_DIR`` is not checked.
 """
+
+import hashlib
+from pathlib import Path
+
+_HERE = Path(__file__).resolve().parent
+_STAMP = "kernel-sources.sha256"
+
+
+def _drop_stale_cache(folder: Path = _HERE) -> bool:
+    """Remove numba's cache files in ``folder/__pycache__`` if the kernel sources changed.
+
+    Returns whether files were removed. An unwritable cache folder is left as it is (numba then
+    does not cache either).
+    """
+    digest = hashlib.sha256()
+    for source in sorted(folder.glob("*.py")):
+        digest.update(source.name.encode() + b"\0" + source.read_bytes())
+    cache = folder / "__pycache__"
+    stamp = cache / _STAMP
+    try:
+        if stamp.read_text() == digest.hexdigest():
+            return False
+    except OSError:
+        pass
+    try:
+        cache.mkdir(exist_ok=True)
+        stale = [*cache.glob("*.nbi"), *cache.glob("*.nbc")]
+        for path in stale:
+            path.unlink()
+        stamp.write_text(digest.hexdigest())
+    except OSError:
+        return False
+    return bool(stale)
+
+
+_drop_stale_cache()

@@ -415,10 +415,22 @@ def event_in_step(s, f, s_new, h, K, F, stage, probe, guards, g_before, g_after,
     """First event inside the accepted step from ``s`` to ``s_new`` (stages in ``K``), for a
     step where ``may_cross``.
 
-    Returns ``(index, second, theta)`` as ``first_event``; when a guard fired, ``s`` is set to
-    the state at the event, computed by a true Runge–Kutta step of length ``theta·h``.
+    Fills the step's dense output ``F`` and returns as ``event_on_dense``.
     """
     dense_coefficients(s, s_new, h, K, feet, n_legs, model, F, stage)
+    return event_on_dense(s, f, s_new, h, K, F, probe, guards, g_before, g_after, rate_before,
+                          rate_after, feet, n_legs, model, touchdown_height, alpha, rule)
+
+
+@njit(cache=True)
+def event_on_dense(s, f, s_new, h, K, F, probe, guards, g_before, g_after, rate_before,
+                   rate_after, feet, n_legs, model, touchdown_height, alpha, rule):
+    """First event inside the step from ``s`` whose dense output is ``F``.
+
+    Returns ``(index, second, theta)`` as ``first_event``; when a guard fired, ``s`` is set to
+    the state at the event, computed by a true Runge–Kutta step of length ``theta·h`` (which
+    overwrites ``K`` and ``s_new``).
+    """
     index, theta, second = first_event(guards, g_before, g_after, rate_before, rate_after, s, F,
                                        h, feet, model, touchdown_height, alpha, rule, probe)
     if index != NO_EVENT:
@@ -438,8 +450,8 @@ def store_step(row, t, h, s, f, s_new):
 
 
 @njit(cache=True)
-def replay_path(path, n_steps, guards, n_new, feet, n_legs, model, touchdown_height, alpha, rule,
-                s, work):
+def replay_path(path, n_steps, dense, guards, n_new, feet, n_legs, model, touchdown_height,
+                alpha, rule, s, work):
     """First event of ``guards`` along the accepted steps stored in ``path``.
 
     ``path`` holds a phase integrated with ``guards[n_new:]`` only; ``guards[:n_new]`` are new.
@@ -448,10 +460,15 @@ def replay_path(path, n_steps, guards, n_new, feet, n_legs, model, touchdown_hei
     fire before the last stored step (their phase would have ended there), so only the new
     guards are watched before it. A phase integrated once with fewer guards is thus replayed
     with more, bit for bit, at the cost of the new guards alone.
+    ``dense`` (capacity, INTERPOLATOR_POWER, STATE_SIZE) caches the dense output of the stored
+    steps between replays: ``dense[n, 0, 0]`` is nan until step ``n`` needed it (the caller
+    sets it so before the first replay). Replays of the same path for neighbouring angles
+    mostly search the same few steps, and the cache saves them a Runge–Kutta step and the
+    dense output each.
     Returns ``(index, second, t, h)`` with ``s`` set to the state at the event, or NO_EVENT
     (and ``s`` undefined) if no guard fires along the path.
     """
-    K, F, f, s_new, stage, probe, g_before, g_after, rate_before, rate_after = _workspace(
+    K, _, f, s_new, stage, probe, g_before, g_after, rate_before, rate_after = _workspace(
         work, guards.shape[0])
     new_guards = guards[:n_new]
     for n in range(n_steps):
@@ -465,10 +482,13 @@ def replay_path(path, n_steps, guards, n_new, feet, n_legs, model, touchdown_hei
         _guards_at(watched, s_new, feet, model, touchdown_height, g_after, rate_after)
         if not may_cross(watched, g_before, g_after, rate_before, rate_after, rule):
             continue
-        rk_step(s, f, h, K, feet, n_legs, model, s_new)  # the stages, for the dense output
-        index, second, theta = event_in_step(s, f, s_new, h, K, F, stage, probe, watched,
-                                             g_before, g_after, rate_before, rate_after, feet,
-                                             n_legs, model, touchdown_height, alpha, rule)
+        F = dense[n]
+        if math.isnan(F[0, 0]):
+            rk_step(s, f, h, K, feet, n_legs, model, s_new)  # the stages, for the dense output
+            dense_coefficients(s, s_new, h, K, feet, n_legs, model, F, stage)
+        index, second, theta = event_on_dense(s, f, s_new, h, K, F, probe, watched, g_before,
+                                              g_after, rate_before, rate_after, feet, n_legs,
+                                              model, touchdown_height, alpha, rule)
         if index != NO_EVENT:
             return index, second, t + theta * h, h
     return NO_EVENT, NO_EVENT, math.nan, math.nan

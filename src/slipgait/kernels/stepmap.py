@@ -26,6 +26,7 @@ from .dynamics import (
 )
 from .integrator import (NO_EVENT, PATH_COLUMNS, WORKSPACE_ROWS, integrate_phase,
                          integrate_phase_path, replay_path)
+from .tableau import INTERPOLATOR_POWER
 from .recording import EVENT_COLUMNS, SAMPLE_COLUMNS, record_event, record_sample
 
 # Each phase watches four guards; index 0 ends the phase as planned, index 1 is the leg lifting
@@ -285,20 +286,22 @@ def step_map_angles(r, vy, vx, alphas, model, rule, tol, capacity, outcome, r_ne
     work = np.empty((WORKSPACE_ROWS + 3, STATE_SIZE))
     s, feet, end = work[WORKSPACE_ROWS], work[WORKSPACE_ROWS + 1, :2], work[WORKSPACE_ROWS + 2]
     path = np.empty((capacity, PATH_COLUMNS))
+    dense = np.empty((capacity, INTERPOLATOR_POWER, STATE_SIZE))
     samples, events, counts = no_recorder()
     start_on_section(s, feet, r, vy, vx)
     shared, _, t_shared, h_shared, n_steps = integrate_phase_path(
         s, 0.0, INITIAL_STEP_S, tol[3], ANGLE_FREE_GUARDS, feet, 1, model, 0.0, math.nan, rule,
         tol, (False, samples, counts, SINGLE_STANCE, 0.0, math.nan), work, path)
     end[:] = s
+    dense[:min(n_steps, capacity), 0, 0] = math.nan  # no dense output computed yet
     for j in range(alphas.shape[0]):
         alpha = alphas[j]
         if n_steps > capacity:
             result = step_map(r, vy, vx, alpha, model, rule, tol, False, samples, events, counts)
         else:
             start_on_section(s, feet, r, vy, vx)
-            index, _, t, h = replay_path(path, n_steps, TO_TOUCHDOWN_GUARDS, 1, feet, 1, model,
-                                         model[2] * math.sin(alpha), alpha, rule, s, work)
+            index, _, t, h = replay_path(path, n_steps, dense, TO_TOUCHDOWN_GUARDS, 1, feet, 1,
+                                         model, model[2] * math.sin(alpha), alpha, rule, s, work)
             if index == NO_EVENT:  # the touchdown never came first: the shared ending
                 index = NO_EVENT if shared == NO_EVENT else shared + 1
                 s[:] = end

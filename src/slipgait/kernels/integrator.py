@@ -123,20 +123,36 @@ def error_norm(K, h, s, s_new, rtol, atol):
 
     As Hairer's DOP853 and SciPy: ``|h|·‖e5‖² / sqrt((‖e5‖² + 0.01‖e3‖²)·n)``.
     """
+    e5 = _weighted_stages(E5, K, N_STAGES + 1)
+    e3 = _weighted_stages(E3, K, N_STAGES + 1)
     err5 = 0.0
     err3 = 0.0
     for j in range(STATE_SIZE):
         scale = atol + rtol * max(abs(s[j]), abs(s_new[j]))
-        e5 = 0.0
-        e3 = 0.0
-        for q in range(N_STAGES + 1):
-            e5 += E5[q] * K[q, j]
-            e3 += E3[q] * K[q, j]
-        err5 += (e5 / scale) ** 2
-        err3 += (e3 / scale) ** 2
+        err5 += (e5[j] / scale) ** 2
+        err3 += (e3[j] / scale) ** 2
     if err5 == 0.0 and err3 == 0.0:
         return 0.0
     return abs(h) * err5 / math.sqrt((err5 + 0.01 * err3) * STATE_SIZE)
+
+
+@njit(cache=True, inline="always")
+def _weighted_stages(weights, K, n):
+    """``Σ_q weights[q]·K[q]`` over the first ``n`` stages, skipping zero weights, as a 4-tuple.
+
+    Each component sums in the order of q, so skipping the zeros changes no bit; the four
+    components accumulate side by side (as in ``rk_step``), which measured faster than a loop
+    over them.
+    """
+    a0 = a1 = a2 = a3 = 0.0
+    for q in range(n):
+        c = weights[q]
+        if c != 0.0:
+            a0 += c * K[q, 0]
+            a1 += c * K[q, 1]
+            a2 += c * K[q, 2]
+            a3 += c * K[q, 3]
+    return a0, a1, a2, a3
 
 
 @njit(cache=True)
@@ -153,11 +169,10 @@ def dense_coefficients(s, s_new, h, K, feet, n_legs, model, F, stage):
         F[0, j] = delta
         F[1, j] = h * K[0, j] - delta
         F[2, j] = 2.0 * delta - h * (K[N_STAGES, j] + K[0, j])
-        for row in range(INTERPOLATOR_POWER - 3):
-            acc = 0.0
-            for q in range(N_STAGES_EXTENDED):
-                acc += D[row, q] * K[q, j]
-            F[3 + row, j] = h * acc
+    for row in range(INTERPOLATOR_POWER - 3):
+        acc = _weighted_stages(D[row], K, N_STAGES_EXTENDED)
+        for j in range(STATE_SIZE):
+            F[3 + row, j] = h * acc[j]
 
 
 @njit(cache=True)

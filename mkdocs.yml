@@ -12,7 +12,10 @@ nav:
   - Home: index.md
   - Getting started: getting-started.md
   - The model and its conventions: model.md
+  - User guide: guide.md
   - "Tutorial: robust walking at 840 J": tutorial.ipynb
+  - Numerics and performance: numerics.md
+  - Development: development.md
   - API reference:
       - Parameters and the section S: api/params.md
       - The step map: api/step.md

@@ -152,6 +152,9 @@ def simulate(
     figure: Path = typer.Option(None, "--figure", "-f",
                                 help="Write a figure (body path, vertical GRF per leg, phases "
                                      "shaded); the suffix picks the format (.png, .pdf, .svg)."),
+    dt: float = typer.Option(None, "--dt",
+                             help="Sample the trajectory every dt seconds (1e-5 to 1) from the "
+                                  "integrator's dense output; default: at its own steps."),
     params: SLIPParams = MODEL,
     rtol: float = typer.Option(1e-10, help="Relative tolerance of the integrator."),
     atol: float = typer.Option(1e-12, help="Absolute tolerance of the integrator."),
@@ -162,7 +165,7 @@ def simulate(
     out = _file(out, "--out", TABLE_SUFFIXES + NETCDF_SUFFIXES)
     figure = _file(figure, "--figure")
     traj = run(energy, r, vy, parse_angles(alpha, steps), params,
-               SolverOptions(rtol=rtol, atol=atol))
+               SolverOptions(rtol=rtol, atol=atol), dt=dt)
     console.print(steps_table(traj.steps, energy))
     if out is not None:
         if out.suffix == ".csv":

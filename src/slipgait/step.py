@@ -14,7 +14,7 @@ import numba
 import numpy as np
 
 from .kernels.codes import Outcome
-from .kernels.recording import EVENT_COLUMNS, SAMPLE_COLUMNS
+from .kernels.recording import CLOCK_SIZE, EVENT_COLUMNS, SAMPLE_COLUMNS
 from .kernels.stepmap import step_map, step_map_angles_batch, step_map_batch
 from .params import SLIPParams, SolverOptions, as_real_array, check_instance
 from .section import check_energy, is_feasible, vx_from_energy
@@ -27,6 +27,8 @@ the integrator's tolerances: at 1e-15° a flight was placed below the ground and
 ``LIFTOFF_BEFORE_MIDSTANCE`` instead of ``FALL``."""
 MAX_SIMULATED_STEPS = 10_000
 """Most steps of one ``simulate`` call (its recorded time series grows with every step)."""
+SAMPLE_INTERVAL_RANGE_S = (1e-5, 1.0)
+"""Allowed uniform sampling interval ``dt`` [s] of ``simulate``."""
 SAMPLE_ROWS_PER_STEP = 4096
 """Initial room for samples of one recorded step; grown on demand."""
 EVENT_ROWS_PER_STEP = 8
@@ -171,16 +173,15 @@ def _validate_state(E, r, vy, params: SLIPParams):
 
 
 def _run_kernel(r, vy, vx, alpha_rad, params, options, recorder):
-    """Call the scalar kernel; with a recorder ``(samples, events, counts)`` it records."""
+    """Call the scalar kernel; with a recorder ``(samples, events, counts, clock)`` it records."""
     model, rule, tol = _kernel_arguments(params, options)
     if recorder is None:
         recorder = (np.empty((1, SAMPLE_COLUMNS)), np.empty((1, EVENT_COLUMNS)),
-                    np.zeros(2, dtype=np.int64))
+                    np.zeros(2, dtype=np.int64), np.zeros(CLOCK_SIZE))
         record = False
     else:
         record = True
-    samples, events, counts = recorder
-    result = step_map(r, vy, vx, alpha_rad, model, rule, tol, record, samples, events, counts)
+    result = step_map(r, vy, vx, alpha_rad, model, rule, tol, record, *recorder)
     return result, recorder
 
 
@@ -291,7 +292,7 @@ def step_angles(E: float, r, vy, alpha, params: SLIPParams | None = None,
 
 
 def simulate(E: float, r: float, vy: float, alphas, params: SLIPParams | None = None,
-             options: SolverOptions | None = None) -> Trajectory:
+             options: SolverOptions | None = None, dt: float | None = None) -> Trajectory:
     """Simulate consecutive steps from a state on S with one angle of attack per step.
 
     Each step starts where the previous one ended on S (the integrated forward speed is
@@ -309,6 +310,11 @@ def simulate(E: float, r: float, vy: float, alphas, params: SLIPParams | None = 
         ``MAX_SIMULATED_STEPS`` steps.
     params, options : optional
         As for ``step``.
+    dt : float, optional
+        Sampling interval [s], in [1e-5, 1]: samples at t = 0, dt, 2·dt, … from the
+        integrator's dense output (7th order, as accurate as its steps), for a uniform time
+        axis. By default samples sit on the integrator's own steps, with three dense-output
+        points inside each and one at every event.
 
     Returns
     -------
@@ -327,25 +333,41 @@ def simulate(E: float, r: float, vy: float, alphas, params: SLIPParams | None = 
     if alphas_rad.ndim != 1 or not 1 <= alphas_rad.size <= MAX_SIMULATED_STEPS:
         raise ValueError(f"`alphas` must be a sequence of 1 to {MAX_SIMULATED_STEPS} angles "
                          f"[deg] (one per step), got {alphas_rad.size}.")
+    clock = np.array([_check_sample_interval(dt), 0.0, 0.0])
     vx = float(vx_from_energy(E, r, vy, params))
     records = []
     for alpha_rad in alphas_rad:
-        result, (samples, events, counts) = _record_step(r, vy, vx, float(alpha_rad), params,
-                                                         options)
+        result, (samples, events, counts, clock) = _record_step(r, vy, vx, float(alpha_rad),
+                                                                params, options, clock)
         records.append((math.degrees(alpha_rad), result, samples[: counts[0]],
                         events[: counts[1]]))
-        code, r, vy, vx, _ = result
+        code, r, vy, vx, duration = result
+        clock[2] += duration  # the next step's kernel time 0 on the trajectory's clock
         if not Outcome(code).is_gait:
             break
     return assemble_trajectory(E, records, params)
 
 
-def _record_step(r, vy, vx, alpha_rad, params, options):
-    """Run one recorded step, growing the sample buffer until it fits."""
+def _check_sample_interval(dt) -> float:
+    """The sampling interval [s] of ``simulate`` as a float; 0.0 (the integrator's nodes) for
+    None."""
+    if dt is None:
+        return 0.0
+    low, high = SAMPLE_INTERVAL_RANGE_S
+    value = as_real_array("dt", dt, "s")
+    if value.ndim != 0 or not low <= value <= high:
+        raise ValueError(f"`dt` must be a sampling interval in [{low:g}, {high:g}] s, "
+                         f"got {dt!r}.")
+    return float(value)
+
+
+def _record_step(r, vy, vx, alpha_rad, params, options, clock):
+    """Run one recorded step, growing the sample buffer until it fits. Returns the result and
+    the recorder arrays (the clock moved past the step's samples)."""
     rows = SAMPLE_ROWS_PER_STEP
     while True:
         recorder = (np.empty((rows, SAMPLE_COLUMNS)), np.empty((EVENT_ROWS_PER_STEP, EVENT_COLUMNS)),
-                    np.zeros(2, dtype=np.int64))
+                    np.zeros(2, dtype=np.int64), clock.copy())
         result, recorder = _run_kernel(r, vy, vx, alpha_rad, params, options, recorder)
         if recorder[2][0] <= rows:
             return result, recorder

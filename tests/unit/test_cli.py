@@ -1,5 +1,6 @@
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 import xarray as xr
@@ -31,6 +32,10 @@ def test_simulate_prints_steps_and_writes_files(tmp_path):
                                  "--out", str(nc)])
     assert result.exit_code == 0, result.output
     assert xr.open_dataset(nc).sizes["leg"] == 2
+    result = runner.invoke(app, ["simulate", "-E", "820", "--r", "0.97", "--alpha", "69",
+                                 "--dt", "0.01", "--out", str(nc)])
+    assert result.exit_code == 0, result.output
+    np.testing.assert_allclose(np.diff(xr.open_dataset(nc)["time"].values), 0.01, atol=1e-12)
 
 
 @pytest.mark.parametrize("args, message", [
@@ -42,6 +47,7 @@ def test_simulate_prints_steps_and_writes_files(tmp_path):
     (["--alpha", "69", "--k", "-5"], "`k` must be a finite number"),
     (["--alpha", "69", "--touchdown-rule", "maybe"], "`touchdown_rule` must be one of"),
     (["--alpha", "69", "--out", "t.xlsx"], "`--out` must end in .csv, .nc"),
+    (["--alpha", "69", "--dt", "0"], "`dt` must be a sampling interval"),
 ])
 def test_bad_input_gives_one_line_and_exit_code_2(args, message):
     base = {"--energy": "820", "--r": "0.97"}
@@ -99,8 +105,6 @@ def test_gaits_command(tmp_path):
 
 
 def test_analyze_command(tmp_path):
-    import numpy as np
-
     t = np.arange(0.0, 10.0, 0.005)
     y = np.where(t < 5, np.cos(2 * np.pi * 1.8 * t), np.cos(2 * np.pi * 2.5 * t + 1.0))
     path = tmp_path / "rec.csv"

@@ -53,7 +53,7 @@ def test_both_legs_lifting_off_together_is_double_to_flight():
     """A symmetric double stance rising straight up: both legs reach r0 at the same instant."""
     model = np.array([P.m, P.k, P.r0, P.g])
     tol = np.array([1e-10, 1e-12, 0.05, 10.0])
-    recorder = (np.empty((1, 12)), np.empty((1, 6)), np.zeros(2, dtype=np.int64))
+    recorder = (np.empty((1, 12)), np.empty((1, 6)), np.zeros(2, dtype=np.int64), np.zeros(3))
     state = np.array([0.0, 0.9, 0.0, 0.5])
     failure, _, _ = double_stance(state, 0.0, 1e-3, np.array([-0.3, 0.3]), model,
                                   math.radians(70.0), 0, tol, False, *recorder,

@@ -129,3 +129,36 @@ def test_csv_export_writes_steps_events_and_the_units_of_every_column(tmp_path):
         assert list(described.column) == list(header) and described.units.notna().all()
     assert columns.set_index("column").loc["grf_y_1", "units"] == "1"
     assert pd.read_csv(paths[1]).alpha.tolist() == [69.0, 69.0]
+
+
+@pytest.mark.parametrize("gait", ["walking", "running"])
+def test_uniform_sampling_from_the_dense_output(gait, walking_fixed_point, running_fixed_point):
+    """``dt=``: samples exactly every dt from t = 0, through every phase (flight included),
+    on the same trajectory (steps and events bit for bit) and as accurate (energy)."""
+    E, r, alpha = walking_fixed_point if gait == "walking" else running_fixed_point
+    nodes = sg.simulate(E, r, 0.0, [alpha] * 3)
+    dt = 0.004
+    uniform = sg.simulate(E, r, 0.0, [alpha] * 3, dt=dt)
+    pd.testing.assert_frame_equal(uniform.steps, nodes.steps)
+    pd.testing.assert_frame_equal(uniform.events, nodes.events)
+    total = float(nodes.steps["duration"].sum())
+    assert uniform.t[0] == 0.0
+    np.testing.assert_allclose(np.diff(uniform.t), dt, rtol=0, atol=1e-12)
+    assert total - dt < uniform.t[-1] <= total
+    assert set(np.unique(uniform.phase)) == set(np.unique(nodes.phase))
+    assert np.max(np.abs(uniform.energy() - E)) / E <= ENERGY_TOLERANCE
+    # the dense output agrees with the integrator's own samples between them
+    y_nodes = np.interp(uniform.t, nodes.t, nodes.y)
+    assert np.max(np.abs(uniform.y - y_nodes)) < 1e-3
+    ds = uniform.to_xarray()
+    assert ds.sizes["time"] == uniform.t.size
+    assert ds.interp(time=0.0123)["y"].notnull().all()
+    assert float(ds.sel(time=2 * dt, method="nearest")["time"]) == pytest.approx(2 * dt)
+
+
+@pytest.mark.parametrize("dt, error", [(0.0, ValueError), (-0.01, ValueError), (2.0, ValueError),
+                                       (float("nan"), ValueError), ([0.01, 0.02], ValueError),
+                                       ("0.01", TypeError)])
+def test_simulate_rejects_bad_sampling_intervals(dt, error):
+    with pytest.raises(error, match="`dt`"):
+        sg.simulate(820.0, 0.97, 0.0, [69.0], dt=dt)

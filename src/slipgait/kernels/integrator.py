@@ -22,7 +22,7 @@ from numba import njit
 
 from .dynamics import (STATE_SIZE, acceleration, guard, guard_accepts, guard_direction,
                        guard_foot, rest_length_dip_time, rhs)
-from .recording import record_sample
+from .recording import record_sample, uniform_times
 from .tableau import A, D, E3, E5, ERROR_EXPONENT, INTERPOLATOR_POWER, N_STAGES, N_STAGES_EXTENDED
 
 SAFETY = 0.9
@@ -46,9 +46,11 @@ RECORD_SUBSTEPS = 4
 
 MAX_GUARDS = STATE_SIZE
 """Most guards a phase may watch: their values sit in workspace rows of width STATE_SIZE."""
-WORKSPACE_ROWS = N_STAGES_EXTENDED + INTERPOLATOR_POWER + 4 + 4
+WORKSPACE_ROWS = N_STAGES_EXTENDED + INTERPOLATOR_POWER + 4 + 4 + 1
 """Rows of the work array of ``integrate_phase``: stages, dense output, four state-sized
-vectors and four guard vectors, allocated once per step by the caller."""
+vectors, four guard vectors and the state at the start of a step (``STEP_START_ROW``, kept
+when recording on a uniform clock), allocated once per step by the caller."""
+STEP_START_ROW = WORKSPACE_ROWS - 1
 
 NO_EVENT = -1
 """Returned by ``integrate_phase`` when the time bound passed before any guard fired."""
@@ -331,8 +333,11 @@ def integrate_phase(s, t, h, t_end, guards, feet, n_legs, model, touchdown_heigh
     """Integrate stance on ``feet[:n_legs]`` from ``(t, s)`` until a guard of ``guards`` fires.
 
     ``s`` is overwritten with the state at the event. ``tol = (rtol, atol, max_step_s, ...)``.
-    ``recorder = (record, samples, counts, phase, start_foot, new_foot)``; when ``record`` the
-    state after each accepted step and at the event is appended (``recording.record_sample``).
+    ``recorder = (record, samples, counts, phase, start_foot, new_foot, clock)``; when
+    ``record``, samples are appended (``recording.record_sample``): with ``clock[0] == 0`` the
+    state after each accepted step, RECORD_SUBSTEPS − 1 states inside it and the state at the
+    event; with a sampling interval ``clock[0] > 0`` the states at the clock's times from the
+    dense output (``recording.uniform_times``).
     ``work`` is scratch space of shape (WORKSPACE_ROWS, STATE_SIZE).
     Returns ``(index, second, t, h)``: the guard index that fired (NO_EVENT past ``t_end``),
     a simultaneous second one (or NO_EVENT), the event time [s] and the next step size [s].
@@ -355,7 +360,9 @@ def integrate_phase_path(s, t, h, t_end, guards, feet, n_legs, model, touchdown_
     (the last one holds the event); when it exceeds the capacity, ``path`` is incomplete.
     """
     rtol, atol, max_step = tol[0], tol[1], tol[2]
-    record, samples, counts, phase, start_foot, new_foot = recorder
+    record, samples, counts, phase, start_foot, new_foot, clock = recorder
+    uniform = record and clock[0] > 0.0
+    step_start = work[STEP_START_ROW]
     K, F, f, s_new, stage, probe, g_before, g_after, rate_before, rate_after = _workspace(
         work, guards.shape[0])
     _guards_at(guards, s, feet, model, touchdown_height, g_before, rate_before)
@@ -378,17 +385,29 @@ def integrate_phase_path(s, t, h, t_end, guards, feet, n_legs, model, touchdown_
                 store_step(path[n_steps], t, h, s, f, s_new)
         n_steps += 1
         _guards_at(guards, s_new, feet, model, touchdown_height, g_after, rate_after)
+        dense_ready = False
         if may_cross(guards, g_before, g_after, rate_before, rate_after, rule):
+            if uniform:
+                step_start[:] = s
             index, second, theta = event_in_step(s, f, s_new, h, K, F, stage, probe, guards,
                                                  g_before, g_after, rate_before, rate_after,
                                                  feet, n_legs, model, touchdown_height, alpha,
                                                  rule)
             if index != NO_EVENT:
-                if record:
+                if uniform:
+                    record_on_clock(samples, counts, clock, step_start, F, t, h,
+                                    t + theta * h, phase, start_foot, new_foot, model, probe)
+                elif record:
                     record_sample(samples, counts, t + theta * h, s, phase, start_foot,
                                   new_foot, model)
                 return index, second, t + theta * h, h, n_steps
-        if record:
+            dense_ready = True
+        if uniform:
+            if not dense_ready:
+                dense_coefficients(s, s_new, h, K, feet, n_legs, model, F, stage)
+            record_on_clock(samples, counts, clock, s, F, t, h, t + h, phase, start_foot,
+                            new_foot, model, probe)
+        elif record:
             dense_coefficients(s, s_new, h, K, feet, n_legs, model, F, stage)
             for j in range(1, RECORD_SUBSTEPS):
                 dense_state(s, F, j / RECORD_SUBSTEPS, probe)
@@ -401,9 +420,19 @@ def integrate_phase_path(s, t, h, t_end, guards, feet, n_legs, model, touchdown_
         g_before[:] = g_after
         rate_before[:] = rate_after
         h *= factor
-        if record:
+        if record and not uniform:
             record_sample(samples, counts, t, s, phase, start_foot, new_foot, model)
     return NO_EVENT, NO_EVENT, t, h, n_steps
+
+
+@njit(cache=True)
+def record_on_clock(samples, counts, clock, s, F, t, h, t_end, phase, start_foot, new_foot,
+                    model, probe):
+    """Record the states at the clock's times in [t, t_end] of the step of size ``h`` [s]
+    from ``(t, s)`` whose dense output is ``F`` (``recording.uniform_times``)."""
+    for tk in uniform_times(clock, t, t_end):
+        dense_state(s, F, (tk - t) / h, probe)
+        record_sample(samples, counts, tk, probe, phase, start_foot, new_foot, model)
 
 
 @njit(cache=True)

@@ -1,12 +1,20 @@
 """Recording of trajectory samples and events into preallocated arrays (numba).
 
-A recorder is three arrays: ``samples`` (capacity, SAMPLE_COLUMNS), ``events`` (capacity,
-EVENT_COLUMNS) and ``counts`` = (n_samples, n_events). Rows past the capacity are counted but not
-written, so the caller can detect overflow and retry with more room.
+A recorder is four arrays: ``samples`` (capacity, SAMPLE_COLUMNS), ``events`` (capacity,
+EVENT_COLUMNS), ``counts`` = (n_samples, n_events) and ``clock`` (CLOCK_SIZE). Rows past the
+capacity are counted but not written, so the caller can detect overflow and retry with more
+room.
+
+``clock = (dt, k, t0)`` chooses where samples are taken. With ``dt = 0`` they sit on the
+integrator's nodes (with a few dense-output points between them, and one at each event). With
+``dt > 0`` [s] they sit on the uniform times ``k·dt`` of the whole trajectory, from the dense
+output: ``k`` is the index of the next sample and ``t0`` [s] the trajectory time at which this
+step's kernel time 0 lies, so that one clock runs on across the steps of a simulation.
 """
 
 import math
 
+import numpy as np
 from numba import njit
 
 from .dynamics import leg_force
@@ -17,6 +25,24 @@ swing), start-leg force (fx, fy) [N], new-leg force (fx, fy) [N]."""
 
 EVENT_COLUMNS = 6
 """t [s], event kind code, x, y [m], vx, vy [m/s]."""
+
+CLOCK_SIZE = 3
+"""``(dt [s], k, t0 [s])``: sampling interval (0: the integrator's nodes), index of the next
+sample, trajectory time of kernel time 0."""
+
+
+@njit(cache=True)
+def uniform_times(clock, t, t_end):
+    """The clock's sample times in kernel time that lie in [t, t_end] [s], in order; the clock
+    moves past them (each time is taken once, by the first interval that holds it)."""
+    dt, t0 = clock[0], clock[2]
+    first = clock[1]
+    last = first
+    while (last * dt - t0) <= t_end:
+        last += 1.0
+    clock[1] = last
+    times = np.arange(first, last) * dt - t0
+    return times[times >= t]
 
 
 @njit(cache=True)

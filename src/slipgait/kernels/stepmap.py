@@ -27,7 +27,8 @@ from .dynamics import (
 from .integrator import (NO_EVENT, PATH_COLUMNS, WORKSPACE_ROWS, integrate_phase,
                          integrate_phase_path, replay_path)
 from .tableau import INTERPOLATOR_POWER
-from .recording import EVENT_COLUMNS, SAMPLE_COLUMNS, record_event, record_sample
+from .recording import (CLOCK_SIZE, EVENT_COLUMNS, SAMPLE_COLUMNS, record_event,
+                        record_sample, uniform_times)
 
 # Each phase watches four guards; index 0 ends the phase as planned, index 1 is the leg lifting
 # off, 2 the body reaching the ground, 3 the forward speed reaching zero.
@@ -84,26 +85,36 @@ def fly(s, t, touchdown_height, model, recorder, probe):
     ``probe`` is scratch space of length STATE_SIZE.
     """
     g = model[3]
-    record, samples, counts = recorder[0], recorder[1], recorder[2]
+    record, samples, counts, clock = recorder
     duration = flight_touchdown_time(s[1], s[3], touchdown_height, g)
     if duration < 0.0:
         return -1.0
     x0, y0, vy0 = s[0], s[1], s[3]
-    probe[2] = s[2]
-    nan = math.nan
-    for i in range(1, FLIGHT_SAMPLES + 1):
-        tau = duration * i / FLIGHT_SAMPLES
-        probe[0] = x0 + s[2] * tau
-        probe[1] = y0 + vy0 * tau - 0.5 * g * tau * tau
-        probe[3] = vy0 - g * tau
-        if record:
-            record_sample(samples, counts, t + tau, probe, FLIGHT, nan, nan, model)
+    if record and clock[0] > 0.0:
+        for time in uniform_times(clock, t, t + duration):
+            _flight_state(x0, y0, s[2], vy0, time - t, g, probe)
+            record_sample(samples, counts, time, probe, FLIGHT, math.nan, math.nan, model)
+    elif record:
+        for i in range(1, FLIGHT_SAMPLES + 1):
+            tau = duration * i / FLIGHT_SAMPLES
+            _flight_state(x0, y0, s[2], vy0, tau, g, probe)
+            record_sample(samples, counts, t + tau, probe, FLIGHT, math.nan, math.nan, model)
+    _flight_state(x0, y0, s[2], vy0, duration, g, probe)
     s[:] = probe
     return t + duration
 
 
+@njit(cache=True, inline="always")
+def _flight_state(x0, y0, vx, vy0, tau, g, out):
+    """Ballistic state ``tau`` [s] after (x0, y0) with speed (vx, vy0)."""
+    out[0] = x0 + vx * tau
+    out[1] = y0 + vy0 * tau - 0.5 * g * tau * tau
+    out[2] = vx
+    out[3] = vy0 - g * tau
+
+
 @njit(cache=True)
-def step_map(r, vy, vx, alpha, model, rule, tol, record, samples, events, counts):
+def step_map(r, vy, vx, alpha, model, rule, tol, record, samples, events, counts, clock):
     """One step of P_alpha from the state (r, vy, vx) on S.
 
     Parameters
@@ -120,8 +131,8 @@ def step_map(r, vy, vx, alpha, model, rule, tol, record, samples, events, counts
         (rtol, atol, max_step_s [s], max_time_s [s]).
     record : bool
         Whether to append samples and events to the recorder arrays.
-    samples, events, counts : ndarray
-        Recorder arrays of ``recording.py``.
+    samples, events, counts, clock : ndarray
+        Recorder arrays of ``recording.py`` (``clock`` chooses the sample times).
 
     Returns
     -------
@@ -138,13 +149,14 @@ def step_map(r, vy, vx, alpha, model, rule, tol, record, samples, events, counts
     start_on_section(s, feet, r, vy, vx)
     if record:
         record_event(events, counts, 0.0, EVENT_MIDSTANCE, s)
-        record_sample(samples, counts, 0.0, s, SINGLE_STANCE, 0.0, math.nan, model)
+        if clock[0] == 0.0:
+            record_sample(samples, counts, 0.0, s, SINGLE_STANCE, 0.0, math.nan, model)
     index, _, t, h = integrate_phase(s, 0.0, INITIAL_STEP_S, tol[3], TO_TOUCHDOWN_GUARDS, feet, 1,
                                      model, model[2] * math.sin(alpha), alpha, rule, tol,
-                                     (record, samples, counts, SINGLE_STANCE, 0.0, math.nan),
-                                     work)
+                                     (record, samples, counts, SINGLE_STANCE, 0.0, math.nan,
+                                      clock), work)
     return after_first_stance(index, s, t, h, feet, model, alpha, rule, tol, record, samples,
-                              events, counts, work)
+                              events, counts, clock, work)
 
 
 @njit(cache=True)
@@ -156,7 +168,7 @@ def start_on_section(s, feet, r, vy, vx):
 
 @njit(cache=True)
 def after_first_stance(index, s, t, h, feet, model, alpha, rule, tol, record, samples, events,
-                       counts, work):
+                       counts, clock, work):
     """The rest of a step, from the end of the first single stance phase.
 
     ``index`` is the guard of TO_TOUCHDOWN_GUARDS that ended that phase (NO_EVENT: time
@@ -173,14 +185,14 @@ def after_first_stance(index, s, t, h, feet, model, alpha, rule, tol, record, sa
         if record:
             record_event(events, counts, t, EVENT_TOUCHDOWN, s)
         failure, t, h = double_stance(s, t, h, feet, model, alpha, rule, tol, record, samples,
-                                      events, counts, work)
+                                      events, counts, clock, work)
         if failure != 0:
             return finish(failure, s, t, record, events, counts)
     elif index == 1:
         gait = RUN
         if record:
             record_event(events, counts, t, EVENT_LIFTOFF, s)
-        t_touchdown = fly(s, t, height, model, (record, samples, counts), work[0])
+        t_touchdown = fly(s, t, height, model, (record, samples, counts, clock), work[0])
         if t_touchdown < 0.0:
             return finish(FALL, s, t, record, events, counts)
         t = t_touchdown
@@ -191,12 +203,12 @@ def after_first_stance(index, s, t, h, feet, model, alpha, rule, tol, record, sa
         return finish(common_failure(index), s, t, record, events, counts)
     feet[0], feet[1] = feet[1], math.nan
     return to_midstance(s, t, h, feet, gait, model, alpha, rule, tol, record, samples, events,
-                        counts, work)
+                        counts, clock, work)
 
 
 @njit(cache=True)
 def double_stance(s, t, h, feet, model, alpha, rule, tol, record, samples, events, counts,
-                  work):
+                  clock, work):
     """Double stance on ``feet`` (rear, front) until the rear leg lifts off.
 
     Returns ``(failure, t, h)`` with ``failure`` 0 when the rear leg lifted off first (``s`` is
@@ -205,7 +217,7 @@ def double_stance(s, t, h, feet, model, alpha, rule, tol, record, samples, event
     index, second, t, h = integrate_phase(s, t, h, tol[3], DOUBLE_STANCE_GUARDS, feet, 2, model,
                                           model[2] * math.sin(alpha), alpha, rule, tol,
                                           (record, samples, counts, DOUBLE_STANCE, feet[0],
-                                           feet[1]), work)
+                                           feet[1], clock), work)
     if (index == 0 and second == 1) or (index == 1 and second == 0):
         return DOUBLE_TO_FLIGHT, t, h
     if index == 1:
@@ -219,16 +231,17 @@ def double_stance(s, t, h, feet, model, alpha, rule, tol, record, samples, event
 
 @njit(cache=True)
 def to_midstance(s, t, h, feet, gait, model, alpha, rule, tol, record, samples, events, counts,
-                 work):
+                 clock, work):
     """Last phase of a step: single stance on the new foot ``feet[0]`` until the body is above
     it."""
     nan = math.nan
     foot = feet[0]
-    if record:
+    if record and clock[0] == 0.0:
         record_sample(samples, counts, t, s, SINGLE_STANCE, nan, foot, model)
     index, _, t, h = integrate_phase(s, t, h, tol[3], TO_MIDSTANCE_GUARDS, feet, 1, model,
                                      model[2] * math.sin(alpha), alpha, rule, tol,
-                                     (record, samples, counts, SINGLE_STANCE, nan, foot), work)
+                                     (record, samples, counts, SINGLE_STANCE, nan, foot, clock),
+                                     work)
     if index == 1:
         return finish(LIFTOFF_BEFORE_MIDSTANCE, s, t, record, events, counts)
     if index != 0:
@@ -256,14 +269,14 @@ def step_map_batch(r, vy, vx, alpha, model, rule, tol, outcome, r_next, vy_next,
     is computed independently, so results do not depend on the number of threads.
     """
     # Never written when not recording, so the threads may share these placeholders.
-    samples, events, counts = no_recorder()
+    samples, events, counts, clock = no_recorder()
     for i in prange(r.shape[0]):
         if math.isnan(vx[i]):
             outcome[i] = INFEASIBLE
             r_next[i] = vy_next[i] = vx_next[i] = duration[i] = math.nan
             continue
         code, r1, vy1, vx1, t = step_map(r[i], vy[i], vx[i], alpha[i], model, rule, tol, False,
-                                         samples, events, counts)
+                                         samples, events, counts, clock)
         outcome[i] = code
         r_next[i] = r1
         vy_next[i] = vy1
@@ -287,17 +300,18 @@ def step_map_angles(r, vy, vx, alphas, model, rule, tol, capacity, outcome, r_ne
     s, feet, end = work[WORKSPACE_ROWS], work[WORKSPACE_ROWS + 1, :2], work[WORKSPACE_ROWS + 2]
     path = np.empty((capacity, PATH_COLUMNS))
     dense = np.empty((capacity, INTERPOLATOR_POWER, STATE_SIZE))
-    samples, events, counts = no_recorder()
+    samples, events, counts, clock = no_recorder()
     start_on_section(s, feet, r, vy, vx)
     shared, _, t_shared, h_shared, n_steps = integrate_phase_path(
         s, 0.0, INITIAL_STEP_S, tol[3], ANGLE_FREE_GUARDS, feet, 1, model, 0.0, math.nan, rule,
-        tol, (False, samples, counts, SINGLE_STANCE, 0.0, math.nan), work, path)
+        tol, (False, samples, counts, SINGLE_STANCE, 0.0, math.nan, clock), work, path)
     end[:] = s
     dense[:min(n_steps, capacity), 0, 0] = math.nan  # no dense output computed yet
     for j in range(alphas.shape[0]):
         alpha = alphas[j]
         if n_steps > capacity:
-            result = step_map(r, vy, vx, alpha, model, rule, tol, False, samples, events, counts)
+            result = step_map(r, vy, vx, alpha, model, rule, tol, False, samples, events, counts,
+                              clock)
         else:
             start_on_section(s, feet, r, vy, vx)
             index, _, t, h = replay_path(path, n_steps, dense, TO_TOUCHDOWN_GUARDS, 1, feet, 1,
@@ -307,7 +321,7 @@ def step_map_angles(r, vy, vx, alphas, model, rule, tol, capacity, outcome, r_ne
                 s[:] = end
                 t, h = t_shared, h_shared
             result = after_first_stance(index, s, t, h, feet, model, alpha, rule, tol, False,
-                                        samples, events, counts, work)
+                                        samples, events, counts, clock, work)
         outcome[j], r_next[j], vy_next[j], vx_next[j], duration[j] = result
 
 
@@ -331,4 +345,4 @@ def step_map_angles_batch(r, vy, vx, alphas, model, rule, tol, capacity, outcome
 def no_recorder():
     """Placeholder recorder arrays for steps that do not record (never written)."""
     return (np.empty((1, SAMPLE_COLUMNS)), np.empty((1, EVENT_COLUMNS)),
-            np.zeros(2, dtype=np.int64))
+            np.zeros(2, dtype=np.int64), np.zeros(CLOCK_SIZE))

@@ -17,7 +17,8 @@ R_EQ = R0 - M * G / K
 
 
 def no_recorder():
-    return (False, np.empty((1, 12)), np.zeros(2, dtype=np.int64), 1, 0.0, math.nan)
+    return (False, np.empty((1, 12)), np.zeros(2, dtype=np.int64), 1, 0.0, math.nan,
+            np.zeros(3))
 
 
 @pytest.mark.parametrize("before, after, direction, expected", [

@@ -12,10 +12,10 @@ from importlib import import_module
 from ._version import __version__
 
 _EXPORTS = {
-    "EventKind": ".kernels.codes", "Outcome": ".kernels.codes", "Phase": ".kernels.codes",
+    "EventKind": ".codes", "Outcome": ".codes", "Phase": ".codes",
     "Grid": ".maps", "compute_maps": ".maps",
     "SLIPParams": ".params", "SolverOptions": ".params",
-    "compute_regions": ".regions",
+    "compute_regions": ".regions", "MembershipRule": ".gridsets",
     "StepResult": ".step", "simulate": ".step", "step": ".step", "step_angles": ".step",
     "step_batch": ".step",
     "Trajectory": ".trajectory",

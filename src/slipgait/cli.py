@@ -706,7 +706,7 @@ def montecarlo(
 
 def _common_ends(ends) -> str:
     """The two most frequent ways walks ended early, with their counts."""
-    from .kernels.codes import Outcome
+    from .codes import Outcome
     from .montecarlo import NO_ANGLE
 
     codes, counts = np.unique(ends[ends != 0], return_counts=True)

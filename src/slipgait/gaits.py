@@ -11,7 +11,8 @@ import pandas as pd
 import xarray as xr
 from scipy.optimize import brentq
 
-from .kernels.codes import Outcome
+from .gridsets import MembershipRule, contains
+from .codes import Outcome
 from .maps import Grid
 from .observables import (duty_factor, froude_at_section, froude_mean_speed, hip_amplitude,
                           hip_excursion_pp, step_lengths)
@@ -148,9 +149,8 @@ def _robust_at(regions: xr.Dataset | None, name: str, r: float):
     if regions is None:
         return None
     mask = regions[f"robust_{name.replace('-', '_')}"]
-    i = int(np.argmin(np.abs(mask["r"].values - r)))
-    j = int(np.argmin(np.abs(mask["vy"].values)))
-    return bool(mask.values[i, j])
+    return bool(contains(mask.values, r, 0.0, mask["r"].values, mask["vy"].values,
+                         MembershipRule.NEAREST)[0])
 
 
 def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = None,

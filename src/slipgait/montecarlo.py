@@ -14,12 +14,13 @@ from dataclasses import dataclass
 import numpy as np
 import xarray as xr
 
-from .kernels import sets
-from .kernels.codes import Outcome
+from .codes import Outcome
 from .maps import Grid, compute_maps, select
 from .outputs import cf_flags
 from .params import SLIPParams, SolverOptions, check_instance
-from .regions import GAITS, MEMBERSHIP_RULES, compute_regions, contains, image_cells, run_points
+from .gridsets import (MembershipRule, contains, image_cells, lands_in, longest_runs, members_at,
+                       membership_rule, run_points)
+from .regions import GAITS, compute_regions
 from .section import check_energy, is_feasible, r_range, vy_limit
 from .step import step_batch
 
@@ -79,9 +80,8 @@ def angle_tables(maps: xr.Dataset, regions: xr.Dataset, gait: str, delta_alpha: 
     good = outcome == GAITS[gait]
     image_i, image_j = image_cells(maps["r_next"].values[0], maps["vy_next"].values[0], r_axis,
                                    vy_axis, rule)
-    code = MEMBERSHIP_RULES[rule]
     one = select(regions, "regions", delta_alpha=delta_alpha).isel(energy=0)
-    targets = [sets.lands_in(good, image_i, image_j, code, one[f"{kind}_{gait}"].values)
+    targets = [lands_in(good, image_i, image_j, rule, one[f"{kind}_{gait}"].values)
                for kind in ("robust", "viable")]
     alpha = maps["alpha"].values
     step = float(alpha[1] - alpha[0])
@@ -97,15 +97,16 @@ def interval_angles(tables: AngleTables, r, vy, rng: np.random.Generator) -> np.
     (from its first to its last grid angle). Without a run of Δα into any target, the longest
     run of gait angles at the nearest point is used, and nan returned where there is none.
     """
-    corner_i, corner_j = image_cells(r, vy, tables.r_axis, tables.vy_axis, "cell")
-    near_i, near_j = image_cells(r, vy, tables.r_axis, tables.vy_axis, "nearest")
+    cell, nearest = MembershipRule.CELL, MembershipRule.NEAREST
+    corner_i, corner_j = image_cells(r, vy, tables.r_axis, tables.vy_axis, cell)
+    near_i, near_j = image_cells(r, vy, tables.r_axis, tables.vy_axis, nearest)
     low = np.full(r.shape, np.nan)
     high = np.full(r.shape, np.nan)
     pending = np.ones(r.shape, dtype=bool)
     for admissible in tables.admissible:
-        for candidate in (_corner_angles(admissible, corner_i, corner_j),
-                          _point_angles(admissible, near_i, near_j)):
-            length, start = (a[:, 0] for a in sets.longest_runs(candidate[:, None, :]))
+        for candidate in (members_at(admissible, corner_i, corner_j, cell),
+                          members_at(admissible, near_i, near_j, nearest)):
+            length, start = (a[:, 0] for a in longest_runs(candidate[:, None, :]))
             found = pending & (length >= tables.points)
             _take_runs(tables.alpha, length, start, found, low, high)
             pending &= ~found
@@ -118,25 +119,6 @@ def _take_runs(alpha, length, start, chosen, low, high) -> None:
     """Store the first and last angle [deg] of the chosen runs."""
     low[chosen] = alpha[start[chosen]]
     high[chosen] = alpha[start[chosen] + length[chosen] - 1]
-
-
-def _corner_angles(admissible, i, j) -> np.ndarray:
-    """Angles admissible from all four corners of each state's cell (none off the grid)."""
-    n_r, n_vy, n_alpha = admissible.shape
-    inside = (i >= 0) & (j >= 0) & (i + 1 < n_r) & (j + 1 < n_vy)
-    out = np.zeros((i.size, n_alpha), dtype=bool)
-    a, b = i[inside], j[inside]
-    out[inside] = (admissible[a, b] & admissible[a + 1, b] & admissible[a, b + 1]
-                   & admissible[a + 1, b + 1])
-    return out
-
-
-def _point_angles(admissible, i, j) -> np.ndarray:
-    """Angles admissible from each state's nearest grid point (none off the grid)."""
-    inside = (i >= 0) & (j >= 0)
-    out = np.zeros((i.size, admissible.shape[2]), dtype=bool)
-    out[inside] = admissible[i[inside], j[inside]]
-    return out
 
 
 def symmetric_angles_for(gaits_table, r, vy, delta_alpha: float, r_scale: float,
@@ -260,6 +242,7 @@ def monte_carlo(E: float, gait: str = "walk", delta_alpha: float = 1.0,
     key = _gait_key(gait)
     if policy not in POLICIES:
         raise ValueError(f"`policy` must be one of {', '.join(POLICIES)}, got {policy!r}.")
+    rule = membership_rule(rule)
     n_walkers = _check_count("n_walkers", n_walkers, high=MAX_WALKERS)
     n_steps = _check_count("n_steps", n_steps, high=MAX_STEPS)
     seed = _check_count("seed", seed, low=0)
@@ -365,6 +348,7 @@ def _result(E, gait, delta_alpha, policy, n_steps, seed, starts, rule, grid, par
                 "r": ("r_index", regions_one["r"].values, {"units": "m"}),
                 "vy": ("vy_index", regions_one["vy"].values, {"units": "m/s"})},
         attrs={"energy": E, "gait": gait, "delta_alpha": float(delta_alpha), "policy": policy,
-               "n_steps": n_steps, "seed": int(seed), "starts": starts, "membership_rule": rule,
+               "n_steps": n_steps, "seed": int(seed), "starts": starts,
+               "membership_rule": rule.value,
                **{f"grid_{k}": v for k, v in vars(grid).items()},
                **{f"param_{k}": v for k, v in params.as_dict().items()}})

@@ -1,66 +1,28 @@
 """Viability, robustness and transition regions on S (DESIGN.md §2, paper §2.1 and §3.2).
 
 Takes stored return maps (``maps.compute_maps``) and returns boolean masks, areas and the
-longest admissible angle intervals, per energy and Δα. The set iterations run in
-``kernels.sets``; this module prepares their arrays and wraps the results.
+longest admissible angle intervals, per energy and Δα. The grid-set rules
+(membership, runs, the fixed point) are ``gridsets``; this module applies them per energy and
+Δα and wraps the results.
 """
 
 from __future__ import annotations
 
-import math
 
 import numpy as np
 import xarray as xr
 
-from .kernels import sets
-from .kernels.codes import Outcome
+from .gridsets import (MembershipRule, admissible_into, contains, image_cells, longest_runs,
+                       membership_rule, robust_set, run_points)
+from .codes import Outcome
 from .maps import stack_energies
 from .section import is_feasible
 
+__all__ = ["GAITS", "compute_regions", "contains", "image_cells", "refine_max_interval",
+           "run_points"]
+
 GAITS = {"walk": Outcome.WALK, "grounded_run": Outcome.GROUNDED_RUN, "run": Outcome.RUN}
 """Gait names used in mask names (``viable_walk``...) and their outcome codes."""
-MEMBERSHIP_RULES = {"cell": sets.CELL, "nearest": sets.NEAREST}
-SPAN_TOLERANCE = 1e-9
-"""Slack [deg] when comparing a run's span with Δα, so that 0.3 = 3 × 0.1 counts as 0.3."""
-
-
-def run_points(delta_alpha: float, angle_step: float) -> int:
-    """Consecutive grid angles needed for a run spanning at least ``delta_alpha`` [deg].
-
-    A run of n grid angles spans ``(n − 1)·angle_step``: the interval from its first to its
-    last angle.
-    """
-    return int(math.ceil(delta_alpha / angle_step - SPAN_TOLERANCE)) + 1
-
-
-def image_cells(r_next, vy_next, r_axis, vy_axis, rule: str):
-    """Grid location of each step's image: ``(i, j)`` int32 arrays, −1 off the grid.
-
-    For the ``cell`` rule, the lower-left corner of the grid cell holding the image; for
-    ``nearest``, the nearest grid point. Failed steps (nan) are off the grid.
-    """
-    locations = []
-    for value, axis in ((r_next, r_axis), (vy_next, vy_axis)):
-        position = (np.asarray(value) - axis[0]) / (axis[1] - axis[0])
-        finite = np.isfinite(position)
-        index = np.floor(position) if rule == "cell" else np.rint(position)
-        limit = axis.size - (2 if rule == "cell" else 1)
-        inside = finite & (index >= 0) & (index <= limit)
-        locations.append(np.where(inside, np.nan_to_num(index), -1).astype(np.int32))
-    return locations[0], locations[1]
-
-
-def contains(mask, r, vy, r_axis, vy_axis, rule: str = "cell") -> np.ndarray:
-    """Whether states (r, vy) [m, m/s] lie in the grid set ``mask`` (n_r, n_vy) by ``rule``:
-    for ``cell``, all four corners of the grid cell holding the state are in the set; for
-    ``nearest``, its nearest grid point is (as ``kernels.sets.image_in_set``)."""
-    i, j = image_cells(np.atleast_1d(r), np.atleast_1d(vy), r_axis, vy_axis, rule)
-    mask = np.asarray(mask, dtype=bool)
-    inside = (i >= 0) & (j >= 0)
-    a, b = np.where(inside, i, 0), np.where(inside, j, 0)
-    if rule == "nearest":
-        return inside & mask[a, b]
-    return inside & mask[a, b] & mask[a + 1, b] & mask[a, b + 1] & mask[a + 1, b + 1]
 
 
 def _check_maps(maps: xr.Dataset) -> float:
@@ -90,19 +52,18 @@ def _check_delta_alpha(delta_alpha, angle_step: float, span: float) -> np.ndarra
 
 def _energy_regions(outcome, r_next, vy_next, r_axis, vy_axis, angle_step, deltas, rule):
     """All masks of one energy for each Δα: dict name → bool array (n_delta, n_r, n_vy)."""
-    code = MEMBERSHIP_RULES[rule]
     image_i, image_j = image_cells(r_next, vy_next, r_axis, vy_axis, rule)
     feasible = (outcome != Outcome.INFEASIBLE).any(axis=2)
     good = {name: outcome == value for name, value in GAITS.items()}
-    runs = {name: sets.longest_runs(mask)[0] for name, mask in good.items()}
+    runs = {name: longest_runs(mask)[0] for name, mask in good.items()}
     masks: dict[str, list] = {}
     for delta in deltas:
         points = run_points(delta, angle_step)
         viable = {name: runs[name] >= points for name in GAITS}
-        robust = {name: sets.greatest_fixed_point(good[name], image_i, image_j, code,
-                                                  viable[name], points)[0] for name in GAITS}
-        into = {(src, dst): sets.admissible_into(good[src], image_i, image_j, code, robust[dst],
-                                                 points, feasible)
+        robust = {name: robust_set(good[name], image_i, image_j, rule, viable[name], points)
+                  for name in GAITS}
+        into = {(src, dst): admissible_into(good[src], image_i, image_j, rule, robust[dst],
+                                            points, feasible)
                 for src in GAITS for dst in GAITS if src != dst}
         result = {}
         for name in GAITS:
@@ -112,8 +73,8 @@ def _energy_regions(outcome, r_next, vy_next, r_axis, vy_axis, angle_step, delta
             result[f"transition_to_{name}"] = np.logical_or.reduce(others) & ~robust[name]
         bridge = viable["walk"] & ~robust["walk"] & result["transition_to_run"]
         result["mechanism1_bridge"] = bridge
-        result["mechanism1_entry"] = robust["walk"] & sets.admissible_into(
-            good["walk"], image_i, image_j, code, bridge, points, feasible)
+        result["mechanism1_entry"] = robust["walk"] & admissible_into(
+            good["walk"], image_i, image_j, rule, bridge, points, feasible)
         result["mechanism2_walk_to_run"] = robust["walk"] & into[("walk", "run")]
         result["mechanism2_run_to_walk"] = robust["run"] & into[("run", "walk")]
         result["coverage_all"] = np.logical_or.reduce(
@@ -130,7 +91,7 @@ def _intervals(good, alpha):
     """Longest run of each gait per state as (length, start, end) [deg], nan where none."""
     out = {}
     for name, mask in good.items():
-        length, start = sets.longest_runs(mask)
+        length, start = longest_runs(mask)
         has = length > 0
         first = np.where(has, alpha[np.clip(start, 0, None)], np.nan)
         last = np.where(has, alpha[np.clip(start + length - 1, 0, None)], np.nan)
@@ -164,7 +125,8 @@ def _describe(name: str) -> str:
     return name
 
 
-def compute_regions(maps: xr.Dataset, delta_alpha, rule: str = "cell") -> xr.Dataset:
+def compute_regions(maps: xr.Dataset, delta_alpha,
+                    rule: str | MembershipRule = MembershipRule.CELL) -> xr.Dataset:
     """Viability, robustness and transition regions of stored return maps.
 
     Parameters
@@ -174,9 +136,10 @@ def compute_regions(maps: xr.Dataset, delta_alpha, rule: str = "cell") -> xr.Dat
     delta_alpha : float or sequence of float
         Smallest admissible angle interval Δα [deg]: a state needs a run of consecutive grid
         angles spanning at least Δα (see ``run_points``).
-    rule : {"cell", "nearest"}
+    rule : {"cell", "nearest"} or MembershipRule
         Whether an image point lies in a set: ``"cell"`` (default, conservative) when all four
-        corners of its grid cell are in the set, ``"nearest"`` when its nearest grid point is.
+        corners of its grid cell are in the set, ``"nearest"`` when its nearest grid point is
+        (``gridsets.MembershipRule``).
 
     Returns
     -------
@@ -197,8 +160,7 @@ def compute_regions(maps: xr.Dataset, delta_alpha, rule: str = "cell") -> xr.Dat
     ValueError
         For a Dataset that is not a return map, Δα out of range, or an unknown rule.
     """
-    if rule not in MEMBERSHIP_RULES:
-        raise ValueError(f"`rule` must be one of {sorted(MEMBERSHIP_RULES)}, got {rule!r}.")
+    rule = membership_rule(rule)
     angle_step = _check_maps(maps)
     alpha = maps["alpha"].values
     deltas = _check_delta_alpha(delta_alpha, angle_step, float(alpha[-1] - alpha[0]))
@@ -214,7 +176,7 @@ def compute_regions(maps: xr.Dataset, delta_alpha, rule: str = "cell") -> xr.Dat
     result = stack_energies([ds.assign_coords(energy=E)
                              for ds, E in zip(per_energy, maps["energy"].values)])
     result = result.assign_coords(energy=maps["energy"])
-    return result.assign_attrs(maps.attrs | {"membership_rule": rule,
+    return result.assign_attrs(maps.attrs | {"membership_rule": rule.value,
                                              "angle_step_deg": angle_step})
 
 
@@ -296,7 +258,7 @@ def refine_max_interval(maps: xr.Dataset, regions: xr.Dataset, params=None, opti
         feasible = is_feasible(E, rr, vv, params)
         codes, _, _ = step_batch(E, rr[feasible][:, None], vv[feasible][:, None], alpha,
                                  params, options)
-        length, _ = sets.longest_runs((codes == GAITS[gait])[:, None, :].copy())
+        length, _ = longest_runs((codes == GAITS[gait])[:, None, :])
         best = int(np.argmax(length[:, 0]))
         rows.append({"factor": factor, "angle_step": da / factor, "r_step": dr / factor,
                      "vy_step": dvy / factor, "gait": gait, "energy": E,

@@ -13,7 +13,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from .kernels.codes import EventKind, Outcome, Phase
+from .codes import EventKind, Outcome, Phase
 from .outputs import enum_flags
 from .params import SLIPParams
 

@@ -18,11 +18,12 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import shortest_path
 
 from .gaits import symmetric_gaits
-from .kernels.codes import Outcome
+from .codes import Outcome
 from .maps import Grid, compute_maps, select
 from .observables import froude_at_section, hip_amplitude, hip_excursion_pp, step_duty_factor
 from .params import SLIPParams, SolverOptions, check_instance
-from .regions import compute_regions, contains, image_cells, run_points
+from .gridsets import MembershipRule, contains, image_cells, in_runs, run_bounds, run_points
+from .regions import compute_regions
 from .step import simulate, step_batch
 from .trajectory import Trajectory
 
@@ -120,17 +121,6 @@ def _moves(setting: _Setting):
     return moves
 
 
-def _in_runs(good: np.ndarray, points: int) -> np.ndarray:
-    """Angles (last axis) that lie in a run of at least ``points`` consecutive good angles."""
-    if points <= 1:
-        return good.copy()
-    windows = np.lib.stride_tricks.sliding_window_view(good, points, axis=-1).all(axis=-1)
-    covered = np.zeros(good.shape, dtype=bool)
-    for offset in range(points):
-        covered[..., offset:offset + windows.shape[-1]] |= windows
-    return covered
-
-
 def _transition_graph(setting: _Setting):
     """The graph of admissible moves between (phase, i, j) nodes, edges pointing backwards
     (from image to source) so that one search from a target gives every node's distance.
@@ -141,13 +131,14 @@ def _transition_graph(setting: _Setting):
     n_r, n_vy = setting.r_axis.size, setting.vy_axis.size
     nodes = n_r * n_vy
     near_i, near_j = image_cells(setting.r_next, setting.vy_next, setting.r_axis,
-                                 setting.vy_axis, "nearest")
+                                 setting.vy_axis, MembershipRule.NEAREST)
     sources, targets = [], []
     for phase, gait, destination, next_phase in _moves(setting):
         mask = setting.sets[destination]
-        lands = _grid_contains(mask, setting, near_i, near_j)
+        lands = contains(mask, setting.r_next, setting.vy_next, setting.r_axis, setting.vy_axis,
+                         MembershipRule.CELL)
         good = (setting.outcome == GAIT_CODES[gait]) & lands
-        usable = _in_runs(good, setting.run_points) & setting.sets[_phase_set(phase)][..., None]
+        usable = in_runs(good, setting.run_points) & setting.sets[_phase_set(phase)][..., None]
         a, b, c = np.nonzero(usable)
         sources.append(phase * nodes + a * n_vy + b)
         targets.append(next_phase * nodes + near_i[a, b, c] * n_vy + near_j[a, b, c])
@@ -167,15 +158,6 @@ def _distance_to(setting: _Setting, graph, target_point: tuple[int, int]) -> np.
 
 def _phase_set(phase: int) -> str:
     return {BEFORE: "robust_start", BRIDGE: "bridge", AFTER: "robust_target"}[phase]
-
-
-def _grid_contains(mask, setting, near_i, near_j):
-    """Whether each map image lies in ``mask`` by the cell rule (all corners inside)."""
-    cell_i, cell_j = image_cells(setting.r_next, setting.vy_next, setting.r_axis,
-                                 setting.vy_axis, "cell")
-    ok = (cell_i >= 0) & (cell_j >= 0)
-    i, j = np.clip(cell_i, 0, mask.shape[0] - 2), np.clip(cell_j, 0, mask.shape[1] - 2)
-    return ok & mask[i, j] & mask[i + 1, j] & mask[i, j + 1] & mask[i + 1, j + 1]
 
 
 def _nearest_point(setting: _Setting, r: float, vy: float) -> tuple[int, int]:
@@ -202,7 +184,7 @@ def _choose(setting, distance, phase, r, vy, target_state, hip_target=None):
             continue
         good = (codes == GAIT_CODES[gait]) & contains(setting.sets[destination], r1, vy1,
                                                       setting.r_axis, setting.vy_axis)
-        for a in np.flatnonzero(_in_runs(good[None], setting.run_points)[0]):
+        for a in np.flatnonzero(in_runs(good[None], setting.run_points)[0]):
             i, j = _nearest_point(setting, r1[a], vy1[a])
             miss = np.hypot(*((np.array([r1[a], vy1[a]]) - target_state) / scale))
             candidates.append((distance[next_phase, i, j], miss, a, good, gait, next_phase))
@@ -219,19 +201,8 @@ def _choose(setting, distance, phase, r, vy, target_state, hip_target=None):
         return (abs(hip_amplitude(step) - hip_target), candidate[1])
 
     _, _, a, good, gait, next_phase = min(shortest, key=key)
-    low, high = _run_bounds(good, a, setting.alphas)
+    low, high = run_bounds(good, a, setting.alphas)
     return (float(setting.alphas[a]), low, high, gait, next_phase, float(r1[a]), float(vy1[a]))
-
-
-def _run_bounds(good, a, alphas):
-    """First and last angle [deg] of the run of good angles holding index ``a``."""
-    low = a
-    while low > 0 and good[low - 1]:
-        low -= 1
-    high = a
-    while high < good.size - 1 and good[high + 1]:
-        high += 1
-    return float(alphas[low]), float(alphas[high])
 
 
 def _pairs(gaits: pd.DataFrame, start: str, target: str, strategy: str, ratio,
@@ -408,9 +379,9 @@ def _interval_at(setting, r, vy, alpha) -> tuple[float, float]:
     good = (codes == GAIT_CODES[setting.start]) & contains(
         setting.sets["robust_start"], r1, vy1, setting.r_axis, setting.vy_axis)
     a = int(np.argmin(np.abs(setting.alphas - alpha)))
-    if not _in_runs(good[None], setting.run_points)[0][a]:
+    if not in_runs(good[None], setting.run_points)[0][a]:
         return float("nan"), float("nan")
-    return _run_bounds(good, a, setting.alphas)
+    return run_bounds(good, a, setting.alphas)
 
 
 def _observe(table: pd.DataFrame, traj: Trajectory, params: SLIPParams) -> pd.DataFrame:
@@ -474,7 +445,7 @@ def _hop_angles(setting, r, vy, gait, destination):
                                 setting.options)
     good = (codes == GAIT_CODES[gait]) & contains(setting.sets[destination], r1, vy1,
                                                   setting.r_axis, setting.vy_axis)
-    usable = np.flatnonzero(_in_runs(good[None], setting.run_points)[0])
+    usable = np.flatnonzero(in_runs(good[None], setting.run_points)[0])
     return usable, good, r1, vy1
 
 
@@ -567,8 +538,8 @@ def _hop_cycle(setting, x, alpha, beta, closure) -> HopCycle | None:
     b = int(np.argmin(np.abs(setting.alphas - beta)))
     if a not in walk or b not in run:
         return None
-    intervals = (_run_bounds(good_walk, a, setting.alphas),
-                 _run_bounds(good_run, b, setting.alphas))
+    intervals = (run_bounds(good_walk, a, setting.alphas),
+                 run_bounds(good_run, b, setting.alphas))
     if not all(setting.alphas[0] < low and high < setting.alphas[-1] for low, high in intervals):
         return None  # an interval cut by an end of the angle axis may be longer than it seems
     traj = simulate(setting.E, float(x[0]), float(x[1]), [alpha, beta, alpha, beta],

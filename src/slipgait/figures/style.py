@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from ..kernels.codes import Phase
+from ..codes import Phase
 
 PHASE_COLOURS = {Phase.FLIGHT: "#f4c2c2", Phase.DOUBLE_STANCE: "#c9d9ee"}
 """Background colour of the phases that are shaded (single stance is left white)."""

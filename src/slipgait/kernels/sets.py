@@ -116,3 +116,18 @@ def longest_runs(good):
                     length[i, j] = count
                     start[i, j] = a - count + 1
     return length, start
+
+
+@njit(cache=True, parallel=True)
+def points_in_sets(i, j, rule, members):
+    """Membership of points located at (i[p], j[p]) in each layer of ``members``.
+
+    ``members`` is bool (n_r, n_vy, n_layers), e.g. one layer per angle; ``i``, ``j`` are flat
+    int32 locations (−1 off the grid). Returns bool (n_points, n_layers), by ``image_in_set``.
+    """
+    n_layers = members.shape[2]
+    out = np.zeros((i.shape[0], n_layers), dtype=np.bool_)
+    for p in prange(i.shape[0]):
+        for layer in range(n_layers):
+            out[p, layer] = image_in_set(i[p], j[p], rule, members[:, :, layer])
+    return out

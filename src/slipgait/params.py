@@ -203,7 +203,8 @@ class SolverOptions:
     Parameters
     ----------
     rtol : float
-        Relative tolerance of the adaptive Dormand–Prince 5(4) step, in [1e-14, 1e-3]. The
+        Relative tolerance of the adaptive DOP853 step (Dormand–Prince 8(5,3)), in
+        [1e-14, 1e-3]. The
         default 1e-10 keeps the step map within 1e-8 of a DOP853 reference at 1e-12 and the
         energy error of a step below 1e-9 of E (both are tested).
     atol : float
@@ -211,8 +212,9 @@ class SolverOptions:
         rtol·|state| for the state sizes here (~1 m, ~1 m/s), so rtol governs.
     max_step_s : float
         Largest integration step [s], in (0, 1]. Bounds the step so that an event function
-        cannot cross zero and back inside one step unseen; 0.01 s is well below the shortest
-        phase (about 0.05 s of double stance).
+        cannot cross zero and back inside one step unseen (guards whose rate changes sign in a
+        step are also split at the extremum); the default 0.05 s is about the shortest phase
+        (double stance).
     max_time_s : float
         Longest simulated time of one step on S [s] before it counts as ``TIMEOUT``, in (0, 1000].
         Steps at the paper's energies last under 1 s.

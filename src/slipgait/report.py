@@ -1,8 +1,10 @@
 """``reproduce``: the whole pipeline on the paper preset — figures, tables, an HTML report with a
 claims table beside the paper's numbers, and a touchdown-rule sensitivity table.
 
-Each stage is timed; a stage that fails is reported and the rest still runs. Computes nothing of
-its own: it calls the public API and the figure modules.
+Each stage is timed; a stage that fails is reported and the rest still runs. The numbers come
+from the public API and the pictures from the figure modules; this module runs them as stages
+(status, interrupts, ``stages.log``), writes their tables and hands the results to
+``report_page`` for the HTML page.
 """
 
 from __future__ import annotations

@@ -85,12 +85,6 @@ def touchdown_reset(x, alpha, r0):
     return x + r0 * math.cos(alpha)
 
 
-@njit(cache=True, inline="always")
-def liftoff_guard(x, y, foot, r0):
-    """Zero when the leg on ``foot`` is at rest length; crosses upward as it lifts off [m]."""
-    return leg_length(x, y, foot) - r0
-
-
 @njit(cache=True)
 def rest_length_dip_time(s, f, foot):
     """How long a leg now at rest length stays compressed before it would extend past r0 [s].
@@ -137,13 +131,13 @@ def flight_touchdown_time(y, vy, touchdown_height, g):
 
 
 # Guards as data: each phase of a step watches four guards, named by these codes, so that one
-# integrator serves every phase (see ``stepmap.PHASE_GUARDS``).
+# integrator serves every phase (see the guard arrays of ``stepmap``, e.g. TO_TOUCHDOWN_GUARDS).
 GUARD_TOUCHDOWN = 0
 """Swing leg reaches the ground: ``touchdown_guard``."""
 GUARD_LIFTOFF_FIRST = 1
-"""Leg on ``feet[0]`` reaches rest length while extending: ``liftoff_guard``."""
+"""Leg on ``feet[0]`` reaches rest length while extending: leg length − r0 crosses upward."""
 GUARD_LIFTOFF_SECOND = 2
-"""Leg on ``feet[1]`` reaches rest length while extending: ``liftoff_guard``."""
+"""Leg on ``feet[1]`` reaches rest length while extending: leg length − r0 crosses upward."""
 GUARD_MIDSTANCE = 3
 """Body above ``feet[0]``: ``midstance_guard``."""
 GUARD_GROUND = 4
@@ -168,7 +162,7 @@ def guard(kind, s, feet, model, touchdown_height):
         return midstance_guard(s[0], feet[0]), s[2]
     if kind == GUARD_FORWARD:
         return s[2], math.nan
-    dx = s[0] - guard_foot(kind, feet)
+    dx = s[0] - guard_foot(kind, feet)  # a lift-off guard: leg length − r0 and its rate
     length = math.sqrt(dx * dx + s[1] * s[1])
     return length - model[2], (dx * s[2] + s[1] * s[3]) / length
 

@@ -5,9 +5,9 @@ import math
 import numpy as np
 import pytest
 
-from slipgait.kernels.dynamics import (flight_touchdown_time, leg_force, liftoff_guard,
-                                       midstance_guard, rest_length_dip_time, touchdown_guard,
-                                       touchdown_loads, touchdown_reset)
+from slipgait.kernels.dynamics import (GUARD_LIFTOFF_FIRST, flight_touchdown_time, guard,
+                                       leg_force, midstance_guard, rest_length_dip_time,
+                                       touchdown_guard, touchdown_loads, touchdown_reset)
 
 K, R0, G = 20_000.0, 1.0, 9.81
 ALPHA = math.radians(70.0)
@@ -40,9 +40,16 @@ def test_touchdown_loads_at_the_crossing():
     assert not touchdown_loads(vx, vy_crossing * (1 + 1e-9), ALPHA)
 
 
+def _liftoff_guard(y, vy):
+    model = np.array([80.0, K, R0, G])
+    return guard(GUARD_LIFTOFF_FIRST, np.array([0.0, y, 0.0, vy]), np.array([0.0, np.nan]),
+                 model, 0.0)
+
+
 def test_liftoff_guard_and_force_around_rest_length():
-    assert liftoff_guard(0.0, R0 - 1e-6, 0.0, R0) < 0 < liftoff_guard(0.0, R0 + 1e-6, 0.0, R0)
-    assert liftoff_guard(0.0, R0, 0.0, R0) == 0
+    assert _liftoff_guard(R0 - 1e-6, 0.0)[0] < 0 < _liftoff_guard(R0 + 1e-6, 0.0)[0]
+    assert _liftoff_guard(R0, 0.0)[0] == 0
+    assert _liftoff_guard(R0, 0.3)[1] == pytest.approx(0.3)  # the rate: the leg extends
     fx, fy = leg_force(0.0, 0.95, 0.0, K, R0)
     assert fx == 0.0 and fy == pytest.approx(K * 0.05)
     fx, fy = leg_force(0.1, 0.9, 0.0, K, R0)

@@ -13,6 +13,7 @@ import math
 from enum import Enum
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .kernels import sets
 
@@ -34,7 +35,7 @@ class MembershipRule(str, Enum):
         return sets.CELL if self is MembershipRule.CELL else sets.NEAREST
 
 
-def membership_rule(rule) -> MembershipRule:
+def membership_rule(rule: str | MembershipRule) -> MembershipRule:
     """``rule`` as a ``MembershipRule``: the member itself or its exact name ("cell",
     "nearest"); anything else is a ``ValueError`` that lists the choices."""
     if isinstance(rule, MembershipRule):
@@ -54,7 +55,8 @@ def run_points(delta_alpha: float, angle_step: float) -> int:
     return int(math.ceil(delta_alpha / angle_step - SPAN_TOLERANCE)) + 1
 
 
-def image_cells(r_next, vy_next, r_axis, vy_axis, rule):
+def image_cells(r_next: ArrayLike, vy_next: ArrayLike, r_axis: np.ndarray, vy_axis: np.ndarray,
+                rule: str | MembershipRule) -> tuple[np.ndarray, np.ndarray]:
     """Grid location of each image (r_next [m], vy_next [m/s]): ``(i, j)`` int32 arrays, −1
     off the grid.
 
@@ -74,7 +76,8 @@ def image_cells(r_next, vy_next, r_axis, vy_axis, rule):
     return locations[0], locations[1]
 
 
-def members_at(members, i, j, rule) -> np.ndarray:
+def members_at(members: ArrayLike, i: ArrayLike, j: ArrayLike,
+               rule: str | MembershipRule) -> np.ndarray:
     """Whether the points located at ``(i, j)`` (from ``image_cells`` with the same rule) are
     in ``members``.
 
@@ -92,7 +95,8 @@ def members_at(members, i, j, rule) -> np.ndarray:
     return out.reshape(i.shape + (layers.shape[2],))
 
 
-def contains(mask, r, vy, r_axis, vy_axis, rule=MembershipRule.CELL) -> np.ndarray:
+def contains(mask: ArrayLike, r: ArrayLike, vy: ArrayLike, r_axis: np.ndarray, vy_axis: np.ndarray,
+             rule: str | MembershipRule = MembershipRule.CELL) -> np.ndarray:
     """Whether states (r [m], vy [m/s]) lie in the grid set ``mask`` (n_r, n_vy) by ``rule``:
     for the cell rule all four corners of the grid cell holding the state are in the set, for
     nearest its nearest grid point is."""
@@ -111,7 +115,7 @@ def in_runs(good: np.ndarray, points: int) -> np.ndarray:
     return covered
 
 
-def run_bounds(good, a: int, alphas) -> tuple[float, float]:
+def run_bounds(good: np.ndarray, a: int, alphas: np.ndarray) -> tuple[float, float]:
     """First and last angle [deg] of the run of good angles (1-D) holding index ``a``."""
     low = a
     while low > 0 and good[low - 1]:
@@ -122,26 +126,30 @@ def run_bounds(good, a: int, alphas) -> tuple[float, float]:
     return float(alphas[low]), float(alphas[high])
 
 
-def longest_runs(good: np.ndarray):
+def longest_runs(good: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Longest run of consecutive good angles (last axis) per state of a (n_r, n_vy, n_alpha)
     bool array: ``(length, start)`` in grid points, 0 and −1 where no angle is good."""
     return sets.longest_runs(np.ascontiguousarray(good, dtype=bool))
 
 
-def robust_set(good, image_i, image_j, rule, start, points: int) -> np.ndarray:
+def robust_set(good: np.ndarray, image_i: np.ndarray, image_j: np.ndarray,
+               rule: str | MembershipRule, start: np.ndarray, points: int) -> np.ndarray:
     """Largest subset of ``start`` whose every state has a run of ``points`` good angles with
     images in it (the greatest fixed point of paper §2.1)."""
     return sets.greatest_fixed_point(good, image_i, image_j, membership_rule(rule).code, start,
                                      points)[0]
 
 
-def admissible_into(good, image_i, image_j, rule, members, points: int, candidates):
+def admissible_into(good: np.ndarray, image_i: np.ndarray, image_j: np.ndarray,
+                    rule: str | MembershipRule, members: np.ndarray, points: int,
+                    candidates: np.ndarray) -> np.ndarray:
     """States among ``candidates`` with a run of ``points`` good angles landing in
     ``members``."""
     return sets.admissible_into(good, image_i, image_j, membership_rule(rule).code, members,
                                 points, candidates)
 
 
-def lands_in(good, image_i, image_j, rule, members) -> np.ndarray:
+def lands_in(good: np.ndarray, image_i: np.ndarray, image_j: np.ndarray,
+             rule: str | MembershipRule, members: np.ndarray) -> np.ndarray:
     """Which good angles of each state (n_r, n_vy, n_alpha) step into ``members``."""
     return sets.lands_in(good, image_i, image_j, membership_rule(rule).code, members)

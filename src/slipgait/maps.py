@@ -22,6 +22,7 @@ from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
+from numpy.typing import ArrayLike
 import platformdirs
 import xarray as xr
 
@@ -385,7 +386,7 @@ def remove_stale_temporaries(folder: Path) -> list[Path]:
     return removed
 
 
-def parse_energies(energies) -> np.ndarray:
+def parse_energies(energies: ArrayLike | str) -> np.ndarray:
     """Distinct energies [J] from numbers or a string ``"780:900:10"`` (inclusive) or
     ``"780,800"``.
 
@@ -408,7 +409,8 @@ def parse_energies(energies) -> np.ndarray:
     return values
 
 
-def compute_maps(energies, grid: Grid | None = None, params: SLIPParams | None = None,
+def compute_maps(energies: ArrayLike | str, grid: Grid | None = None,
+                 params: SLIPParams | None = None,
                  options: SolverOptions | None = None, cache_dir: str | Path | None = None,
                  threads: int | None = None, progress: bool = False,
                  use_cache: bool = True, executor: str = "local",
@@ -617,7 +619,7 @@ def _is_map_store(path: Path) -> bool:
     return True
 
 
-def select(ds, name: str, **indexers) -> xr.Dataset:
+def select(ds: xr.Dataset, name: str, **indexers) -> xr.Dataset:
     """``ds.sel(**indexers)`` of a Dataset passed as argument ``name``.
 
     Raises

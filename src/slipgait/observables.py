@@ -7,6 +7,7 @@ Functions of ``Trajectory`` objects and states on S; no simulation here.
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 import pandas as pd
 from scipy.signal import find_peaks
 
@@ -17,7 +18,7 @@ CONTACT_START = ("touchdown", "flight_touchdown")
 CONTACT_END = ("rear_liftoff", "liftoff")
 
 
-def froude_at_section(vx, r, params: SLIPParams):
+def froude_at_section(vx: ArrayLike, r: ArrayLike, params: SLIPParams) -> np.ndarray:
     """Froude number of the paper, ω²·r0/g with ω = v_x/r on S [1].
 
     Parameters

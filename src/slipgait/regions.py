@@ -10,6 +10,7 @@ from __future__ import annotations
 
 
 import numpy as np
+from numpy.typing import ArrayLike
 import xarray as xr
 
 from .gridsets import (MembershipRule, admissible_into, contains, image_cells, longest_runs,
@@ -125,7 +126,7 @@ def _describe(name: str) -> str:
     return name
 
 
-def compute_regions(maps: xr.Dataset, delta_alpha,
+def compute_regions(maps: xr.Dataset, delta_alpha: ArrayLike,
                     rule: str | MembershipRule = MembershipRule.CELL) -> xr.Dataset:
     """Viability, robustness and transition regions of stored return maps.
 

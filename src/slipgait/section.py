@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .params import SLIPParams, as_real_array
 
@@ -16,7 +17,7 @@ MAX_ENERGY_FACTOR = 10.0
 """Energies above this multiple of m·g·r0 are refused: far outside where the model is used."""
 
 
-def total_energy(r, vy, vx, params: SLIPParams):
+def total_energy(r: ArrayLike, vy: ArrayLike, vx: ArrayLike, params: SLIPParams) -> np.ndarray:
     """Total mechanical energy of a state on S [J].
 
     ``E = ½k(r0 − r)² + ½m(vx² + vy²) + m·g·r`` (paper, appendix A).
@@ -35,7 +36,7 @@ def total_energy(r, vy, vx, params: SLIPParams):
     return 0.5 * p.k * (p.r0 - r) ** 2 + 0.5 * p.m * (vx**2 + vy**2) + p.m * p.g * r
 
 
-def check_energy(E, params: SLIPParams) -> np.ndarray:
+def check_energy(E: ArrayLike, params: SLIPParams) -> np.ndarray:
     """Return ``E`` as a float array after checking it lies in the model's range [J].
 
     Raises
@@ -57,20 +58,21 @@ def check_energy(E, params: SLIPParams) -> np.ndarray:
     return E
 
 
-def vx_squared(E, r, vy, params: SLIPParams):
+def vx_squared(E: ArrayLike, r: ArrayLike, vy: ArrayLike, params: SLIPParams) -> np.ndarray:
     """Square of the forward speed on S from energy conservation [m²/s²]; negative outside S."""
     p = params
     E, r, vy = np.asarray(E, float), np.asarray(r, float), np.asarray(vy, float)
     return 2.0 / p.m * (E - 0.5 * p.k * (p.r0 - r) ** 2 - p.m * p.g * r) - vy**2
 
 
-def is_feasible(E, r, vy, params: SLIPParams):
+def is_feasible(E: ArrayLike, r: ArrayLike, vy: ArrayLike, params: SLIPParams) -> np.ndarray:
     """Whether (r, vy) is a state of S at energy E: real forward speed and 0 < r ≤ r0."""
     r = np.asarray(r, float)
     return (vx_squared(E, r, vy, params) >= 0.0) & (r > 0.0) & (r <= params.r0)
 
 
-def vx_from_energy(E, r, vy, params: SLIPParams):
+def vx_from_energy(E: ArrayLike, r: ArrayLike, vy: ArrayLike,
+                   params: SLIPParams) -> np.ndarray:
     """Forward speed v_x ≥ 0 on S [m/s]; nan where (r, vy) is not feasible at E.
 
     Examples
@@ -120,7 +122,8 @@ def vy_limit(E: float, params: SLIPParams) -> float:
     return math.sqrt(max(2.0 * (E - params.minimum_energy) / params.m, 0.0))
 
 
-def feasible_boundary(E: float, params: SLIPParams, n: int = 201):
+def feasible_boundary(E: float, params: SLIPParams,
+                      n: int = 201) -> tuple[np.ndarray, np.ndarray]:
     """Upper boundary of the feasible region of S: v_y,max(r) on r between its limits.
 
     The region is symmetric in v_y; its lower boundary is ``−vy``.

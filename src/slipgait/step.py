@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numba
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .kernels.codes import Outcome
 from .kernels.recording import CLOCK_SIZE, EVENT_COLUMNS, SAMPLE_COLUMNS
@@ -59,7 +60,7 @@ class StepResult:
     duration: float
 
 
-def alpha_to_radians(alpha) -> np.ndarray:
+def alpha_to_radians(alpha: ArrayLike) -> np.ndarray:
     """Check angles of attack [deg] and convert them to radians.
 
     Raises
@@ -185,9 +186,10 @@ def _run_kernel(r, vy, vx, alpha_rad, params, options, recorder):
     return result, recorder
 
 
-def step_batch(E, r, vy, alpha, params: SLIPParams | None = None,
+def step_batch(E: ArrayLike, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
+               params: SLIPParams | None = None,
                options: SolverOptions | None = None, threads: int | None = None,
-               full_output: bool = False):
+               full_output: bool = False) -> tuple[np.ndarray, ...]:
     """Apply P_alpha to many states and angles at once, in parallel.
 
     Arguments broadcast against each other (numpy rules). States outside the feasible region
@@ -241,9 +243,10 @@ def step_batch(E, r, vy, alpha, params: SLIPParams | None = None,
     return tuple(outputs) if full_output else tuple(outputs[:3])
 
 
-def step_angles(E: float, r, vy, alpha, params: SLIPParams | None = None,
+def step_angles(E: float, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
+                params: SLIPParams | None = None,
                 options: SolverOptions | None = None, threads: int | None = None,
-                capacity: int = SHARED_PHASE_STEPS):
+                capacity: int = SHARED_PHASE_STEPS) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Apply P_alpha to many states, each for every angle of an axis: the return-map kernel.
 
     Gives exactly ``step_batch(E, r[..., None], vy[..., None], alpha)`` (bit for bit), about
@@ -291,7 +294,7 @@ def step_angles(E: float, r, vy, alpha, params: SLIPParams | None = None,
     return outcome.reshape(shape), results[0].reshape(shape), results[1].reshape(shape)
 
 
-def simulate(E: float, r: float, vy: float, alphas, params: SLIPParams | None = None,
+def simulate(E: float, r: float, vy: float, alphas: ArrayLike, params: SLIPParams | None = None,
              options: SolverOptions | None = None, dt: float | None = None) -> Trajectory:
     """Simulate consecutive steps from a state on S with one angle of attack per step.
 

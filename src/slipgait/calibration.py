@@ -11,12 +11,18 @@ from __future__ import annotations
 
 import dataclasses
 from collections.abc import Callable
+from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import xarray as xr
+from numpy.typing import ArrayLike
 
 from .claims import QUANTITIES, measure_quantities
 from .params import SLIPParams, SolverOptions, check_instance, parse_numbers
+
+if TYPE_CHECKING:
+    from .maps import Grid
 
 TRAINING = ("froude_fit_start", "froude_fit_target", "froude_constant", "hip_fit_start",
             "hip_fit_target", "hip_constant_start", "hip_constant_target")
@@ -77,7 +83,7 @@ def objective(misfit: np.ndarray) -> float:
     return float(np.sqrt(np.mean(misfit**2))) if np.all(np.isfinite(misfit)) else float("inf")
 
 
-def screening_transition_grid():
+def screening_transition_grid() -> Grid:
     """The grid of the transitions at 840 J during a screening: 61 × 61 states, α every 0.25°.
     ``Grid.quick()`` holds too few robust gaits there (measured: at k = 25 kN/m it has two
     robust symmetric walks and no walk → run transition), and one energy on this grid costs
@@ -87,9 +93,11 @@ def screening_transition_grid():
     return Grid(n_r=61, n_vy=61, alpha_step=0.25)
 
 
-def evaluate_claims_at(params: SLIPParams, grid=None, options: SolverOptions | None = None,
-                       cache_dir=None, threads: int | None = None, refinement_factors=(1,),
-                       transition_grid=None, executor: str = "local",
+def evaluate_claims_at(params: SLIPParams, grid: Grid | None = None,
+                       options: SolverOptions | None = None,
+                       cache_dir: str | Path | None = None, threads: int | None = None,
+                       refinement_factors: tuple[int, ...] = (1,),
+                       transition_grid: Grid | None = None, executor: str = "local",
                        scheduler: str | None = None) -> dict[str, float]:
     """Our value of every numeric claim for one parameter set (nan where a stage finds none).
 
@@ -127,8 +135,9 @@ def evaluate_claims_at(params: SLIPParams, grid=None, options: SolverOptions | N
     return measure_quantities(results)
 
 
-def calibrate(values, parameter: str = "k", grid=None, params: SLIPParams | None = None,
-              training=TRAINING, held_out=HELD_OUT, evaluate: Callable | None = None,
+def calibrate(values: ArrayLike | str, parameter: str = "k", grid: Grid | None = None,
+              params: SLIPParams | None = None, training: tuple[str, ...] = TRAINING,
+              held_out: tuple[str, ...] = HELD_OUT, evaluate: Callable | None = None,
               progress: bool = False, **evaluate_options) -> xr.Dataset:
     """Fit one model parameter to the paper's training claims; validate on the held-out ones.
 

@@ -18,19 +18,26 @@ import struct
 import tempfile
 import time
 import warnings
+from collections.abc import Iterator
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
-from numpy.typing import ArrayLike
 import platformdirs
 import xarray as xr
+from numpy.typing import ArrayLike
 
 from ._version import __version__
 from .kernels.codes import Outcome
 from .outputs import enum_flags
-from .params import (SLIPParams, SolverOptions, as_real_array, check_instance, check_number,
-                     parse_numbers)
+from .params import (
+    SLIPParams,
+    SolverOptions,
+    as_real_array,
+    check_instance,
+    check_number,
+    parse_numbers,
+)
 from .section import check_energy, r_range, vy_limit
 from .step import ALPHA_MIN_DEG, step_angles
 
@@ -165,7 +172,7 @@ def _block_rows(grid: Grid) -> list[tuple[int, int]]:
 
 
 def compute_block(E: float, rows: tuple[int, int], grid: Grid, params: SLIPParams,
-                  options: SolverOptions, threads: int | None):
+                  options: SolverOptions, threads: int | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The map of the r rows ``rows = (start, stop)`` at energy E: the unit of work of every
     executor. Returns ``(outcome, r_next, vy_next)``, each (stop − start, n_vy, n_alpha)."""
     r_axis, vy_axis = grid.axes(E, params)
@@ -199,7 +206,7 @@ def _compute_local(energies, grid, params, options, threads, advance):
 
 
 @contextlib.contextmanager
-def dask_client(scheduler: str | None):
+def dask_client(scheduler: str | None) -> Iterator["distributed.Client"]:  # noqa: F821
     """A Dask client: to ``scheduler`` ("tcp://host:port") if given, else the current client,
     else a LocalCluster of one single-threaded worker process per core, closed afterwards."""
     from distributed import Client, LocalCluster

@@ -6,6 +6,7 @@ computation), and tables written as CSV that any reader parses as numbers.
 from __future__ import annotations
 
 import os
+from enum import IntEnum
 from pathlib import Path
 
 TABLE_SUFFIXES = (".csv",)
@@ -120,6 +121,6 @@ def cf_flags(codes: dict[str, int]) -> dict:
             "flag_meanings": " ".join(codes)}
 
 
-def enum_flags(enum) -> dict:
+def enum_flags(enum: type[IntEnum]) -> dict:
     """``cf_flags`` of an ``IntEnum`` (``Outcome``, ``Phase``, ``EventKind``): lower-case names."""
     return cf_flags({member.name.lower(): int(member) for member in enum})

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass
+from typing import Any
 
 import numpy as np
 
@@ -25,7 +26,7 @@ def check_number(name: str, value: float, unit: str, low: float, high: float) ->
         )
 
 
-def as_real_array(name: str, value, unit: str) -> np.ndarray:
+def as_real_array(name: str, value: object, unit: str) -> np.ndarray:
     """``value`` as a float array; ``TypeError`` naming it unless it holds real numbers.
 
     Text (``E="820"``), booleans and other objects are refused rather than converted.
@@ -83,7 +84,7 @@ def parse_numbers(text: str, name: str, unit: str) -> np.ndarray:
     return numbers
 
 
-def check_instance(value, kind: type, name: str, default=None):
+def check_instance(value: object, kind: type, name: str, default: object = None) -> Any:
     """``value`` if it is a ``kind``; ``default()`` (or ``kind()``) for None; else ``TypeError``.
 
     The one check of the parameter objects (``SLIPParams``, ``SolverOptions``, ``Grid``) that

@@ -8,16 +8,29 @@ longest admissible angle intervals, per energy and Δα. The grid-set rules
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
 
 import numpy as np
-from numpy.typing import ArrayLike
 import xarray as xr
+from numpy.typing import ArrayLike
 
-from .gridsets import (MembershipRule, admissible_into, contains, image_cells, longest_runs,
-                       membership_rule, robust_set, run_points)
 from .codes import Outcome
+from .gridsets import (
+    MembershipRule,
+    admissible_into,
+    contains,
+    image_cells,
+    longest_runs,
+    membership_rule,
+    robust_set,
+    run_points,
+)
 from .maps import stack_energies
+from .params import SLIPParams, SolverOptions
 from .section import is_feasible
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 __all__ = ["GAITS", "compute_regions", "contains", "image_cells", "refine_max_interval",
            "run_points"]
@@ -216,8 +229,9 @@ REFINE_HALF_WIDTH = 2
 """Half-width of the refined state patch around the best grid state, in grid cells."""
 
 
-def refine_max_interval(maps: xr.Dataset, regions: xr.Dataset, params=None, options=None,
-                        factors=REFINEMENTS):
+def refine_max_interval(maps: xr.Dataset, regions: xr.Dataset, params: SLIPParams | None = None,
+                        options: SolverOptions | None = None,
+                        factors: tuple[int, ...] = REFINEMENTS) -> pd.DataFrame:
     """The largest admissible interval of any gait, refined around the state that attains it.
 
     The grid's largest interval (``max_interval_<gait>``, over all energies and gaits) is found
@@ -234,7 +248,7 @@ def refine_max_interval(maps: xr.Dataset, regions: xr.Dataset, params=None, opti
     """
     import pandas as pd
 
-    from .params import SLIPParams, check_instance
+    from .params import check_instance
     from .step import step_batch
 
     params = check_instance(params, SLIPParams, "params")

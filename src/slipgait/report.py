@@ -16,6 +16,7 @@ import threading
 import time
 import traceback
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import pandas as pd
 from rich.text import Text
@@ -23,6 +24,11 @@ from rich.text import Text
 from ._version import __version__
 from .outputs import real_columns, write_table_csv
 from .params import SLIPParams, SolverOptions
+
+if TYPE_CHECKING:
+    from rich.console import Console
+
+    from .maps import Grid
 
 ENERGIES = "780:900:10"
 DELTAS = [0.25, 0.5, 0.75, 1.0, 1.5, 2.0, 3.0, 5.0]
@@ -145,7 +151,7 @@ def _remember_interrupts(pipeline: Pipeline):
 
 
 def reproduce(out: str | Path = "reproduction", quick: bool = False,
-              console=None, preset: str = "paper") -> Reproduction:
+              console: Console | None = None, preset: str = "paper") -> Reproduction:
     """Run the pipeline and write every figure, table and ``report.html`` to ``out``.
 
     Parameters
@@ -198,7 +204,7 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
     return Reproduction(report, pipeline.failed)
 
 
-def stages(pipeline: Pipeline, grid, params: SLIPParams) -> None:
+def stages(pipeline: Pipeline, grid: Grid, params: SLIPParams) -> None:
     """The pipeline's stages in order."""
     from .maps import compute_maps
     from .regions import compute_regions
@@ -320,9 +326,9 @@ def _illustrated_steps(gaits, params) -> dict:
 
 
 def _gait_figures(pipeline, regions, gaits, params):
-    from .figures.section_s import section_s_figure
     from .figures.froude_range import froude_range_figure
     from .figures.region_plane import region_plane_figure
+    from .figures.section_s import section_s_figure
     from .gaits import robust_froude_range
     from .section import apex, feasible_boundary
 
@@ -441,7 +447,7 @@ def _banner(pipeline: Pipeline, quick: bool) -> list[str]:
     return lines
 
 
-def write_report(pipeline: Pipeline, grid, params, quick: bool, seconds: float,
+def write_report(pipeline: Pipeline, grid: Grid, params: SLIPParams, quick: bool, seconds: float,
                  preset: str = "paper") -> Path:
     """The report page (``report_page.render_report``): banner, claims, figures and tables in
     the paper's order, the stages and every input."""

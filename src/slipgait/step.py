@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import contextlib
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 import numba
@@ -97,7 +98,7 @@ def _kernel_arguments(params: SLIPParams, options: SolverOptions | None):
 
 
 @contextlib.contextmanager
-def numba_threads(threads: int | None):
+def numba_threads(threads: int | None) -> Iterator[None]:
     """Run the enclosed block on ``threads`` numba threads (all configured ones if None)."""
     if threads is None:
         yield

@@ -10,9 +10,11 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
+from pathlib import Path
 
 import numpy as np
 import xarray as xr
+from numpy.typing import ArrayLike
 
 from .gaits import robust_froude_range, symmetric_gaits, transition_energy
 from .maps import EXECUTORS, Grid, compute_maps, dask_client, parse_energies
@@ -30,7 +32,7 @@ the very energies asked for (and their cached maps)."""
 GAIT_NAMES = ("walk", "grounded_run", "run")
 
 
-def sweep_energies(energies, params: SLIPParams, scale: bool) -> np.ndarray:
+def sweep_energies(energies: ArrayLike | str, params: SLIPParams, scale: bool) -> np.ndarray:
     """Energies [J] of one parameter set: ``energies`` as given, or, with ``scale``, multiplied
     by m·g·r0 of ``params`` over that of the paper preset, so that a heavier or taller model is
     studied over the same range of E / (m·g·r0)."""
@@ -51,11 +53,11 @@ def parse_values(text: str) -> np.ndarray:
                          f"{text!r}.") from err
 
 
-def sweep(parameter: str, values, energies=PAPER_ENERGIES, delta_alpha: float = 1.0,
+def sweep(parameter: str, values: ArrayLike | str, energies: ArrayLike | str = PAPER_ENERGIES, delta_alpha: float = 1.0,
           grid: Grid | None = None, params: SLIPParams | None = None,
           options: SolverOptions | None = None, scale_energies: bool = True,
-          executor: str = "local", scheduler: str | None = None, cache_dir=None,
-          threads: int | None = None, progress: bool = False) -> xr.Dataset:
+          executor: str = "local", scheduler: str | None = None,
+          cache_dir: str | Path | None = None, threads: int | None = None, progress: bool = False) -> xr.Dataset:
     """Sweep one model parameter (or the energy) and follow the robust gaits.
 
     Parameters

@@ -186,7 +186,7 @@ def _attributes(name: str) -> dict:
     return attrs | (enum_flags(FLAGS[stem]) if stem in FLAGS else {})
 
 
-def assemble_trajectory(E: float, records, params: SLIPParams) -> Trajectory:
+def assemble_trajectory(E: float, records: list[tuple], params: SLIPParams) -> Trajectory:
     """Join per-step kernel recordings into one ``Trajectory``.
 
     Parameters

@@ -11,6 +11,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 from scipy.signal import detrend, hilbert
 
 from .recording import Recording, make_recording
@@ -64,7 +65,8 @@ class PhaseAnalysis:
         return fit_masks(self.t, self.transition_time, self.guard_s, self.edge_s)
 
 
-def fit_masks(t, transition_time, guard_s, edge_s) -> tuple[np.ndarray, np.ndarray]:
+def fit_masks(t: np.ndarray, transition_time: float, guard_s: float,
+              edge_s: float) -> tuple[np.ndarray, np.ndarray]:
     """Samples of the phase fits: inside the record less ``edge_s`` at both ends, and farther
     than ``guard_s`` from the transition, before and after it."""
     inner = (t >= t[0] + edge_s) & (t <= t[-1] - edge_s)
@@ -85,7 +87,8 @@ def _line_at(t, phase, mask, t0) -> tuple[float, float]:
     return float(slope), float(intercept)
 
 
-def analyze_phase(recording: Recording | None = None, *, t=None, hip_height=None,
+def analyze_phase(recording: Recording | None = None, *, t: ArrayLike | None = None,
+                  hip_height: ArrayLike | None = None,
                   guard_s: float = GUARD_S, edge_s: float = EDGE_S,
                   transition_time: float | None = None) -> PhaseAnalysis:
     """Phase change of the hip oscillation across a transition.

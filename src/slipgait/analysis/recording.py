@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 import pandas as pd
+from numpy.typing import ArrayLike
 
 MIN_SAMPLES = 32
 """Shortest record accepted [samples]: the Hilbert transform and the fits need a few periods."""
@@ -58,7 +59,8 @@ def _check_signal(name: str, values, n: int) -> np.ndarray:
     return values
 
 
-def make_recording(t, hip_height=None, limb_angle=None) -> Recording:
+def make_recording(t: ArrayLike, hip_height: ArrayLike | None = None,
+                   limb_angle: ArrayLike | None = None) -> Recording:
     """Check signals and resample them to uniform time if needed (with a warning).
 
     Raises
@@ -96,7 +98,7 @@ def make_recording(t, hip_height=None, limb_angle=None) -> Recording:
 DEFAULT_COLUMNS = {"time": "time", "hip_height": "hip_height", "limb_angle": "limb_angle"}
 
 
-def load_recording(path, time: str = "time", hip_height: str | None = None,
+def load_recording(path: str | Path, time: str = "time", hip_height: str | None = None,
                    limb_angle: str | None = None) -> Recording:
     """Read a CSV recording: time [s], hip height [m], limb angle from the vertical [deg].
 

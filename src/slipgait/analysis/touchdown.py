@@ -11,6 +11,7 @@ import warnings
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike
 from scipy.signal import find_peaks
 
 from .recording import Recording, make_recording
@@ -106,7 +107,8 @@ def _check_plausible(times: np.ndarray) -> None:
                       "the detected touchdowns.", UserWarning, stacklevel=3)
 
 
-def detect_touchdowns(recording: Recording | None = None, *, t=None, limb_angle=None,
+def detect_touchdowns(recording: Recording | None = None, *, t: ArrayLike | None = None,
+                      limb_angle: ArrayLike | None = None,
                       reference_steps: int = 3) -> TouchdownAnalysis:
     """Touchdowns and angles of attack from a limb-angle trace.
 

@@ -12,7 +12,7 @@ from importlib import import_module
 from ._version import __version__
 
 _EXPORTS = {
-    "EventKind": ".codes", "Outcome": ".codes", "Phase": ".codes",
+    "EventKind": ".codes", "Gait": ".codes", "Outcome": ".codes", "Phase": ".codes",
     "Grid": ".maps", "compute_maps": ".maps",
     "SLIPParams": ".params", "SolverOptions": ".params",
     "compute_regions": ".regions", "MembershipRule": ".gridsets",

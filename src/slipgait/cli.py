@@ -299,7 +299,7 @@ MAX_PLANE_PANELS = 6
 def gaits(
     energy: float = typer.Option(..., "--energy", "-E", help="Total energy E [J]."),
     gait: str = typer.Option("all", "--gait",
-                             help="Which symmetric gaits: walk, run, grounded-run or all."),
+                             help="Which symmetric gaits: walk, run, grounded_run or all."),
     delta_alpha: float = typer.Option(None, "--delta-alpha", "-d",
                                       help="Mark which gaits are robust for this smallest "
                                            "admissible interval [deg] (computes the maps at "
@@ -647,7 +647,7 @@ def montecarlo(
     energy: str = typer.Option("820", "--energy", "-E",
                                help="Total energy [J], or several: 'start:stop:step' or a "
                                     "comma-separated list."),
-    gait: str = typer.Option("walk", "--gait", help="Gait to keep: walk, run or grounded-run."),
+    gait: str = typer.Option("walk", "--gait", help="Gait to keep: walk, run or grounded_run."),
     delta_alpha: float = typer.Option(1.0, "--delta-alpha", "-d",
                                       help="Width of the angle intervals [deg]."),
     policy: str = typer.Option("interval", "--policy",

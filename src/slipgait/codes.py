@@ -1,10 +1,47 @@
-"""Integer codes of the API: step outcomes, contact phases, event kinds.
+"""Names and integer codes of the API: step outcomes, gaits, contact phases, event kinds.
 
-Defined in ``kernels.codes`` (the kernels compile them in as constants) and imported from here
-by everything above the step/maps/gridsets layer, so that no other module reaches into
-``kernels``. The values are stable: they are stored in return maps on disk.
+``Outcome``, ``Phase`` and ``EventKind`` are defined in ``kernels.codes`` (the kernels compile
+them in as constants) and imported from here by everything above the step/maps/gridsets layer,
+so that no other module reaches into ``kernels``. Their values are stable: they are stored in
+return maps on disk. ``Gait`` is the one spelling of the gait names used in region variables
+(``robust_grounded_run``), tables, figures and arguments.
 """
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from enum import StrEnum
 
 from .kernels.codes import EventKind, Outcome, Phase
 
-__all__ = ["EventKind", "Outcome", "Phase"]
+__all__ = ["EventKind", "Gait", "Outcome", "Phase"]
+
+
+class Gait(StrEnum):
+    """A gait of the step map: its name is its value (``Gait.GROUNDED_RUN == "grounded_run"``)."""
+
+    WALK = "walk"
+    GROUNDED_RUN = "grounded_run"
+    RUN = "run"
+
+    @property
+    def outcome(self) -> Outcome:
+        """The step outcome of this gait."""
+        return Outcome[self.name]
+
+    @property
+    def label(self) -> str:
+        """Words for tables and legends (``"grounded run"``)."""
+        return self.outcome.label
+
+    @classmethod
+    def parse(cls, value: object, choices: Iterable[Gait] | None = None,
+              name: str = "gait") -> Gait:
+        """``value`` as a ``Gait`` among ``choices`` (all gaits by default): the member or its
+        exact name; anything else is a ``ValueError`` naming the argument and the choices."""
+        allowed = tuple(cls) if choices is None else tuple(choices)
+        for gait in allowed:
+            if isinstance(value, str) and value == gait.value:
+                return gait
+        raise ValueError(f"`{name}` must be one of {[gait.value for gait in allowed]}, "
+                         f"got {value!r}.")

@@ -12,7 +12,7 @@ import xarray as xr
 from scipy.optimize import brentq
 
 from .gridsets import MembershipRule, contains
-from .codes import Outcome
+from .codes import Gait, Outcome
 from .maps import Grid
 from .observables import (duty_factor, froude_at_section, froude_mean_speed, hip_amplitude,
                           hip_excursion_pp, step_lengths)
@@ -20,8 +20,6 @@ from .params import SLIPParams, SolverOptions, check_instance
 from .section import check_energy, r_range, vx_from_energy
 from .step import simulate, step, step_batch
 
-GAIT_OUTCOMES = {"walk": Outcome.WALK, "grounded-run": Outcome.GROUNDED_RUN,
-                 "run": Outcome.RUN}
 VY_TOLERANCE = 1e-10
 """|v_y'| [m/s] to which the angle of a symmetric gait is refined."""
 FIXED_POINT_TOLERANCE = 1e-9
@@ -33,13 +31,15 @@ COLUMNS = ["gait", "r", "alpha", "vx", "froude", "froude_mean_speed", "hip_ampli
            "max_multiplier", "on_boundary", "robust"]
 
 
-def _gait_names(gait: str) -> list[str]:
+def _gaits(gait: str) -> list[Gait]:
+    """The gaits asked for: one by name, or every gait for ``"all"``."""
     if gait == "all":
-        return list(GAIT_OUTCOMES)
-    if gait not in GAIT_OUTCOMES:
-        raise ValueError(f"`gait` must be one of {sorted(GAIT_OUTCOMES) + ['all']}, "
-                         f"got {gait!r}.")
-    return [gait]
+        return list(Gait)
+    try:
+        return [Gait.parse(gait)]
+    except ValueError:
+        raise ValueError(f"`gait` must be one of {[g.value for g in Gait] + ['all']}, "
+                         f"got {gait!r}.") from None
 
 
 def symmetric_angles(E: float, r: float, outcome: Outcome, alphas: np.ndarray,
@@ -148,7 +148,7 @@ def _robust_at(regions: xr.Dataset | None, name: str, r: float):
     """Whether (r, 0) is in the robust region of the gait (nearest grid point), or None."""
     if regions is None:
         return None
-    mask = regions[f"robust_{name.replace('-', '_')}"]
+    mask = regions[f"robust_{name}"]
     return bool(contains(mask.values, r, 0.0, mask["r"].values, mask["vy"].values,
                          MembershipRule.NEAREST)[0])
 
@@ -163,7 +163,7 @@ def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = Non
     ----------
     E : float
         Total energy [J].
-    gait : {"walk", "run", "grounded-run", "all"}
+    gait : {"walk", "run", "grounded_run", "all"}
         Which gaits to look for.
     params, options : optional
         Model parameters and solver options.
@@ -193,7 +193,7 @@ def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = Non
     """
     params = check_instance(params, SLIPParams, "params")
     E = float(check_energy(E, params))
-    names = _gait_names(gait)
+    gaits = _gaits(gait)
     if not isinstance(n_r, int) or n_r < 2:
         raise ValueError(f"`n_r` must be an integer of at least 2, got {n_r!r}.")
     grid = check_instance(grid, Grid, "grid")
@@ -203,13 +203,12 @@ def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = Non
     r_values = np.linspace(low, high, n_r)[1:-1]  # the ends have v_x = 0
     codes, _, vy_next = step_batch(E, r_values[:, None], 0.0, alphas[None, :], params, options)
     rows = []
-    for name in names:
-        outcome = GAIT_OUTCOMES[name]
+    for one in gaits:
         for i, r in enumerate(r_values):
-            for alpha in symmetric_angles(E, float(r), outcome, alphas, vy_next[i], codes[i],
-                                          params, options):
-                rows.append(_gait_row(E, name, float(r), alpha, params, options,
-                                      _robust_at(regions, name, float(r))))
+            for alpha in symmetric_angles(E, float(r), one.outcome, alphas, vy_next[i],
+                                          codes[i], params, options):
+                rows.append(_gait_row(E, one.value, float(r), alpha, params, options,
+                                      _robust_at(regions, one, float(r))))
     return pd.DataFrame(rows, columns=COLUMNS)
 
 
@@ -278,7 +277,7 @@ def robust_froude_range(regions: xr.Dataset, params: SLIPParams | None = None) -
     froude = xr.DataArray(froude_at_section(vx_from_energy(E, r, vy, params), r, params),
                           dims=("energy", "r_index", "vy_index"))
     out = {}
-    for name in ("walk", "run", "grounded_run"):
+    for name in (Gait.WALK, Gait.RUN, Gait.GROUNDED_RUN):
         values = froude.where(regions[f"robust_{name}"])
         out[f"froude_min_{name}"] = values.min(("r_index", "vy_index"))
         out[f"froude_max_{name}"] = values.max(("r_index", "vy_index"))

@@ -10,7 +10,7 @@ fixed point, admissible runs into a set) are in ``kernels.sets``.
 from __future__ import annotations
 
 import math
-from enum import Enum
+from enum import StrEnum
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -21,7 +21,7 @@ SPAN_TOLERANCE = 1e-9
 """Slack [deg] when comparing a run's span with Δα, so that 0.3 = 3 × 0.1 counts as 0.3."""
 
 
-class MembershipRule(str, Enum):
+class MembershipRule(StrEnum):
     """Whether the image of a step lies in a set of grid states."""
 
     CELL = "cell"

@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from .codes import Outcome
+from .codes import Gait, Outcome
 from .gridsets import (
     MembershipRule,
     contains,
@@ -59,10 +59,7 @@ class AngleTables:
 
 
 def _gait_key(gait: str) -> str:
-    key = gait.replace("-", "_")
-    if key not in GAITS:
-        raise ValueError(f"`gait` must be one of walk, run, grounded-run, got {gait!r}.")
-    return key
+    return Gait.parse(gait).value
 
 
 MAX_WALKERS = 10_000_000
@@ -207,7 +204,7 @@ def monte_carlo(E: float, gait: str = "walk", delta_alpha: float = 1.0,
     ----------
     E : float
         Total energy [J].
-    gait : {"walk", "run", "grounded-run"}
+    gait : {"walk", "run", "grounded_run"}
         The gait the walkers try to keep.
     delta_alpha : float
         Width Δα [deg] of the angle intervals (and of the robust regions compared with).

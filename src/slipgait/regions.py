@@ -14,7 +14,7 @@ import numpy as np
 import xarray as xr
 from numpy.typing import ArrayLike
 
-from .codes import Outcome
+from .codes import Gait, Outcome
 from .gridsets import (
     MembershipRule,
     admissible_into,
@@ -35,8 +35,8 @@ if TYPE_CHECKING:
 __all__ = ["GAITS", "compute_regions", "contains", "image_cells", "refine_max_interval",
            "run_points"]
 
-GAITS = {"walk": Outcome.WALK, "grounded_run": Outcome.GROUNDED_RUN, "run": Outcome.RUN}
-"""Gait names used in mask names (``viable_walk``...) and their outcome codes."""
+GAITS = {gait.value: gait.outcome for gait in Gait}
+"""Gait names used in mask names (``viable_walk``...) and their outcome codes (from ``Gait``)."""
 
 
 def _check_maps(maps: xr.Dataset) -> float:

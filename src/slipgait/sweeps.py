@@ -16,6 +16,7 @@ import numpy as np
 import xarray as xr
 from numpy.typing import ArrayLike
 
+from .codes import Gait
 from .gaits import robust_froude_range, symmetric_gaits, transition_energy
 from .maps import EXECUTORS, Grid, compute_maps, dask_client, parse_energies
 from .params import SLIPParams, SolverOptions, check_instance
@@ -29,7 +30,7 @@ PAPER_ENERGIES = "780:900:10"
 ENERGY_DECIMALS = 9
 """Scaled energies are rounded to this many decimals [J], so that a factor of one gives back
 the very energies asked for (and their cached maps)."""
-GAIT_NAMES = ("walk", "grounded_run", "run")
+GAIT_NAMES = tuple(gait.value for gait in Gait)
 
 
 def sweep_energies(energies: ArrayLike | str, params: SLIPParams, scale: bool) -> np.ndarray:

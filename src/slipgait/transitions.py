@@ -18,7 +18,7 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import shortest_path
 
 from .gaits import symmetric_gaits
-from .codes import Outcome
+from .codes import Gait
 from .maps import Grid, compute_maps, select
 from .observables import froude_at_section, hip_amplitude, hip_excursion_pp, step_duty_factor
 from .params import SLIPParams, SolverOptions, check_instance
@@ -28,7 +28,7 @@ from .step import simulate, step_batch
 from .trajectory import Trajectory
 
 STRATEGIES = ("froude", "hip", "hip-ratio")
-GAIT_CODES = {"walk": Outcome.WALK, "run": Outcome.RUN}
+GAIT_CODES = {gait.value: gait.outcome for gait in (Gait.WALK, Gait.RUN)}
 BEFORE, BRIDGE, AFTER = 0, 1, 2
 """Phases of a transition: on the start gait, on the bridge (mechanism 1), on the target."""
 MAX_STEPS = 40
@@ -236,8 +236,7 @@ def _pairs(gaits: pd.DataFrame, start: str, target: str, strategy: str, ratio,
 
 
 def _check_request(start, strategy, ratio, start_froude):
-    if start not in GAIT_CODES:
-        raise ValueError(f"`start` must be 'walk' or 'run', got {start!r}.")
+    Gait.parse(start, (Gait.WALK, Gait.RUN), "start")
     if strategy not in STRATEGIES:
         raise ValueError(f"`strategy` must be one of {STRATEGIES}, got {strategy!r}.")
     if strategy == "hip-ratio" and (ratio is None or not np.isfinite(ratio) or ratio <= 0):

@@ -21,7 +21,7 @@ def test_finds_walking_and_running(gaits_840):
 
 
 def test_each_gait_is_a_fixed_point(gaits_840):
-    codes = {"walk": Outcome.WALK, "run": Outcome.RUN, "grounded-run": Outcome.GROUNDED_RUN}
+    codes = {"walk": Outcome.WALK, "run": Outcome.RUN, "grounded_run": Outcome.GROUNDED_RUN}
     for row in gaits_840.itertuples():
         res = sg.step(840.0, row.r, 0.0, row.alpha)
         assert res.outcome == codes[row.gait]

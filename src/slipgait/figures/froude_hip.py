@@ -8,7 +8,7 @@ from matplotlib.figure import Figure
 
 from .region_plane import RUN_COLOUR, WALK_COLOUR
 
-COLOURS = {"walk": WALK_COLOUR, "run": RUN_COLOUR, "grounded-run": "0.5"}
+COLOURS = {"walk": WALK_COLOUR, "run": RUN_COLOUR, "grounded_run": "0.5"}
 
 
 def _point(gait: pd.Series) -> tuple[float, float]:

@@ -1,0 +1,39 @@
+"""One spelling of the gait names, checked the same way at every entry point."""
+
+import pytest
+
+import slipgait as sg
+from slipgait import Gait, Outcome, gaits, montecarlo, transitions
+from slipgait.regions import GAITS
+
+
+def test_gait_names_outcomes_and_labels():
+    assert [g.value for g in Gait] == ["walk", "grounded_run", "run"]
+    assert [g.outcome for g in Gait] == [Outcome.WALK, Outcome.GROUNDED_RUN, Outcome.RUN]
+    assert Gait.GROUNDED_RUN.label == "grounded run" and f"robust_{Gait.GROUNDED_RUN}" == \
+        "robust_grounded_run"
+    assert GAITS == {g.value: g.outcome for g in Gait}  # the region names come from Gait
+
+
+@pytest.mark.parametrize("value", ["grounded-run", "Walk", "", "walking", None, 1, ["run"]])
+def test_gait_parse_refuses_other_spellings_and_types(value):
+    with pytest.raises(ValueError, match=r"`gait` must be one of \['walk', 'grounded_run', 'run'\]"):
+        Gait.parse(value)
+
+
+def _no_maps(*args, **kwargs):
+    raise AssertionError("work started before the gait was checked")
+
+
+@pytest.mark.parametrize("call", [
+    lambda: gaits.symmetric_gaits(820.0, "grounded-run"),
+    lambda: montecarlo.monte_carlo(820.0, gait="Walk"),
+    lambda: transitions.plan_transition(840.0, start="grounded_run"),
+    lambda: transitions.plan_transition(840.0, start=["walk"]),
+])
+def test_every_entry_point_refuses_an_unknown_gait_first(call, monkeypatch):
+    for module in (gaits, montecarlo, transitions):
+        monkeypatch.setattr(module, "step_batch", _no_maps, raising=False)
+        monkeypatch.setattr(module, "compute_maps", _no_maps, raising=False)
+    with pytest.raises(ValueError, match="must be one of"):
+        call()

@@ -1,4 +1,5 @@
-"""Shared fixtures: random feasible states of S and symmetric fixed points found by the tests."""
+"""Shared fixtures: random feasible states of S and symmetric fixed points found by the tests,
+and a map cache of the test session's own (the user's cache is never read or written)."""
 
 import numpy as np
 import pytest
@@ -42,3 +43,9 @@ def walking_fixed_point():
 def running_fixed_point():
     """(E, r, alpha) of a symmetric running gait at 900 J."""
     return 900.0, 0.9, symmetric_angle(900.0, 0.9, (78.0, 78.5))
+
+
+@pytest.fixture(autouse=True)
+def _session_map_cache(tmp_path_factory, monkeypatch):
+    """Every test caches maps in one folder of this test session, not in the user's cache."""
+    monkeypatch.setenv("SLIPGAIT_CACHE_DIR", str(tmp_path_factory.getbasetemp() / "map-cache"))

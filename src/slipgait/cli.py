@@ -749,7 +749,11 @@ def save_trajectory_figure(traj, path: Path) -> None:
 def reproduce(
     out: Path = typer.Option(Path("reproduction"), "--out", "-o", help="Output folder."),
     quick: bool = typer.Option(False, "--quick",
-                               help="Coarse grid everywhere: a preview in about two minutes."),
+                               help="Coarse grid everywhere: a preview in about two minutes "
+                                    "(the same as --grid quick)."),
+    grid: str = typer.Option(None, "--grid",
+                             help="State/angle grid of every stage: 'paper' (default) or "
+                                  "'quick'."),
     preset: str = typer.Option("paper", "--preset",
                                help="Model parameters: 'paper' (80 kg, 20 kN/m, 1 m) or "
                                     "'paper-calibrated' (the calibrated leg stiffness; the "
@@ -761,6 +765,12 @@ def reproduce(
     the finished stages is written first)."""
     from .report import reproduce as run
 
+    if grid is not None:
+        _grid(grid)  # an unknown name is refused here
+        if quick and grid != "quick":
+            raise ValueError(f"`--quick` asks for the quick grid but `--grid` is {grid!r}; "
+                             "give one of them.")
+        quick = grid == "quick"
     try:
         result = run(out, quick=quick, console=console, preset=preset)
     except KeyboardInterrupt:

@@ -323,3 +323,32 @@ def test_calibrate_command_prints_every_claim_and_writes_the_figure(tmp_path, mo
     assert png.stat().st_size > 10_000
     bad = runner.invoke(app, ["calibrate", "--values", "20000"])
     assert bad.exit_code == 2 and "needs 2 to 50 distinct values" in bad.output
+
+
+@pytest.mark.parametrize("args, quick", [([], False), (["--quick"], True),
+                                         (["--grid", "quick"], True),
+                                         (["--grid", "paper"], False),
+                                         (["--quick", "--grid", "quick"], True)])
+def test_reproduce_takes_the_grid_by_name(args, quick, tmp_path, monkeypatch):
+    from slipgait import report
+
+    seen = {}
+
+    def fake(out, quick, console, preset):
+        seen["quick"] = quick
+        return report.Reproduction(tmp_path / "report.html", [])
+
+    monkeypatch.setattr(report, "reproduce", fake)
+    result = runner.invoke(app, ["reproduce", "--out", str(tmp_path / "r"), *args])
+    assert result.exit_code == 0, result.output
+    assert seen == {"quick": quick}
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--grid", "fine"], "`--grid` must be one of ['paper', 'quick']"),
+    (["--quick", "--grid", "paper"], "`--quick` asks for the quick grid"),
+])
+def test_reproduce_refuses_a_wrong_or_contradicting_grid(args, message, tmp_path):
+    result = runner.invoke(app, ["reproduce", "--out", str(tmp_path / "r"), *args])
+    assert result.exit_code == 2 and message in result.output
+    assert not (tmp_path / "r").exists()

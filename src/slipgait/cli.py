@@ -7,6 +7,8 @@ from __future__ import annotations
 
 import functools
 import inspect
+import json
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -56,6 +58,81 @@ def fail_cleanly(command):
             raise typer.Exit(code=2) from err
 
     return wrapper
+
+
+TABLE_FORMATS = ("table", "csv", "json")
+"""How ``--format`` prints a command's tables: rich tables, CSV, or one JSON object per table."""
+_FORMAT = {"value": "table"}
+WIDEST_TABLE = 10_000
+"""Widest table [characters] ``show`` lays out; a table is never squeezed below its natural
+width, so no cell is cut to "…" in a narrow terminal or a pipe."""
+
+
+def with_table_format(command):
+    """Give ``command`` the ``--format`` option. With csv or json its tables are the only thing
+    on stdout (messages go to stderr), so the output can be piped into other tools."""
+    signature = inspect.signature(command)
+    added = inspect.Parameter(
+        "table_format", inspect.Parameter.KEYWORD_ONLY, annotation=str,
+        default=typer.Option("table", "--format",
+                             help="How tables are printed: table, csv or json (one object per "
+                                  "table: title, columns, rows)."))
+
+    @functools.wraps(command)
+    def wrapper(*args, table_format: str, **kwargs):
+        if table_format not in TABLE_FORMATS:
+            raise ValueError(f"`--format` must be one of {list(TABLE_FORMATS)}, got "
+                             f"{table_format!r}.")
+        previous = _FORMAT["value"], console.stderr
+        _FORMAT["value"], console.stderr = table_format, table_format != "table"
+        try:
+            return command(*args, **kwargs)
+        finally:
+            _FORMAT["value"], console.stderr = previous
+
+    wrapper.__signature__ = signature.replace(
+        parameters=[*signature.parameters.values(), added])
+    return wrapper
+
+
+def show(table: Table) -> None:
+    """Print ``table`` in the command's ``--format``: whole, never cut."""
+    if _FORMAT["value"] == "table":
+        natural = console.measure(table, options=console.options.update_width(WIDEST_TABLE))
+        width = max(console.width, natural.maximum)
+        wide = console if width == console.width else Console(
+            width=width, file=console.file, force_terminal=console.is_terminal)
+        wide.print(table)
+        return
+    columns = [Text.from_markup(str(column.header)).plain for column in table.columns]
+    rows = [[_cell_text(cell) for cell in cells]
+            for cells in zip(*(column.cells for column in table.columns))]
+    title = Text.from_markup(str(table.title or "")).plain
+    if _FORMAT["value"] == "json":
+        records = [dict(zip(columns, (_json_value(cell) for cell in row))) for row in rows]
+        sys.stdout.write(json.dumps({"title": title, "columns": columns, "rows": records},
+                                    ensure_ascii=False) + "\n")
+        return
+    import csv
+
+    writer = csv.writer(sys.stdout, lineterminator="\n")
+    sys.stdout.write(f"# {title}\n")
+    writer.writerow(columns)
+    writer.writerows(rows)
+    sys.stdout.flush()
+
+
+def _cell_text(cell) -> str:
+    return cell.plain if isinstance(cell, Text) else Text.from_markup(str(cell)).plain
+
+
+def _json_value(text: str):
+    """A cell as a JSON number where it reads as one, else as text."""
+    try:
+        value = float(text)
+    except ValueError:
+        return text
+    return value if np.isfinite(value) else text
 
 
 def _say_written(message: str) -> None:
@@ -137,6 +214,7 @@ def parse_angles(text: str, steps: int | None) -> list[float]:
 
 @app.command()
 @fail_cleanly
+@with_table_format
 @with_model_options
 def simulate(
     energy: float = typer.Option(..., "--energy", "-E", help="Total energy E [J]."),
@@ -166,7 +244,7 @@ def simulate(
     figure = _file(figure, "--figure")
     traj = run(energy, r, vy, parse_angles(alpha, steps), params,
                SolverOptions(rtol=rtol, atol=atol), dt=dt)
-    console.print(steps_table(traj.steps, energy))
+    show(steps_table(traj.steps, energy))
     if out is not None:
         if out.suffix == ".csv":
             _say_written("trajectory written to " + ", ".join(map(str, traj.to_csv(out))))
@@ -179,6 +257,7 @@ def simulate(
 
 @app.command()
 @fail_cleanly
+@with_table_format
 @with_model_options
 def maps(
     energies: str = typer.Option("780:900:10", "--energies", "-E",
@@ -202,13 +281,14 @@ def maps(
         check_maps_target(out, "--out")
     ds = compute_maps(energies, _grid(grid), params, cache_dir=cache_dir, threads=threads,
                       progress=True)
-    console.print(fractions_table(outcome_fractions(ds)))
+    show(fractions_table(outcome_fractions(ds)))
     if out is not None:
         _say_written(f"maps written to {write_maps(ds, out)}")
 
 
 @app.command()
 @fail_cleanly
+@with_table_format
 @with_model_options
 def regions(
     energies: str = typer.Option("780:900:10", "--energies", "-E",
@@ -239,7 +319,7 @@ def regions(
     maps_ds = compute_maps(energies, _grid(grid), params, cache_dir=cache_dir, threads=threads,
                            progress=True)
     reg = compute_regions(maps_ds, deltas, rule=rule)
-    console.print(areas_table(reg))
+    show(areas_table(reg))
     from .figures.robust_areas import robust_areas_figure
 
     _save(reg, out, "regions", figure, robust_areas_figure)
@@ -295,6 +375,7 @@ MAX_PLANE_PANELS = 6
 
 @app.command()
 @fail_cleanly
+@with_table_format
 @with_model_options
 def gaits(
     energy: float = typer.Option(..., "--energy", "-E", help="Total energy E [J]."),
@@ -319,7 +400,7 @@ def gaits(
     csv = _file(csv, "--csv", TABLE_SUFFIXES)
     figure = _file(figure, "--figure")
     table = symmetric_gaits(energy, gait, params, grid=_grid(grid), delta_alpha=delta_alpha)
-    console.print(gaits_table(table, energy))
+    show(gaits_table(table, energy))
     if csv is not None:
         _say_written(f"table written to {write_table_csv(table, csv)}")
     if figure is not None:
@@ -352,6 +433,7 @@ def gaits_table(table, energy: float) -> Table:
 
 @app.command()
 @fail_cleanly
+@with_table_format
 def analyze(
     recording: Path = typer.Argument(..., help="CSV with a time column [s] and hip height [m] "
                                                 "and/or limb angle from the vertical [deg]."),
@@ -392,11 +474,12 @@ def analyze(
         for row in zip(touch.touchdown_times, touch.touchdown_angles, touch.alpha,
                        touch.alpha_change):
             table.add_row(*(f"{value:.3f}" for value in row))
-        console.print(table)
+        show(table)
 
 
 @app.command()
 @fail_cleanly
+@with_table_format
 def transition(
     energy: float = typer.Option(840.0, "--energy", "-E", help="Total energy E [J]."),
     delta_alpha: float = typer.Option(1.0, "--delta-alpha", "-d",
@@ -433,7 +516,7 @@ def transition(
         table.add_column(escape(name), justify="right")
     for _, row in result.steps.iterrows():
         table.add_row(*(fmt.format(row[name]) for name, fmt in columns))
-    console.print(table)
+    show(table)
     if csv is not None:
         write_table_csv(result.steps, csv)
         _say_written(f"steps written to {csv}")
@@ -469,6 +552,7 @@ def hop(
 
 @app.command()
 @fail_cleanly
+@with_table_format
 def strategies(
     energy: float = typer.Option(840.0, "--energy", "-E", help="Total energy E [J]."),
     delta_alpha: float = typer.Option(1.0, "--delta-alpha", "-d",
@@ -490,7 +574,7 @@ def strategies(
     for _, row in table.iterrows():
         marks.add_row(*(escape(str(row[c])) for c in ("strategy", "steps", "v_x", "Δr", "F_y",
                                                        "Δα", "Δφ")))
-    console.print(marks)
+    show(marks)
     phases = Table(title="Phase change of the hip oscillation [deg]: central choice and band "
                          "over the analysis choices")
     columns = ("strategy", "W→R [deg]", "W→R band [deg]", "R→W [deg]", "R→W band [deg]")
@@ -499,13 +583,14 @@ def strategies(
     for _, row in phase_table(table).iterrows():
         phases.add_row(*(f"{row[c]:+.1f}" if isinstance(row[c], float) else str(row[c])
                          for c in columns))
-    console.print(phases)
+    show(phases)
     if csv is not None:
         _say_written(f"table written to {write_table_csv(table, csv)}")
 
 
 @app.command()
 @fail_cleanly
+@with_table_format
 @with_model_options
 def sweep(
     param: str = typer.Option(..., "--param", "-p",
@@ -545,7 +630,7 @@ def sweep(
     result = run(param, values, energies, delta_alpha, _grid(grid), params,
                  scale_energies=scale_energies, executor=executor, scheduler=scheduler,
                  cache_dir=cache_dir, threads=threads, progress=True)
-    console.print(sweep_table(result))
+    show(sweep_table(result))
     from .figures.sweep import sweep_figure
 
     _save(result, out, "sweep", figure, sweep_figure)
@@ -553,6 +638,7 @@ def sweep(
 
 @app.command()
 @fail_cleanly
+@with_table_format
 def calibrate(
     values: str = typer.Option("10000:40000:2500", "--values", "-v",
                                help="Values of the parameter: 'start:stop:step' (inclusive) or "
@@ -580,7 +666,7 @@ def calibrate(
     result = run(values, param, _grid(grid), cache_dir=cache_dir, threads=threads,
                  progress=True, executor="dask" if (dask or scheduler) else "local",
                  scheduler=scheduler)
-    console.print(calibration_table(result))
+    show(calibration_table(result))
     from .figures.calibration import calibration_figure
 
     _save(result, out, "calibration", figure, calibration_figure)
@@ -642,6 +728,7 @@ def _span(values, spec: str) -> str:
 
 @app.command()
 @fail_cleanly
+@with_table_format
 @with_model_options
 def montecarlo(
     energy: str = typer.Option("820", "--energy", "-E",
@@ -685,7 +772,7 @@ def montecarlo(
                            _grid(grid), params, starts=starts, rule=rule, cache_dir=cache_dir,
                            threads=threads, progress=True)
                for E in parse_energies(energy)]
-    console.print(survival_table(results))
+    show(survival_table(results))
     if out is not None:
         for result in results:
             path = out if len(results) == 1 else out.with_stem(

@@ -352,3 +352,31 @@ def test_reproduce_refuses_a_wrong_or_contradicting_grid(args, message, tmp_path
     result = runner.invoke(app, ["reproduce", "--out", str(tmp_path / "r"), *args])
     assert result.exit_code == 2 and message in result.output
     assert not (tmp_path / "r").exists()
+
+
+def test_tables_as_csv_and_json_hold_only_data_on_stdout(tmp_path):
+    import io
+    import json
+
+    args = ["simulate", "-E", "820", "--r", "0.97", "--alpha", "69", "--steps", "3",
+            "--out", str(tmp_path / "t.nc")]
+    csv = runner.invoke(app, args + ["--format", "csv"])
+    assert csv.exit_code == 0, csv.output
+    lines = csv.stdout.splitlines()
+    assert lines[0] == "# Steps at E = 820 J"
+    table = pd.read_csv(io.StringIO("\n".join(lines[1:])))
+    assert len(table) == 3 and list(table["gait / failure"]) == ["walk"] * 3
+    assert "written" in csv.stderr and "written" not in csv.stdout
+    lines = runner.invoke(app, args + ["--format", "json"]).stdout.splitlines()
+    document = json.loads(lines[0])
+    assert len(lines) == 1 and document["title"] == "Steps at E = 820 J"
+    assert len(document["rows"]) == 3 and isinstance(document["rows"][0]["alpha [deg]"], float)
+    bad = runner.invoke(app, args + ["--format", "xml"])
+    assert bad.exit_code == 2 and "`--format` must be one of" in bad.output
+
+
+def test_tables_are_never_cut_in_a_narrow_terminal():
+    result = runner.invoke(app, ["simulate", "-E", "820", "--r", "0.97", "--alpha", "69"],
+                           env={"COLUMNS": "30"})
+    assert result.exit_code == 0, result.output
+    assert "…" not in result.stdout and "walk" in result.stdout

@@ -480,6 +480,7 @@ def analyze(
 @app.command()
 @fail_cleanly
 @with_table_format
+@with_model_options
 def transition(
     energy: float = typer.Option(840.0, "--energy", "-E", help="Total energy E [J]."),
     delta_alpha: float = typer.Option(1.0, "--delta-alpha", "-d",
@@ -495,13 +496,15 @@ def transition(
     csv: Path = typer.Option(None, "--csv", help="Write the table of steps to this CSV file."),
     figure: Path = typer.Option(None, "--figure", "-f",
                                 help="Write the body path and vertical GRF per leg."),
+    params: SLIPParams = MODEL,
 ) -> None:
     """Plan and execute a walk-run transition between symmetric robust gaits."""
     from .transitions import plan_transition
 
     csv = _file(csv, "--csv", TABLE_SUFFIXES)
     figure = _file(figure, "--figure")
-    result = plan_transition(energy, delta_alpha, start, strategy, ratio, grid=_grid(grid))
+    result = plan_transition(energy, delta_alpha, start, strategy, ratio, params=params,
+                             grid=_grid(grid))
     for name, gait in (("start", result.start), ("target", result.target)):
         console.print(f"{name}: symmetric {gait.gait}, r = {gait.r:.4f} m, alpha = "
                       f"{gait.alpha:.3f} deg, Froude {gait.froude:.3f}, hip excursion "
@@ -526,6 +529,7 @@ def transition(
 
 @app.command()
 @fail_cleanly
+@with_model_options
 def hop(
     energy: float = typer.Option(840.0, "--energy", "-E", help="Total energy E [J]."),
     delta_alpha: float = typer.Option(1.0, "--delta-alpha", "-d",
@@ -534,12 +538,13 @@ def hop(
     figure: Path = typer.Option(None, "--figure", "-f",
                                 help="Write the body path and vertical GRF per leg of two "
                                      "cycles."),
+    params: SLIPParams = MODEL,
 ) -> None:
     """Find a robust hopping cycle: a walking step then a running step back to the start."""
     from .transitions import find_hopping
 
     figure = _file(figure, "--figure")
-    cycle = find_hopping(energy, delta_alpha, grid=_grid(grid))
+    cycle = find_hopping(energy, delta_alpha, params, grid=_grid(grid))
     console.print(f"start (r = {cycle.r:.5f} m, v_y = {cycle.vy:+.5f} m/s); walk at alpha = "
                   f"{cycle.alpha:.2f} deg in [{cycle.alpha_interval[0]:.2f}, "
                   f"{cycle.alpha_interval[1]:.2f}] to (r = {cycle.middle[0]:.5f} m, v_y = "
@@ -553,12 +558,14 @@ def hop(
 @app.command()
 @fail_cleanly
 @with_table_format
+@with_model_options
 def strategies(
     energy: float = typer.Option(840.0, "--energy", "-E", help="Total energy E [J]."),
     delta_alpha: float = typer.Option(1.0, "--delta-alpha", "-d",
                                       help="Smallest admissible angle interval [deg]."),
     grid: str = typer.Option("paper", "--grid", help="Grid: 'paper' or 'quick'."),
     csv: Path = typer.Option(None, "--csv", help="Write the comparison table to this CSV."),
+    params: SLIPParams = MODEL,
 ) -> None:
     """The paper's strategy comparison and phase-change tables from simulated transitions."""
     from .comparison import paper_transitions, phase_table, strategy_table
@@ -566,8 +573,9 @@ def strategies(
 
     csv = _file(csv, "--csv", TABLE_SUFFIXES)
     the_grid = _grid(grid)
-    maps = compute_maps([energy], the_grid, progress=True)
-    table = strategy_table(paper_transitions(energy, delta_alpha, grid=the_grid, maps=maps))
+    maps = compute_maps([energy], the_grid, params, progress=True)
+    table = strategy_table(paper_transitions(energy, delta_alpha, params=params, grid=the_grid,
+                                             maps=maps))
     marks = Table(title=f"Strategies vs experiment at E = {energy:g} J (✓ qualitative match)")
     for column in ("strategy", "steps", "v_x", "Δr", "F_y", "Δα", "Δφ"):
         marks.add_column(escape(column))
@@ -639,6 +647,7 @@ def sweep(
 @app.command()
 @fail_cleanly
 @with_table_format
+@with_model_options
 def calibrate(
     values: str = typer.Option("10000:40000:2500", "--values", "-v",
                                help="Values of the parameter: 'start:stop:step' (inclusive) or "
@@ -656,6 +665,7 @@ def calibrate(
                                                     "LocalCluster on this machine."),
     threads: int = typer.Option(None, "--threads", min=1, help="Numba threads."),
     cache_dir: Path = typer.Option(None, "--cache-dir", help="Cache folder for the maps."),
+    params: SLIPParams = MODEL,
 ) -> None:
     """Which value of an unstated parameter reproduces the paper? Fit the training claims,
     validate on the held-out ones, print every claim at the best value and at the default."""
@@ -663,7 +673,7 @@ def calibrate(
 
     out = _file(out, "--out", NETCDF_SUFFIXES)
     figure = _file(figure, "--figure")
-    result = run(values, param, _grid(grid), cache_dir=cache_dir, threads=threads,
+    result = run(values, param, _grid(grid), params, cache_dir=cache_dir, threads=threads,
                  progress=True, executor="dask" if (dask or scheduler) else "local",
                  scheduler=scheduler)
     show(calibration_table(result))

@@ -380,3 +380,16 @@ def test_tables_are_never_cut_in_a_narrow_terminal():
                            env={"COLUMNS": "30"})
     assert result.exit_code == 0, result.output
     assert "…" not in result.stdout and "walk" in result.stdout
+
+
+@pytest.mark.parametrize("command", ["simulate", "maps", "regions", "plane", "gaits",
+                                     "transition", "hop", "strategies", "sweep", "calibrate",
+                                     "montecarlo"])
+def test_every_computing_command_takes_the_model_options(command):
+    help_text = runner.invoke(app, [command, "--help"]).output
+    for option in ("--m ", "--k ", "--r0 ", "--g ", "--touchdown-rule"):
+        assert option in help_text, (command, option)
+    required = {"simulate": ["-E", "820", "--r", "0.97", "--alpha", "69"],
+                "gaits": ["-E", "820"], "sweep": ["--param", "m", "--values", "70,80"]}
+    bad = runner.invoke(app, [command, *required.get(command, []), "--k", "-5"])
+    assert bad.exit_code == 2 and "`k` must be a finite number" in bad.output, bad.output

@@ -4,16 +4,21 @@ reaction force of each leg over two cycles, phases shaded."""
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import xarray as xr
 from matplotlib.figure import Figure
 from matplotlib.patches import Patch
 
 from ..trajectory import LEGS
+
+if TYPE_CHECKING:
+    from ..transitions import HopCycle
 from .region_plane import RUN_COLOUR, WALK_COLOUR, fill_mask
 from .style import LEG_COLOURS, shade_phases
 
 
-def hopping_figure(regions_one: xr.Dataset, cycle) -> Figure:
+def hopping_figure(regions_one: xr.Dataset, cycle: HopCycle) -> Figure:
     """Regions with the cycle's states (a) and its vertical GRF per leg (b).
 
     Parameters

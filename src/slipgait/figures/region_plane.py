@@ -7,8 +7,11 @@ symmetric gaits on v_y = 0 when given (paper fig. VxVblStbl e–g).
 
 from __future__ import annotations
 
+from collections.abc import Iterable
+
 import numpy as np
 import xarray as xr
+from matplotlib.axes import Axes
 from matplotlib.colors import ListedColormap
 from matplotlib.figure import Figure
 from matplotlib.patches import Patch
@@ -17,7 +20,8 @@ RUN_COLOUR = "#3b7dd8"
 WALK_COLOUR = "#c2378f"
 
 
-def fill_mask(ax, r, vy, mask, colour, hatch=None):
+def fill_mask(ax: Axes, r: np.ndarray, vy: np.ndarray, mask: np.ndarray, colour: str,
+              hatch: str | None = None) -> None:
     """Shade grid points of ``mask`` (n_r, n_vy) as cells."""
     values = np.where(mask, 1.0, np.nan).T
     if hatch is None:
@@ -28,7 +32,7 @@ def fill_mask(ax, r, vy, mask, colour, hatch=None):
                     hatches=[hatch], edgecolor=colour)
 
 
-def region_plane_figure(regions: xr.Dataset, energies, delta_alpha: float,
+def region_plane_figure(regions: xr.Dataset, energies: Iterable[float], delta_alpha: float,
                         boundaries: dict | None = None, apexes: dict | None = None,
                         symmetric: dict | None = None) -> Figure:
     """Robust and transition regions in the (r, v_y) plane, one panel per energy.

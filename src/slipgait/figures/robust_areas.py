@@ -4,6 +4,10 @@
 robust gaits and transitions, with and without grounded running (paper fig. VxVblStbl).
 """
 
+from __future__ import annotations
+
+from collections.abc import Sequence
+
 import numpy as np
 import xarray as xr
 from matplotlib import colormaps
@@ -14,7 +18,7 @@ GAIT_STYLES = {"walk": "-", "run": "--", "grounded_run": "-."}
 DELTA_COLOURS = "copper"
 
 
-def delta_colours(deltas):
+def delta_colours(deltas: Sequence[float]) -> list:
     """Colour of each Δα: evenly spaced along the paper's copper scale by rank (dark = small Δα), so
     that neighbouring values such as 0.25° and 0.5° can be told apart."""
     cmap = colormaps[DELTA_COLOURS]

@@ -1,15 +1,23 @@
 """Shared look of the figures: phase colours and the shading of contact phases."""
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import numpy as np
 
 from ..codes import Phase
+
+if TYPE_CHECKING:
+    import pandas as pd
+    from matplotlib.axes import Axes
 
 PHASE_COLOURS = {Phase.FLIGHT: "#f4c2c2", Phase.DOUBLE_STANCE: "#c9d9ee"}
 """Background colour of the phases that are shaded (single stance is left white)."""
 LEG_COLOURS = ("#1f4e9c", "#c0392b")
 
 
-def shade_phases(ax, time, phase):
+def shade_phases(ax: Axes, time: np.ndarray, phase: np.ndarray) -> None:
     """Shade the flight and double-stance intervals of ``phase`` over ``time`` on ``ax``."""
     phase = np.asarray(phase)
     change = np.nonzero(np.diff(phase))[0] + 1
@@ -29,7 +37,7 @@ TRANSITION_COLOUR = "0.88"
 """Background of the steps of a transition proper in per-step figures."""
 
 
-def mark_transition(ax, steps) -> None:
+def mark_transition(ax: Axes, steps: pd.DataFrame) -> None:
     """Shade the steps of the transition proper (neither ``lead`` nor ``hold``) on a per-step
     axis whose x is the step index, so the steady steps before and after stand apart."""
     inside = steps[~steps.phase.isin(("lead", "hold"))]["index"]

@@ -3,6 +3,8 @@ class, and a map of survival over S at one energy."""
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 import xarray as xr
 from matplotlib.figure import Figure
@@ -18,7 +20,7 @@ def _title(result: xr.Dataset) -> str:
             f"{a['policy']} policy")
 
 
-def survival_figure(results) -> Figure:
+def survival_figure(results: xr.Dataset | Sequence[xr.Dataset]) -> Figure:
     """Fraction of walkers still in their gait against steps, one curve per start class.
 
     ``results`` is one ``monte_carlo`` Dataset or a sequence of them (one panel each, e.g. one

@@ -7,6 +7,8 @@ as in the paper's text, a star on each state inside a transition region.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
+
 import numpy as np
 import xarray as xr
 from matplotlib.figure import Figure
@@ -56,7 +58,7 @@ def _in_sets(one: xr.Dataset, r: float, vy: float) -> bool:
     return any(bool(one[name].values[i, j]) for name in TRANSITION_SETS)
 
 
-def transition_regions_figure(regions: xr.Dataset, energies, delta_alpha: float,
+def transition_regions_figure(regions: xr.Dataset, energies: Iterable[float], delta_alpha: float,
                               examples: dict | None = None, example_energy: float | None = None
                               ) -> Figure:
     """Transition regions at ``energies`` and, right, numbered example transitions.

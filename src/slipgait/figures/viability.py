@@ -4,13 +4,17 @@ One row per energy, columns running and walking; darker grey for larger Δα, dr
 lighter ones (paper figs. Viability3 for 780–810 J and Viability4 for 820–880 J).
 """
 
+from __future__ import annotations
+
+from collections.abc import Iterable
+
 import numpy as np
 import xarray as xr
 from matplotlib import colormaps
 from matplotlib.figure import Figure
 
 
-def viability_figure(regions: xr.Dataset, energies) -> Figure:
+def viability_figure(regions: xr.Dataset, energies: Iterable[float]) -> Figure:
     """Viable running and walking regions at each of ``energies`` [J], one shade per Δα."""
     energies = list(energies)
     fig = Figure(figsize=(7.5, 2.6 * len(energies)), layout="constrained")

@@ -741,9 +741,9 @@ def _span(values, spec: str) -> str:
 @with_table_format
 @with_model_options
 def montecarlo(
-    energy: str = typer.Option("820", "--energy", "-E",
-                               help="Total energy [J], or several: 'start:stop:step' or a "
-                                    "comma-separated list."),
+    energy: str = typer.Option("820", "--energies", "--energy", "-E",
+                               help="Total energies [J]: one, 'start:stop:step' or a "
+                                    "comma-separated list (as --energies of maps and regions)."),
     gait: str = typer.Option("walk", "--gait", help="Gait to keep: walk, run or grounded_run."),
     delta_alpha: float = typer.Option(1.0, "--delta-alpha", "-d",
                                       help="Width of the angle intervals [deg]."),

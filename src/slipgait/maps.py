@@ -172,7 +172,8 @@ def _block_rows(grid: Grid) -> list[tuple[int, int]]:
 
 
 def compute_block(E: float, rows: tuple[int, int], grid: Grid, params: SLIPParams,
-                  options: SolverOptions, threads: int | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                  options: SolverOptions,
+                  threads: int | None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The map of the r rows ``rows = (start, stop)`` at energy E: the unit of work of every
     executor. Returns ``(outcome, r_next, vy_next)``, each (stop − start, n_vy, n_alpha)."""
     r_axis, vy_axis = grid.axes(E, params)

@@ -95,7 +95,8 @@ def angle_tables(maps: xr.Dataset, regions: xr.Dataset, gait: str, delta_alpha: 
     return AngleTables(alpha, r_axis, vy_axis, (*targets, good), run_points(delta_alpha, step))
 
 
-def interval_angles(tables: AngleTables, r: np.ndarray, vy: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+def interval_angles(tables: AngleTables, r: np.ndarray, vy: np.ndarray,
+                    rng: np.random.Generator) -> np.ndarray:
     """Angles [deg] drawn by the interval policy for states (r, vy); nan where none exists.
 
     For each target in turn (ρ, then V, then any step of the gait), the admissible angles
@@ -128,7 +129,8 @@ def _take_runs(alpha, length, start, chosen, low, high) -> None:
     high[chosen] = alpha[start[chosen] + length[chosen] - 1]
 
 
-def symmetric_angles_for(gaits_table: pd.DataFrame, r: np.ndarray, vy: np.ndarray, delta_alpha: float, r_scale: float,
+def symmetric_angles_for(gaits_table: pd.DataFrame, r: np.ndarray, vy: np.ndarray,
+                         delta_alpha: float, r_scale: float,
                          vy_scale: float, rng: np.random.Generator) -> np.ndarray:
     """Angles [deg] drawn by the symmetric policy: uniform in α* ± Δα/2 around the angle α* of
     the symmetric gait nearest to each state (distance in r and v_y relative to the extent of S).
@@ -140,7 +142,8 @@ def symmetric_angles_for(gaits_table: pd.DataFrame, r: np.ndarray, vy: np.ndarra
     return np.clip(centre + delta_alpha * (rng.random(r.shape) - 0.5), None, 90.0)
 
 
-def start_classes(r: np.ndarray, vy: np.ndarray, regions_one: xr.Dataset, gait: str, rule: str) -> np.ndarray:
+def start_classes(r: np.ndarray, vy: np.ndarray, regions_one: xr.Dataset, gait: str,
+                  rule: str) -> np.ndarray:
     """Index into START_CLASSES of each state: in ρ^G, in V^G ∖ ρ^G, or outside V^G."""
     r_axis, vy_axis = regions_one["r"].values, regions_one["vy"].values
     robust = contains(regions_one[f"robust_{gait}"].values, r, vy, r_axis, vy_axis, rule)
@@ -196,7 +199,8 @@ def monte_carlo(E: float, gait: str = "walk", delta_alpha: float = 1.0,
                 policy: str = "interval", n_walkers: int = 1000, n_steps: int = 100,
                 seed: int = 0, grid: Grid | None = None, params: SLIPParams | None = None,
                 options: SolverOptions | None = None, starts: str = "stratified",
-                rule: str = "cell", cache_dir: str | Path | None = None, threads: int | None = None,
+                rule: str = "cell", cache_dir: str | Path | None = None,
+                threads: int | None = None,
                 progress: bool = False) -> xr.Dataset:
     """Walkers stepping with noisy angles of attack: how long each keeps its gait.
 
@@ -314,7 +318,8 @@ def _walk(E, r, vy, gait, n_steps, choose, rng, params, options, threads, progre
     return steps, end_code
 
 
-def survival_curves(steps: np.ndarray, classes: np.ndarray, n_steps: int) -> tuple[np.ndarray, np.ndarray]:
+def survival_curves(steps: np.ndarray, classes: np.ndarray,
+                    n_steps: int) -> tuple[np.ndarray, np.ndarray]:
     """Fraction of each class's walkers still in the gait after 0..n_steps steps, and the
     number of walkers per class (nan curves for an empty class)."""
     n = np.array([np.sum(classes == index) for index in range(len(START_CLASSES))])

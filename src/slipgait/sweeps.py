@@ -54,11 +54,13 @@ def parse_values(text: str) -> np.ndarray:
                          f"{text!r}.") from err
 
 
-def sweep(parameter: str, values: ArrayLike | str, energies: ArrayLike | str = PAPER_ENERGIES, delta_alpha: float = 1.0,
+def sweep(parameter: str, values: ArrayLike | str,
+          energies: ArrayLike | str = PAPER_ENERGIES, delta_alpha: float = 1.0,
           grid: Grid | None = None, params: SLIPParams | None = None,
           options: SolverOptions | None = None, scale_energies: bool = True,
           executor: str = "local", scheduler: str | None = None,
-          cache_dir: str | Path | None = None, threads: int | None = None, progress: bool = False) -> xr.Dataset:
+          cache_dir: str | Path | None = None, threads: int | None = None,
+          progress: bool = False) -> xr.Dataset:
     """Sweep one model parameter (or the energy) and follow the robust gaits.
 
     Parameters

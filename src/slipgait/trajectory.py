@@ -118,8 +118,9 @@ class Trajectory:
 
     def to_xarray(self) -> xr.Dataset:
         """Samples on a unique, increasing ``time`` (at an event the state after it is kept;
-        uniform for ``simulate(..., dt=...)``) and legs, with the steps (dim ``step_index``) and events (dim ``event``) as their own
-        variables; units, ``long_name`` and CF flags on every variable; parameters as attrs."""
+        uniform for ``simulate(..., dt=...)``) and legs, with the steps (dim ``step_index``) and
+        events (dim ``event``) as their own variables; units, ``long_name`` and CF flags on
+        every variable; parameters as attrs."""
         keep = np.r_[np.diff(self.t) > 0, True]  # the last sample of each time stamp
         data = {name: (("time", "leg") if values.ndim == 2 else "time", values[keep],
                        _attributes(name))

@@ -362,7 +362,6 @@ def integrate_phase_path(s, t, h, t_end, guards, feet, n_legs, model, touchdown_
     rtol, atol, max_step = tol[0], tol[1], tol[2]
     record, samples, counts, phase, start_foot, new_foot, clock = recorder
     uniform = record and clock[0] > 0.0
-    step_start = work[STEP_START_ROW]
     K, F, f, s_new, stage, probe, g_before, g_after, rate_before, rate_after = _workspace(
         work, guards.shape[0])
     _guards_at(guards, s, feet, model, touchdown_height, g_before, rate_before)
@@ -387,28 +386,27 @@ def integrate_phase_path(s, t, h, t_end, guards, feet, n_legs, model, touchdown_
         _guards_at(guards, s_new, feet, model, touchdown_height, g_after, rate_after)
         dense_ready = False
         if may_cross(guards, g_before, g_after, rate_before, rate_after, rule):
-            if uniform:
-                step_start[:] = s
+            if uniform:  # the event overwrites s; the samples before it need the step's start
+                work[STEP_START_ROW, :] = s
             index, second, theta = event_in_step(s, f, s_new, h, K, F, stage, probe, guards,
                                                  g_before, g_after, rate_before, rate_after,
                                                  feet, n_legs, model, touchdown_height, alpha,
                                                  rule)
             if index != NO_EVENT:
                 if uniform:
-                    record_on_clock(samples, counts, clock, step_start, F, t, h,
+                    record_on_clock(samples, counts, clock, work[STEP_START_ROW], F, t, h,
                                     t + theta * h, phase, start_foot, new_foot, model, probe)
                 elif record:
                     record_sample(samples, counts, t + theta * h, s, phase, start_foot,
                                   new_foot, model)
                 return index, second, t + theta * h, h, n_steps
             dense_ready = True
+        if record and not dense_ready:
+            dense_coefficients(s, s_new, h, K, feet, n_legs, model, F, stage)
         if uniform:
-            if not dense_ready:
-                dense_coefficients(s, s_new, h, K, feet, n_legs, model, F, stage)
             record_on_clock(samples, counts, clock, s, F, t, h, t + h, phase, start_foot,
                             new_foot, model, probe)
         elif record:
-            dense_coefficients(s, s_new, h, K, feet, n_legs, model, F, stage)
             for j in range(1, RECORD_SUBSTEPS):
                 dense_state(s, F, j / RECORD_SUBSTEPS, probe)
                 record_sample(samples, counts, t + h * j / RECORD_SUBSTEPS, probe, phase,

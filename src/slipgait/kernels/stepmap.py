@@ -26,9 +26,9 @@ from .dynamics import (
 )
 from .integrator import (NO_EVENT, PATH_COLUMNS, WORKSPACE_ROWS, integrate_phase,
                          integrate_phase_path, replay_path)
-from .tableau import INTERPOLATOR_POWER
 from .recording import (CLOCK_SIZE, EVENT_COLUMNS, SAMPLE_COLUMNS, record_event,
                         record_sample, uniform_times)
+from .tableau import INTERPOLATOR_POWER
 
 # Each phase watches four guards; index 0 ends the phase as planned, index 1 is the leg lifting
 # off, 2 the body reaching the ground, 3 the forward speed reaching zero.

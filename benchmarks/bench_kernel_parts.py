@@ -18,7 +18,7 @@ import numpy as np
 from numba import njit
 
 import slipgait as sg
-from slipgait.kernels.dynamics import STATE_SIZE, rhs
+from slipgait.kernels.dynamics import STATE_SIZE, Model, rhs
 from slipgait.kernels.integrator import (N_STAGES_EXTENDED, WORKSPACE_ROWS, dense_coefficients,
                                          error_norm, rk_step)
 from slipgait.kernels.tableau import INTERPOLATOR_POWER
@@ -80,7 +80,7 @@ def main() -> None:
     args = parser.parse_args()
     s = np.array([-0.1, 0.95, 1.0, 0.1])
     feet = np.array([0.0, np.nan])
-    model = np.array([80.0, 20_000.0, 1.0, 9.81])
+    model = Model(80.0, 20_000.0, 1.0, 9.81)
     work = np.zeros((WORKSPACE_ROWS, STATE_SIZE))
     for name, function, arguments in (
             ("DOP853 step (12 stages, one leg)", _rk_steps, (s, feet, model, work)),

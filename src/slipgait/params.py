@@ -13,7 +13,8 @@ from typing import Any
 import numpy as np
 
 TOUCHDOWN_RULES = ("loading", "first-crossing", "falling")
-"""Names of the swing-leg touchdown rules (DESIGN.md §1), in the order of their kernel codes."""
+"""Names of the swing-leg touchdown rules (DESIGN.md §1), as ``kernels.codes.TouchdownRule``
+spells them."""
 
 
 def check_number(name: str, value: float, unit: str, low: float, high: float) -> None:
@@ -176,11 +177,6 @@ class SLIPParams:
         if name not in PRESETS:
             raise ValueError(f"`preset` must be one of {', '.join(PRESETS)}, got {name!r}.")
         return cls(**PRESETS[name])
-
-    @property
-    def touchdown_rule_code(self) -> int:
-        """Integer code of ``touchdown_rule`` passed to the kernels."""
-        return TOUCHDOWN_RULES.index(self.touchdown_rule)
 
     @property
     def minimum_energy(self) -> float:

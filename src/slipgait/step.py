@@ -15,7 +15,9 @@ import numba
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .kernels.codes import Outcome
+from .kernels.codes import Outcome, TouchdownRule
+from .kernels.dynamics import Model
+from .kernels.integrator import Tolerances
 from .kernels.recording import CLOCK_SIZE, EVENT_COLUMNS, SAMPLE_COLUMNS
 from .kernels.stepmap import step_map, step_map_angles_batch, step_map_batch
 from .params import SLIPParams, SolverOptions, as_real_array, check_instance
@@ -89,12 +91,15 @@ def _check_finite(name: str, value, unit: str) -> np.ndarray:
     return array
 
 
-def _kernel_arguments(params: SLIPParams, options: SolverOptions | None):
-    """Unpack parameters and options into the kernels' float arrays."""
+def _kernel_arguments(params: SLIPParams,
+                      options: SolverOptions | None) -> tuple[Model, int, Tolerances]:
+    """Parameters and options as the kernels take them: the model record, the touchdown rule's
+    code and the tolerance record, all of floats."""
     options = check_instance(options, SolverOptions, "options")
-    model = np.array([params.m, params.k, params.r0, params.g])
-    tol = np.array([options.rtol, options.atol, options.max_step_s, options.max_time_s])
-    return model, params.touchdown_rule_code, tol
+    model = Model(float(params.m), float(params.k), float(params.r0), float(params.g))
+    tol = Tolerances(float(options.rtol), float(options.atol), float(options.max_step_s),
+                     float(options.max_time_s))
+    return model, int(TouchdownRule.from_spelling(params.touchdown_rule)), tol
 
 
 @contextlib.contextmanager
@@ -189,8 +194,8 @@ def _run_kernel(r, vy, vx, alpha_rad, params, options, recorder):
 
 def step_batch(E: ArrayLike, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
                params: SLIPParams | None = None,
-               options: SolverOptions | None = None, threads: int | None = None,
-               full_output: bool = False) -> tuple[np.ndarray, ...]:
+               options: SolverOptions | None = None,
+               threads: int | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Apply P_alpha to many states and angles at once, in parallel.
 
     Arguments broadcast against each other (numpy rules). States outside the feasible region
@@ -208,17 +213,15 @@ def step_batch(E: ArrayLike, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
         As for ``step``.
     threads : int, optional
         Number of numba threads (default: all). Results do not depend on it.
-    full_output : bool
-        Also return the next forward speed [m/s] and the step duration [s].
 
     Returns
     -------
     outcome : ndarray of int8
         ``Outcome`` codes, of the broadcast shape.
     r_next, vy_next : ndarray of float64
-        Next state on S [m, m/s]; nan where the step failed or the start was infeasible.
-    vx_next, duration : ndarray of float64
-        Only with ``full_output``.
+        Next state on S [m, m/s]; nan where the step failed or the start was infeasible. (The
+        next forward speed follows from the energy, ``section.vx_from_energy``; ``step`` also
+        gives the duration.)
 
     Raises
     ------
@@ -240,8 +243,7 @@ def step_batch(E: ArrayLike, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
     results = [np.empty(n) for _ in range(4)]
     with numba_threads(threads):
         step_map_batch(flat[1], flat[2], vx, flat[3], model, rule, tol, outcome, *results)
-    outputs = [outcome.reshape(shape)] + [a.reshape(shape) for a in results]
-    return tuple(outputs) if full_output else tuple(outputs[:3])
+    return outcome.reshape(shape), results[0].reshape(shape), results[1].reshape(shape)
 
 
 def step_angles(E: float, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,

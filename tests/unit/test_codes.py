@@ -37,3 +37,28 @@ def test_every_entry_point_refuses_an_unknown_gait_first(call, monkeypatch):
         monkeypatch.setattr(module, "compute_maps", _no_maps, raising=False)
     with pytest.raises(ValueError, match="must be one of"):
         call()
+
+
+def test_touchdown_rule_names_are_the_kernel_codes_spelled_out():
+    from slipgait.kernels.codes import TouchdownRule
+    from slipgait.params import TOUCHDOWN_RULES
+
+    assert tuple(rule.spelling for rule in TouchdownRule) == TOUCHDOWN_RULES
+    assert [int(TouchdownRule.from_spelling(name)) for name in TOUCHDOWN_RULES] == [0, 1, 2]
+    with pytest.raises(ValueError, match="unknown touchdown rule 'first_crossing'"):
+        TouchdownRule.from_spelling("first_crossing")
+
+
+def test_the_kernels_take_float_records():
+    """The model and tolerances reach the kernels as named records of floats, whatever numbers
+    the user gave (integers would compile other, integer-arithmetic specialisations)."""
+    from slipgait.kernels.dynamics import Model
+    from slipgait.kernels.integrator import Tolerances
+    from slipgait.step import _kernel_arguments
+
+    model, rule, tol = _kernel_arguments(sg.SLIPParams(m=80, k=20000, touchdown_rule="falling"),
+                                         sg.SolverOptions(max_time_s=10))
+    assert isinstance(model, Model) and isinstance(tol, Tolerances)
+    assert all(type(value) is float for value in (*model, *tol))
+    assert (model.m, model.k, model.r0, tol.max_time_s) == (80.0, 20000.0, 1.0, 10.0)
+    assert type(rule) is int and rule == 2

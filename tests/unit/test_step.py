@@ -6,7 +6,8 @@ import pytest
 
 import slipgait as sg
 from slipgait import Outcome, SLIPParams, SolverOptions
-from slipgait.kernels.integrator import WORKSPACE_ROWS
+from slipgait.kernels.dynamics import Model
+from slipgait.kernels.integrator import WORKSPACE_ROWS, Tolerances
 from slipgait.kernels.stepmap import double_stance
 from slipgait.section import apex, vy_limit
 from slipgait.step import SHARED_PHASE_STEPS
@@ -51,8 +52,8 @@ def test_timeout_when_the_body_hardly_moves():
 
 def test_both_legs_lifting_off_together_is_double_to_flight():
     """A symmetric double stance rising straight up: both legs reach r0 at the same instant."""
-    model = np.array([P.m, P.k, P.r0, P.g])
-    tol = np.array([1e-10, 1e-12, 0.05, 10.0])
+    model = Model(P.m, P.k, P.r0, P.g)
+    tol = Tolerances(1e-10, 1e-12, 0.05, 10.0)
     recorder = (np.empty((1, 12)), np.empty((1, 6)), np.zeros(2, dtype=np.int64), np.zeros(3))
     state = np.array([0.0, 0.9, 0.0, 0.5])
     failure, _, _ = double_stance(state, 0.0, 1e-3, np.array([-0.3, 0.3]), model,
@@ -92,8 +93,8 @@ def test_step_batch_broadcasts():
 def test_results_identical_with_one_and_two_threads():
     states = random_states(400, seed=4)
     E, r, vy, alpha = map(np.array, zip(*states))
-    one = sg.step_batch(E, r, vy, alpha, threads=1, full_output=True)
-    two = sg.step_batch(E, r, vy, alpha, threads=2, full_output=True)
+    one = sg.step_batch(E, r, vy, alpha, threads=1)
+    two = sg.step_batch(E, r, vy, alpha, threads=2)
     for a, b in zip(one, two):
         np.testing.assert_array_equal(a, b)
 

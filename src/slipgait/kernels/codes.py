@@ -47,6 +47,33 @@ class Outcome(IntEnum):
         return self.name.lower().replace("_", " ")
 
 
+class TouchdownRule(IntEnum):
+    """When the swing leg touches down (DESIGN.md §1; ``SLIPParams.touchdown_rule``)."""
+
+    LOADING = 0
+    """At the first crossing of the touchdown height at which the leg would load; crossings at
+    which it could not are passed over."""
+    FIRST_CROSSING = 1
+    """At the first crossing of the touchdown height; a leg that cannot load there fails the
+    step (``Outcome.NO_LOAD_TOUCHDOWN``)."""
+    FALLING = 2
+    """At the first crossing of the touchdown height while the body descends."""
+
+    @property
+    def spelling(self) -> str:
+        """The rule as users write it (e.g. ``"first-crossing"``)."""
+        return self.name.lower().replace("_", "-")
+
+    @classmethod
+    def from_spelling(cls, spelling: str) -> "TouchdownRule":
+        """The rule written as ``spelling`` (``ValueError`` for an unknown one)."""
+        for rule in cls:
+            if rule.spelling == spelling:
+                return rule
+        raise ValueError(f"unknown touchdown rule {spelling!r}; one of "
+                         f"{[rule.spelling for rule in cls]}.")
+
+
 class Phase(IntEnum):
     """Contact phase of the body at a trajectory sample."""
 

@@ -1,15 +1,49 @@
 """Equations of motion of the bipedal SLIP and its guards and resets (numba, SI units, radians).
 
 Cartesian state ``s = (x, y, vx, vy)`` of the body [m, m, m/s, m/s]; feet are points on the
-ground (y = 0) at horizontal positions ``feet[i]`` [m]. ``model = (m, k, r0, g)``.
+ground (y = 0) at horizontal positions ``feet[i]`` [m]. ``model`` is a ``Model`` record.
 Nothing here knows of phases' order, outcomes or recording: that is ``stepmap.py``.
+
+Adding a guard (an event that can end a phase):
+
+1. give it a code ``GUARD_...`` below (the next free integer);
+2. return its value, which crosses zero at the event, and its time derivative in ``guard``
+   (nan if its extrema need not be tracked);
+3. say in ``guard_direction`` which crossing fires it, and in ``guard_accepts`` whether a
+   located crossing is a real event (most are);
+4. watch it in a phase: add its code to that phase's guard array in ``stepmap.py`` (at most
+   ``integrator.MAX_GUARDS``) and handle its index where the phase's function maps the guard
+   that fired to what happens next;
+5. test it against the independent integrator (``tests/reference``).
 """
 
 import math
+from typing import NamedTuple
 
 from numba import njit
 
+from .codes import TouchdownRule
+
 STATE_SIZE = 4
+LOADING = int(TouchdownRule.LOADING)
+FALLING = int(TouchdownRule.FALLING)
+
+
+class Model(NamedTuple):
+    """The model as the kernels take it (numba types it as a tuple of four floats).
+
+    Build it with floats (``Model(*map(float, values))``): integers would compile another
+    specialisation of every kernel, with integer arithmetic where it matters.
+    """
+
+    m: float
+    """Body mass [kg]."""
+    k: float
+    """Leg stiffness [N/m]."""
+    r0: float
+    """Leg rest length [m]."""
+    g: float
+    """Gravity [m/s²]."""
 
 
 @njit(cache=True, inline="always")
@@ -36,7 +70,7 @@ def leg_force(x, y, foot, k, r0):
 @njit(cache=True, inline="always")
 def acceleration(x, y, feet, n_legs, model):
     """Acceleration ``(ax, ay)`` [m/s²] of the body at ``(x, y)`` in stance on ``feet[:n_legs]``."""
-    m, k, r0, g = model[0], model[1], model[2], model[3]
+    m, k, r0, g = model.m, model.k, model.r0, model.g
     fx_total = 0.0
     fy_total = 0.0
     for i in range(n_legs):
@@ -164,7 +198,7 @@ def guard(kind, s, feet, model, touchdown_height):
         return s[2], math.nan
     dx = s[0] - guard_foot(kind, feet)  # a lift-off guard: leg length − r0 and its rate
     length = math.sqrt(dx * dx + s[1] * s[1])
-    return length - model[2], (dx * s[2] + s[1] * s[3]) / length
+    return length - model.r0, (dx * s[2] + s[1] * s[3]) / length
 
 
 @njit(cache=True, inline="always")
@@ -181,10 +215,10 @@ def guard_foot(kind, feet):
 def guard_direction(kind, rule):
     """Crossing direction that fires guard ``kind``: +1 upward, −1 downward, 0 either way.
 
-    Touchdown fires in either direction except under the ``falling`` rule (code 2).
+    Touchdown fires in either direction except under the ``falling`` rule.
     """
     if kind == GUARD_TOUCHDOWN:
-        return -1 if rule == 2 else 0
+        return -1 if rule == FALLING else 0
     if kind == GUARD_GROUND or kind == GUARD_FORWARD:
         return -1
     return 1
@@ -194,13 +228,13 @@ def guard_direction(kind, rule):
 def guard_accepts(kind, s, feet, alpha, rule):
     """Whether a located crossing of guard ``kind`` is a real event.
 
-    A touchdown needs the body ahead of the stance foot; under the ``loading`` rule (code 0)
-    a crossing at which the new leg would not load leaves the leg in swing and is passed over.
+    A touchdown needs the body ahead of the stance foot; under the ``loading`` rule a crossing
+    at which the new leg would not load leaves the leg in swing and is passed over.
     """
     if kind != GUARD_TOUCHDOWN:
         return True
     if s[0] <= feet[0]:
         return False
-    if rule == 0:
+    if rule == LOADING:
         return touchdown_loads(s[2], s[3], alpha)
     return True

@@ -17,6 +17,7 @@ bit-identical results.
 """
 
 import math
+from typing import NamedTuple
 
 from numba import njit
 
@@ -24,6 +25,21 @@ from .dynamics import (STATE_SIZE, acceleration, guard, guard_accepts, guard_dir
                        guard_foot, rest_length_dip_time, rhs)
 from .recording import record_sample, uniform_times
 from .tableau import A, D, E3, E5, ERROR_EXPONENT, INTERPOLATOR_POWER, N_STAGES, N_STAGES_EXTENDED
+
+
+class Tolerances(NamedTuple):
+    """The integration tolerances as the kernels take them (a tuple of four floats for numba;
+    build it with floats, as ``Model``)."""
+
+    rtol: float
+    """Relative tolerance of the local error estimate."""
+    atol: float
+    """Absolute tolerance of the local error estimate [m, m/s]."""
+    max_step_s: float
+    """Largest integration step [s]."""
+    max_time_s: float
+    """Longest a step of the map may take before it counts as a timeout [s]."""
+
 
 SAFETY = 0.9
 """Step-size safety factor of the standard controller (Hairer, Nørsett & Wanner II.4)."""
@@ -332,7 +348,7 @@ def integrate_phase(s, t, h, t_end, guards, feet, n_legs, model, touchdown_heigh
                     tol, recorder, work):
     """Integrate stance on ``feet[:n_legs]`` from ``(t, s)`` until a guard of ``guards`` fires.
 
-    ``s`` is overwritten with the state at the event. ``tol = (rtol, atol, max_step_s, ...)``.
+    ``s`` is overwritten with the state at the event; ``tol`` is a ``Tolerances`` record.
     ``recorder = (record, samples, counts, phase, start_foot, new_foot, clock)``; when
     ``record``, samples are appended (``recording.record_sample``): with ``clock[0] == 0`` the
     state after each accepted step, RECORD_SUBSTEPS − 1 states inside it and the state at the
@@ -359,7 +375,7 @@ def integrate_phase_path(s, t, h, t_end, guards, feet, n_legs, model, touchdown_
     Returns ``(index, second, t, h, n_steps)``, where ``n_steps`` counts every accepted step
     (the last one holds the event); when it exceeds the capacity, ``path`` is incomplete.
     """
-    rtol, atol, max_step = tol[0], tol[1], tol[2]
+    rtol, atol, max_step = tol.rtol, tol.atol, tol.max_step_s
     record, samples, counts, phase, start_foot, new_foot, clock = recorder
     uniform = record and clock[0] > 0.0
     K, F, f, s_new, stage, probe, g_before, g_after, rate_before, rate_after = _workspace(

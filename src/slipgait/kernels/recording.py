@@ -52,7 +52,7 @@ def record_sample(samples, counts, t, s, phase, start_foot, new_foot, model):
     counts[0] = n + 1
     if n >= samples.shape[0]:
         return
-    k, r0 = model[1], model[2]
+    k, r0 = model.k, model.r0
     samples[n, 0] = t
     for j in range(4):
         samples[n, 1 + j] = s[j]

@@ -16,11 +16,11 @@ NEAREST = 1
 
 
 @njit(cache=True)
-def image_in_set(i, j, rule, members):
+def image_in_set(i, j, membership, members):
     """Whether an image located at cell/point (i, j) is in ``members`` (n_r, n_vy) bool."""
     if i < 0 or j < 0:
         return False
-    if rule == NEAREST:
+    if membership == NEAREST:
         return members[i, j]
     n_r, n_vy = members.shape
     if i + 1 >= n_r or j + 1 >= n_vy:
@@ -29,12 +29,13 @@ def image_in_set(i, j, rule, members):
 
 
 @njit(cache=True)
-def has_run_into(good, image_i, image_j, i, j, rule, members, run_points):
+def has_run_into(good, image_i, image_j, i, j, membership, members, run_points):
     """Whether state (i, j) has ``run_points`` consecutive good angles whose images are in
     ``members``."""
     count = 0
     for a in range(good.shape[2]):
-        if good[i, j, a] and image_in_set(image_i[i, j, a], image_j[i, j, a], rule, members):
+        if good[i, j, a] and image_in_set(image_i[i, j, a], image_j[i, j, a], membership,
+                                          members):
             count += 1
             if count >= run_points:
                 return True
@@ -44,20 +45,20 @@ def has_run_into(good, image_i, image_j, i, j, rule, members, run_points):
 
 
 @njit(cache=True, parallel=True)
-def lands_in(good, image_i, image_j, rule, members):
+def lands_in(good, image_i, image_j, membership, members):
     """Which good angles of each state step into ``members``: bool (n_r, n_vy, n_alpha)."""
     n_r, n_vy, n_alpha = good.shape
     out = np.zeros((n_r, n_vy, n_alpha), dtype=np.bool_)
     for i in prange(n_r):
         for j in range(n_vy):
             for a in range(n_alpha):
-                out[i, j, a] = good[i, j, a] and image_in_set(image_i[i, j, a],
-                                                              image_j[i, j, a], rule, members)
+                out[i, j, a] = good[i, j, a] and image_in_set(
+                    image_i[i, j, a], image_j[i, j, a], membership, members)
     return out
 
 
 @njit(cache=True, parallel=True)
-def admissible_into(good, image_i, image_j, rule, members, run_points, candidates):
+def admissible_into(good, image_i, image_j, membership, members, run_points, candidates):
     """States among ``candidates`` with an admissible run of good angles landing in ``members``.
 
     Returns a bool array (n_r, n_vy).
@@ -67,13 +68,13 @@ def admissible_into(good, image_i, image_j, rule, members, run_points, candidate
     for i in prange(n_r):
         for j in range(n_vy):
             if candidates[i, j]:
-                out[i, j] = has_run_into(good, image_i, image_j, i, j, rule, members,
+                out[i, j] = has_run_into(good, image_i, image_j, i, j, membership, members,
                                          run_points)
     return out
 
 
 @njit(cache=True)
-def greatest_fixed_point(good, image_i, image_j, rule, start, run_points):
+def greatest_fixed_point(good, image_i, image_j, membership, start, run_points):
     """Largest subset R of ``start`` whose every state has an admissible run into R.
 
     Sweeps over the states, removing in place each one that has no admissible run into the
@@ -91,7 +92,7 @@ def greatest_fixed_point(good, image_i, image_j, rule, start, run_points):
         sweeps += 1
         for i in range(n_r):
             for j in range(n_vy):
-                if members[i, j] and not has_run_into(good, image_i, image_j, i, j, rule,
+                if members[i, j] and not has_run_into(good, image_i, image_j, i, j, membership,
                                                       members, run_points):
                     members[i, j] = False
                     changed = True
@@ -119,7 +120,7 @@ def longest_runs(good):
 
 
 @njit(cache=True, parallel=True)
-def points_in_sets(i, j, rule, members):
+def points_in_sets(i, j, membership, members):
     """Membership of points located at (i[p], j[p]) in each layer of ``members``.
 
     ``members`` is bool (n_r, n_vy, n_layers), e.g. one layer per angle; ``i``, ``j`` are flat
@@ -129,5 +130,5 @@ def points_in_sets(i, j, rule, members):
     out = np.zeros((i.shape[0], n_layers), dtype=np.bool_)
     for p in prange(i.shape[0]):
         for layer in range(n_layers):
-            out[p, layer] = image_in_set(i[p], j[p], rule, members[:, :, layer])
+            out[p, layer] = image_in_set(i[p], j[p], membership, members[:, :, layer])
     return out

@@ -4,6 +4,19 @@ One step (DESIGN.md §1): single stance on foot A from S until the swing leg tou
 (double stance: walking or grounded running) or leg A lifts off (flight: running); then single
 stance on the new foot B until the body is above it, which is the next state on S.
 Kernel coordinates: the step starts at t = 0 with foot A at x = 0 and the body at (0, r).
+
+Each phase is a function that calls ``integrate_phase`` with the phase's guard array (index 0
+is the planned end, e.g. TO_TOUCHDOWN_GUARDS) and maps the index of the guard that fired to the
+next phase or to a failure ``Outcome``. Adding a phase:
+
+1. write its guard array (codes of ``dynamics``; a new event is a new guard, see the recipe in
+   ``dynamics``) with the planned end first and ``common_failure``'s guards after it;
+2. write its function after ``double_stance``: integrate with the feet in stance, record its
+   events (a new ``EventKind`` if it starts or ends in a new way), return a failure code or 0;
+3. call it from ``after_first_stance`` or ``to_midstance`` where the step enters it, and give
+   every new way of failing its own ``Outcome`` code (add codes, never renumber them);
+4. mirror it in the independent reference integrator (``tests/reference/scipy_reference.py``)
+   and check the two agree on random states.
 """
 
 import math
@@ -84,7 +97,7 @@ def fly(s, t, touchdown_height, model, recorder, probe):
 
     ``probe`` is scratch space of length STATE_SIZE.
     """
-    g = model[3]
+    g = model.g
     record, samples, counts, clock = recorder
     duration = flight_touchdown_time(s[1], s[3], touchdown_height, g)
     if duration < 0.0:
@@ -123,12 +136,12 @@ def step_map(r, vy, vx, alpha, model, rule, tol, record, samples, events, counts
         Leg length [m], vertical and forward speed [m/s] on S.
     alpha : float
         Angle of attack from the horizontal [rad].
-    model : ndarray, shape (4,)
-        (m [kg], k [N/m], r0 [m], g [m/s²]).
+    model : dynamics.Model
+        Mass [kg], leg stiffness [N/m], rest length [m] and gravity [m/s²].
     rule : int
-        Touchdown rule code: 0 loading, 1 first-crossing, 2 falling.
-    tol : ndarray, shape (4,)
-        (rtol, atol, max_step_s [s], max_time_s [s]).
+        ``TouchdownRule`` code.
+    tol : integrator.Tolerances
+        Tolerances, largest integration step [s] and time limit of the step [s].
     record : bool
         Whether to append samples and events to the recorder arrays.
     samples, events, counts, clock : ndarray
@@ -151,8 +164,9 @@ def step_map(r, vy, vx, alpha, model, rule, tol, record, samples, events, counts
         record_event(events, counts, 0.0, EVENT_MIDSTANCE, s)
         if clock[0] == 0.0:
             record_sample(samples, counts, 0.0, s, SINGLE_STANCE, 0.0, math.nan, model)
-    index, _, t, h = integrate_phase(s, 0.0, INITIAL_STEP_S, tol[3], TO_TOUCHDOWN_GUARDS, feet, 1,
-                                     model, model[2] * math.sin(alpha), alpha, rule, tol,
+    index, _, t, h = integrate_phase(s, 0.0, INITIAL_STEP_S, tol.max_time_s,
+                                     TO_TOUCHDOWN_GUARDS, feet, 1, model,
+                                     model.r0 * math.sin(alpha), alpha, rule, tol,
                                      (record, samples, counts, SINGLE_STANCE, 0.0, math.nan,
                                       clock), work)
     return after_first_stance(index, s, t, h, feet, model, alpha, rule, tol, record, samples,
@@ -175,7 +189,7 @@ def after_first_stance(index, s, t, h, feet, model, alpha, rule, tol, record, sa
     bound), ``s`` the state then, at time ``t`` [s] with next step size ``h`` [s]. Returns as
     ``step_map``.
     """
-    r0 = model[2]
+    r0 = model.r0
     height = r0 * math.sin(alpha)
     if index == 0:
         if not touchdown_loads(s[2], s[3], alpha):
@@ -214,8 +228,8 @@ def double_stance(s, t, h, feet, model, alpha, rule, tol, record, samples, event
     Returns ``(failure, t, h)`` with ``failure`` 0 when the rear leg lifted off first (``s`` is
     then the state at that instant), else the failure ``Outcome`` code.
     """
-    index, second, t, h = integrate_phase(s, t, h, tol[3], DOUBLE_STANCE_GUARDS, feet, 2, model,
-                                          model[2] * math.sin(alpha), alpha, rule, tol,
+    index, second, t, h = integrate_phase(s, t, h, tol.max_time_s, DOUBLE_STANCE_GUARDS, feet,
+                                          2, model, model.r0 * math.sin(alpha), alpha, rule, tol,
                                           (record, samples, counts, DOUBLE_STANCE, feet[0],
                                            feet[1], clock), work)
     if (index == 0 and second == 1) or (index == 1 and second == 0):
@@ -238,8 +252,8 @@ def to_midstance(s, t, h, feet, gait, model, alpha, rule, tol, record, samples, 
     foot = feet[0]
     if record and clock[0] == 0.0:
         record_sample(samples, counts, t, s, SINGLE_STANCE, nan, foot, model)
-    index, _, t, h = integrate_phase(s, t, h, tol[3], TO_MIDSTANCE_GUARDS, feet, 1, model,
-                                     model[2] * math.sin(alpha), alpha, rule, tol,
+    index, _, t, h = integrate_phase(s, t, h, tol.max_time_s, TO_MIDSTANCE_GUARDS, feet, 1,
+                                     model, model.r0 * math.sin(alpha), alpha, rule, tol,
                                      (record, samples, counts, SINGLE_STANCE, nan, foot, clock),
                                      work)
     if index == 1:
@@ -303,8 +317,8 @@ def step_map_angles(r, vy, vx, alphas, model, rule, tol, capacity, outcome, r_ne
     samples, events, counts, clock = no_recorder()
     start_on_section(s, feet, r, vy, vx)
     shared, _, t_shared, h_shared, n_steps = integrate_phase_path(
-        s, 0.0, INITIAL_STEP_S, tol[3], ANGLE_FREE_GUARDS, feet, 1, model, 0.0, math.nan, rule,
-        tol, (False, samples, counts, SINGLE_STANCE, 0.0, math.nan, clock), work, path)
+        s, 0.0, INITIAL_STEP_S, tol.max_time_s, ANGLE_FREE_GUARDS, feet, 1, model, 0.0, math.nan,
+        rule, tol, (False, samples, counts, SINGLE_STANCE, 0.0, math.nan, clock), work, path)
     end[:] = s
     dense[:min(n_steps, capacity), 0, 0] = math.nan  # no dense output computed yet
     for j in range(alphas.shape[0]):
@@ -315,7 +329,7 @@ def step_map_angles(r, vy, vx, alphas, model, rule, tol, capacity, outcome, r_ne
         else:
             start_on_section(s, feet, r, vy, vx)
             index, _, t, h = replay_path(path, n_steps, dense, TO_TOUCHDOWN_GUARDS, 1, feet, 1,
-                                         model, model[2] * math.sin(alpha), alpha, rule, s, work)
+                                         model, model.r0 * math.sin(alpha), alpha, rule, s, work)
             if index == NO_EVENT:  # the touchdown never came first: the shared ending
                 index = NO_EVENT if shared == NO_EVENT else shared + 1
                 s[:] = end

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from slipgait.kernels.dynamics import (GUARD_LIFTOFF_FIRST, flight_touchdown_time, guard,
+from slipgait.kernels.dynamics import (GUARD_LIFTOFF_FIRST, Model, flight_touchdown_time, guard,
                                        leg_force, midstance_guard, rest_length_dip_time,
                                        touchdown_guard, touchdown_loads, touchdown_reset)
 
@@ -41,7 +41,7 @@ def test_touchdown_loads_at_the_crossing():
 
 
 def _liftoff_guard(y, vy):
-    model = np.array([80.0, K, R0, G])
+    model = Model(80.0, K, R0, G)
     return guard(GUARD_LIFTOFF_FIRST, np.array([0.0, y, 0.0, vy]), np.array([0.0, np.nan]),
                  model, 0.0)
 

@@ -5,13 +5,14 @@ import math
 import numpy as np
 import pytest
 
-from slipgait.kernels.dynamics import GUARD_FORWARD, GUARD_GROUND, GUARD_LIFTOFF_FIRST, rhs
-from slipgait.kernels.integrator import (NO_EVENT, WORKSPACE_ROWS, crossed, dense_coefficients, dense_state,
-                                         integrate_phase, rk_step)
+from slipgait.kernels.dynamics import GUARD_FORWARD, GUARD_GROUND, GUARD_LIFTOFF_FIRST, Model, rhs
+from slipgait.kernels.integrator import (NO_EVENT, WORKSPACE_ROWS, Tolerances, crossed,
+                                         dense_coefficients, dense_state, integrate_phase,
+                                         rk_step)
 
 M, K, R0, G = 80.0, 20_000.0, 1.0, 9.81
-MODEL = np.array([M, K, R0, G])
-TOL = np.array([1e-10, 1e-12, 0.05, 10.0])
+MODEL = Model(M, K, R0, G)
+TOL = Tolerances(1e-10, 1e-12, 0.05, 10.0)
 OMEGA = math.sqrt(K / M)
 R_EQ = R0 - M * G / K
 

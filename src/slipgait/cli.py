@@ -7,17 +7,16 @@ from __future__ import annotations
 
 import functools
 import inspect
-import json
 import sys
 from pathlib import Path
 
-import numpy as np
 import typer
 from rich.console import Console
 from rich.markup import escape
 from rich.table import Table
 from rich.text import Text
 
+from . import tables
 from ._version import __version__
 from .outputs import (NETCDF_SUFFIXES, TABLE_SUFFIXES, check_output_file, figure_suffixes,
                       write_table_csv)
@@ -95,44 +94,25 @@ def with_table_format(command):
     return wrapper
 
 
-def show(table: Table) -> None:
+def show(table: tables.TextTable) -> None:
     """Print ``table`` in the command's ``--format``: whole, never cut."""
-    if _FORMAT["value"] == "table":
-        natural = console.measure(table, options=console.options.update_width(WIDEST_TABLE))
-        width = max(console.width, natural.maximum)
-        wide = console if width == console.width else Console(
-            width=width, file=console.file, force_terminal=console.is_terminal)
-        wide.print(table)
+    if _FORMAT["value"] == "csv":
+        sys.stdout.write(table.to_csv())
+        sys.stdout.flush()
         return
-    columns = [Text.from_markup(str(column.header)).plain for column in table.columns]
-    rows = [[_cell_text(cell) for cell in cells]
-            for cells in zip(*(column.cells for column in table.columns))]
-    title = Text.from_markup(str(table.title or "")).plain
     if _FORMAT["value"] == "json":
-        records = [dict(zip(columns, (_json_value(cell) for cell in row))) for row in rows]
-        sys.stdout.write(json.dumps({"title": title, "columns": columns, "rows": records},
-                                    ensure_ascii=False) + "\n")
+        sys.stdout.write(table.to_json() + "\n")
         return
-    import csv
-
-    writer = csv.writer(sys.stdout, lineterminator="\n")
-    sys.stdout.write(f"# {title}\n")
-    writer.writerow(columns)
-    writer.writerows(rows)
-    sys.stdout.flush()
-
-
-def _cell_text(cell) -> str:
-    return cell.plain if isinstance(cell, Text) else Text.from_markup(str(cell)).plain
-
-
-def _json_value(text: str):
-    """A cell as a JSON number where it reads as one, else as text."""
-    try:
-        value = float(text)
-    except ValueError:
-        return text
-    return value if np.isfinite(value) else text
+    rich_table = Table(title=escape(table.title))
+    for column in table.columns:
+        rich_table.add_column(escape(column), justify="left" if table.align_left else "right")
+    for row in table.rows:
+        rich_table.add_row(*(Text(cell) for cell in row))
+    natural = console.measure(rich_table, options=console.options.update_width(WIDEST_TABLE))
+    width = max(console.width, natural.maximum)
+    wide = console if width == console.width else Console(
+        width=width, file=console.file, force_terminal=console.is_terminal)
+    wide.print(rich_table)
 
 
 def _say_written(message: str) -> None:
@@ -170,6 +150,13 @@ def main(version: bool = typer.Option(False, "--version", callback=_version, is_
                                       help="Show the version and exit.")) -> None:
     """Bipedal SLIP model of Martinez Salazar, Carbajal & Ivanenko."""
 
+
+THREADS = typer.Option(None, "--threads", min=1, help="Numba threads (default: all cores).")
+"""The ``--threads`` option, the same on every command that computes."""
+CACHE_DIR = typer.Option(None, "--cache-dir", help="Cache folder of the maps (default: "
+                                                    "$SLIPGAIT_CACHE_DIR or the user cache "
+                                                    "folder).")
+"""The ``--cache-dir`` option, the same on every command that computes maps."""
 
 MODEL = None
 """Marks the ``params`` argument of a command: ``with_model_options`` replaces it by the model
@@ -244,7 +231,7 @@ def simulate(
     figure = _file(figure, "--figure")
     traj = run(energy, r, vy, parse_angles(alpha, steps), params,
                SolverOptions(rtol=rtol, atol=atol), dt=dt)
-    show(steps_table(traj.steps, energy))
+    show(tables.steps_table(traj.steps, energy))
     if out is not None:
         if out.suffix == ".csv":
             _say_written("trajectory written to " + ", ".join(map(str, traj.to_csv(out))))
@@ -267,11 +254,8 @@ def maps(
                              help="State/angle grid: 'paper' (121 x 121 states, alpha 45-90 "
                                   "deg every 0.1 deg) or 'quick' (31 x 31, every 0.5 deg)."),
     out: Path = typer.Option(None, "--out", "-o", help="Also write the maps to this .zarr store."),
-    threads: int = typer.Option(None, "--threads", min=1,
-                                help="Numba threads (default: all cores)."),
-    cache_dir: Path = typer.Option(None, "--cache-dir",
-                                   help="Cache folder (default: $SLIPGAIT_CACHE_DIR or the "
-                                        "user cache folder)."),
+    threads: int = THREADS,
+    cache_dir: Path = CACHE_DIR,
     params: SLIPParams = MODEL,
 ) -> None:
     """Compute (or load from the cache) return maps and print the outcome fractions."""
@@ -281,7 +265,7 @@ def maps(
         check_maps_target(out, "--out")
     ds = compute_maps(energies, _grid(grid), params, cache_dir=cache_dir, threads=threads,
                       progress=True)
-    show(fractions_table(outcome_fractions(ds)))
+    show(tables.fractions_table(outcome_fractions(ds)))
     if out is not None:
         _say_written(f"maps written to {write_maps(ds, out)}")
 
@@ -305,8 +289,8 @@ def regions(
     figure: Path = typer.Option(None, "--figure", "-f",
                                 help="Write the robust-region figure (areas vs energy per "
                                      "delta alpha); the suffix picks the format."),
-    threads: int = typer.Option(None, "--threads", min=1, help="Numba threads."),
-    cache_dir: Path = typer.Option(None, "--cache-dir", help="Cache folder for the maps."),
+    threads: int = THREADS,
+    cache_dir: Path = CACHE_DIR,
     params: SLIPParams = MODEL,
 ) -> None:
     """Viable, robust and transition regions; prints their areas as % of the feasible S."""
@@ -319,7 +303,7 @@ def regions(
     maps_ds = compute_maps(energies, _grid(grid), params, cache_dir=cache_dir, threads=threads,
                            progress=True)
     reg = compute_regions(maps_ds, deltas, rule=rule)
-    show(areas_table(reg))
+    show(tables.areas_table(reg))
     from .figures.robust_areas import robust_areas_figure
 
     _save(reg, out, "regions", figure, robust_areas_figure)
@@ -338,8 +322,8 @@ def plane(
                                 help="Figure file; the suffix picks the format."),
     grid: str = typer.Option("paper", "--grid", help="State/angle grid: 'paper' or 'quick'."),
     rule: str = typer.Option("cell", "--rule", help="Image membership: 'cell' or 'nearest'."),
-    threads: int = typer.Option(None, "--threads", min=1, help="Numba threads."),
-    cache_dir: Path = typer.Option(None, "--cache-dir", help="Cache folder for the maps."),
+    threads: int = THREADS,
+    cache_dir: Path = CACHE_DIR,
     params: SLIPParams = MODEL,
 ) -> None:
     """Draw robust and transition regions in the (r, v_y) plane of S at chosen energies, with
@@ -391,6 +375,8 @@ def gaits(
     csv: Path = typer.Option(None, "--csv", help="Write the table to this CSV file."),
     figure: Path = typer.Option(None, "--figure", "-f",
                                 help="Write Froude number vs hip excursion of the gaits."),
+    threads: int = THREADS,
+    cache_dir: Path = CACHE_DIR,
     params: SLIPParams = MODEL,
 ) -> None:
     """Symmetric gaits on the v_y = 0 line of S: angle, speed, Froude, hip excursion, duty
@@ -399,8 +385,9 @@ def gaits(
 
     csv = _file(csv, "--csv", TABLE_SUFFIXES)
     figure = _file(figure, "--figure")
-    table = symmetric_gaits(energy, gait, params, grid=_grid(grid), delta_alpha=delta_alpha)
-    show(gaits_table(table, energy))
+    table = symmetric_gaits(energy, gait, params, grid=_grid(grid), delta_alpha=delta_alpha,
+                            cache_dir=cache_dir, threads=threads, progress=True)
+    show(tables.gaits_table(table, energy))
     if csv is not None:
         _say_written(f"table written to {write_table_csv(table, csv)}")
     if figure is not None:
@@ -409,26 +396,6 @@ def gaits(
         froude_hip_figure(table, energy, robust_only=delta_alpha is not None).savefig(
             figure, dpi=150)
         _say_written(f"figure written to {figure}")
-
-
-def gaits_table(table, energy: float) -> Table:
-    """Rich table of symmetric gaits."""
-    out = Table(title=f"Symmetric gaits at E = {energy:g} J ({len(table)} found)")
-    columns = [("gait", "gait", "{}"), ("r", "r [m]", "{:.4f}"), ("alpha", "α [deg]", "{:.3f}"),
-               ("vx", "vx [m/s]", "{:.3f}"), ("froude", "Froude", "{:.3f}"),
-               ("hip_amplitude", "hip amp. [cm]", "{:.2f}"),
-               ("hip_excursion_pp", "hip p-p [cm]", "{:.2f}"), ("duty_factor", "duty", "{:.3f}"),
-               ("step_length", "step [m]", "{:.3f}"), ("period", "period [s]", "{:.3f}"),
-               ("max_multiplier", "|λ|max", "{:.3g}"), ("robust", "robust", "{}")]
-    for _, header, _ in columns:
-        out.add_column(escape(header), justify="right")
-    for _, row in table.iterrows():
-        values = dict(row)
-        values["hip_amplitude"] = 100 * values["hip_amplitude"]
-        values["hip_excursion_pp"] = 100 * values["hip_excursion_pp"]
-        values["robust"] = "—" if values["robust"] is None else values["robust"]
-        out.add_row(*(fmt.format(values[name]) for name, _, fmt in columns))
-    return out
 
 
 @app.command()
@@ -466,15 +433,7 @@ def analyze(
             phase_difference_figure(result).savefig(second, dpi=150)
             _say_written(f"figures written to {figure} and {second}")
     if rec.limb_angle is not None:
-        touch = detect_touchdowns(rec)
-        table = Table(title="Touchdowns")
-        for column in ("t [s]", "limb angle from vertical [deg]", "alpha [deg]",
-                       "change vs steady walking [deg]"):
-            table.add_column(escape(column), justify="right")
-        for row in zip(touch.touchdown_times, touch.touchdown_angles, touch.alpha,
-                       touch.alpha_change):
-            table.add_row(*(f"{value:.3f}" for value in row))
-        show(table)
+        show(tables.touchdowns_table(detect_touchdowns(rec)))
 
 
 @app.command()
@@ -496,6 +455,8 @@ def transition(
     csv: Path = typer.Option(None, "--csv", help="Write the table of steps to this CSV file."),
     figure: Path = typer.Option(None, "--figure", "-f",
                                 help="Write the body path and vertical GRF per leg."),
+    threads: int = THREADS,
+    cache_dir: Path = CACHE_DIR,
     params: SLIPParams = MODEL,
 ) -> None:
     """Plan and execute a walk-run transition between symmetric robust gaits."""
@@ -504,22 +465,15 @@ def transition(
     csv = _file(csv, "--csv", TABLE_SUFFIXES)
     figure = _file(figure, "--figure")
     result = plan_transition(energy, delta_alpha, start, strategy, ratio, params=params,
-                             grid=_grid(grid))
+                             grid=_grid(grid), cache_dir=cache_dir, threads=threads,
+                             progress=True)
     for name, gait in (("start", result.start), ("target", result.target)):
         console.print(f"{name}: symmetric {gait.gait}, r = {gait.r:.4f} m, alpha = "
                       f"{gait.alpha:.3f} deg, Froude {gait.froude:.3f}, hip excursion "
-                      f"{100 * gait.hip_amplitude:.2f} cm (amplitude), duty factor {gait.duty_factor:.3f}")
+                      f"{100 * gait.hip_amplitude:.2f} cm (amplitude), duty factor "
+                      f"{gait.duty_factor:.3f}")
     console.print(f"mechanism {result.mechanism}, {len(result.steps)} steps")
-    table = Table(title=f"Transition at E = {energy:g} J, Δα = {delta_alpha:g} deg")
-    columns = [("index", "{}"), ("phase", "{}"), ("gait", "{}"), ("alpha", "{:.2f}"),
-               ("interval_low", "{:.2f}"), ("interval_high", "{:.2f}"), ("r", "{:.4f}"),
-               ("vy", "{:+.4f}"), ("vx", "{:.3f}"), ("froude", "{:.3f}"),
-               ("hip_amplitude", "{:.4f}"), ("duty_factor", "{:.3f}")]
-    for name, _ in columns:
-        table.add_column(escape(name), justify="right")
-    for _, row in result.steps.iterrows():
-        table.add_row(*(fmt.format(row[name]) for name, fmt in columns))
-    show(table)
+    show(tables.transition_table(result, energy, delta_alpha))
     if csv is not None:
         write_table_csv(result.steps, csv)
         _say_written(f"steps written to {csv}")
@@ -538,13 +492,16 @@ def hop(
     figure: Path = typer.Option(None, "--figure", "-f",
                                 help="Write the body path and vertical GRF per leg of two "
                                      "cycles."),
+    threads: int = THREADS,
+    cache_dir: Path = CACHE_DIR,
     params: SLIPParams = MODEL,
 ) -> None:
     """Find a robust hopping cycle: a walking step then a running step back to the start."""
     from .transitions import find_hopping
 
     figure = _file(figure, "--figure")
-    cycle = find_hopping(energy, delta_alpha, params, grid=_grid(grid))
+    cycle = find_hopping(energy, delta_alpha, params, grid=_grid(grid), cache_dir=cache_dir,
+                         threads=threads, progress=True)
     console.print(f"start (r = {cycle.r:.5f} m, v_y = {cycle.vy:+.5f} m/s); walk at alpha = "
                   f"{cycle.alpha:.2f} deg in [{cycle.alpha_interval[0]:.2f}, "
                   f"{cycle.alpha_interval[1]:.2f}] to (r = {cycle.middle[0]:.5f} m, v_y = "
@@ -565,6 +522,8 @@ def strategies(
                                       help="Smallest admissible angle interval [deg]."),
     grid: str = typer.Option("paper", "--grid", help="Grid: 'paper' or 'quick'."),
     csv: Path = typer.Option(None, "--csv", help="Write the comparison table to this CSV."),
+    threads: int = THREADS,
+    cache_dir: Path = CACHE_DIR,
     params: SLIPParams = MODEL,
 ) -> None:
     """The paper's strategy comparison and phase-change tables from simulated transitions."""
@@ -573,25 +532,12 @@ def strategies(
 
     csv = _file(csv, "--csv", TABLE_SUFFIXES)
     the_grid = _grid(grid)
-    maps = compute_maps([energy], the_grid, params, progress=True)
+    maps = compute_maps([energy], the_grid, params, cache_dir=cache_dir, threads=threads,
+                        progress=True)
     table = strategy_table(paper_transitions(energy, delta_alpha, params=params, grid=the_grid,
-                                             maps=maps))
-    marks = Table(title=f"Strategies vs experiment at E = {energy:g} J (✓ qualitative match)")
-    for column in ("strategy", "steps", "v_x", "Δr", "F_y", "Δα", "Δφ"):
-        marks.add_column(escape(column))
-    for _, row in table.iterrows():
-        marks.add_row(*(escape(str(row[c])) for c in ("strategy", "steps", "v_x", "Δr", "F_y",
-                                                       "Δα", "Δφ")))
-    show(marks)
-    phases = Table(title="Phase change of the hip oscillation [deg]: central choice and band "
-                         "over the analysis choices")
-    columns = ("strategy", "W→R [deg]", "W→R band [deg]", "R→W [deg]", "R→W band [deg]")
-    for column in columns:
-        phases.add_column(escape(column), justify="right")
-    for _, row in phase_table(table).iterrows():
-        phases.add_row(*(f"{row[c]:+.1f}" if isinstance(row[c], float) else str(row[c])
-                         for c in columns))
-    show(phases)
+                                             maps=maps, threads=threads))
+    show(tables.strategies_table(table, energy))
+    show(tables.phase_changes_table(phase_table(table)))
     if csv is not None:
         _say_written(f"table written to {write_table_csv(table, csv)}")
 
@@ -624,8 +570,8 @@ def sweep(
     out: Path = typer.Option(None, "--out", "-o", help="Write the sweep to a .nc file."),
     figure: Path = typer.Option(None, "--figure", "-f",
                                 help="Write the sweep figure (suffix picks the format)."),
-    threads: int = typer.Option(None, "--threads", min=1, help="Numba threads."),
-    cache_dir: Path = typer.Option(None, "--cache-dir", help="Cache folder for the maps."),
+    threads: int = THREADS,
+    cache_dir: Path = CACHE_DIR,
     params: SLIPParams = MODEL,
 ) -> None:
     """Sweep stiffness, mass, leg length or energy: transition energy, robust areas, Froude
@@ -638,7 +584,7 @@ def sweep(
     result = run(param, values, energies, delta_alpha, _grid(grid), params,
                  scale_energies=scale_energies, executor=executor, scheduler=scheduler,
                  cache_dir=cache_dir, threads=threads, progress=True)
-    show(sweep_table(result))
+    show(tables.sweep_table(result))
     from .figures.sweep import sweep_figure
 
     _save(result, out, "sweep", figure, sweep_figure)
@@ -663,8 +609,8 @@ def calibrate(
                                        "Default: local."),
     dask: bool = typer.Option(False, "--dask", help="Use Dask without a scheduler: a "
                                                     "LocalCluster on this machine."),
-    threads: int = typer.Option(None, "--threads", min=1, help="Numba threads."),
-    cache_dir: Path = typer.Option(None, "--cache-dir", help="Cache folder for the maps."),
+    threads: int = THREADS,
+    cache_dir: Path = CACHE_DIR,
     params: SLIPParams = MODEL,
 ) -> None:
     """Which value of an unstated parameter reproduces the paper? Fit the training claims,
@@ -676,64 +622,10 @@ def calibrate(
     result = run(values, param, _grid(grid), params, cache_dir=cache_dir, threads=threads,
                  progress=True, executor="dask" if (dask or scheduler) else "local",
                  scheduler=scheduler)
-    show(calibration_table(result))
+    show(tables.calibration_table(result))
     from .figures.calibration import calibration_figure
 
     _save(result, out, "calibration", figure, calibration_figure)
-
-
-def calibration_table(result) -> Table:
-    """Rich table of a calibration: every claim at the best and the default value."""
-    best, default = float(result["best"]), result.attrs["default_value"]
-    unit = result["value"].attrs["units"]
-    table = Table(title=f"Calibration of {result.attrs['parameter']}: best {best:g} {unit} "
-                        f"(interval {float(result['interval_low']):g}–"
-                        f"{float(result['interval_high']):g} {unit}); default {default:g}")
-    for column in ("claim", "subset", "paper", f"ours at {best:g}", "misfit", "at default",
-                   "misfit at default", "held out"):
-        table.add_column(escape(column), justify="right", overflow="fold")  # never cut to "…"
-    at_default = default in result["value"].values
-    for claim in result["claim"].values:
-        row = result.sel(claim=claim)
-        now = row.sel(value=best)
-        then = row.sel(value=default) if at_default else None
-        table.add_row(str(claim), str(row["subset"].values), f"{float(row['paper']):g}",
-                      _number(float(now["ours"]), ".3g"), _number(float(now["misfit"]), "+.2f"),
-                      "—" if then is None else _number(float(then["ours"]), ".3g"),
-                      "—" if then is None else _number(float(then["misfit"]), "+.2f"),
-                      result.attrs.get(f"held_out_{claim}", ""))
-    return table
-
-
-def sweep_table(result) -> Table:
-    """Rich table of a sweep: per value, the transition energy and the robust-area ranges."""
-    name, unit = result["value"].attrs["long_name"], result["value"].attrs["units"]
-    table = Table(title=f"Sweep of {name}")
-    for column in (f"{result.attrs['parameter']} [{unit}]", "E [J]", "transition E [J]",
-                   "robust walk [% of S]", "robust run [% of S]", "Froude robust walk",
-                   "Froude robust run"):
-        table.add_column(escape(column), justify="right")
-    for index, value in enumerate(result["value"].values):
-        row = result.isel(value=index)
-        energy = row["energy"].values
-        cells = [f"{value:g}", f"{energy.min():.0f}–{energy.max():.0f}",
-                 _number(float(row["transition_energy"]), ".0f")]
-        for gait in ("walk", "run"):
-            cells.append(_span(100 * row[f"fraction_robust_{gait}"].values, ".1f"))
-        for gait in ("walk", "run"):
-            cells.append(_span(np.concatenate([row[f"froude_min_{gait}"].values,
-                                               row[f"froude_max_{gait}"].values]), ".2f"))
-        table.add_row(*cells)
-    return table
-
-
-def _span(values, spec: str) -> str:
-    """'low–high' of the finite values, or a dash."""
-    values = np.asarray(values, dtype=float)
-    values = values[np.isfinite(values)]
-    if values.size == 0:
-        return "—"
-    return f"{format(values.min(), spec)}–{format(values.max(), spec)}"
 
 
 @app.command()
@@ -768,8 +660,8 @@ def montecarlo(
                                 help="Write survival vs steps (one panel per energy)."),
     map_figure: Path = typer.Option(None, "--map-figure",
                                     help="Write the map of survival over S (first energy)."),
-    threads: int = typer.Option(None, "--threads", min=1, help="Numba threads."),
-    cache_dir: Path = typer.Option(None, "--cache-dir", help="Cache folder for the maps."),
+    threads: int = THREADS,
+    cache_dir: Path = CACHE_DIR,
     params: SLIPParams = MODEL,
 ) -> None:
     """Check robustness by simulation: walkers pick noisy angles; who keeps the gait?"""
@@ -782,7 +674,7 @@ def montecarlo(
                            _grid(grid), params, starts=starts, rule=rule, cache_dir=cache_dir,
                            threads=threads, progress=True)
                for E in parse_energies(energy)]
-    show(survival_table(results))
+    show(tables.survival_table(results))
     if out is not None:
         for result in results:
             path = out if len(results) == 1 else out.with_stem(
@@ -799,38 +691,6 @@ def montecarlo(
 
         survival_map_figure(results[0]).savefig(map_figure, dpi=150)
         _say_written(f"figure written to {map_figure}")
-
-
-def _common_ends(ends) -> str:
-    """The two most frequent ways walks ended early, with their counts."""
-    from .codes import Outcome
-    from .montecarlo import NO_ANGLE
-
-    codes, counts = np.unique(ends[ends != 0], return_counts=True)
-    order = np.argsort(-counts, kind="stable")[:2]
-    names = ["no angle" if c == NO_ANGLE else Outcome(int(c)).label for c in codes[order]]
-    return ", ".join(f"{name} {n}" for name, n in zip(names, counts[order])) or "—"
-
-
-def survival_table(results) -> Table:
-    """Rich table of Monte Carlo survival per energy and start class."""
-    first = results[0].attrs
-    table = Table(title=f"Walkers keeping {first['gait'].replace('_', ' ')} for "
-                        f"{first['n_steps']} steps (Δα = {first['delta_alpha']:g}°, "
-                        f"{first['policy']} policy, seed {first['seed']})")
-    for column in ("E [J]", "start", "walkers", "survived [%]", "mean steps", "ends (most)"):
-        table.add_column(escape(column), justify="right")
-    for result in results:
-        for index, name in enumerate(result["start_class"].values):
-            members = result["walker_class"].values == index
-            if not members.any():
-                table.add_row(f"{result.attrs['energy']:g}", str(name), "0", "—", "—", "—")
-                continue
-            ends = result["end_code"].values[members]
-            table.add_row(f"{result.attrs['energy']:g}", str(name), str(int(members.sum())),
-                          f"{100 * float(result['survival_rate'][index]):.1f}",
-                          f"{result['steps'].values[members].mean():.1f}", _common_ends(ends))
-    return table
 
 
 def save_trajectory_figure(traj, path: Path) -> None:
@@ -889,48 +749,3 @@ def _grid(name: str):
     if name not in presets:
         raise ValueError(f"`--grid` must be one of {sorted(presets)}, got {name!r}.")
     return presets[name]()
-
-
-def areas_table(reg) -> Table:
-    """Rich table of robust and transition areas, % of the feasible area of S."""
-    table = Table(title="Regions as % of the feasible area of S")
-    names = ["robust_walk", "robust_grounded_run", "robust_run", "transition_to_walk",
-             "transition_to_grounded_run", "transition_to_run"]
-    for column in ["E [J]", "Δα [deg]"] + [n.replace("_", " ") for n in names]:
-        table.add_column(escape(column), justify="right")
-    for E in reg.energy.values:
-        for delta in reg.delta_alpha.values:
-            row = reg.sel(energy=E, delta_alpha=delta)
-            table.add_row(f"{E:g}", f"{delta:g}",
-                          *(f"{100 * float(row[f'fraction_{n}']):.1f}" for n in names))
-    return table
-
-
-def fractions_table(fractions) -> Table:
-    """Rich table of outcome fractions per energy, in percent of feasible points."""
-    table = Table(title="Outcome of the step over feasible (state, angle) grid points [%]")
-    columns = [c for c in fractions.columns if c not in ("energy", "feasible_points")]
-    table.add_column(escape("E [J]"), justify="right")
-    for name in columns:
-        table.add_column(escape(name), justify="right")
-    for _, row in fractions.iterrows():
-        table.add_row(f"{row['energy']:g}", *(f"{100 * row[c]:.1f}" for c in columns))
-    return table
-
-
-def steps_table(steps, energy: float) -> Table:
-    """Rich table of a trajectory's steps."""
-    table = Table(title=f"Steps at E = {energy:g} J")
-    for name in ("step", "alpha [deg]", "gait / failure", "r' [m]", "vy' [m/s]", "vx' [m/s]",
-                 "duration [s]"):
-        table.add_column(escape(name), justify="right")
-    for row in steps.itertuples():
-        table.add_row(str(row.step), f"{row.alpha:.4g}", row.outcome, _number(row.r_next, ".6f"),
-                      _number(row.vy_next, "+.6f"), _number(row.vx_next, ".6f"),
-                      f"{row.duration:.4f}")
-    return table
-
-
-def _number(value: float, spec: str) -> str:
-    """Format a number, with a dash for nan (no next state after a failure)."""
-    return "—" if value != value else format(value, spec)

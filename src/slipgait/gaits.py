@@ -6,6 +6,8 @@ A symmetric gait is a state (r, 0) and an angle α with P_α(r, 0) = (r, 0). Use
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 import xarray as xr
@@ -126,15 +128,16 @@ def _gait_row(E, name, r, alpha, params, options, robust):
             "robust": robust}
 
 
-def _regions_for_flag(E, grid, params, options, regions, delta_alpha):
-    """Regions at E for one Δα (selected, or computed when not given), or None."""
+def _regions_for_flag(E, grid, params, options, regions, delta_alpha, compute):
+    """Regions at E for one Δα (selected, or computed when not given, ``compute`` holding
+    ``compute_maps``'s cache_dir, threads and progress), or None."""
     if regions is None and delta_alpha is None:
         return None
     if regions is None:
         from .maps import compute_maps
         from .regions import compute_regions
 
-        maps = compute_maps([E], grid, params, options, progress=True)
+        maps = compute_maps([E], grid, params, options, **compute)
         return compute_regions(maps, delta_alpha).sel(energy=E).isel(delta_alpha=0)
     from .maps import select
 
@@ -156,7 +159,8 @@ def _robust_at(regions: xr.Dataset | None, name: str, r: float):
 def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = None,
                     options: SolverOptions | None = None, n_r: int = 121,
                     grid: Grid | None = None, regions: xr.Dataset | None = None,
-                    delta_alpha: float | None = None) -> pd.DataFrame:
+                    delta_alpha: float | None = None, *, cache_dir: str | Path | None = None,
+                    threads: int | None = None, progress: bool = False) -> pd.DataFrame:
     """Every symmetric gait on the v_y = 0 line of S at energy E.
 
     Parameters
@@ -177,6 +181,9 @@ def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = Non
         Δα [deg] of the robust flag: selects it in ``regions``, or, without ``regions``, the
         regions are computed at E on ``grid`` (maps cached as by ``compute_maps``). With
         neither, ``robust`` is None.
+    cache_dir, threads, progress : optional
+        As for ``compute_maps``: the maps' cache folder, numba threads (also of the scan) and a
+        progress bar while maps are computed.
 
     Returns
     -------
@@ -198,10 +205,13 @@ def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = Non
         raise ValueError(f"`n_r` must be an integer of at least 2, got {n_r!r}.")
     grid = check_instance(grid, Grid, "grid")
     alphas = grid.alpha
-    regions = _regions_for_flag(E, grid, params, options, regions, delta_alpha)
+    regions = _regions_for_flag(E, grid, params, options, regions, delta_alpha,
+                                {"cache_dir": cache_dir, "threads": threads,
+                                 "progress": progress})
     low, high = r_range(E, params)
     r_values = np.linspace(low, high, n_r)[1:-1]  # the ends have v_x = 0
-    codes, _, vy_next = step_batch(E, r_values[:, None], 0.0, alphas[None, :], params, options)
+    codes, _, vy_next = step_batch(E, r_values[:, None], 0.0, alphas[None, :], params, options,
+                                   threads=threads)
     rows = []
     for one in gaits:
         for i, r in enumerate(r_values):

@@ -10,6 +10,7 @@ actual state.
 from __future__ import annotations
 
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -109,6 +110,7 @@ class _Setting:
     run_points: int
     params: SLIPParams
     options: SolverOptions | None
+    threads: int | None
 
 
 def _moves(setting: _Setting):
@@ -160,6 +162,12 @@ def _phase_set(phase: int) -> str:
     return {BEFORE: "robust_start", BRIDGE: "bridge", AFTER: "robust_target"}[phase]
 
 
+def _step_every_angle(setting: _Setting, r: float, vy: float):
+    """Outcome and image of the step from (r, vy) at every angle of the grid's axis."""
+    return step_batch(setting.E, r, vy, setting.alphas, setting.params, setting.options,
+                      threads=setting.threads)
+
+
 def _nearest_point(setting: _Setting, r: float, vy: float) -> tuple[int, int]:
     return (int(np.argmin(np.abs(setting.r_axis - r))),
             int(np.argmin(np.abs(setting.vy_axis - vy))))
@@ -176,8 +184,7 @@ def _choose(setting, distance, phase, r, vy, target_state, hip_target=None):
     """
     scale = np.array([setting.r_axis[1] - setting.r_axis[0],
                       setting.vy_axis[1] - setting.vy_axis[0]])
-    codes, r1, vy1 = step_batch(setting.E, r, vy, setting.alphas, setting.params,
-                                setting.options)
+    codes, r1, vy1 = _step_every_angle(setting, r, vy)
     candidates = []  # (planned steps to go, miss, angle index, good angles, gait, next phase)
     for move_phase, gait, destination, next_phase in _moves(setting):
         if move_phase != phase:
@@ -251,7 +258,8 @@ def plan_transition(E: float, delta_alpha: float = 1.0, start: str = "walk",
                     strategy: str = "froude", ratio: float | None = None,
                     params: SLIPParams | None = None, options: SolverOptions | None = None,
                     grid: Grid | None = None, maps: xr.Dataset | None = None,
-                    start_froude: float | None = None) -> TransitionResult:
+                    start_froude: float | None = None, *, cache_dir: str | Path | None = None,
+                    threads: int | None = None, progress: bool = False) -> TransitionResult:
     """Plan and execute a transition between symmetric robust gaits at energy E.
 
     Parameters
@@ -275,6 +283,9 @@ def plan_transition(E: float, delta_alpha: float = 1.0, start: str = "walk",
         that the strategies' Froude numbers compare with the paper's (which start near the top
         of the robust walking range). Should no admissible path leave it, the next start gait
         in that order is tried.
+    cache_dir, threads, progress : optional
+        As for ``compute_maps``: the maps' cache folder, numba threads (also of the planning
+        steps), and a progress bar while maps are computed.
 
     Returns
     -------
@@ -294,7 +305,8 @@ def plan_transition(E: float, delta_alpha: float = 1.0, start: str = "walk",
         raise ValueError(f"`delta_alpha` must be a non-negative angle [deg], got {delta_alpha!r}.")
     grid = check_instance(grid, Grid, "grid")
     if maps is None:
-        maps = compute_maps([E], grid, params, options, progress=True)
+        maps = compute_maps([E], grid, params, options, cache_dir=cache_dir, threads=threads,
+                            progress=progress)
     one = select(maps, "maps", energy=E)
     all_regions = compute_regions(maps.sel(energy=[E]), delta_alpha)
     regions = all_regions.isel(energy=0, delta_alpha=0)
@@ -308,9 +320,9 @@ def plan_transition(E: float, delta_alpha: float = 1.0, start: str = "walk",
         outcome=one["outcome"].values, r_next=one["r_next"].values,
         vy_next=one["vy_next"].values,
         run_points=run_points(delta_alpha, float(one.alpha[1] - one.alpha[0])),
-        params=params, options=options)
+        params=params, options=options, threads=threads)
     gaits = symmetric_gaits(E, "all", params, options, n_r=grid.n_r, grid=grid,
-                            regions=all_regions)
+                            regions=all_regions, threads=threads)
     graph, distances, tried = _transition_graph(setting), {}, {}
     for first, second, _ in _pairs(gaits, start, target, strategy, ratio, start_froude):
         tried[first.r] = tried.get(first.r, 0) + 1
@@ -341,7 +353,7 @@ def _execute(setting, distance, first, second, strategy) -> TransitionResult:
                      "alpha": float(first.alpha), "interval_low": low, "interval_high": high,
                      "r": r, "vy": vy})
         _, r_next, vy_next = step_batch(setting.E, r, vy, float(first.alpha), setting.params,
-                                        setting.options)
+                                        setting.options, threads=setting.threads)
         r, vy = float(r_next), float(vy_next)
     mechanism, hold, arrived = 2, 0, False
     for _ in range(MAX_STEPS + HOLD_STEPS):
@@ -373,8 +385,7 @@ def _execute(setting, distance, first, second, strategy) -> TransitionResult:
 def _interval_at(setting, r, vy, alpha) -> tuple[float, float]:
     """The admissible interval [deg] holding ``alpha`` for staying in the robust start gait
     from (r, vy), or (nan, nan) if ``alpha`` lies in none."""
-    codes, r1, vy1 = step_batch(setting.E, r, vy, setting.alphas, setting.params,
-                                setting.options)
+    codes, r1, vy1 = _step_every_angle(setting, r, vy)
     good = (codes == GAIT_CODES[setting.start]) & contains(
         setting.sets["robust_start"], r1, vy1, setting.r_axis, setting.vy_axis)
     a = int(np.argmin(np.abs(setting.alphas - alpha)))
@@ -440,8 +451,7 @@ CONTACT_EVENTS = ("touchdown", "rear_liftoff", "liftoff", "flight_touchdown")
 def _hop_angles(setting, r, vy, gait, destination):
     """Admissible angles [deg] from (r, vy) whose steps of ``gait`` land in ``destination``,
     with the bounds of their runs, and the images."""
-    codes, r1, vy1 = step_batch(setting.E, r, vy, setting.alphas, setting.params,
-                                setting.options)
+    codes, r1, vy1 = _step_every_angle(setting, r, vy)
     good = (codes == GAIT_CODES[gait]) & contains(setting.sets[destination], r1, vy1,
                                                   setting.r_axis, setting.vy_axis)
     usable = np.flatnonzero(in_runs(good[None], setting.run_points)[0])
@@ -450,7 +460,8 @@ def _hop_angles(setting, r, vy, gait, destination):
 
 def find_hopping(E: float, delta_alpha: float = 1.0, params: SLIPParams | None = None,
                  options: SolverOptions | None = None, grid: Grid | None = None,
-                 maps: xr.Dataset | None = None) -> HopCycle:
+                 maps: xr.Dataset | None = None, *, cache_dir: str | Path | None = None,
+                 threads: int | None = None, progress: bool = False) -> HopCycle:
     """A robust hopping cycle H_αβ = R_β ∘ W_α at energy E (paper §3.4).
 
     Candidates start in robust walking that can step into robust running
@@ -460,7 +471,8 @@ def find_hopping(E: float, delta_alpha: float = 1.0, params: SLIPParams | None =
     so that R_β(W_α(x)) = x, and the first cycle that is valid is returned. Valid: it closes
     (``CLOSURE_TOLERANCE``), both angles are admissible on the cycle's own states with
     intervals that lie inside the angle axis (not cut by its ends), and every single stance,
-    double stance and flight phase lasts at least ``MIN_PHASE_S``.
+    double stance and flight phase lasts at least ``MIN_PHASE_S``. ``params``, ``options``,
+    ``grid``, ``maps``, ``cache_dir``, ``threads`` and ``progress`` as for ``plan_transition``.
 
     Raises
     ------
@@ -472,7 +484,8 @@ def find_hopping(E: float, delta_alpha: float = 1.0, params: SLIPParams | None =
     params = check_instance(params, SLIPParams, "params")
     grid = check_instance(grid, Grid, "grid")
     if maps is None:
-        maps = compute_maps([E], grid, params, options, progress=True)
+        maps = compute_maps([E], grid, params, options, cache_dir=cache_dir, threads=threads,
+                            progress=progress)
     one = select(maps, "maps", energy=E)
     regions = compute_regions(maps.sel(energy=[E]), delta_alpha).isel(energy=0, delta_alpha=0)
     setting = _Setting(
@@ -483,7 +496,7 @@ def find_hopping(E: float, delta_alpha: float = 1.0, params: SLIPParams | None =
         outcome=one["outcome"].values, r_next=one["r_next"].values,
         vy_next=one["vy_next"].values,
         run_points=run_points(delta_alpha, float(one.alpha[1] - one.alpha[0])),
-        params=params, options=options)
+        params=params, options=options, threads=threads)
     if not setting.sets["walk_to_run"].any() or not setting.sets["run_to_walk"].any():
         raise NoTransition(f"At E = {E:g} J and Δα = {delta_alpha:g}° there is no one-step "
                            "transition region in both directions, so no robust hopping.")
@@ -514,8 +527,9 @@ def _closed_cycle(setting, r, vy, alpha, beta, root):
     E, params, options = setting.E, setting.params, setting.options
 
     def residual(x):
-        middle = step_batch(E, x[0], x[1], alpha, params, options)
-        back = step_batch(E, middle[1], middle[2], beta, params, options)
+        middle = step_batch(E, x[0], x[1], alpha, params, options, threads=setting.threads)
+        back = step_batch(E, middle[1], middle[2], beta, params, options,
+                          threads=setting.threads)
         return [float(back[1]) - x[0], float(back[2]) - x[1]]
 
     try:

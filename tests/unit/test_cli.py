@@ -393,3 +393,29 @@ def test_every_computing_command_takes_the_model_options(command):
                 "gaits": ["-E", "820"], "sweep": ["--param", "m", "--values", "70,80"]}
     bad = runner.invoke(app, [command, *required.get(command, []), "--k", "-5"])
     assert bad.exit_code == 2 and "`k` must be a finite number" in bad.output, bad.output
+
+
+@pytest.mark.parametrize("command", ["maps", "regions", "plane", "gaits", "transition", "hop",
+                                     "strategies", "sweep", "calibrate", "montecarlo"])
+def test_every_command_that_computes_maps_takes_threads_and_cache_dir(command):
+    help_text = runner.invoke(app, [command, "--help"]).output
+    assert "--threads" in help_text and "--cache-dir" in help_text, command
+
+
+def test_threads_and_cache_dir_reach_the_maps_of_a_transition(tmp_path, monkeypatch):
+    """``transition`` used to compute its maps in the user's cache on all threads whatever was
+    asked; now both options reach ``compute_maps``."""
+    import slipgait.maps as maps_module
+
+    seen = {}
+
+    def spy(*args, **kwargs):
+        seen.update(kwargs)
+        raise ValueError("stop here")
+
+    monkeypatch.setattr(maps_module, "compute_maps", spy)
+    monkeypatch.setattr("slipgait.transitions.compute_maps", spy)
+    result = runner.invoke(app, ["transition", "--grid", "quick", "--threads", "1",
+                                 "--cache-dir", str(tmp_path)])
+    assert result.exit_code == 2 and "stop here" in result.output
+    assert seen["threads"] == 1 and seen["cache_dir"] == tmp_path and seen["progress"] is True

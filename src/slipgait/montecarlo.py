@@ -58,6 +58,34 @@ class AngleTables:
     points: int
 
 
+@dataclass(frozen=True)
+class _Request:
+    """A checked ``monte_carlo`` request: what the walkers do and what the result records."""
+
+    E: float
+    gait: str
+    delta_alpha: float
+    policy: str
+    n_steps: int
+    seed: int
+    starts: str
+    rule: MembershipRule
+    grid: Grid
+    params: SLIPParams
+    options: SolverOptions | None
+
+
+@dataclass(frozen=True)
+class _Walkers:
+    """Where the walkers started (``r`` [m], ``vy`` [m/s], start class) and how they did."""
+
+    r: np.ndarray
+    vy: np.ndarray
+    classes: np.ndarray
+    steps: np.ndarray
+    end_code: np.ndarray
+
+
 def _gait_key(gait: str) -> str:
     return Gait.parse(gait).value
 
@@ -251,48 +279,57 @@ def monte_carlo(E: float, gait: str = "walk", delta_alpha: float = 1.0,
     """
     from .progress import map_progress
 
+    request = _check_request(E, gait, delta_alpha, policy, n_steps, seed, starts, rule, grid,
+                             params, options)
+    n_walkers = _check_count("n_walkers", n_walkers, high=MAX_WALKERS)
+    maps = compute_maps([request.E], request.grid, request.params, options,
+                        cache_dir=cache_dir, threads=threads, progress=progress)
+    regions = compute_regions(maps, [delta_alpha], request.rule)
+    regions_one = regions.isel(energy=0, delta_alpha=0)
+    rng = np.random.default_rng(request.seed)
+    r, vy, classes = start_states(request.E, regions_one, request.gait, n_walkers, starts,
+                                  request.params, rng, request.rule)
+    choose = _policy(request, maps, regions)
+    steps, end_code = _walk(request, r, vy, choose, rng, threads,
+                            lambda: map_progress(request.n_steps, progress, "walkers"))
+    return _result(request, _Walkers(r, vy, classes, steps, end_code), regions_one)
+
+
+def _check_request(E, gait, delta_alpha, policy, n_steps, seed, starts, rule, grid, params,
+                   options) -> _Request:
+    """``monte_carlo``'s arguments checked, before any map is computed."""
     key = _gait_key(gait)
     if policy not in POLICIES:
         raise ValueError(f"`policy` must be one of {', '.join(POLICIES)}, got {policy!r}.")
-    rule = membership_rule(rule)
-    n_walkers = _check_count("n_walkers", n_walkers, high=MAX_WALKERS)
-    n_steps = _check_count("n_steps", n_steps, high=MAX_STEPS)
-    seed = _check_count("seed", seed, low=0)
-    grid = check_instance(grid, Grid, "grid")
     params = check_instance(params, SLIPParams, "params")
-    E = float(check_energy(E, params))
-    maps = compute_maps([E], grid, params, options, cache_dir=cache_dir, threads=threads,
-                        progress=progress)
-    regions = compute_regions(maps, [delta_alpha], rule)
-    regions_one = regions.isel(energy=0, delta_alpha=0)
-    rng = np.random.default_rng(seed)
-    r, vy, classes = start_states(E, regions_one, key, n_walkers, starts, params, rng, rule)
-    choose = _policy(policy, maps, regions, key, delta_alpha, rule, E, grid, params, options)
-    steps, end_code = _walk(E, r, vy, key, n_steps, choose, rng, params, options, threads,
-                            lambda: map_progress(n_steps, progress, "walkers"))
-    return _result(E, key, delta_alpha, policy, n_steps, seed, starts, rule, grid, params, r, vy,
-                   classes, steps, end_code, regions_one)
+    return _Request(E=float(check_energy(E, params)), gait=key, delta_alpha=delta_alpha,
+                    policy=policy, n_steps=_check_count("n_steps", n_steps, high=MAX_STEPS),
+                    seed=_check_count("seed", seed, low=0), starts=starts,
+                    rule=membership_rule(rule), grid=check_instance(grid, Grid, "grid"),
+                    params=params, options=options)
 
 
-def _policy(policy, maps, regions, gait, delta_alpha, rule, E, grid, params, options):
-    """The angle chooser ``choose(r, vy, rng) -> alpha [deg]`` of a policy."""
-    if policy == "interval":
-        tables = angle_tables(maps, regions, gait, delta_alpha, rule)
+def _policy(request: _Request, maps: xr.Dataset, regions: xr.Dataset):
+    """The angle chooser ``choose(r, vy, rng) -> alpha [deg]`` of the request's policy."""
+    if request.policy == "interval":
+        tables = angle_tables(maps, regions, request.gait, request.delta_alpha, request.rule)
         return lambda r, vy, rng: interval_angles(tables, r, vy, rng)
     from .gaits import symmetric_gaits
 
-    table = symmetric_gaits(E, gait.replace("_", "-"), params, options, grid=grid)
+    E, params = request.E, request.params
+    table = symmetric_gaits(E, request.gait, params, request.options, grid=request.grid)
     if table.empty:
-        raise ValueError(f"No symmetric {gait.replace('_', ' ')} gait exists at E = {E:g} J; "
+        raise ValueError(f"No symmetric {Gait(request.gait).label} gait exists at E = {E:g} J; "
                          "the symmetric policy needs one (use policy='interval').")
     r_scale = float(np.ptp(r_range(E, params)))
     vy_scale = 2.0 * float(vy_limit(E, params))
-    return lambda r, vy, rng: symmetric_angles_for(table, r, vy, delta_alpha, r_scale,
+    return lambda r, vy, rng: symmetric_angles_for(table, r, vy, request.delta_alpha, r_scale,
                                                    vy_scale, rng)
 
 
-def _walk(E, r, vy, gait, n_steps, choose, rng, params, options, threads, progress):
+def _walk(request: _Request, r, vy, choose, rng, threads, progress):
     """Step all walkers together until each fails, changes gait or completes ``n_steps``."""
+    E, n_steps, params, options = request.E, request.n_steps, request.params, request.options
     steps = np.zeros(r.size, dtype=np.int64)
     end_code = np.full(r.size, SURVIVED, dtype=np.int64)
     alive = np.ones(r.size, dtype=bool)
@@ -309,7 +346,7 @@ def _walk(E, r, vy, gait, n_steps, choose, rng, params, options, threads, progre
             walkers, alpha = walkers[~lost], alpha[~lost]
             codes, r_next, vy_next = step_batch(E, r[walkers], vy[walkers], alpha, params,
                                                 options, threads)
-            kept = codes == GAITS[gait]
+            kept = codes == GAITS[request.gait]
             steps[walkers[kept]] += 1
             r[walkers], vy[walkers] = r_next, vy_next
             end_code[walkers[~kept]] = codes[~kept]
@@ -331,9 +368,10 @@ def survival_curves(steps: np.ndarray, classes: np.ndarray,
     return curves, n
 
 
-def _result(E, gait, delta_alpha, policy, n_steps, seed, starts, rule, grid, params, r, vy,
-            classes, steps, end_code, regions_one) -> xr.Dataset:
+def _result(request: _Request, walkers: _Walkers, regions_one: xr.Dataset) -> xr.Dataset:
     """Wrap walkers, survival curves and the regions they were classified by as a Dataset."""
+    gait, n_steps = request.gait, request.n_steps
+    r, vy, classes, steps = walkers.r, walkers.vy, walkers.classes, walkers.steps
     curves, n = survival_curves(steps, classes, n_steps)
     walker = ("walker",)
     plane = ("r_index", "vy_index")
@@ -343,7 +381,7 @@ def _result(E, gait, delta_alpha, policy, n_steps, seed, starts, rule, grid, par
          "walker_class": (walker, classes.astype(np.int8),
                           {"long_name": "start region of the walker, index into start_class"}),
          "steps": (walker, steps, {"long_name": f"steps taken in {gait}"}),
-         "end_code": (walker, end_code.astype(np.int8),
+         "end_code": (walker, walkers.end_code.astype(np.int8),
                       {"long_name": "0 survived, -1 no angle, else Outcome of the last step",
                        **cf_flags({"survived": SURVIVED, "no_angle": NO_ANGLE}
                                   | {o.name.lower(): int(o) for o in Outcome})}),
@@ -360,8 +398,8 @@ def _result(E, gait, delta_alpha, policy, n_steps, seed, starts, rule, grid, par
                 "step": ("step", np.arange(n_steps + 1)),
                 "r": ("r_index", regions_one["r"].values, {"units": "m"}),
                 "vy": ("vy_index", regions_one["vy"].values, {"units": "m/s"})},
-        attrs={"energy": E, "gait": gait, "delta_alpha": float(delta_alpha), "policy": policy,
-               "n_steps": n_steps, "seed": int(seed), "starts": starts,
-               "membership_rule": rule.value,
-               **{f"grid_{k}": v for k, v in vars(grid).items()},
-               **{f"param_{k}": v for k, v in params.as_dict().items()}})
+        attrs={"energy": request.E, "gait": gait, "delta_alpha": float(request.delta_alpha),
+               "policy": request.policy, "n_steps": n_steps, "seed": int(request.seed),
+               "starts": request.starts, "membership_rule": request.rule.value,
+               **{f"grid_{k}": v for k, v in vars(request.grid).items()},
+               **{f"param_{k}": v for k, v in request.params.as_dict().items()}})

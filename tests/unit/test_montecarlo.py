@@ -125,6 +125,23 @@ def test_symmetric_policy_runs(cache):
     assert result["steps"].values.max() >= 1
 
 
+def test_symmetric_policy_takes_every_gait_name(cache, monkeypatch):
+    """The symmetric policy passes the gait on as spelled (it used to turn grounded_run into
+    the refused "grounded-run")."""
+    import slipgait.gaits
+
+    asked = []
+
+    def no_gaits(E, gait, *args, **kwargs):
+        asked.append(slipgait.gaits.Gait.parse(gait).value)
+        return pd.DataFrame(columns=slipgait.gaits.COLUMNS)
+
+    monkeypatch.setattr(slipgait.gaits, "symmetric_gaits", no_gaits)
+    with pytest.raises(ValueError, match="No symmetric grounded run gait exists at E = 820 J"):
+        run(cache, gait="grounded_run", policy="symmetric", n_walkers=3)
+    assert asked == ["grounded_run"]
+
+
 @pytest.mark.parametrize("kwargs, match", [
     ({"gait": "hop"}, "gait"), ({"policy": "best"}, "policy"), ({"n_walkers": 0}, "n_walkers"),
     ({"n_steps": 1.5}, "n_steps"), ({"seed": -1}, "seed"), ({"starts": "corner"}, "starts"),

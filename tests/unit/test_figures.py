@@ -37,24 +37,71 @@ def _check(fig, tmp_path, n_axes):
     assert (tmp_path / "figure.png").stat().st_size > 5_000
 
 
-def test_trajectory_figure(tmp_path):
-    _check(trajectory_figure(sg.simulate(820.0, 0.97, 0.0, [69.0, 69.0])), tmp_path, 2)
+def test_trajectory_figure_draws_the_path_and_each_legs_force_over_the_phases(tmp_path):
+    traj = sg.simulate(820.0, 0.97, 0.0, [69.0, 69.0])
+    fig = trajectory_figure(traj)
+    _check(fig, tmp_path, 2)
+    path, force = fig.axes[:2]
+    np.testing.assert_array_equal(path.lines[0].get_xdata(), traj.x)
+    np.testing.assert_array_equal(path.lines[0].get_ydata(), traj.y)
+    assert [line.get_label() for line in force.lines] == ["leg 0", "leg 1"]
+    for leg, line in enumerate(force.lines):
+        np.testing.assert_array_equal(line.get_ydata(), traj.grf_y[:, leg])
+    shaded = {patch.get_label() for patch in force.patches}
+    assert "double stance" in shaded  # a walking step has double stance
 
 
-def test_robust_areas_figure(regions, tmp_path):
-    _check(robust_areas_figure(regions), tmp_path, 3)
+def test_robust_areas_figure_plots_each_gaits_area_per_delta_alpha(regions, tmp_path):
+    fig = robust_areas_figure(regions)
+    _check(fig, tmp_path, 3)
+    robust, transitions, coverage = fig.axes[:3]
+    assert [ax.get_title()[:3] for ax in (robust, transitions, coverage)] == ["(a)", "(b)", "(c)"]
+    assert len(robust.lines) == len(transitions.lines) == 3 * 2  # three gaits × two Δα
+    assert len(coverage.lines) == 2 * 2
+    walk_1 = 100 * regions["fraction_robust_walk"].sel(delta_alpha=1.0).values
+    np.testing.assert_allclose(robust.lines[0].get_ydata(), walk_1)
+    np.testing.assert_array_equal(robust.lines[0].get_xdata(), regions["energy"].values)
+    run_2 = 100 * regions["fraction_transition_to_run"].sel(delta_alpha=2.0).values
+    np.testing.assert_allclose(transitions.lines[3].get_ydata(), run_2)
+    labels = {text.get_text() for legend in fig.legends for text in legend.get_texts()}
+    assert {"walk", "run", "grounded run", "Δα = 1°", "Δα = 2°"} <= labels
 
 
-def test_region_plane_figure(regions, tmp_path):
+def test_region_plane_figure_fills_the_regions_and_draws_boundary_and_apex(regions, tmp_path):
     p = sg.SLIPParams()
-    fig = region_plane_figure(regions, [800.0, 840.0], 1.0,
-                              boundaries={800.0: feasible_boundary(800.0, p)},
+    boundary = feasible_boundary(800.0, p)
+    known = regions.copy(deep=True)  # regions of known shape: blocks of the grid
+    known["robust_run"][:] = False
+    known["robust_walk"][:] = False
+    known["robust_run"][0, 0, 2:5, 3:9] = True  # 800 J, Δα = 1°: 3 × 6 points
+    known["robust_walk"][1, 0, 6:8, 5:7] = True  # 840 J: 2 × 2 points
+    fig = region_plane_figure(known, [800.0, 840.0], 1.0, boundaries={800.0: boundary},
                               apexes={840.0: apex(840.0, p)[:2]})
     _check(fig, tmp_path, 2)
+    low, high = fig.axes[:2]
+    assert [low.get_title(), high.get_title()] == ["E = 800 J, Δα = 1°", "E = 840 J, Δα = 1°"]
+    for ax, expected in ((low, (18, 0)), (high, (0, 4))):
+        meshes = [c for c in ax.collections if c.__class__.__name__ == "QuadMesh"]
+        filled = tuple(np.count_nonzero(~np.isnan(mesh.get_array())) for mesh in meshes)
+        assert filled == expected  # robust running, then robust walking
+    np.testing.assert_array_equal(low.lines[0].get_ydata(), boundary[1])
+    np.testing.assert_array_equal(low.lines[1].get_ydata(), -boundary[1])
+    assert high.lines[0].get_marker() == "*" and not high.lines[1:]
+    labels = {text.get_text() for legend in fig.legends for text in legend.get_texts()}
+    assert labels == {"robust running", "robust walking", "transition to robust running",
+                      "transition to robust walking"}
 
 
-def test_viability_figure(regions, tmp_path):
-    _check(viability_figure(regions, [800.0, 840.0]), tmp_path, 4)
+def test_viability_figure_has_a_running_and_a_walking_panel_per_energy(regions, tmp_path):
+    fig = viability_figure(regions, [800.0, 840.0])
+    _check(fig, tmp_path, 4)
+    assert [ax.get_title() for ax in fig.axes] == [
+        "viable running, E = 800 J", "viable walking, E = 800 J",
+        "viable running, E = 840 J", "viable walking, E = 840 J"]
+    for ax in fig.axes:
+        assert len(ax.collections) == 2  # one grey shade per Δα
+    labels = {text.get_text() for legend in fig.legends for text in legend.get_texts()}
+    assert labels == {"Δα = 1°", "Δα = 2°"}
 
 
 def test_froude_figures(regions, tmp_path):

@@ -20,7 +20,7 @@ from .observables import (duty_factor, froude_at_section, froude_mean_speed, hip
                           hip_excursion_pp, step_lengths)
 from .params import SLIPParams, SolverOptions, check_instance
 from .section import check_energy, r_range, vx_from_energy
-from .step import simulate, step, step_batch
+from .step import simulate, step, step_angles, step_batch
 
 VY_TOLERANCE = 1e-10
 """|v_y'| [m/s] to which the angle of a symmetric gait is refined."""
@@ -210,8 +210,7 @@ def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = Non
                                  "progress": progress})
     low, high = r_range(E, params)
     r_values = np.linspace(low, high, n_r)[1:-1]  # the ends have v_x = 0
-    codes, _, vy_next = step_batch(E, r_values[:, None], 0.0, alphas[None, :], params, options,
-                                   threads=threads)
+    codes, _, vy_next = step_angles(E, r_values, 0.0, alphas, params, options, threads=threads)
     rows = []
     for one in gaits:
         for i, r in enumerate(r_values):

@@ -249,7 +249,7 @@ def refine_max_interval(maps: xr.Dataset, regions: xr.Dataset, params: SLIPParam
     import pandas as pd
 
     from .params import check_instance
-    from .step import step_batch
+    from .step import step_angles
 
     params = check_instance(params, SLIPParams, "params")
     gait, E = max(((g, float(E)) for g in GAITS for E in regions.energy.values),
@@ -271,8 +271,7 @@ def refine_max_interval(maps: xr.Dataset, regions: xr.Dataset, params: SLIPParam
                           da / factor)
         rr, vv = np.meshgrid(r, vy, indexing="ij")
         feasible = is_feasible(E, rr, vv, params)
-        codes, _, _ = step_batch(E, rr[feasible][:, None], vv[feasible][:, None], alpha,
-                                 params, options)
+        codes, _, _ = step_angles(E, rr[feasible], vv[feasible], alpha, params, options)
         length, _ = longest_runs((codes == GAITS[gait])[:, None, :])
         best = int(np.argmax(length[:, 0]))
         rows.append({"factor": factor, "angle_step": da / factor, "r_step": dr / factor,

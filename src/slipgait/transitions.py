@@ -25,7 +25,7 @@ from .observables import froude_at_section, hip_amplitude, hip_excursion_pp, ste
 from .params import SLIPParams, SolverOptions, check_instance
 from .gridsets import MembershipRule, contains, image_cells, in_runs, run_bounds, run_points
 from .regions import compute_regions
-from .step import simulate, step_batch
+from .step import simulate, step_angles, step_batch
 from .trajectory import Trajectory
 
 STRATEGIES = ("froude", "hip", "hip-ratio")
@@ -164,8 +164,8 @@ def _phase_set(phase: int) -> str:
 
 def _step_every_angle(setting: _Setting, r: float, vy: float):
     """Outcome and image of the step from (r, vy) at every angle of the grid's axis."""
-    return step_batch(setting.E, r, vy, setting.alphas, setting.params, setting.options,
-                      threads=setting.threads)
+    return step_angles(setting.E, r, vy, setting.alphas, setting.params, setting.options,
+                       threads=setting.threads)
 
 
 def _nearest_point(setting: _Setting, r: float, vy: float) -> tuple[int, int]:

@@ -13,8 +13,8 @@ import pandas as pd
 import xarray as xr
 from scipy.optimize import brentq
 
-from .gridsets import MembershipRule, contains
 from .codes import Gait, Outcome
+from .gridsets import MembershipRule, contains
 from .maps import Grid
 from .observables import (duty_factor, froude_at_section, froude_mean_speed, hip_amplitude,
                           hip_excursion_pp, step_lengths)
@@ -29,8 +29,8 @@ FIXED_POINT_TOLERANCE = 1e-9
 JACOBIAN_STEP = 1e-6
 """Central-difference step in r [m] and v_y [m/s] for the stability multipliers."""
 COLUMNS = ["gait", "r", "alpha", "vx", "froude", "froude_mean_speed", "hip_amplitude",
-           "hip_excursion_pp", "duty_factor", "step_length", "period", "multiplier_1", "multiplier_2",
-           "max_multiplier", "on_boundary", "robust"]
+           "hip_excursion_pp", "duty_factor", "step_length", "period", "multiplier_1",
+           "multiplier_2", "max_multiplier", "on_boundary", "robust"]
 
 
 def _gaits(gait: str) -> list[Gait]:
@@ -191,9 +191,9 @@ def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = Non
         One row per gait: ``gait``, ``r`` [m], ``alpha`` [deg], ``vx`` [m/s] on S,
         ``froude`` (ω²·r0/g, ω = v_x/r), ``froude_mean_speed`` (v̄²/(g·r0)),
         ``hip_amplitude`` [m] (the paper's hip excursion: half the peak-to-peak height of the
-        body over a stride), ``hip_excursion_pp`` [m] (peak to peak), ``duty_factor`` (per foot over a stride),
-        ``step_length`` [m], ``period`` [s] (one step), ``multiplier_1``, ``multiplier_2``
-        (complex eigenvalues of the return map's Jacobian, never differenced across an outcome
+        body over a stride), ``hip_excursion_pp`` [m] (peak to peak), ``duty_factor`` (per
+        foot over a stride), ``step_length`` [m], ``period`` [s] (one step), ``multiplier_1``,
+        ``multiplier_2`` (complex eigenvalues of the return map's Jacobian, never differenced across an outcome
         boundary: see ``stability_multipliers``), ``max_multiplier`` (their largest modulus),
         ``on_boundary`` (a neighbouring state within 2e-6 has another outcome: the gait sits on
         the boundary between two gaits, its multipliers are one-sided), ``robust``.

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .codes import Gait, Outcome
 
@@ -95,10 +96,9 @@ def number(value: float, spec: str) -> str:
     return DASH if value != value else format(value, spec)
 
 
-def span(values: Iterable[float], spec: str) -> str:
+def span(values: ArrayLike, spec: str) -> str:
     """'low–high' of the finite values, or a dash when there are none."""
-    values = np.asarray(list(values) if not isinstance(values, np.ndarray) else values,
-                        dtype=float)
+    values = np.asarray(values, dtype=float).ravel()
     values = values[np.isfinite(values)]
     if values.size == 0:
         return DASH

@@ -18,12 +18,12 @@ import xarray as xr
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import shortest_path
 
-from .gaits import symmetric_gaits
 from .codes import Gait
+from .gaits import symmetric_gaits
+from .gridsets import MembershipRule, contains, image_cells, in_runs, run_bounds, run_points
 from .maps import Grid, compute_maps, select
 from .observables import froude_at_section, hip_amplitude, hip_excursion_pp, step_duty_factor
 from .params import SLIPParams, SolverOptions, check_instance
-from .gridsets import MembershipRule, contains, image_cells, in_runs, run_bounds, run_points
 from .regions import compute_regions
 from .step import simulate, step_angles, step_batch
 from .trajectory import Trajectory

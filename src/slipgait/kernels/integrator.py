@@ -64,9 +64,14 @@ MAX_GUARDS = STATE_SIZE
 """Most guards a phase may watch: their values sit in workspace rows of width STATE_SIZE."""
 WORKSPACE_ROWS = N_STAGES_EXTENDED + INTERPOLATOR_POWER + 4 + 4 + 1
 """Rows of the work array of ``integrate_phase``: stages, dense output, four state-sized
-vectors, four guard vectors and the state at the start of a step (``STEP_START_ROW``, kept
-when recording on a uniform clock), allocated once per step by the caller."""
+vectors, the guard table (four rows: VALUE_BEFORE ... RATE_AFTER) and the state at the start of
+a step (``STEP_START_ROW``, kept when recording on a uniform clock), allocated once per step by
+the caller."""
 STEP_START_ROW = WORKSPACE_ROWS - 1
+
+VALUE_BEFORE, VALUE_AFTER, RATE_BEFORE, RATE_AFTER = 0, 1, 2, 3
+"""Rows of a phase's guard table ``G`` (4, n_guards): the value of each guard at the start and
+at the end of a step, and its rate of change there."""
 
 NO_EVENT = -1
 """Returned by ``integrate_phase`` when the time bound passed before any guard fired."""
@@ -259,8 +264,7 @@ def illinois(kind, rate, s, F, a, fa, b, fb, feet, model, touchdown_height, prob
 
 
 @njit(cache=True)
-def guard_crossing(i, guards, g_before, g_after, rate_before, rate_after, s, F, feet, model,
-                   touchdown_height, alpha, rule, probe):
+def guard_crossing(i, guards, G, s, F, feet, model, touchdown_height, alpha, rule, probe):
     """Fraction of the step of the first accepted crossing of guard ``i``, or 2.0 if none.
 
     Where the guard's rate changes sign inside the step, the step is split at the extremum so
@@ -268,17 +272,18 @@ def guard_crossing(i, guards, g_before, g_after, rate_before, rate_after, s, F, 
     """
     kind = guards[i]
     direction = guard_direction(kind, rule)
-    split, f_split = 1.0, g_after[i]  # the end of the first bracket: the extremum, if any
+    before, after = G[VALUE_BEFORE, i], G[VALUE_AFTER, i]
+    split, f_split = 1.0, after  # the end of the first bracket: the extremum, if any
     n_brackets = 1
-    if may_hide_crossings(g_before[i], g_after[i], rate_before[i], rate_after[i], direction):
-        split = illinois(kind, True, s, F, 0.0, rate_before[i], 1.0, rate_after[i], feet,
+    if may_hide_crossings(before, after, G[RATE_BEFORE, i], G[RATE_AFTER, i], direction):
+        split = illinois(kind, True, s, F, 0.0, G[RATE_BEFORE, i], 1.0, G[RATE_AFTER, i], feet,
                          model, touchdown_height, probe)
         f_split = guard_on_interpolant(kind, False, s, F, split, feet, model, touchdown_height,
                                        probe)
         n_brackets = 2
-    start, f_start = 0.0, g_before[i]
+    start, f_start = 0.0, before
     for j in range(n_brackets):
-        end, f_end = (split, f_split) if j == 0 else (1.0, g_after[i])
+        end, f_end = (split, f_split) if j == 0 else (1.0, after)
         if crossed(f_start, f_end, direction):
             theta = illinois(kind, False, s, F, start, f_start, end, f_end, feet, model,
                              touchdown_height, probe)
@@ -290,8 +295,7 @@ def guard_crossing(i, guards, g_before, g_after, rate_before, rate_after, s, F, 
 
 
 @njit(cache=True)
-def first_event(guards, g_before, g_after, rate_before, rate_after, s, F, h, feet, model,
-                touchdown_height, alpha, rule, probe):
+def first_event(guards, G, s, F, h, feet, model, touchdown_height, alpha, rule, probe):
     """Earliest accepted guard crossing inside the step whose dense output is ``F``.
 
     Returns ``(index, theta, second)``: the index into ``guards`` of the first event (or
@@ -301,8 +305,8 @@ def first_event(guards, g_before, g_after, rate_before, rate_after, s, F, h, fee
     first, second = NO_EVENT, NO_EVENT
     theta_first, theta_second = 2.0, 2.0
     for i in range(guards.shape[0]):
-        theta = guard_crossing(i, guards, g_before, g_after, rate_before, rate_after, s, F, feet,
-                               model, touchdown_height, alpha, rule, probe)
+        theta = guard_crossing(i, guards, G, s, F, feet, model, touchdown_height, alpha, rule,
+                               probe)
         if theta < theta_first:
             first, theta_second, second, theta_first = i, theta_first, first, theta
         elif theta < theta_second:
@@ -313,20 +317,21 @@ def first_event(guards, g_before, g_after, rate_before, rate_after, s, F, h, fee
 
 
 @njit(cache=True, inline="always")
-def may_cross(guards, g_before, g_after, rate_before, rate_after, rule):
-    """Whether some guard changed sign in its firing direction, or has an extremum, in the step."""
+def may_cross(guards, G, rule):
+    """Whether some guard changed sign in its firing direction, or has an extremum, in the step
+    whose guard table is ``G``."""
     for i in range(guards.shape[0]):
         direction = guard_direction(guards[i], rule)
-        if crossed(g_before[i], g_after[i], direction):
+        before, after = G[VALUE_BEFORE, i], G[VALUE_AFTER, i]
+        if crossed(before, after, direction):
             return True
-        if may_hide_crossings(g_before[i], g_after[i], rate_before[i], rate_after[i],
-                              direction):
+        if may_hide_crossings(before, after, G[RATE_BEFORE, i], G[RATE_AFTER, i], direction):
             return True
     return False
 
 
 @njit(cache=True)
-def rest_length_start(guards, g_before, s, f, feet, h):
+def rest_length_start(guards, values, s, f, feet, h):
     """Handle legs that start the phase at rest length (just touched down).
 
     Returns ``(index, h)``: the guard index of a leg that is already extending (it lifts off at
@@ -334,7 +339,7 @@ def rest_length_start(guards, g_before, s, f, feet, h):
     """
     for i in range(guards.shape[0]):
         foot = guard_foot(guards[i], feet)
-        if math.isnan(foot) or abs(g_before[i]) > REST_LENGTH_TOLERANCE:
+        if math.isnan(foot) or abs(values[i]) > REST_LENGTH_TOLERANCE:
             continue
         dip = rest_length_dip_time(s, f, foot)
         if dip <= COINCIDENCE_S:
@@ -378,11 +383,10 @@ def integrate_phase_path(s, t, h, t_end, guards, feet, n_legs, model, touchdown_
     rtol, atol, max_step = tol.rtol, tol.atol, tol.max_step_s
     record, samples, counts, phase, start_foot, new_foot, clock = recorder
     uniform = record and clock[0] > 0.0
-    K, F, f, s_new, stage, probe, g_before, g_after, rate_before, rate_after = _workspace(
-        work, guards.shape[0])
-    _guards_at(guards, s, feet, model, touchdown_height, g_before, rate_before)
+    K, F, f, s_new, stage, probe, G = _workspace(work, guards.shape[0])
+    _guards_at(guards, s, feet, model, touchdown_height, G, VALUE_BEFORE, RATE_BEFORE)
     rhs(s, feet, n_legs, model, f)
-    index, h = rest_length_start(guards, g_before, s, f, feet, h)
+    index, h = rest_length_start(guards, G[VALUE_BEFORE], s, f, feet, h)
     if index != NO_EVENT:
         return index, NO_EVENT, t, h, 0
     n_steps = 0
@@ -399,13 +403,12 @@ def integrate_phase_path(s, t, h, t_end, guards, feet, n_legs, model, touchdown_
             if n_steps < path.shape[0]:
                 store_step(path[n_steps], t, h, s, f, s_new)
         n_steps += 1
-        _guards_at(guards, s_new, feet, model, touchdown_height, g_after, rate_after)
+        _guards_at(guards, s_new, feet, model, touchdown_height, G, VALUE_AFTER, RATE_AFTER)
         dense_ready = False
-        if may_cross(guards, g_before, g_after, rate_before, rate_after, rule):
+        if may_cross(guards, G, rule):
             if uniform:  # the event overwrites s; the samples before it need the step's start
                 work[STEP_START_ROW, :] = s
-            index, second, theta = event_in_step(s, f, s_new, h, K, F, stage, probe, guards,
-                                                 g_before, g_after, rate_before, rate_after,
+            index, second, theta = event_in_step(s, f, s_new, h, K, F, stage, probe, guards, G,
                                                  feet, n_legs, model, touchdown_height, alpha,
                                                  rule)
             if index != NO_EVENT:
@@ -431,8 +434,8 @@ def integrate_phase_path(s, t, h, t_end, guards, feet, n_legs, model, touchdown_
         t += h
         s[:] = s_new
         f[:] = K[N_STAGES]
-        g_before[:] = g_after
-        rate_before[:] = rate_after
+        G[VALUE_BEFORE, :] = G[VALUE_AFTER, :]
+        G[RATE_BEFORE, :] = G[RATE_AFTER, :]
         h *= factor
         if record and not uniform:
             record_sample(samples, counts, t, s, phase, start_foot, new_foot, model)
@@ -451,46 +454,45 @@ def record_on_clock(samples, counts, clock, s, F, t, h, t_end, phase, start_foot
 
 @njit(cache=True)
 def _workspace(work, n_guards):
-    """Views into the work array: stages, dense output, four states, four guard vectors."""
+    """Views into the work array: stages, dense output, four states, the guard table."""
     K = work[:N_STAGES_EXTENDED]
     F = work[N_STAGES_EXTENDED:N_STAGES_EXTENDED + INTERPOLATOR_POWER]
     row = N_STAGES_EXTENDED + INTERPOLATOR_POWER
     return (K, F, work[row], work[row + 1], work[row + 2], work[row + 3],
-            work[row + 4, :n_guards], work[row + 5, :n_guards], work[row + 6, :n_guards],
-            work[row + 7, :n_guards])
+            work[row + 4:row + 8, :n_guards])
 
 
 @njit(cache=True, inline="always")
-def _guards_at(guards, s, feet, model, touchdown_height, values, rates):
-    """Values and rates of every guard at state ``s``."""
+def _guards_at(guards, s, feet, model, touchdown_height, G, value_row, rate_row):
+    """Values and rates of every guard at state ``s``, into rows of the guard table ``G``."""
     for i in range(guards.shape[0]):
-        values[i], rates[i] = guard(guards[i], s, feet, model, touchdown_height)
+        G[value_row, i], G[rate_row, i] = guard(guards[i], s, feet, model, touchdown_height)
 
 
 @njit(cache=True)
-def event_in_step(s, f, s_new, h, K, F, stage, probe, guards, g_before, g_after, rate_before,
-                  rate_after, feet, n_legs, model, touchdown_height, alpha, rule):
+def event_in_step(s, f, s_new, h, K, F, stage, probe, guards, G, feet, n_legs, model,
+                  touchdown_height, alpha, rule):
     """First event inside the accepted step from ``s`` to ``s_new`` (stages in ``K``), for a
     step where ``may_cross``.
 
     Fills the step's dense output ``F`` and returns as ``event_on_dense``.
     """
     dense_coefficients(s, s_new, h, K, feet, n_legs, model, F, stage)
-    return event_on_dense(s, f, s_new, h, K, F, probe, guards, g_before, g_after, rate_before,
-                          rate_after, feet, n_legs, model, touchdown_height, alpha, rule)
+    return event_on_dense(s, f, s_new, h, K, F, probe, guards, G, feet, n_legs, model,
+                          touchdown_height, alpha, rule)
 
 
 @njit(cache=True)
-def event_on_dense(s, f, s_new, h, K, F, probe, guards, g_before, g_after, rate_before,
-                   rate_after, feet, n_legs, model, touchdown_height, alpha, rule):
+def event_on_dense(s, f, s_new, h, K, F, probe, guards, G, feet, n_legs, model,
+                   touchdown_height, alpha, rule):
     """First event inside the step from ``s`` whose dense output is ``F``.
 
     Returns ``(index, second, theta)`` as ``first_event``; when a guard fired, ``s`` is set to
     the state at the event, computed by a true Runge–Kutta step of length ``theta·h`` (which
     overwrites ``K`` and ``s_new``).
     """
-    index, theta, second = first_event(guards, g_before, g_after, rate_before, rate_after, s, F,
-                                       h, feet, model, touchdown_height, alpha, rule, probe)
+    index, theta, second = first_event(guards, G, s, F, h, feet, model, touchdown_height, alpha,
+                                       rule, probe)
     if index != NO_EVENT:
         rk_step(s, f, theta * h, K, feet, n_legs, model, s_new)
         s[:] = s_new
@@ -526,8 +528,7 @@ def replay_path(path, n_steps, dense, guards, n_new, feet, n_legs, model, touchd
     Returns ``(index, second, t, h)`` with ``s`` set to the state at the event, or NO_EVENT
     (and ``s`` undefined) if no guard fires along the path.
     """
-    K, _, f, s_new, stage, probe, g_before, g_after, rate_before, rate_after = _workspace(
-        work, guards.shape[0])
+    K, _, f, s_new, stage, probe, G = _workspace(work, guards.shape[0])
     new_guards = guards[:n_new]
     for n in range(n_steps):
         watched = guards if n == n_steps - 1 else new_guards
@@ -536,17 +537,16 @@ def replay_path(path, n_steps, dense, guards, n_new, feet, n_legs, model, touchd
             s[j] = path[n, 2 + j]
             f[j] = path[n, 2 + STATE_SIZE + j]
             s_new[j] = path[n, 2 + 2 * STATE_SIZE + j]
-        _guards_at(watched, s, feet, model, touchdown_height, g_before, rate_before)
-        _guards_at(watched, s_new, feet, model, touchdown_height, g_after, rate_after)
-        if not may_cross(watched, g_before, g_after, rate_before, rate_after, rule):
+        _guards_at(watched, s, feet, model, touchdown_height, G, VALUE_BEFORE, RATE_BEFORE)
+        _guards_at(watched, s_new, feet, model, touchdown_height, G, VALUE_AFTER, RATE_AFTER)
+        if not may_cross(watched, G, rule):
             continue
         F = dense[n]
         if math.isnan(F[0, 0]):
             rk_step(s, f, h, K, feet, n_legs, model, s_new)  # the stages, for the dense output
             dense_coefficients(s, s_new, h, K, feet, n_legs, model, F, stage)
-        index, second, theta = event_on_dense(s, f, s_new, h, K, F, probe, watched, g_before,
-                                              g_after, rate_before, rate_after, feet, n_legs,
-                                              model, touchdown_height, alpha, rule)
+        index, second, theta = event_on_dense(s, f, s_new, h, K, F, probe, watched, G, feet,
+                                              n_legs, model, touchdown_height, alpha, rule)
         if index != NO_EVENT:
             return index, second, t + theta * h, h
     return NO_EVENT, NO_EVENT, math.nan, math.nan

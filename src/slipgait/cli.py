@@ -152,7 +152,7 @@ def main(version: bool = typer.Option(False, "--version", callback=_version, is_
 
 
 THREADS = typer.Option(None, "--threads", min=1, help="Numba threads (default: all cores).")
-"""The ``--threads`` option, the same on every command that computes."""
+"""The ``--threads`` option, the same on every command that computes maps."""
 CACHE_DIR = typer.Option(None, "--cache-dir", help="Cache folder of the maps (default: "
                                                     "$SLIPGAIT_CACHE_DIR or the user cache "
                                                     "folder).")

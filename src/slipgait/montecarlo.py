@@ -289,7 +289,7 @@ def monte_carlo(E: float, gait: str = "walk", delta_alpha: float = 1.0,
     rng = np.random.default_rng(request.seed)
     r, vy, classes = start_states(request.E, regions_one, request.gait, n_walkers, starts,
                                   request.params, rng, request.rule)
-    choose = _policy(request, maps, regions)
+    choose = _policy(request, maps, regions, threads)
     steps, end_code = _walk(request, r, vy, choose, rng, threads,
                             lambda: map_progress(request.n_steps, progress, "walkers"))
     return _result(request, _Walkers(r, vy, classes, steps, end_code), regions_one)
@@ -301,6 +301,7 @@ def _check_request(E, gait, delta_alpha, policy, n_steps, seed, starts, rule, gr
     key = _gait_key(gait)
     if policy not in POLICIES:
         raise ValueError(f"`policy` must be one of {', '.join(POLICIES)}, got {policy!r}.")
+    _quotas(0, starts)  # refuses an unknown ``starts``
     params = check_instance(params, SLIPParams, "params")
     return _Request(E=float(check_energy(E, params)), gait=key, delta_alpha=delta_alpha,
                     policy=policy, n_steps=_check_count("n_steps", n_steps, high=MAX_STEPS),
@@ -309,15 +310,17 @@ def _check_request(E, gait, delta_alpha, policy, n_steps, seed, starts, rule, gr
                     params=params, options=options)
 
 
-def _policy(request: _Request, maps: xr.Dataset, regions: xr.Dataset):
-    """The angle chooser ``choose(r, vy, rng) -> alpha [deg]`` of the request's policy."""
+def _policy(request: _Request, maps: xr.Dataset, regions: xr.Dataset, threads: int | None):
+    """The angle chooser ``choose(r, vy, rng) -> alpha [deg]`` of the request's policy (the
+    symmetric one scans for gaits on ``threads``)."""
     if request.policy == "interval":
         tables = angle_tables(maps, regions, request.gait, request.delta_alpha, request.rule)
         return lambda r, vy, rng: interval_angles(tables, r, vy, rng)
     from .gaits import symmetric_gaits
 
     E, params = request.E, request.params
-    table = symmetric_gaits(E, request.gait, params, request.options, grid=request.grid)
+    table = symmetric_gaits(E, request.gait, params, request.options, grid=request.grid,
+                            threads=threads)
     if table.empty:
         raise ValueError(f"No symmetric {Gait(request.gait).label} gait exists at E = {E:g} J; "
                          "the symmetric policy needs one (use policy='interval').")

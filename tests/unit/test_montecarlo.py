@@ -143,6 +143,20 @@ def test_symmetric_policy_takes_every_gait_name(cache, monkeypatch):
 
 
 @pytest.mark.parametrize("kwargs, match", [
+    ({"starts": "corner"}, "`starts` must be 'stratified' or 'uniform'"),
+    ({"gait": "Walk"}, "`gait` must be one of"), ({"rule": "Cell"}, "`rule` must be one of"),
+    ({"policy": "best"}, "`policy` must be one of"), ({"seed": -1}, "seed"),
+])
+def test_bad_input_is_refused_before_any_map_is_computed(monkeypatch, kwargs, match):
+    def no_maps(*args, **kw):
+        raise AssertionError("maps computed before the input was checked")
+
+    monkeypatch.setattr("slipgait.montecarlo.compute_maps", no_maps)
+    with pytest.raises(ValueError, match=match):
+        monte_carlo(**({"E": E} | kwargs))
+
+
+@pytest.mark.parametrize("kwargs, match", [
     ({"gait": "hop"}, "gait"), ({"policy": "best"}, "policy"), ({"n_walkers": 0}, "n_walkers"),
     ({"n_steps": 1.5}, "n_steps"), ({"seed": -1}, "seed"), ({"starts": "corner"}, "starts"),
     ({"E": 10.0}, "E"),

@@ -1,10 +1,11 @@
-"""Names and integer codes of the API: step outcomes, gaits, contact phases, event kinds.
+"""Names and integer codes of the API: step outcomes, touchdown rules, gaits, contact phases,
+event kinds.
 
-``Outcome``, ``Phase`` and ``EventKind`` are defined in ``kernels.codes`` (the kernels compile
-them in as constants) and imported from here by everything above the step/maps/gridsets layer,
-so that no other module reaches into ``kernels``. Their values are stable: they are stored in
-return maps on disk. ``Gait`` is the one spelling of the gait names used in region variables
-(``robust_grounded_run``), tables, figures and arguments.
+``Outcome``, ``TouchdownRule``, ``Phase`` and ``EventKind`` are defined in ``kernels.codes``
+(the kernels compile them in as constants) and imported from here by everything above the
+step/maps/gridsets layer, so that no other module reaches into ``kernels``. Their values are
+stable: they are stored in return maps on disk. ``Gait`` is the one spelling of the gait
+names used in region variables (``robust_grounded_run``), tables, figures and arguments.
 """
 
 from __future__ import annotations
@@ -12,9 +13,9 @@ from __future__ import annotations
 from collections.abc import Iterable
 from enum import StrEnum
 
-from .kernels.codes import EventKind, Outcome, Phase
+from .kernels.codes import EventKind, Outcome, Phase, TouchdownRule
 
-__all__ = ["EventKind", "Gait", "Outcome", "Phase"]
+__all__ = ["EventKind", "Gait", "Outcome", "Phase", "TouchdownRule"]
 
 
 class Gait(StrEnum):

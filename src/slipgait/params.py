@@ -1,7 +1,7 @@
 """Model parameters and solver options: frozen dataclasses, validated at construction.
 
 Owns every number that defines the model or the numerics; no other module keeps constants of
-its own. Knows nothing of kernels, grids or files.
+its own. Knows nothing of kernels (only the codes, ``codes.py``), grids or files.
 """
 
 from __future__ import annotations
@@ -12,9 +12,11 @@ from typing import Any
 
 import numpy as np
 
-TOUCHDOWN_RULES = ("loading", "first-crossing", "falling")
-"""Names of the swing-leg touchdown rules (DESIGN.md §1), as ``kernels.codes.TouchdownRule``
-spells them."""
+from .codes import TouchdownRule
+
+TOUCHDOWN_RULES = tuple(rule.spelling for rule in TouchdownRule)
+"""Names of the swing-leg touchdown rules (DESIGN.md §1): ``TouchdownRule`` spelled out
+("loading", "first-crossing", "falling"), in the order of their codes."""
 
 
 def check_number(name: str, value: float, unit: str, low: float, high: float) -> None:

@@ -24,12 +24,11 @@ from .gridsets import MembershipRule, contains, image_cells, in_runs, run_bounds
 from .maps import Grid, compute_maps, select
 from .observables import froude_at_section, hip_amplitude, hip_excursion_pp, step_duty_factor
 from .params import SLIPParams, SolverOptions, check_instance
-from .regions import compute_regions
+from .regions import GAITS, compute_regions
 from .step import simulate, step_angles, step_batch
 from .trajectory import Trajectory
 
 STRATEGIES = ("froude", "hip", "hip-ratio")
-GAIT_CODES = {gait.value: gait.outcome for gait in (Gait.WALK, Gait.RUN)}
 BEFORE, BRIDGE, AFTER = 0, 1, 2
 """Phases of a transition: on the start gait, on the bridge (mechanism 1), on the target."""
 MAX_STEPS = 40
@@ -139,7 +138,7 @@ def _transition_graph(setting: _Setting):
         mask = setting.sets[destination]
         lands = contains(mask, setting.r_next, setting.vy_next, setting.r_axis, setting.vy_axis,
                          MembershipRule.CELL)
-        good = (setting.outcome == GAIT_CODES[gait]) & lands
+        good = (setting.outcome == GAITS[gait]) & lands
         usable = in_runs(good, setting.run_points) & setting.sets[_phase_set(phase)][..., None]
         a, b, c = np.nonzero(usable)
         sources.append(phase * nodes + a * n_vy + b)
@@ -189,7 +188,7 @@ def _choose(setting, distance, phase, r, vy, target_state, hip_target=None):
     for move_phase, gait, destination, next_phase in _moves(setting):
         if move_phase != phase:
             continue
-        good = (codes == GAIT_CODES[gait]) & contains(setting.sets[destination], r1, vy1,
+        good = (codes == GAITS[gait]) & contains(setting.sets[destination], r1, vy1,
                                                       setting.r_axis, setting.vy_axis)
         for a in np.flatnonzero(in_runs(good[None], setting.run_points)[0]):
             i, j = _nearest_point(setting, r1[a], vy1[a])
@@ -386,7 +385,7 @@ def _interval_at(setting, r, vy, alpha) -> tuple[float, float]:
     """The admissible interval [deg] holding ``alpha`` for staying in the robust start gait
     from (r, vy), or (nan, nan) if ``alpha`` lies in none."""
     codes, r1, vy1 = _step_every_angle(setting, r, vy)
-    good = (codes == GAIT_CODES[setting.start]) & contains(
+    good = (codes == GAITS[setting.start]) & contains(
         setting.sets["robust_start"], r1, vy1, setting.r_axis, setting.vy_axis)
     a = int(np.argmin(np.abs(setting.alphas - alpha)))
     if not in_runs(good[None], setting.run_points)[0][a]:
@@ -452,7 +451,7 @@ def _hop_angles(setting, r, vy, gait, destination):
     """Admissible angles [deg] from (r, vy) whose steps of ``gait`` land in ``destination``,
     with the bounds of their runs, and the images."""
     codes, r1, vy1 = _step_every_angle(setting, r, vy)
-    good = (codes == GAIT_CODES[gait]) & contains(setting.sets[destination], r1, vy1,
+    good = (codes == GAITS[gait]) & contains(setting.sets[destination], r1, vy1,
                                                   setting.r_axis, setting.vy_axis)
     usable = np.flatnonzero(in_runs(good[None], setting.run_points)[0])
     return usable, good, r1, vy1

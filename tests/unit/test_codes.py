@@ -17,7 +17,8 @@ def test_gait_names_outcomes_and_labels():
 
 @pytest.mark.parametrize("value", ["grounded-run", "Walk", "", "walking", None, 1, ["run"]])
 def test_gait_parse_refuses_other_spellings_and_types(value):
-    with pytest.raises(ValueError, match=r"`gait` must be one of \['walk', 'grounded_run', 'run'\]"):
+    choices = r"\['walk', 'grounded_run', 'run'\]"
+    with pytest.raises(ValueError, match=r"`gait` must be one of " + choices):
         Gait.parse(value)
 
 
@@ -43,7 +44,7 @@ def test_touchdown_rule_names_are_the_kernel_codes_spelled_out():
     from slipgait.kernels.codes import TouchdownRule
     from slipgait.params import TOUCHDOWN_RULES
 
-    assert tuple(rule.spelling for rule in TouchdownRule) == TOUCHDOWN_RULES
+    assert TOUCHDOWN_RULES == ("loading", "first-crossing", "falling")  # DESIGN.md §1
     assert [int(TouchdownRule.from_spelling(name)) for name in TOUCHDOWN_RULES] == [0, 1, 2]
     with pytest.raises(ValueError, match="unknown touchdown rule 'first_crossing'"):
         TouchdownRule.from_spelling("first_crossing")

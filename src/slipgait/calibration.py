@@ -97,7 +97,7 @@ def evaluate_claims_at(params: SLIPParams, grid: Grid | None = None,
                        options: SolverOptions | None = None,
                        cache_dir: str | Path | None = None, threads: int | None = None,
                        refinement_factors: tuple[int, ...] = (1,),
-                       transition_grid: Grid | None = None, executor: str = "local",
+                       transition_grid: Grid | None = None, executor: str | None = None,
                        scheduler: str | None = None) -> dict[str, float]:
     """Our value of every numeric claim for one parameter set (nan where a stage finds none).
 
@@ -120,9 +120,10 @@ def evaluate_claims_at(params: SLIPParams, grid: Grid | None = None,
     maps = compute_maps(ENERGIES, grid, params, options, **where)
     regions = compute_regions(maps, [TRANSITION_DELTA])
     results = {"interval refinement": refine_max_interval(maps, regions, params, options,
-                                                          factors=refinement_factors),
+                                                          factors=refinement_factors,
+                                                          threads=threads),
                "symmetric gaits": symmetric_gaits_by_energy(regions, params, options, grid,
-                                                            TRANSITION_DELTA)}
+                                                            TRANSITION_DELTA, threads=threads)}
     transition_grid = check_instance(transition_grid, Grid, "transition_grid", lambda: grid)
     at_transition = maps.sel(energy=[TRANSITION_ENERGY]) if transition_grid == grid else \
         compute_maps([TRANSITION_ENERGY], transition_grid, params, options, **where)

@@ -169,17 +169,47 @@ def with_model_options(command):
     """Give ``command`` the model options, one definition for every command: defaults from
     ``SLIPParams()`` (the paper preset), the command itself receives ``params``."""
     defaults = SLIPParams()
+
+    def options(name):
+        return getattr(defaults, name), type(getattr(defaults, name))
+
+    def receive(fields):
+        return SLIPParams(**fields)
+
+    return _replace_params(command, options, receive)
+
+
+def with_model_changes(command):
+    """Give ``command`` the model options as changes to a preset: each defaults to unset, and
+    the command receives ``params`` as the dict of the options given (empty if none)."""
+    defaults = SLIPParams()
+
+    def options(name):
+        return None, type(getattr(defaults, name)) | None
+
+    def receive(fields):
+        return {name: value for name, value in fields.items() if value is not None}
+
+    return _replace_params(command, options, receive)
+
+
+def _replace_params(command, options, receive):
+    """``command`` with its ``params`` argument replaced by the options of MODEL_OPTIONS:
+    ``options(name)`` gives an option's default and type, ``receive(values)`` what
+    ``command`` gets as ``params``."""
     signature = inspect.signature(command)
     kept = [p for p in signature.parameters.values() if p.name != "params"]
-    added = [inspect.Parameter(name, inspect.Parameter.KEYWORD_ONLY,
-                               default=typer.Option(getattr(defaults, name), help=text),
-                               annotation=type(getattr(defaults, name)))
-             for name, text in MODEL_OPTIONS.items()]
+    added = []
+    for name, text in MODEL_OPTIONS.items():
+        default, annotation = options(name)
+        added.append(inspect.Parameter(name, inspect.Parameter.KEYWORD_ONLY,
+                                       default=typer.Option(default, help=text),
+                                       annotation=annotation))
 
     @functools.wraps(command)
     def wrapper(*args, **kwargs):
         fields = {name: kwargs.pop(name) for name in MODEL_OPTIONS}
-        return command(*args, params=SLIPParams(**fields), **kwargs)
+        return command(*args, params=receive(fields), **kwargs)
 
     wrapper.__signature__ = signature.replace(parameters=kept + added)
     return wrapper
@@ -580,9 +610,9 @@ def sweep(
 
     out = _file(out, "--out", NETCDF_SUFFIXES)
     figure = _file(figure, "--figure")
-    executor = "dask" if (dask or scheduler) else "local"
     result = run(param, values, energies, delta_alpha, _grid(grid), params,
-                 scale_energies=scale_energies, executor=executor, scheduler=scheduler,
+                 scale_energies=scale_energies, executor="dask" if dask else None,
+                 scheduler=scheduler,
                  cache_dir=cache_dir, threads=threads, progress=True)
     show(tables.sweep_table(result))
     from .figures.sweep import sweep_figure
@@ -620,7 +650,7 @@ def calibrate(
     out = _file(out, "--out", NETCDF_SUFFIXES)
     figure = _file(figure, "--figure")
     result = run(values, param, _grid(grid), params, cache_dir=cache_dir, threads=threads,
-                 progress=True, executor="dask" if (dask or scheduler) else "local",
+                 progress=True, executor="dask" if dask else None,
                  scheduler=scheduler)
     show(tables.calibration_table(result))
     from .figures.calibration import calibration_figure
@@ -665,15 +695,14 @@ def montecarlo(
     params: SLIPParams = MODEL,
 ) -> None:
     """Check robustness by simulation: walkers pick noisy angles; who keeps the gait?"""
-    from .maps import parse_energies
-    from .montecarlo import monte_carlo
+    from .montecarlo import monte_carlo_by_energy
 
     out = _file(out, "--out", NETCDF_SUFFIXES)
     figure, map_figure = _file(figure, "--figure"), _file(map_figure, "--map-figure")
-    results = [monte_carlo(float(E), gait, delta_alpha, policy, walkers, steps, seed,
-                           _grid(grid), params, starts=starts, rule=rule, cache_dir=cache_dir,
-                           threads=threads, progress=True)
-               for E in parse_energies(energy)]
+    results = list(monte_carlo_by_energy(
+        energy, gait=gait, delta_alpha=delta_alpha, policy=policy, n_walkers=walkers,
+        n_steps=steps, seed=seed, grid=_grid(grid), params=params, starts=starts, rule=rule,
+        cache_dir=cache_dir, threads=threads, progress=True).values())
     show(tables.survival_table(results))
     if out is not None:
         for result in results:
@@ -703,6 +732,7 @@ def save_trajectory_figure(traj, path: Path) -> None:
 
 @app.command()
 @fail_cleanly
+@with_model_changes
 def reproduce(
     out: Path = typer.Option(Path("reproduction"), "--out", "-o", help="Output folder."),
     quick: bool = typer.Option(False, "--quick",
@@ -714,13 +744,22 @@ def reproduce(
     preset: str = typer.Option("paper", "--preset",
                                help="Model parameters: 'paper' (80 kg, 20 kN/m, 1 m) or "
                                     "'paper-calibrated' (the calibrated leg stiffness; the "
-                                    "numeric claims are shown beside the paper preset's)."),
+                                    "numeric claims are shown beside the paper preset's). "
+                                    "--m, --k, --r0, --g and --touchdown-rule change single "
+                                    "values of it (the report then says 'custom')."),
+    threads: int = THREADS,
+    cache_dir: Path = CACHE_DIR,
+    params: dict = MODEL,
 ) -> None:
     """Reproduce the paper: every figure (PNG, PDF), table (CSV, Markdown) and report.html.
 
     Exits 1 when a stage failed (the report says which), 130 when interrupted (the report of
     the finished stages is written first)."""
+    import dataclasses
+
     from .report import reproduce as run
+
+    model = dataclasses.replace(SLIPParams.preset(preset), **params) if params else None
 
     if grid is not None:
         _grid(grid)  # an unknown name is refused here
@@ -729,7 +768,8 @@ def reproduce(
                              "give one of them.")
         quick = grid == "quick"
     try:
-        result = run(out, quick=quick, console=console, preset=preset)
+        result = run(out, quick=quick, console=console, preset=preset, params=model,
+                     cache_dir=cache_dir, threads=threads)
     except KeyboardInterrupt:
         error_console.print(Text("interrupted: the report holds the finished stages",
                                  style="bold red"))

@@ -223,12 +223,14 @@ def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = Non
 
 def symmetric_gaits_by_energy(regions: xr.Dataset, params: SLIPParams | None = None,
                               options: SolverOptions | None = None, grid: Grid | None = None,
-                              delta_alpha: float | None = None) -> dict[float, pd.DataFrame]:
+                              delta_alpha: float | None = None, *,
+                              threads: int | None = None) -> dict[float, pd.DataFrame]:
     """``symmetric_gaits`` of every gait at each energy of ``regions`` [J], flagged robust from
-    them (at ``delta_alpha``, or their first Δα), scanning ``grid.n_r`` leg lengths."""
+    them (at ``delta_alpha``, or their first Δα), scanning ``grid.n_r`` leg lengths on
+    ``threads`` numba threads (default: all cores)."""
     grid = check_instance(grid, Grid, "grid")
     return {float(E): symmetric_gaits(float(E), "all", params, options, n_r=grid.n_r, grid=grid,
-                                      regions=regions, delta_alpha=delta_alpha)
+                                      regions=regions, delta_alpha=delta_alpha, threads=threads)
             for E in regions["energy"].values}
 
 

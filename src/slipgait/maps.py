@@ -206,6 +206,24 @@ def _compute_local(energies, grid, params, options, threads, advance):
         yield E, _energy_from_blocks(E, grid, params, blocks(E))
 
 
+def check_executor(executor: str | None, scheduler: str | None) -> str:
+    """The executor a computation runs on: ``executor`` checked, or by default "dask" when a
+    ``scheduler`` address is given and "local" otherwise.
+
+    Raises
+    ------
+    ValueError
+        For an executor not in ``EXECUTORS``, or a scheduler with ``executor="local"``.
+    """
+    if executor is None:
+        return "local" if scheduler is None else "dask"
+    if executor not in EXECUTORS:
+        raise ValueError(f"`executor` must be one of {', '.join(EXECUTORS)}, got {executor!r}.")
+    if scheduler is not None and executor != "dask":
+        raise ValueError("`scheduler` needs executor='dask'.")
+    return executor
+
+
 @contextlib.contextmanager
 def dask_client(scheduler: str | None) -> Iterator["distributed.Client"]:  # noqa: F821
     """A Dask client: to ``scheduler`` ("tcp://host:port") if given, else the current client,
@@ -421,7 +439,7 @@ def compute_maps(energies: ArrayLike | str, grid: Grid | None = None,
                  params: SLIPParams | None = None,
                  options: SolverOptions | None = None, cache_dir: str | Path | None = None,
                  threads: int | None = None, progress: bool = False,
-                 use_cache: bool = True, executor: str = "local",
+                 use_cache: bool = True, executor: str | None = None,
                  scheduler: str | None = None) -> xr.Dataset:
     """Return maps of P_alpha over a grid of states and angles at each energy.
 
@@ -441,9 +459,10 @@ def compute_maps(energies: ArrayLike | str, grid: Grid | None = None,
         Show a progress bar with ETA.
     use_cache : bool
         Read and write the cache (default True).
-    executor : {"local", "dask"}
+    executor : {"local", "dask"}, optional
         Where the blocks of (energy, r rows) run: here on numba threads, or on Dask workers.
-        Both give the same Dataset bit for bit.
+        Both give the same Dataset bit for bit. Default: "dask" when a ``scheduler`` is
+        given, else "local" (``check_executor``).
     scheduler : str, optional
         With ``executor="dask"``: address of a running scheduler ("tcp://host:port"); by
         default the current ``distributed.Client`` or, if none, a LocalCluster of one worker
@@ -453,8 +472,8 @@ def compute_maps(energies: ArrayLike | str, grid: Grid | None = None,
     -------
     xarray.Dataset
         Dims ``(energy, r_index, vy_index, alpha)``; variables ``outcome`` (int8 ``Outcome``
-        codes with CF flags, ``INFEASIBLE`` outside S), ``r_next`` [m], ``vy_next`` [m/s] (nan where the
-        step failed); coordinates ``r(energy, r_index)`` [m], ``vy(energy, vy_index)`` [m/s],
+        codes with CF flags, ``INFEASIBLE`` outside S), ``r_next`` [m], ``vy_next`` [m/s]
+        (nan where the step failed); coordinates ``r(energy, r_index)`` [m], ``vy(energy, vy_index)`` [m/s],
         ``alpha`` [deg], ``energy`` [J]; attrs with every input.
 
     Raises
@@ -472,17 +491,14 @@ def compute_maps(energies: ArrayLike | str, grid: Grid | None = None,
     made it. Identical inputs load instead of recomputing, changed inputs never reuse stale
     data, an interrupted run keeps the energies it finished (the temporary stores of killed
     writers are removed by the next run), a damaged entry is recomputed with a warning, and a
-    cache folder that cannot be written gives one warning and no caching. With Dask the blocks come back to this
-    process, which alone writes the cache (workers need no shared disk); concurrent writers of
+    cache folder that cannot be written gives one warning and no caching. With Dask the
+    blocks come back to this process, which alone writes the cache (workers need no shared disk); concurrent writers of
     one entry (several processes or sweeps) cannot tear it: each writes a private temporary
     store and renames it into place, the first one winning.
     """
     from .progress import map_progress
 
-    if executor not in EXECUTORS:
-        raise ValueError(f"`executor` must be one of {', '.join(EXECUTORS)}, got {executor!r}.")
-    if scheduler is not None and executor != "dask":
-        raise ValueError("`scheduler` needs executor='dask'.")
+    executor = check_executor(executor, scheduler)
     grid = check_instance(grid, Grid, "grid")
     params = check_instance(params, SLIPParams, "params")
     options = check_instance(options, SolverOptions, "options")

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 import pandas as pd
@@ -33,6 +34,9 @@ from .params import SLIPParams, SolverOptions, check_instance
 from .regions import GAITS, compute_regions
 from .section import check_energy, is_feasible, r_range, vy_limit
 from .step import step_batch
+
+if TYPE_CHECKING:
+    from numpy.typing import ArrayLike
 
 POLICIES = ("interval", "symmetric")
 START_CLASSES = ("robust", "viable", "outside")
@@ -293,6 +297,20 @@ def monte_carlo(E: float, gait: str = "walk", delta_alpha: float = 1.0,
     steps, end_code = _walk(request, r, vy, choose, rng, threads,
                             lambda: map_progress(request.n_steps, progress, "walkers"))
     return _result(request, _Walkers(r, vy, classes, steps, end_code), regions_one)
+
+
+def monte_carlo_by_energy(energies: ArrayLike | str, **kwargs) -> dict[float, xr.Dataset]:
+    """``monte_carlo(E, **kwargs)`` at each of ``energies``, keyed by E [J].
+
+    ``energies`` as for ``compute_maps`` ("820,860", "780:900:10" or numbers). Every energy is
+    checked before the first walker steps, and every other input by the first energy's
+    ``monte_carlo`` before its maps are computed, so bad input costs no computation.
+    """
+    from .maps import parse_energies
+
+    values = [float(E) for E in parse_energies(energies)]
+    check_energy(np.array(values), check_instance(kwargs.get("params"), SLIPParams, "params"))
+    return {E: monte_carlo(E, **kwargs) for E in values}
 
 
 def _check_request(E, gait, delta_alpha, policy, n_steps, seed, starts, rule, grid, params,

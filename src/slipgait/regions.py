@@ -231,13 +231,15 @@ REFINE_HALF_WIDTH = 2
 
 def refine_max_interval(maps: xr.Dataset, regions: xr.Dataset, params: SLIPParams | None = None,
                         options: SolverOptions | None = None,
-                        factors: tuple[int, ...] = REFINEMENTS) -> pd.DataFrame:
+                        factors: tuple[int, ...] = REFINEMENTS, *,
+                        threads: int | None = None) -> pd.DataFrame:
     """The largest admissible interval of any gait, refined around the state that attains it.
 
     The grid's largest interval (``max_interval_<gait>``, over all energies and gaits) is found
     at one grid state; around it a patch of ±``REFINE_HALF_WIDTH`` cells in r and v_y is
     sampled ``factor`` times finer, and the angles around the run ``factor`` times finer, and
-    the longest run of that gait's angles from any state of the patch is measured again.
+    the longest run of that gait's angles from any state of the patch is measured again (on
+    ``threads`` numba threads, default all cores).
 
     Returns
     -------
@@ -271,7 +273,8 @@ def refine_max_interval(maps: xr.Dataset, regions: xr.Dataset, params: SLIPParam
                           da / factor)
         rr, vv = np.meshgrid(r, vy, indexing="ij")
         feasible = is_feasible(E, rr, vv, params)
-        codes, _, _ = step_angles(E, rr[feasible], vv[feasible], alpha, params, options)
+        codes, _, _ = step_angles(E, rr[feasible], vv[feasible], alpha, params, options,
+                                  threads=threads)
         length, _ = longest_runs((codes == GAITS[gait])[:, None, :])
         best = int(np.argmax(length[:, 0]))
         rows.append({"factor": factor, "angle_step": da / factor, "r_step": dr / factor,

@@ -150,8 +150,26 @@ def _remember_interrupts(pipeline: Pipeline):
         signal.signal(signal.SIGINT, previous)
 
 
+@dataclasses.dataclass(frozen=True)
+class Setting:
+    """What every stage computes with: the grid, the model, and where and on how many threads
+    the maps are computed (``compute_maps``' ``cache_dir`` and ``threads``)."""
+
+    grid: Grid
+    params: SLIPParams
+    cache_dir: Path | None = None
+    threads: int | None = None
+
+    @property
+    def maps(self) -> dict:
+        """The keywords that send a map computation to this setting's cache and threads."""
+        return {"cache_dir": self.cache_dir, "threads": self.threads}
+
+
 def reproduce(out: str | Path = "reproduction", quick: bool = False,
-              console: Console | None = None, preset: str = "paper") -> Reproduction:
+              console: Console | None = None, preset: str = "paper", *,
+              params: SLIPParams | None = None, cache_dir: str | Path | None = None,
+              threads: int | None = None) -> Reproduction:
     """Run the pipeline and write every figure, table and ``report.html`` to ``out``.
 
     Parameters
@@ -166,6 +184,12 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
         ``"paper-calibrated"``. With another preset than ``"paper"`` the numeric claims are
         also measured with the paper preset and shown side by side
         (``table_claims_by_preset``).
+    params : SLIPParams, optional
+        Model parameters instead of the preset's (the report calls them ``custom``); as for
+        another preset, the numeric claims are also shown with the paper preset.
+    cache_dir, threads : optional
+        As for ``compute_maps``: the cache folder of every stage's maps and the numba threads
+        of every stage (default: ``$SLIPGAIT_CACHE_DIR`` or the user cache; all cores).
 
     Returns
     -------
@@ -182,70 +206,77 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
     from .maps import Grid
     from .outputs import check_output_folder
 
-    params = SLIPParams.preset(preset)
+    from .params import check_instance
+
+    preset_params = SLIPParams.preset(preset)
+    params = preset_params if params is None else check_instance(params, SLIPParams, "params")
+    label = preset if params == preset_params else "custom"
+    setting = Setting(Grid.quick() if quick else Grid.paper(), params,
+                      None if cache_dir is None else Path(cache_dir), threads)
     out = check_output_folder(out, "out")
     out.mkdir(parents=True, exist_ok=True)
     pipeline = Pipeline(out, console or Console())
     pipeline.log.unlink(missing_ok=True)
-    grid = Grid.quick() if quick else Grid.paper()
     started = time.perf_counter()
     with _remember_interrupts(pipeline):
         try:
-            stages(pipeline, grid, params)
-            if preset != "paper":
-                pipeline.run("claims by preset", _claims_by_preset, pipeline, grid, preset,
+            stages(pipeline, setting)
+            if params != SLIPParams():
+                pipeline.run("claims by preset", _claims_by_preset, pipeline, setting, label,
                              needs=("claims",))
         except KeyboardInterrupt:
             pipeline.interrupted = True
-    report = write_report(pipeline, grid, params, quick, time.perf_counter() - started, preset)
+    report = write_report(pipeline, setting, quick, time.perf_counter() - started, label)
     pipeline.console.print(f"report written to {report}", markup=False, soft_wrap=True)
     if pipeline.interrupted:
         raise KeyboardInterrupt
     return Reproduction(report, pipeline.failed)
 
 
-def stages(pipeline: Pipeline, grid: Grid, params: SLIPParams) -> None:
+def stages(pipeline: Pipeline, setting: Setting) -> None:
     """The pipeline's stages in order."""
     from .maps import compute_maps
     from .regions import compute_regions
 
-    maps = pipeline.run("maps", lambda: compute_maps(ENERGIES, grid, params, progress=True))
+    maps = pipeline.run("maps", lambda: compute_maps(ENERGIES, setting.grid, setting.params,
+                                                     progress=True, **setting.maps))
     regions = pipeline.run("regions", lambda: compute_regions(maps, DELTAS), needs=("maps",))
-    pipeline.run("region figures", _region_figures, pipeline, regions, params,
+    pipeline.run("region figures", _region_figures, pipeline, regions, setting.params,
                  needs=("regions",))
-    pipeline.run("interval refinement", _interval_refinement, pipeline, maps, regions, params,
+    pipeline.run("interval refinement", _interval_refinement, pipeline, maps, regions, setting,
                  needs=("regions",))
-    gaits = pipeline.run("symmetric gaits", _gaits, pipeline, regions, grid, params,
+    gaits = pipeline.run("symmetric gaits", _gaits, pipeline, regions, setting,
                          needs=("regions",))
-    pipeline.run("gait figures", _gait_figures, pipeline, regions, gaits, params,
+    pipeline.run("gait figures", _gait_figures, pipeline, regions, gaits, setting.params,
                  needs=("symmetric gaits",))
     transitions = pipeline.run("transitions", _transitions, pipeline, maps, regions, gaits,
-                               grid, params, needs=("symmetric gaits",))
-    pipeline.run("hopping", _hopping, pipeline, maps, regions, grid, params,
-                 needs=("regions",))
+                               setting, needs=("symmetric gaits",))
+    pipeline.run("hopping", _hopping, pipeline, maps, regions, setting, needs=("regions",))
     pipeline.run("phase analysis", _phase_figures, pipeline, transitions,
                  needs=("transitions",))
-    pipeline.run("sensitivity", _sensitivity, pipeline, params)
-    pipeline.run("robustness by simulation", _monte_carlo, pipeline, grid, params)
+    pipeline.run("sensitivity", _sensitivity, pipeline, setting)
+    pipeline.run("robustness by simulation", _monte_carlo, pipeline, setting)
     pipeline.run("claims", _claims, pipeline)
 
 
-def _claims_by_preset(pipeline, grid, preset):
-    """The numeric claims with this run's preset beside the paper preset's, each judged."""
+def _claims_by_preset(pipeline, setting, label):
+    """The numeric claims with this run's model (``label``) beside the paper preset's, each
+    judged."""
     from .calibration import evaluate_claims_at
     from .claims import QUANTITIES, measure_quantities
     from .regions import REFINEMENTS
 
     ours = measure_quantities(pipeline.results)
-    default = evaluate_claims_at(SLIPParams(), grid, refinement_factors=REFINEMENTS)
+    default = evaluate_claims_at(SLIPParams(), setting.grid, refinement_factors=REFINEMENTS,
+                                 **setting.maps)
     rows = []
     for name, quantity in QUANTITIES.items():
         row = {"claim": quantity.description, "unit": quantity.unit, "paper": quantity.paper,
                "tolerance": quantity.tolerance}
-        for label, values in ((preset, ours), ("paper", default)):
-            row[f"ours ({label})"] = values[name]
-            row[f"agrees ({label})"] = bool(abs(values[name] - quantity.paper)
-                                            <= quantity.tolerance)
+        for column, values in ((label, ours), ("paper", default)):
+            row[f"ours ({column})"] = values[name]
+            row[f"agrees ({column})"] = bool(abs(values[name] - quantity.paper)
+                                             <= quantity.tolerance)
         rows.append(row)
     table = pd.DataFrame(rows)
     pipeline.table("table_claims_by_preset", table)
@@ -261,14 +292,15 @@ def _claims(pipeline):
     return table
 
 
-def _monte_carlo(pipeline, grid, params):
+def _monte_carlo(pipeline, setting):
     """Beyond the paper: walkers with noisy angles keep robust walking (820 J) and running
     (860 J) for 100 steps? Survival per start class, interval policy, Δα = 1°."""
     from .figures.survival import survival_figure
     from .montecarlo import monte_carlo
 
     results = [monte_carlo(E, gait, TRANSITION_DELTA, "interval", MONTE_CARLO_WALKERS, 100,
-                           seed=1, grid=grid, params=params, progress=True)
+                           seed=1, grid=setting.grid, params=setting.params, progress=True,
+                           **setting.maps)
                for gait, E in (("walk", 820.0), ("run", 860.0))]
     pipeline.figure("fig_beyond_montecarlo_survival", survival_figure(results))
     rows = [{"gait": r.attrs["gait"], "energy": r.attrs["energy"], "start": str(name),
@@ -278,11 +310,11 @@ def _monte_carlo(pipeline, grid, params):
     return results
 
 
-def _interval_refinement(pipeline, maps, regions, params):
+def _interval_refinement(pipeline, maps, regions, setting):
     """The largest admissible interval refined around the state that attains it."""
     from .regions import refine_max_interval
 
-    table = refine_max_interval(maps, regions, params)
+    table = refine_max_interval(maps, regions, setting.params, threads=setting.threads)
     pipeline.table("table_largest_interval_refinement", table)
     return table
 
@@ -300,10 +332,11 @@ def _region_figures(pipeline, regions, params):
     return areas
 
 
-def _gaits(pipeline, regions, grid, params):
+def _gaits(pipeline, regions, setting):
     from .gaits import symmetric_gaits_by_energy
 
-    tables = symmetric_gaits_by_energy(regions, params, grid=grid, delta_alpha=TRANSITION_DELTA)
+    tables = symmetric_gaits_by_energy(regions, setting.params, grid=setting.grid,
+                                       delta_alpha=TRANSITION_DELTA, threads=setting.threads)
     pipeline.table("table_symmetric_gaits_840J", tables[TRANSITION_ENERGY])
     return tables
 
@@ -342,7 +375,7 @@ def _gait_figures(pipeline, regions, gaits, params):
         symmetric={E: gaits[E].r.values for E in shown if E in gaits}))
 
 
-def _transitions(pipeline, maps, regions, gaits, grid, params):
+def _transitions(pipeline, maps, regions, gaits, setting):
     from .comparison import paper_transitions, phase_table, strategy_table
     from .figures.angle_sequence import angle_sequence_figure
     from .figures.dfe import dfe_figure
@@ -350,8 +383,8 @@ def _transitions(pipeline, maps, regions, gaits, grid, params):
     from .figures.grf_transitions import grf_transitions_figure
     from .figures.transition_regions import transition_regions_figure
 
-    results = paper_transitions(TRANSITION_ENERGY, TRANSITION_DELTA, params=params, grid=grid,
-                                maps=maps)
+    results = paper_transitions(TRANSITION_ENERGY, TRANSITION_DELTA, params=setting.params,
+                                grid=setting.grid, maps=maps, threads=setting.threads)
     table = strategy_table(results)
     pipeline.table("table_StrategiesComp",
                    table.drop(columns=[c for c in table.columns if c.startswith("phase_")]))
@@ -383,12 +416,12 @@ def _transitions(pipeline, maps, regions, gaits, grid, params):
     return {"results": results, "table": table}
 
 
-def _hopping(pipeline, maps, regions, grid, params):
+def _hopping(pipeline, maps, regions, setting):
     from .figures.hopping import hopping_figure
     from .transitions import find_hopping
 
-    cycle = find_hopping(TRANSITION_ENERGY, TRANSITION_DELTA, params=params, grid=grid,
-                         maps=maps)
+    cycle = find_hopping(TRANSITION_ENERGY, TRANSITION_DELTA, params=setting.params,
+                         grid=setting.grid, maps=maps, threads=setting.threads)
     one = regions.sel(energy=TRANSITION_ENERGY, delta_alpha=TRANSITION_DELTA)
     pipeline.figure("fig_GRFHopping", hopping_figure(one, cycle))
     return cycle
@@ -407,7 +440,7 @@ def _phase_figures(pipeline, transitions):
     pipeline.figure("fig_PhaseDiff", phase_difference_figure(analysis))
 
 
-def _sensitivity(pipeline, params):
+def _sensitivity(pipeline, setting):
     """Robust areas and the walk/run speed crossing under each touchdown rule (quick grid)."""
     from .gaits import symmetric_gaits_by_energy, transition_energy
     from .maps import Grid, compute_maps
@@ -417,10 +450,11 @@ def _sensitivity(pipeline, params):
     grid = Grid.quick()
     rows = []
     for rule in TOUCHDOWN_RULES:
-        variant = dataclasses.replace(params, touchdown_rule=rule)
-        regions = compute_regions(compute_maps(ENERGIES, grid, variant, progress=True),
-                                  TRANSITION_DELTA)
-        crossing = transition_energy(symmetric_gaits_by_energy(regions, variant, grid=grid))
+        variant = dataclasses.replace(setting.params, touchdown_rule=rule)
+        regions = compute_regions(compute_maps(ENERGIES, grid, variant, progress=True,
+                                               **setting.maps), TRANSITION_DELTA)
+        crossing = transition_energy(symmetric_gaits_by_energy(regions, variant, grid=grid,
+                                                               threads=setting.threads))
         for E in regions.energy.values:
             one = regions.sel(energy=E).isel(delta_alpha=0)
             rows.append({"touchdown_rule": rule, "energy": float(E),
@@ -447,12 +481,14 @@ def _banner(pipeline: Pipeline, quick: bool) -> list[str]:
     return lines
 
 
-def write_report(pipeline: Pipeline, grid: Grid, params: SLIPParams, quick: bool, seconds: float,
-                 preset: str = "paper") -> Path:
+def write_report(pipeline: Pipeline, setting: Setting, quick: bool, seconds: float,
+                 label: str = "paper") -> Path:
     """The report page (``report_page.render_report``): banner, claims, figures and tables in
-    the paper's order, the stages and every input."""
+    the paper's order, the stages and every input; ``label`` names the model (a preset or
+    ``custom``)."""
     from .report_page import render_report
 
+    grid, params = setting.grid, setting.params
     claims = pipeline.results.get("claims")
     if claims is None:
         claims = pd.DataFrame({"claim": ["(the claims stage gave no table)"]})
@@ -460,7 +496,8 @@ def write_report(pipeline: Pipeline, grid: Grid, params: SLIPParams, quick: bool
                        f"{grid.n_r} × {grid.n_vy} states, α {grid.alpha_min:g}–"
                        f"{grid.alpha_max:g}° every {grid.alpha_step:g}°"),
               ("model", f"m = {params.m:g} kg, k = {params.k:g} N/m, r0 = {params.r0:g} m, "
-                        f"g = {params.g:g} m/s² (preset {preset!r})"),
+                        f"g = {params.g:g} m/s² "
+                        f"({'custom' if label == 'custom' else f'preset {label!r}'})"),
               ("touchdown rule", params.touchdown_rule),
               ("energies, Δα", f"{ENERGIES} J; Δα ∈ {{{', '.join(f'{d:g}' for d in DELTAS)}}}°"),
               ("slipgait", __version__),

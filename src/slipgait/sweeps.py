@@ -18,7 +18,7 @@ from numpy.typing import ArrayLike
 
 from .codes import Gait
 from .gaits import robust_froude_range, symmetric_gaits, transition_energy
-from .maps import EXECUTORS, Grid, compute_maps, dask_client, parse_energies
+from .maps import Grid, check_executor, compute_maps, dask_client, parse_energies
 from .params import SLIPParams, SolverOptions, check_instance
 from .regions import compute_regions
 from .section import check_energy
@@ -58,7 +58,7 @@ def sweep(parameter: str, values: ArrayLike | str,
           energies: ArrayLike | str = PAPER_ENERGIES, delta_alpha: float = 1.0,
           grid: Grid | None = None, params: SLIPParams | None = None,
           options: SolverOptions | None = None, scale_energies: bool = True,
-          executor: str = "local", scheduler: str | None = None,
+          executor: str | None = None, scheduler: str | None = None,
           cache_dir: str | Path | None = None, threads: int | None = None,
           progress: bool = False) -> xr.Dataset:
     """Sweep one model parameter (or the energy) and follow the robust gaits.
@@ -98,8 +98,7 @@ def sweep(parameter: str, values: ArrayLike | str,
     if parameter not in SWEEP_PARAMETERS:
         raise ValueError(f"`parameter` must be one of {', '.join(SWEEP_PARAMETERS)}, got "
                          f"{parameter!r}.")
-    if executor not in EXECUTORS:
-        raise ValueError(f"`executor` must be one of {', '.join(EXECUTORS)}, got {executor!r}.")
+    executor = check_executor(executor, scheduler)
     values = parse_values(values) if isinstance(values, str) else np.atleast_1d(
         np.asarray(values, dtype=float))
     if values.size == 0:

@@ -178,6 +178,18 @@ def test_sweep_command(tmp_path):
     assert bad.exit_code == 2 and "`parameter` must be one of" in bad.output
 
 
+@pytest.mark.parametrize("command", [["sweep", "--param", "k", "--values", "20000"],
+                                     ["calibrate", "--values", "20000,25000"]])
+def test_a_scheduler_address_alone_sends_the_maps_to_dask(command, tmp_path, monkeypatch):
+    import slipgait.maps
+
+    monkeypatch.setattr(slipgait.maps, "SCHEDULER_TIMEOUT_S", 1)
+    result = runner.invoke(app, [*command, "--energies" if command[0] == "sweep" else "--grid",
+                                 "800" if command[0] == "sweep" else "quick", "--scheduler",
+                                 "tcp://127.0.0.1:9", "--cache-dir", str(tmp_path)])
+    assert result.exit_code == 2 and "Cannot reach the Dask scheduler" in result.output
+
+
 SIMULATE = ["simulate", "-E", "820", "--r", "0.97", "--alpha", "69"]
 
 
@@ -334,7 +346,7 @@ def test_reproduce_takes_the_grid_by_name(args, quick, tmp_path, monkeypatch):
 
     seen = {}
 
-    def fake(out, quick, console, preset):
+    def fake(out, quick, console, preset, **kwargs):
         seen["quick"] = quick
         return report.Reproduction(tmp_path / "report.html", [])
 

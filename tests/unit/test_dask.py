@@ -33,8 +33,8 @@ def local_maps():
 
 
 def test_dask_executor_equals_local_bit_for_bit(cluster, local_maps, tmp_path):
-    ds = compute_maps(ENERGIES, GRID, cache_dir=tmp_path, executor="dask",
-                      scheduler=cluster.scheduler_address)
+    # a scheduler address alone selects the dask executor
+    ds = compute_maps(ENERGIES, GRID, cache_dir=tmp_path, scheduler=cluster.scheduler_address)
     xr.testing.assert_identical(ds, local_maps)
     cached = compute_maps(ENERGIES, GRID, cache_dir=tmp_path)  # stored by the dask run
     xr.testing.assert_identical(cached, local_maps)
@@ -72,11 +72,19 @@ def _wait_for_busy_worker(client, timeout_s=120.0):
     raise AssertionError("no worker started a block")
 
 
-def test_scheduler_without_dask_executor_and_unknown_executor_are_refused():
+def test_scheduler_with_local_executor_and_unknown_executor_are_refused():
     with pytest.raises(ValueError, match="executor='dask'"):
-        compute_maps([800.0], GRID, scheduler="tcp://127.0.0.1:1")
+        compute_maps([800.0], GRID, executor="local", scheduler="tcp://127.0.0.1:1")
     with pytest.raises(ValueError, match="`executor` must be one of"):
         compute_maps([800.0], GRID, executor="mpi")
+
+
+@pytest.mark.parametrize("executor, scheduler, chosen", [
+    (None, None, "local"), (None, "tcp://127.0.0.1:1", "dask"), ("dask", None, "dask"),
+    ("local", None, "local")])
+def test_the_executor_defaults_to_dask_exactly_when_a_scheduler_is_given(executor, scheduler,
+                                                                         chosen):
+    assert maps_module.check_executor(executor, scheduler) == chosen
 
 
 def test_unreachable_scheduler_is_a_clear_error(monkeypatch):

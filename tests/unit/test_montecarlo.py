@@ -6,7 +6,8 @@ import xarray as xr
 from slipgait import Grid, SLIPParams
 from slipgait.maps import compute_maps
 from slipgait.montecarlo import (NO_ANGLE, AngleTables, interval_angles,
-                                 monte_carlo, start_classes, survival_curves,
+                                 monte_carlo, monte_carlo_by_energy, start_classes,
+                                 survival_curves,
                                  symmetric_angles_for)
 from slipgait.regions import compute_regions, contains
 from slipgait.section import is_feasible
@@ -165,3 +166,25 @@ def test_bad_input_is_refused(cache, kwargs, match):
     with pytest.raises(ValueError, match=match):
         run(cache, **kwargs)
 
+
+
+def test_by_energy_equals_one_run_per_energy(cache):
+    arguments = dict(gait="walk", n_walkers=30, n_steps=5, seed=5, grid=Grid.quick(),
+                     cache_dir=cache)
+    results = monte_carlo_by_energy("820,830", **arguments)
+    assert list(results) == [820.0, 830.0]
+    for energy, result in results.items():
+        xr.testing.assert_identical(result, monte_carlo(energy, **arguments))
+
+
+@pytest.mark.parametrize("energies, kwargs, match", [
+    ("820,10", {}, "E"), ("820,820", {}, "more than once"), ("820", {"policy": "best"}, "policy"),
+    ("820,860", {"n_walkers": 0}, "n_walkers"),
+])
+def test_by_energy_refuses_bad_input_before_any_map(monkeypatch, energies, kwargs, match):
+    def no_maps(*args, **kw):
+        raise AssertionError("maps computed before the input was checked")
+
+    monkeypatch.setattr("slipgait.montecarlo.compute_maps", no_maps)
+    with pytest.raises(ValueError, match=match):
+        monte_carlo_by_energy(energies, **kwargs)

@@ -34,9 +34,10 @@ class Images(HTMLParser):
 def output(tmp_path_factory):
     out = tmp_path_factory.mktemp("reproduction")
     cache = tmp_path_factory.mktemp("cache")
-    result = CliRunner().invoke(app, ["reproduce", "--quick", "--out", str(out)],
-                                env={"SLIPGAIT_CACHE_DIR": str(cache), "COLUMNS": "120"})
+    result = CliRunner().invoke(app, ["reproduce", "--quick", "--out", str(out), "--cache-dir",
+                                      str(cache), "--threads", "2"], env={"COLUMNS": "120"})
     assert result.exit_code == 0, result.output
+    (out / "cached-maps.txt").write_text(str(len(list(cache.glob("map-*.zarr")))))
     (out / "console.txt").write_text(result.output, encoding="utf-8")
     return out
 
@@ -48,6 +49,12 @@ def test_every_figure_and_table_is_written(output):
     for name in TABLES:
         assert len(pd.read_csv(output / f"{name}.csv")) > 0, name
         assert (output / f"{name}.md").read_text().count("|") > 4
+
+
+def test_every_stage_caches_its_maps_in_the_cache_dir_asked_for(output):
+    # one map per energy of 780:900:10 for each of the three touchdown rules (sensitivity);
+    # the other stages reuse the loading rule's
+    assert int((output / "cached-maps.txt").read_text()) == 3 * 13
 
 
 def test_report_parses_and_embeds_figures(output):
@@ -91,7 +98,7 @@ def _reproduce_with(stages, tmp_path, monkeypatch):
     """Run ``slipgait reproduce`` with its stages replaced by ``stages(pipeline)``."""
     import slipgait.report as report
 
-    monkeypatch.setattr(report, "stages", lambda pipeline, grid, params: stages(pipeline))
+    monkeypatch.setattr(report, "stages", lambda pipeline, setting: stages(pipeline))
     return CliRunner().invoke(app, ["reproduce", "--quick", "--out", str(tmp_path)])
 
 
@@ -159,8 +166,8 @@ def test_another_preset_shows_the_numeric_claims_beside_the_paper_preset(tmp_pat
 
     seen = []
 
-    def stages(pipeline, grid, params):
-        seen.append(params.k)
+    def stages(pipeline, setting):
+        seen.append(setting.params.k)
         pipeline.run("claims", lambda: pd.DataFrame({"claim": ["x"], "verdict": ["agrees"]}))
 
     def default_claims(params, grid, **kwargs):
@@ -178,6 +185,36 @@ def test_another_preset_shows_the_numeric_claims_beside_the_paper_preset(tmp_pat
     assert "preset &#39;paper-calibrated&#39;" in (tmp_path / "report.html").read_text()
     bad = CliRunner().invoke(app, ["reproduce", "--preset", "fast", "--out", str(tmp_path / "x")])
     assert bad.exit_code == 2 and not (tmp_path / "x").exists()
+
+
+def test_model_options_change_the_preset_and_reach_every_stage(tmp_path, monkeypatch):
+    import slipgait.calibration as calibration
+    import slipgait.report as report
+    from slipgait.claims import QUANTITIES
+
+    seen = []
+
+    def stages(pipeline, setting):
+        seen.append(setting)
+        pipeline.run("claims", lambda: pd.DataFrame({"claim": ["x"], "verdict": ["agrees"]}))
+
+    monkeypatch.setattr(report, "stages", stages)
+    monkeypatch.setattr(calibration, "evaluate_claims_at",
+                        lambda params, grid, **kwargs: seen.append(kwargs) or
+                        {name: q.paper for name, q in QUANTITIES.items()})
+    result = CliRunner().invoke(app, ["reproduce", "--quick", "--k", "25000", "--touchdown-rule",
+                                      "falling", "--threads", "1", "--cache-dir",
+                                      str(tmp_path / "cache"), "--out", str(tmp_path / "out")])
+    assert result.exit_code == 0, result.output
+    setting, claims_at = seen
+    assert (setting.params.k, setting.params.m, setting.params.touchdown_rule) == (
+        25000.0, 80.0, "falling")
+    assert (setting.threads, setting.cache_dir) == (1, tmp_path / "cache")
+    assert (claims_at["threads"], claims_at["cache_dir"]) == (1, tmp_path / "cache")
+    assert "ours (custom)" in pd.read_csv(tmp_path / "out" / "table_claims_by_preset.csv")
+    assert "(custom)" in (tmp_path / "out" / "report.html").read_text()
+    bad = CliRunner().invoke(app, ["reproduce", "--k", "-1", "--out", str(tmp_path / "x")])
+    assert bad.exit_code == 2 and "k" in bad.output and not (tmp_path / "x").exists()
 
 
 def test_long_stages_show_progress(output):

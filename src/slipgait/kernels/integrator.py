@@ -21,8 +21,8 @@ from typing import NamedTuple
 
 from numba import njit
 
-from .dynamics import (STATE_SIZE, acceleration, guard, guard_accepts, guard_direction,
-                       guard_foot, rest_length_dip_time, rhs)
+from .dynamics import (GUARD_TOUCHDOWN, STATE_SIZE, acceleration, guard, guard_accepts,
+                       guard_direction, guard_foot, rest_length_dip_time, rhs, touchdown_guard)
 from .recording import record_sample, uniform_times
 from .tableau import A, D, E3, E5, ERROR_EXPONENT, INTERPOLATOR_POWER, N_STAGES, N_STAGES_EXTENDED
 
@@ -509,6 +509,21 @@ def store_step(row, t, h, s, f, s_new):
         row[2 + 2 * STATE_SIZE + j] = s_new[j]
 
 
+@njit(cache=True, inline="always")
+def touchdown_may_cross(path, n, touchdown_height, direction):
+    """``may_cross`` for the touchdown guard alone over stored step ``n`` of ``path``, on the
+    stored heights and vertical speeds (the guard's values and rates) without copying the
+    states: the same arithmetic, so the same decision bit for bit, at a fraction of the cost
+    (most stored steps of a replay are passed over by it)."""
+    y_before, y_after = path[n, 2 + 1], path[n, 2 + 2 * STATE_SIZE + 1]
+    before = touchdown_guard(y_before, touchdown_height)
+    after = touchdown_guard(y_after, touchdown_height)
+    if crossed(before, after, direction):
+        return True
+    return may_hide_crossings(before, after, path[n, 2 + 3], path[n, 2 + 2 * STATE_SIZE + 3],
+                              direction)
+
+
 @njit(cache=True)
 def replay_path(path, n_steps, dense, guards, n_new, feet, n_legs, model, touchdown_height,
                 alpha, rule, s, work):
@@ -530,7 +545,12 @@ def replay_path(path, n_steps, dense, guards, n_new, feet, n_legs, model, touchd
     """
     K, _, f, s_new, stage, probe, G = _workspace(work, guards.shape[0])
     new_guards = guards[:n_new]
+    touchdown_only = n_new == 1 and guards[0] == GUARD_TOUCHDOWN
+    touchdown_direction = guard_direction(GUARD_TOUCHDOWN, rule)
     for n in range(n_steps):
+        if touchdown_only and n < n_steps - 1 and not touchdown_may_cross(
+                path, n, touchdown_height, touchdown_direction):
+            continue  # the decision ``may_cross`` makes below, read off the stored row
         watched = guards if n == n_steps - 1 else new_guards
         t, h = path[n, 0], path[n, 1]
         for j in range(STATE_SIZE):

@@ -4,11 +4,17 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
-from slipgait.kernels.dynamics import GUARD_FORWARD, GUARD_GROUND, GUARD_LIFTOFF_FIRST, Model, rhs
-from slipgait.kernels.integrator import (NO_EVENT, WORKSPACE_ROWS, Tolerances, crossed,
-                                         dense_coefficients, dense_state, integrate_phase,
-                                         rk_step)
+from slipgait.kernels.codes import TouchdownRule
+from slipgait.kernels.dynamics import (GUARD_FORWARD, GUARD_GROUND, GUARD_LIFTOFF_FIRST,
+                                       GUARD_TOUCHDOWN, Model, guard, guard_direction, rhs)
+from slipgait.kernels.integrator import (NO_EVENT, PATH_COLUMNS, RATE_AFTER, RATE_BEFORE,
+                                         VALUE_AFTER, VALUE_BEFORE, WORKSPACE_ROWS, Tolerances,
+                                         crossed, dense_coefficients, dense_state,
+                                         integrate_phase, may_cross, rk_step, store_step,
+                                         touchdown_may_cross)
 
 M, K, R0, G = 80.0, 20_000.0, 1.0, 9.81
 MODEL = Model(M, K, R0, G)
@@ -39,7 +45,8 @@ def test_vertical_bounce_lifts_off_at_the_closed_form_time():
     feet = np.array([0.0, math.nan])
     guards = np.array([GUARD_LIFTOFF_FIRST, GUARD_GROUND, GUARD_FORWARD])
     index, second, t, _ = integrate_phase(s, 0.0, 1e-3, 10.0, guards, feet, 1, MODEL, 2.0,
-                                          math.radians(80.0), 0, TOL, no_recorder(), np.empty((WORKSPACE_ROWS, 4)))
+                                          math.radians(80.0), 0, TOL, no_recorder(),
+                                          np.empty((WORKSPACE_ROWS, 4)))
     expected = math.asin((R0 - R_EQ) / amplitude) / OMEGA
     assert index == 0 and second == NO_EVENT
     assert t == pytest.approx(expected, abs=1e-10)  # rtol-level: y is known to ~1e-11 m
@@ -51,7 +58,8 @@ def test_time_bound_without_event_returns_no_event():
     s = np.array([0.0, R_EQ + 0.001, 0.0, 0.0])
     guards = np.array([GUARD_LIFTOFF_FIRST])
     index, _, t, _ = integrate_phase(s, 0.0, 1e-3, 0.5, guards, np.array([0.0, math.nan]), 1,
-                                     MODEL, 2.0, 1.0, 0, TOL, no_recorder(), np.empty((WORKSPACE_ROWS, 4)))
+                                     MODEL, 2.0, 1.0, 0, TOL, no_recorder(),
+                                     np.empty((WORKSPACE_ROWS, 4)))
     assert index == NO_EVENT and t == pytest.approx(0.5)
     assert s[1] == pytest.approx(R_EQ + 0.001 * math.cos(OMEGA * 0.5), abs=1e-11)
 
@@ -72,3 +80,30 @@ def test_dense_output_matches_a_true_step():
     dense_state(s, F, 0.37, probe)
     rk_step(s, f, 0.37 * h, np.empty((16, 4)), feet, 1, MODEL, direct)
     np.testing.assert_allclose(probe, direct, atol=1e-11)
+
+
+HEIGHTS = st.sampled_from([0.9, 0.95, 0.97, 1.0]) | st.floats(0.85, 1.05)
+SPEEDS = st.sampled_from([-0.3, 0.0, 0.3]) | st.floats(-1.0, 1.0)
+
+
+@settings(max_examples=300, deadline=None)
+@given(y_before=HEIGHTS, y_after=HEIGHTS, vy_before=SPEEDS, vy_after=SPEEDS,
+       touchdown_height=st.sampled_from([0.95, 0.97]) | st.floats(0.85, 1.0),
+       rule=st.sampled_from(list(TouchdownRule)))
+def test_touchdown_pre_check_on_a_stored_row_equals_may_cross(y_before, y_after, vy_before,
+                                                              vy_after, touchdown_height, rule):
+    """The replay skips a stored step by ``touchdown_may_cross``; it must decide exactly as
+    ``may_cross`` on the guard table of that step would."""
+    s, s_new = np.array([0.1, y_before, 1.0, vy_before]), np.array([0.2, y_after, 1.0, vy_after])
+    path = np.zeros((1, PATH_COLUMNS))
+    store_step(path[0], 0.0, 0.01, s, np.zeros(4), s_new)
+    guards = np.array([GUARD_TOUCHDOWN])
+    table = np.empty((4, 1))
+    feet = np.array([0.0, math.nan])
+    table[VALUE_BEFORE, 0], table[RATE_BEFORE, 0] = guard(GUARD_TOUCHDOWN, s, feet, MODEL,
+                                                          touchdown_height)
+    table[VALUE_AFTER, 0], table[RATE_AFTER, 0] = guard(GUARD_TOUCHDOWN, s_new, feet, MODEL,
+                                                        touchdown_height)
+    direction = guard_direction(GUARD_TOUCHDOWN, int(rule))
+    assert touchdown_may_cross(path, 0, touchdown_height, direction) == may_cross(
+        guards, table, int(rule))

@@ -1,0 +1,60 @@
+"""Speed and bits of the map kernel, to compare two checkouts side by side.
+
+Run in each checkout, one after the other, alternating (this machine varies by ±20 %):
+
+    python benchmarks/compare_map_kernel.py new /tmp/new.npz
+    PYTHONPATH=/path/to/old/src python benchmarks/compare_map_kernel.py old /tmp/old.npz
+
+Times ``step_angles`` on one thread, best of three, on 150 random states of ``Grid.paper()``
+(the feasible ones) at each of 780, 840 and 900 J with every angle of the grid (162 360
+(state, angle) steps), and saves the outcomes and next states to the ``.npz`` file given, so
+that two checkouts can be compared bit for bit (``numpy.array_equal`` with ``equal_nan``).
+"""
+
+from __future__ import annotations
+
+import sys
+import time
+
+import numpy as np
+
+import slipgait as sg
+from slipgait.section import is_feasible
+
+ENERGIES = (780.0, 840.0, 900.0)
+
+
+def sample(grid, params, n_states: int = 150, seed: int = 5) -> dict:
+    """Feasible states ``{E: (r, vy)}`` drawn from the grid's axes at each energy."""
+    rng = np.random.default_rng(seed)
+    states = {}
+    for E in ENERGIES:
+        r_axis, vy_axis = grid.axes(E, params)
+        r = r_axis[rng.integers(0, r_axis.size, n_states)]
+        vy = vy_axis[rng.integers(0, vy_axis.size, n_states)]
+        keep = is_feasible(E, r, vy, params)
+        states[E] = (r[keep], vy[keep])
+    return states
+
+
+def main() -> None:
+    label, out = sys.argv[1], sys.argv[2]
+    grid, params = sg.Grid.paper(), sg.SLIPParams()
+    states = sample(grid, params)
+    sg.step_angles(840.0, states[840.0][0][:2], states[840.0][1][:2], grid.alpha[:3], threads=1)
+    best, arrays, n = np.inf, {}, 0
+    for _ in range(3):
+        start, n = time.perf_counter(), 0
+        for E, (r, vy) in states.items():
+            codes, r_next, vy_next = sg.step_angles(E, r, vy, grid.alpha, threads=1)
+            arrays[f"{E:g}_codes"], arrays[f"{E:g}_r_next"] = codes, r_next
+            arrays[f"{E:g}_vy_next"] = vy_next
+            n += codes.size
+        best = min(best, time.perf_counter() - start)
+    np.savez(out, **arrays)
+    print(f"{label} ({sg.__file__}): step_angles {n} steps, best {best:.2f} s = "
+          f"{best / n * 1e6:.2f} µs per step")
+
+
+if __name__ == "__main__":
+    main()

@@ -402,7 +402,8 @@ def gaits(
     grid: str = typer.Option("paper", "--grid",
                              help="Angle grid of the scan and of the robust flag: 'paper' or "
                                   "'quick'."),
-    csv: Path = typer.Option(None, "--csv", help="Write the table to this CSV file."),
+    out: Path = typer.Option(None, "--out", "-o", "--csv",
+                             help="Write the table to this CSV file (--csv: the old name)."),
     figure: Path = typer.Option(None, "--figure", "-f",
                                 help="Write Froude number vs hip excursion of the gaits."),
     threads: int = THREADS,
@@ -413,13 +414,13 @@ def gaits(
     factor, step length, period, stability multipliers, robustness."""
     from .gaits import symmetric_gaits
 
-    csv = _file(csv, "--csv", TABLE_SUFFIXES)
+    out = _file(out, "--out", TABLE_SUFFIXES)
     figure = _file(figure, "--figure")
     table = symmetric_gaits(energy, gait, params, grid=_grid(grid), delta_alpha=delta_alpha,
                             cache_dir=cache_dir, threads=threads, progress=True)
     show(tables.gaits_table(table, energy))
-    if csv is not None:
-        _say_written(f"table written to {write_table_csv(table, csv)}")
+    if out is not None:
+        _say_written(f"table written to {write_table_csv(table, out)}")
     if figure is not None:
         from .figures.froude_hip import froude_hip_figure
 
@@ -482,7 +483,9 @@ def transition(
     ratio: float = typer.Option(None, "--ratio",
                                 help="Target / start hip excursion, for --strategy hip-ratio."),
     grid: str = typer.Option("paper", "--grid", help="Grid of the plan: 'paper' or 'quick'."),
-    csv: Path = typer.Option(None, "--csv", help="Write the table of steps to this CSV file."),
+    out: Path = typer.Option(None, "--out", "-o", "--csv",
+                             help="Write the table of steps to this CSV file (--csv: the old "
+                                  "name)."),
     figure: Path = typer.Option(None, "--figure", "-f",
                                 help="Write the body path and vertical GRF per leg."),
     threads: int = THREADS,
@@ -492,7 +495,7 @@ def transition(
     """Plan and execute a walk-run transition between symmetric robust gaits."""
     from .transitions import plan_transition
 
-    csv = _file(csv, "--csv", TABLE_SUFFIXES)
+    out = _file(out, "--out", TABLE_SUFFIXES)
     figure = _file(figure, "--figure")
     result = plan_transition(energy, delta_alpha, start, strategy, ratio, params=params,
                              grid=_grid(grid), cache_dir=cache_dir, threads=threads,
@@ -504,9 +507,9 @@ def transition(
                       f"{gait.duty_factor:.3f}")
     console.print(f"mechanism {result.mechanism}, {len(result.steps)} steps")
     show(tables.transition_table(result, energy, delta_alpha))
-    if csv is not None:
-        write_table_csv(result.steps, csv)
-        _say_written(f"steps written to {csv}")
+    if out is not None:
+        write_table_csv(result.steps, out)
+        _say_written(f"steps written to {out}")
     if figure is not None:
         save_trajectory_figure(result.trajectory, figure)
 
@@ -551,7 +554,9 @@ def strategies(
     delta_alpha: float = typer.Option(1.0, "--delta-alpha", "-d",
                                       help="Smallest admissible angle interval [deg]."),
     grid: str = typer.Option("paper", "--grid", help="Grid: 'paper' or 'quick'."),
-    csv: Path = typer.Option(None, "--csv", help="Write the comparison table to this CSV."),
+    out: Path = typer.Option(None, "--out", "-o", "--csv",
+                             help="Write the comparison table to this CSV file (--csv: the old "
+                                  "name)."),
     threads: int = THREADS,
     cache_dir: Path = CACHE_DIR,
     params: SLIPParams = MODEL,
@@ -560,7 +565,7 @@ def strategies(
     from .comparison import paper_transitions, phase_table, strategy_table
     from .maps import compute_maps
 
-    csv = _file(csv, "--csv", TABLE_SUFFIXES)
+    out = _file(out, "--out", TABLE_SUFFIXES)
     the_grid = _grid(grid)
     maps = compute_maps([energy], the_grid, params, cache_dir=cache_dir, threads=threads,
                         progress=True)
@@ -568,8 +573,8 @@ def strategies(
                                              maps=maps, threads=threads))
     show(tables.strategies_table(table, energy))
     show(tables.phase_changes_table(phase_table(table)))
-    if csv is not None:
-        _say_written(f"table written to {write_table_csv(table, csv)}")
+    if out is not None:
+        _say_written(f"table written to {write_table_csv(table, out)}")
 
 
 @app.command()

@@ -96,7 +96,7 @@ def test_maps_and_regions_bad_input(args, message, tmp_path):
 def test_gaits_command(tmp_path):
     csv = tmp_path / "g.csv"
     result = runner.invoke(app, ["gaits", "--energy", "840", "--gait", "walk", "--grid", "quick",
-                                 "--csv", str(csv), "--figure", str(tmp_path / "g.png")])
+                                 "--out", str(csv), "--figure", str(tmp_path / "g.png")])
     assert result.exit_code == 0, result.output
     table = pd.read_csv(csv)
     assert (table.gait == "walk").all() and len(table) >= 3
@@ -217,10 +217,11 @@ def test_unwritable_figures_fail_before_the_work(tmp_path):
 
 @pytest.mark.parametrize("command", [
     ["regions", "-E", "800", "--grid", "quick", "--out"],
-    ["gaits", "-E", "840", "--gait", "walk", "--grid", "quick", "--csv"],
+    ["gaits", "-E", "840", "--gait", "walk", "--grid", "quick", "--out"],
     ["sweep", "--param", "k", "--values", "2e4", "-E", "800", "--out"],
     ["montecarlo", "-E", "820", "--grid", "quick", "--walkers", "3", "--map-figure"],
-    ["transition", "--grid", "quick", "--csv"],
+    ["transition", "--grid", "quick", "-o"],
+    ["strategies", "--grid", "quick", "--csv"],
     ["maps", "-E", "800", "--grid", "quick", "--out"],
 ])
 def test_every_output_option_is_checked_before_the_work(command, tmp_path, monkeypatch):

@@ -168,48 +168,35 @@ MODEL_OPTIONS = {"m": MASS_HELP, "k": STIFFNESS_HELP, "r0": REST_LENGTH_HELP, "g
 def with_model_options(command):
     """Give ``command`` the model options, one definition for every command: defaults from
     ``SLIPParams()`` (the paper preset), the command itself receives ``params``."""
-    defaults = SLIPParams()
-
-    def options(name):
-        return getattr(defaults, name), type(getattr(defaults, name))
-
-    def receive(fields):
-        return SLIPParams(**fields)
-
-    return _replace_params(command, options, receive)
+    return _model_options(command, changes=False)
 
 
 def with_model_changes(command):
     """Give ``command`` the model options as changes to a preset: each defaults to unset, and
     the command receives ``params`` as the dict of the options given (empty if none)."""
+    return _model_options(command, changes=True)
+
+
+def _model_options(command, changes: bool):
+    """``command`` with its ``params`` argument replaced by the options of MODEL_OPTIONS, as
+    a ``SLIPParams`` or, with ``changes``, as the dict of the options given."""
     defaults = SLIPParams()
-
-    def options(name):
-        return None, type(getattr(defaults, name)) | None
-
-    def receive(fields):
-        return {name: value for name, value in fields.items() if value is not None}
-
-    return _replace_params(command, options, receive)
-
-
-def _replace_params(command, options, receive):
-    """``command`` with its ``params`` argument replaced by the options of MODEL_OPTIONS:
-    ``options(name)`` gives an option's default and type, ``receive(values)`` what
-    ``command`` gets as ``params``."""
     signature = inspect.signature(command)
     kept = [p for p in signature.parameters.values() if p.name != "params"]
     added = []
     for name, text in MODEL_OPTIONS.items():
-        default, annotation = options(name)
-        added.append(inspect.Parameter(name, inspect.Parameter.KEYWORD_ONLY,
-                                       default=typer.Option(default, help=text),
-                                       annotation=annotation))
+        value = getattr(defaults, name)
+        added.append(inspect.Parameter(
+            name, inspect.Parameter.KEYWORD_ONLY,
+            default=typer.Option(None if changes else value, help=text),
+            annotation=type(value) | None if changes else type(value)))
 
     @functools.wraps(command)
     def wrapper(*args, **kwargs):
         fields = {name: kwargs.pop(name) for name in MODEL_OPTIONS}
-        return command(*args, params=receive(fields), **kwargs)
+        params = ({name: value for name, value in fields.items() if value is not None}
+                  if changes else SLIPParams(**fields))
+        return command(*args, params=params, **kwargs)
 
     wrapper.__signature__ = signature.replace(parameters=kept + added)
     return wrapper

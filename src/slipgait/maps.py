@@ -473,8 +473,9 @@ def compute_maps(energies: ArrayLike | str, grid: Grid | None = None,
     xarray.Dataset
         Dims ``(energy, r_index, vy_index, alpha)``; variables ``outcome`` (int8 ``Outcome``
         codes with CF flags, ``INFEASIBLE`` outside S), ``r_next`` [m], ``vy_next`` [m/s]
-        (nan where the step failed); coordinates ``r(energy, r_index)`` [m], ``vy(energy, vy_index)`` [m/s],
-        ``alpha`` [deg], ``energy`` [J]; attrs with every input.
+        (nan where the step failed); coordinates ``r(energy, r_index)`` [m],
+        ``vy(energy, vy_index)`` [m/s], ``alpha`` [deg], ``energy`` [J]; attrs with every
+        input.
 
     Raises
     ------
@@ -492,9 +493,9 @@ def compute_maps(energies: ArrayLike | str, grid: Grid | None = None,
     data, an interrupted run keeps the energies it finished (the temporary stores of killed
     writers are removed by the next run), a damaged entry is recomputed with a warning, and a
     cache folder that cannot be written gives one warning and no caching. With Dask the
-    blocks come back to this process, which alone writes the cache (workers need no shared disk); concurrent writers of
-    one entry (several processes or sweeps) cannot tear it: each writes a private temporary
-    store and renames it into place, the first one winning.
+    blocks come back to this process, which alone writes the cache (workers need no shared
+    disk); concurrent writers of one entry (several processes or sweeps) cannot tear it: each
+    writes a private temporary store and renames it into place, the first one winning.
     """
     from .progress import map_progress
 

@@ -181,8 +181,8 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
         ``Grid.paper()``.
     preset : str
         Model parameters, ``SLIPParams.preset(preset)``: ``"paper"`` (default) or
-        ``"paper-calibrated"``. With another preset than ``"paper"`` the numeric claims are
-        also measured with the paper preset and shown side by side
+        ``"paper-calibrated"``. With a model other than the paper preset the numeric claims
+        are also measured with the paper preset and shown side by side
         (``table_claims_by_preset``).
     params : SLIPParams, optional
         Model parameters instead of the preset's (the report calls them ``custom``); as for
@@ -198,6 +198,9 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
 
     Raises
     ------
+    ValueError, TypeError
+        For an unknown preset, a bad ``params``, ``threads`` or output folder, before any
+        stage runs.
     KeyboardInterrupt
         After an interrupt, once the report of the finished stages is written.
     """
@@ -205,14 +208,14 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
 
     from .maps import Grid
     from .outputs import check_output_folder
-
     from .params import check_instance
+    from .step import check_threads
 
     preset_params = SLIPParams.preset(preset)
     params = preset_params if params is None else check_instance(params, SLIPParams, "params")
     label = preset if params == preset_params else "custom"
     setting = Setting(Grid.quick() if quick else Grid.paper(), params,
-                      None if cache_dir is None else Path(cache_dir), threads)
+                      None if cache_dir is None else Path(cache_dir), check_threads(threads))
     out = check_output_folder(out, "out")
     out.mkdir(parents=True, exist_ok=True)
     pipeline = Pipeline(out, console or Console())

@@ -102,15 +102,22 @@ def _kernel_arguments(params: SLIPParams,
     return model, int(TouchdownRule.from_spelling(params.touchdown_rule)), tol
 
 
+def check_threads(threads: int | None) -> int | None:
+    """``threads`` if it is None or a numba thread count this machine allows, else
+    ``ValueError``."""
+    limit = numba.config.NUMBA_NUM_THREADS
+    if threads is not None and (isinstance(threads, bool) or not isinstance(threads, int)
+                                or not 1 <= threads <= limit):
+        raise ValueError(f"`threads` must be an integer in [1, {limit}], got {threads!r}.")
+    return threads
+
+
 @contextlib.contextmanager
 def numba_threads(threads: int | None) -> Iterator[None]:
     """Run the enclosed block on ``threads`` numba threads (all configured ones if None)."""
-    if threads is None:
+    if check_threads(threads) is None:
         yield
         return
-    limit = numba.config.NUMBA_NUM_THREADS
-    if isinstance(threads, bool) or not isinstance(threads, int) or not 1 <= threads <= limit:
-        raise ValueError(f"`threads` must be an integer in [1, {limit}], got {threads!r}.")
     previous = numba.get_num_threads()
     numba.set_num_threads(threads)
     try:
@@ -372,7 +379,8 @@ def _record_step(r, vy, vx, alpha_rad, params, options, clock):
     the recorder arrays (the clock moved past the step's samples)."""
     rows = SAMPLE_ROWS_PER_STEP
     while True:
-        recorder = (np.empty((rows, SAMPLE_COLUMNS)), np.empty((EVENT_ROWS_PER_STEP, EVENT_COLUMNS)),
+        recorder = (np.empty((rows, SAMPLE_COLUMNS)),
+                    np.empty((EVENT_ROWS_PER_STEP, EVENT_COLUMNS)),
                     np.zeros(2, dtype=np.int64), clock.copy())
         result, recorder = _run_kernel(r, vy, vx, alpha_rad, params, options, recorder)
         if recorder[2][0] <= rows:

@@ -217,6 +217,19 @@ def test_model_options_change_the_preset_and_reach_every_stage(tmp_path, monkeyp
     assert bad.exit_code == 2 and "k" in bad.output and not (tmp_path / "x").exists()
 
 
+@pytest.mark.parametrize("kwargs, match", [({"threads": 0}, "threads"),
+                                           ({"params": "paper"}, "params"),
+                                           ({"preset": "fast"}, "preset")])
+def test_bad_input_to_reproduce_is_refused_before_any_stage(kwargs, match, tmp_path,
+                                                              monkeypatch):
+    import slipgait.report as report
+
+    monkeypatch.setattr(report, "stages", lambda *args: pytest.fail("a stage ran"))
+    with pytest.raises((ValueError, TypeError), match=match):
+        report.reproduce(tmp_path / "out", quick=True, **kwargs)
+    assert not (tmp_path / "out").exists()
+
+
 def test_long_stages_show_progress(output):
     text = (output / "console.txt").read_text(encoding="utf-8")
     for stage, bar in (("sensitivity", "return maps"), ("robustness by simulation", "walkers")):

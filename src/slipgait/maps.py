@@ -199,8 +199,9 @@ def _compute_local(energies, grid, params, options, threads, advance):
     """Yield ``(E, map)`` for each energy, computed here block by block on numba threads."""
     def blocks(E):
         for rows in _block_rows(grid):
-            yield compute_block(E, rows, grid, params, options, threads)
-            advance(rows[1] - rows[0])
+            block = compute_block(E, rows, grid, params, options, threads)
+            advance(rows[1] - rows[0])  # before the yield: the last block is never resumed
+            yield block
 
     for E in energies:  # each block goes into place as it is computed
         yield E, _energy_from_blocks(E, grid, params, blocks(E))

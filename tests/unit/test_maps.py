@@ -284,3 +284,10 @@ def test_write_maps_never_deletes_what_it_did_not_write(tmp_path):
         maps_module.write_maps(ds, ours)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["cache", "cache.zarr", "maps.zarr",
                                                           "mine.zarr"]
+
+
+def test_the_progress_of_a_map_counts_every_row(tmp_path, capsys):
+    """Every r row of every energy is counted once, also those of an energy's last block
+    (9 rows = blocks of 8 and 1 here; it was left out, so a finished map said "312/403")."""
+    compute_maps("800,820", TINY, cache_dir=tmp_path, progress=True)
+    assert capsys.readouterr().err.splitlines()[-1].startswith("return maps: 18/18 completed")

@@ -161,11 +161,14 @@ def phase_table(strategies: pd.DataFrame) -> pd.DataFrame:
     """Phase changes per strategy beside the experiment (paper table SummPhaseDiff): the
     central choice and the band over the declared analysis choices."""
     rows = [{"strategy": row.strategy, "W→R [deg]": row.phase_walk_to_run,
-             "W→R band [deg]": f"{row.phase_walk_to_run_low:+.0f} to {row.phase_walk_to_run_high:+.0f}",
+             "W→R band [deg]": (f"{row.phase_walk_to_run_low:+.0f} to "
+                                f"{row.phase_walk_to_run_high:+.0f}"),
              "R→W [deg]": row.phase_run_to_walk,
-             "R→W band [deg]": f"{row.phase_run_to_walk_low:+.0f} to {row.phase_run_to_walk_high:+.0f}"}
+             "R→W band [deg]": (f"{row.phase_run_to_walk_low:+.0f} to "
+                                f"{row.phase_run_to_walk_high:+.0f}")}
             for row in strategies.itertuples()]
-    rows.append({"strategy": "experiment (paper, quoted)", "W→R [deg]": EXPERIMENT_PHASE_DEG["walk"],
+    rows.append({"strategy": "experiment (paper, quoted)",
+                 "W→R [deg]": EXPERIMENT_PHASE_DEG["walk"],
                  "W→R band [deg]": "", "R→W [deg]": EXPERIMENT_PHASE_DEG["run"],
                  "R→W band [deg]": ""})
     return pd.DataFrame(rows)

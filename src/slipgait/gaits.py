@@ -193,10 +193,11 @@ def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = Non
         ``hip_amplitude`` [m] (the paper's hip excursion: half the peak-to-peak height of the
         body over a stride), ``hip_excursion_pp`` [m] (peak to peak), ``duty_factor`` (per
         foot over a stride), ``step_length`` [m], ``period`` [s] (one step), ``multiplier_1``,
-        ``multiplier_2`` (complex eigenvalues of the return map's Jacobian, never differenced across an outcome
-        boundary: see ``stability_multipliers``), ``max_multiplier`` (their largest modulus),
-        ``on_boundary`` (a neighbouring state within 2e-6 has another outcome: the gait sits on
-        the boundary between two gaits, its multipliers are one-sided), ``robust``.
+        ``multiplier_2`` (complex eigenvalues of the return map's Jacobian, never differenced
+        across an outcome boundary: see ``stability_multipliers``), ``max_multiplier`` (their
+        largest modulus), ``on_boundary`` (a neighbouring state within 2e-6 has another
+        outcome: the gait sits on the boundary between two gaits, its multipliers are
+        one-sided), ``robust``.
     """
     params = check_instance(params, SLIPParams, "params")
     E = float(check_energy(E, params))

@@ -96,7 +96,8 @@ def reference_step(E: float, r: float, vy: float, alpha_deg: float, p: SLIPParam
         front = s[0] + p.r0 * math.cos(alpha)
         rear_off = _event(lambda z: math.hypot(z[0], z[1]) - p.r0, 1)
         front_off = _event(lambda z: math.hypot(z[0] - front, z[1]) - p.r0, 1)
-        index, t, s = _integrate(s, [0.0, front], [rear_off, front_off, *_failure_events()], p, t, solver)
+        index, t, s = _integrate(s, [0.0, front], [rear_off, front_off, *_failure_events()], p,
+                                 t, solver)
         if index != 0:
             failure = {None: Outcome.TIMEOUT, 1: Outcome.FRONT_LIFTOFF, 2: Outcome.FALL,
                        3: Outcome.BACKWARDS}[index]

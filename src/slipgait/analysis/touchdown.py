@@ -18,8 +18,8 @@ from .recording import Recording, make_recording
 
 SWING_PROMINENCE = 0.15
 """A swing is a peak of forward angular velocity standing out by this fraction of the trace's
-velocity range, 1st to 99th percentile (``scipy.signal.find_peaks`` prominence): each swing is judged by its own height,
-so slow walking swings before fast running ones are found too."""
+velocity range, 1st to 99th percentile (``scipy.signal.find_peaks`` prominence): each swing is
+judged by its own height, so slow walking swings before fast running ones are found too."""
 SWING_FRACTION = 0.5
 """A swing ends where its angular velocity falls below this fraction of its own peak."""
 INTERVAL_SPREAD = (0.5, 1.8)

@@ -22,7 +22,8 @@ def froude_range_figure(froude: xr.Dataset) -> Figure:
                 values = froude[f"froude_{bound}_{gait}"].sel(delta_alpha=delta).values
                 ax.plot(energy, values, style, color=colour, marker="." if bound == "max" else "")
     for gait, style in STYLES.items():
-        ax.plot([], [], style, color="k", label=f"robust {'walking' if gait == 'walk' else 'running'}")
+        name = "walking" if gait == "walk" else "running"
+        ax.plot([], [], style, color="k", label=f"robust {name}")
     for colour, delta in zip(delta_colours(deltas), deltas):
         ax.plot([], [], color=colour, label=f"Δα = {delta:g}°")
     ax.set(xlabel="energy E [J]", ylabel="Froude number ω² r0 / g",

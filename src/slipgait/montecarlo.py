@@ -286,13 +286,13 @@ def monte_carlo(E: float, gait: str = "walk", delta_alpha: float = 1.0,
     request = _check_request(E, gait, delta_alpha, policy, n_steps, seed, starts, rule, grid,
                              params, options)
     n_walkers = _check_count("n_walkers", n_walkers, high=MAX_WALKERS)
-    maps = compute_maps([request.E], request.grid, request.params, options,
+    maps = compute_maps([request.E], request.grid, request.params, request.options,
                         cache_dir=cache_dir, threads=threads, progress=progress)
-    regions = compute_regions(maps, [delta_alpha], request.rule)
+    regions = compute_regions(maps, [request.delta_alpha], request.rule)
     regions_one = regions.isel(energy=0, delta_alpha=0)
     rng = np.random.default_rng(request.seed)
-    r, vy, classes = start_states(request.E, regions_one, request.gait, n_walkers, starts,
-                                  request.params, rng, request.rule)
+    r, vy, classes = start_states(request.E, regions_one, request.gait, n_walkers,
+                                  request.starts, request.params, rng, request.rule)
     choose = _policy(request, maps, regions, threads)
     steps, end_code = _walk(request, r, vy, choose, rng, threads,
                             lambda: map_progress(request.n_steps, progress, "walkers"))

@@ -189,7 +189,7 @@ def _choose(setting, distance, phase, r, vy, target_state, hip_target=None):
         if move_phase != phase:
             continue
         good = (codes == GAITS[gait]) & contains(setting.sets[destination], r1, vy1,
-                                                      setting.r_axis, setting.vy_axis)
+                                                 setting.r_axis, setting.vy_axis)
         for a in np.flatnonzero(in_runs(good[None], setting.run_points)[0]):
             i, j = _nearest_point(setting, r1[a], vy1[a])
             miss = np.hypot(*((np.array([r1[a], vy1[a]]) - target_state) / scale))

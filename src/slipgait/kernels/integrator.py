@@ -499,14 +499,18 @@ def event_on_dense(s, f, s_new, h, K, F, probe, guards, G, feet, n_legs, model,
     return index, second, theta
 
 
+STORED_START, STORED_END = 2, 2 + 2 * STATE_SIZE
+"""Columns of a path row where the state at the start and at the end of the step begin."""
+
+
 @njit(cache=True)
 def store_step(row, t, h, s, f, s_new):
     """Lay out an accepted step in a row of a path: ``t, h, s, f = rhs(s), s_new``."""
     row[0], row[1] = t, h
     for j in range(STATE_SIZE):
-        row[2 + j] = s[j]
-        row[2 + STATE_SIZE + j] = f[j]
-        row[2 + 2 * STATE_SIZE + j] = s_new[j]
+        row[STORED_START + j] = s[j]
+        row[STORED_START + STATE_SIZE + j] = f[j]
+        row[STORED_END + j] = s_new[j]
 
 
 @njit(cache=True, inline="always")
@@ -514,13 +518,14 @@ def touchdown_may_cross(path, n, touchdown_height, direction):
     """``may_cross`` for the touchdown guard alone over stored step ``n`` of ``path``, on the
     stored heights and vertical speeds (the guard's values and rates) without copying the
     states: the same arithmetic, so the same decision bit for bit, at a fraction of the cost
-    (most stored steps of a replay are passed over by it)."""
-    y_before, y_after = path[n, 2 + 1], path[n, 2 + 2 * STATE_SIZE + 1]
-    before = touchdown_guard(y_before, touchdown_height)
-    after = touchdown_guard(y_after, touchdown_height)
+    (most stored steps of a replay are passed over by it). Evaluating ``guard`` on views of
+    the row instead, for any guards, measured ~8 % slower per map step (seven alternations):
+    the views and the guard dispatch cost what the copy did."""
+    before = touchdown_guard(path[n, STORED_START + 1], touchdown_height)  # y, then v_y
+    after = touchdown_guard(path[n, STORED_END + 1], touchdown_height)
     if crossed(before, after, direction):
         return True
-    return may_hide_crossings(before, after, path[n, 2 + 3], path[n, 2 + 2 * STATE_SIZE + 3],
+    return may_hide_crossings(before, after, path[n, STORED_START + 3], path[n, STORED_END + 3],
                               direction)
 
 
@@ -554,9 +559,9 @@ def replay_path(path, n_steps, dense, guards, n_new, feet, n_legs, model, touchd
         watched = guards if n == n_steps - 1 else new_guards
         t, h = path[n, 0], path[n, 1]
         for j in range(STATE_SIZE):
-            s[j] = path[n, 2 + j]
-            f[j] = path[n, 2 + STATE_SIZE + j]
-            s_new[j] = path[n, 2 + 2 * STATE_SIZE + j]
+            s[j] = path[n, STORED_START + j]
+            f[j] = path[n, STORED_START + STATE_SIZE + j]
+            s_new[j] = path[n, STORED_END + j]
         _guards_at(watched, s, feet, model, touchdown_height, G, VALUE_BEFORE, RATE_BEFORE)
         _guards_at(watched, s_new, feet, model, touchdown_height, G, VALUE_AFTER, RATE_AFTER)
         if not may_cross(watched, G, rule):

@@ -167,6 +167,14 @@ def _step_every_angle(setting: _Setting, r: float, vy: float):
                        threads=setting.threads)
 
 
+def _lands_as(setting: _Setting, step, gait: str, destination: str) -> np.ndarray:
+    """Which angles of the axis give ``step = (codes, r', v_y')`` (``_step_every_angle``) a
+    step of ``gait`` that lands in the set ``destination``."""
+    codes, r1, vy1 = step
+    return (codes == GAITS[gait]) & contains(setting.sets[destination], r1, vy1,
+                                             setting.r_axis, setting.vy_axis)
+
+
 def _nearest_point(setting: _Setting, r: float, vy: float) -> tuple[int, int]:
     return (int(np.argmin(np.abs(setting.r_axis - r))),
             int(np.argmin(np.abs(setting.vy_axis - vy))))
@@ -183,13 +191,13 @@ def _choose(setting, distance, phase, r, vy, target_state, hip_target=None):
     """
     scale = np.array([setting.r_axis[1] - setting.r_axis[0],
                       setting.vy_axis[1] - setting.vy_axis[0]])
-    codes, r1, vy1 = _step_every_angle(setting, r, vy)
+    step = _step_every_angle(setting, r, vy)
+    _, r1, vy1 = step
     candidates = []  # (planned steps to go, miss, angle index, good angles, gait, next phase)
     for move_phase, gait, destination, next_phase in _moves(setting):
         if move_phase != phase:
             continue
-        good = (codes == GAITS[gait]) & contains(setting.sets[destination], r1, vy1,
-                                                 setting.r_axis, setting.vy_axis)
+        good = _lands_as(setting, step, gait, destination)
         for a in np.flatnonzero(in_runs(good[None], setting.run_points)[0]):
             i, j = _nearest_point(setting, r1[a], vy1[a])
             miss = np.hypot(*((np.array([r1[a], vy1[a]]) - target_state) / scale))
@@ -384,9 +392,7 @@ def _execute(setting, distance, first, second, strategy) -> TransitionResult:
 def _interval_at(setting, r, vy, alpha) -> tuple[float, float]:
     """The admissible interval [deg] holding ``alpha`` for staying in the robust start gait
     from (r, vy), or (nan, nan) if ``alpha`` lies in none."""
-    codes, r1, vy1 = _step_every_angle(setting, r, vy)
-    good = (codes == GAITS[setting.start]) & contains(
-        setting.sets["robust_start"], r1, vy1, setting.r_axis, setting.vy_axis)
+    good = _lands_as(setting, _step_every_angle(setting, r, vy), setting.start, "robust_start")
     a = int(np.argmin(np.abs(setting.alphas - alpha)))
     if not in_runs(good[None], setting.run_points)[0][a]:
         return float("nan"), float("nan")
@@ -450,9 +456,9 @@ CONTACT_EVENTS = ("touchdown", "rear_liftoff", "liftoff", "flight_touchdown")
 def _hop_angles(setting, r, vy, gait, destination):
     """Admissible angles [deg] from (r, vy) whose steps of ``gait`` land in ``destination``,
     with the bounds of their runs, and the images."""
-    codes, r1, vy1 = _step_every_angle(setting, r, vy)
-    good = (codes == GAITS[gait]) & contains(setting.sets[destination], r1, vy1,
-                                                  setting.r_axis, setting.vy_axis)
+    step = _step_every_angle(setting, r, vy)
+    _, r1, vy1 = step
+    good = _lands_as(setting, step, gait, destination)
     usable = np.flatnonzero(in_runs(good[None], setting.run_points)[0])
     return usable, good, r1, vy1
 

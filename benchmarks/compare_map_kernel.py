@@ -1,9 +1,11 @@
 """Speed and bits of the map kernel, to compare two checkouts side by side.
 
-Run in each checkout, one after the other, alternating (this machine varies by ±20 %):
+Run both checkouts at once, each pinned to its own core, then swap the cores and repeat (this
+machine varies by ±20 % from minute to minute; runs at the same time see the same machine):
 
-    python benchmarks/compare_map_kernel.py new /tmp/new.npz
-    PYTHONPATH=/path/to/old/src python benchmarks/compare_map_kernel.py old /tmp/old.npz
+    taskset -c 0 python benchmarks/compare_map_kernel.py new /tmp/new.npz &
+    PYTHONPATH=/path/to/old/src taskset -c 1 python benchmarks/compare_map_kernel.py old /tmp/o.npz
+    wait
 
 Times ``step_angles`` on one thread, best of three, on 150 random states of ``Grid.paper()``
 (the feasible ones) at each of 780, 840 and 900 J with every angle of the grid (162 360

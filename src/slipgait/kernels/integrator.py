@@ -210,6 +210,19 @@ def dense_state(s, F, theta, out):
 
 
 @njit(cache=True, inline="always")
+def copy_state(destination, source):
+    """``destination[:] = source`` for two states, element by element.
+
+    A slice assignment (or a row such as ``K[i]`` on its right) builds array views, and each
+    view costs numba a reference-count increment and decrement (atomic, through a call); the
+    element copy builds none. In the loop over accepted steps this measured ~4 % of a map
+    step (``compare_map_kernel.py``, six pairs of simultaneous runs, bit-identical outputs).
+    """
+    for j in range(STATE_SIZE):
+        destination[j] = source[j]
+
+
+@njit(cache=True, inline="always")
 def crossed(before, after, direction):
     """Whether a guard went from ``before`` to ``after`` through zero in ``direction``.
 
@@ -432,10 +445,12 @@ def integrate_phase_path(s, t, h, t_end, guards, feet, n_legs, model, touchdown_
                               start_foot, new_foot, model)
         factor = MAX_FACTOR if err == 0.0 else min(MAX_FACTOR, SAFETY * err**ERROR_EXPONENT)
         t += h
-        s[:] = s_new
-        f[:] = K[N_STAGES]
-        G[VALUE_BEFORE, :] = G[VALUE_AFTER, :]
-        G[RATE_BEFORE, :] = G[RATE_AFTER, :]
+        copy_state(s, s_new)  # these copies element by element: no array views (copy_state)
+        for j in range(STATE_SIZE):
+            f[j] = K[N_STAGES, j]
+        for i in range(G.shape[1]):
+            G[VALUE_BEFORE, i] = G[VALUE_AFTER, i]
+            G[RATE_BEFORE, i] = G[RATE_AFTER, i]
         h *= factor
         if record and not uniform:
             record_sample(samples, counts, t, s, phase, start_foot, new_foot, model)
@@ -495,7 +510,7 @@ def event_on_dense(s, f, s_new, h, K, F, probe, guards, G, feet, n_legs, model,
                                        rule, probe)
     if index != NO_EVENT:
         rk_step(s, f, theta * h, K, feet, n_legs, model, s_new)
-        s[:] = s_new
+        copy_state(s, s_new)
     return index, second, theta
 
 

@@ -37,7 +37,7 @@ from .dynamics import (
     touchdown_loads,
     touchdown_reset,
 )
-from .integrator import (NO_EVENT, PATH_COLUMNS, WORKSPACE_ROWS, integrate_phase,
+from .integrator import (NO_EVENT, PATH_COLUMNS, WORKSPACE_ROWS, copy_state, integrate_phase,
                          integrate_phase_path, replay_path)
 from .recording import (CLOCK_SIZE, EVENT_COLUMNS, SAMPLE_COLUMNS, record_event,
                         record_sample, uniform_times)
@@ -113,7 +113,7 @@ def fly(s, t, touchdown_height, model, recorder, probe):
             _flight_state(x0, y0, s[2], vy0, tau, g, probe)
             record_sample(samples, counts, t + tau, probe, FLIGHT, math.nan, math.nan, model)
     _flight_state(x0, y0, s[2], vy0, duration, g, probe)
-    s[:] = probe
+    copy_state(s, probe)
     return t + duration
 
 
@@ -319,7 +319,7 @@ def step_map_angles(r, vy, vx, alphas, model, rule, tol, capacity, outcome, r_ne
     shared, _, t_shared, h_shared, n_steps = integrate_phase_path(
         s, 0.0, INITIAL_STEP_S, tol.max_time_s, ANGLE_FREE_GUARDS, feet, 1, model, 0.0, math.nan,
         rule, tol, (False, samples, counts, SINGLE_STANCE, 0.0, math.nan, clock), work, path)
-    end[:] = s
+    copy_state(end, s)
     dense[:min(n_steps, capacity), 0, 0] = math.nan  # no dense output computed yet
     for j in range(alphas.shape[0]):
         alpha = alphas[j]
@@ -332,7 +332,7 @@ def step_map_angles(r, vy, vx, alphas, model, rule, tol, capacity, outcome, r_ne
                                          model, model.r0 * math.sin(alpha), alpha, rule, s, work)
             if index == NO_EVENT:  # the touchdown never came first: the shared ending
                 index = NO_EVENT if shared == NO_EVENT else shared + 1
-                s[:] = end
+                copy_state(s, end)
                 t, h = t_shared, h_shared
             result = after_first_stance(index, s, t, h, feet, model, alpha, rule, tol, False,
                                         samples, events, counts, clock, work)

@@ -11,6 +11,9 @@ Times ``step_angles`` on one thread, best of three, on 150 random states of ``Gr
 (the feasible ones) at each of 780, 840 and 900 J with every angle of the grid (162 360
 (state, angle) steps), and saves the outcomes and next states to the ``.npz`` file given, so
 that two checkouts can be compared bit for bit (``numpy.array_equal`` with ``equal_nan``).
+With ``--full``, times instead the whole map of one energy (840 J) of ``Grid.paper()`` with
+``compute_maps`` on one thread, once, and saves it likewise (about 2 minutes here; works with
+checkouts back to release 0.1.0).
 """
 
 from __future__ import annotations
@@ -39,8 +42,22 @@ def sample(grid, params, n_states: int = 150, seed: int = 5) -> dict:
     return states
 
 
+def full_map(label: str, out: str, E: float = 840.0) -> None:
+    """Time and save the whole paper-grid map at E, computed on one thread."""
+    from slipgait.maps import compute_maps
+
+    compute_maps([E], sg.Grid(n_r=3, n_vy=3, alpha_step=5.0), use_cache=False, threads=1)
+    start = time.perf_counter()
+    ds = compute_maps([E], sg.Grid.paper(), use_cache=False, threads=1)
+    seconds = time.perf_counter() - start
+    np.savez(out, **{name: ds[name].values for name in ("outcome", "r_next", "vy_next")})
+    print(f"{label} ({sg.__file__}): map of Grid.paper() at {E:g} J, one thread: {seconds:.1f} s")
+
+
 def main() -> None:
     label, out = sys.argv[1], sys.argv[2]
+    if sys.argv[3:] == ["--full"]:
+        return full_map(label, out)
     grid, params = sg.Grid.paper(), sg.SLIPParams()
     states = sample(grid, params)
     sg.step_angles(840.0, states[840.0][0][:2], states[840.0][1][:2], grid.alpha[:3], threads=1)

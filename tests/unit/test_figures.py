@@ -2,6 +2,8 @@
 
 import numpy as np
 import pytest
+import xarray as xr
+from matplotlib.backends.backend_agg import FigureCanvasAgg
 
 import slipgait as sg
 from slipgait.figures.region_plane import region_plane_figure
@@ -35,6 +37,18 @@ def _check(fig, tmp_path, n_axes):
             assert not label or "[" in label or label.startswith(DIMENSIONLESS), label
     fig.savefig(tmp_path / "figure.png")
     assert (tmp_path / "figure.png").stat().st_size > 5_000
+    _check_legends_inside(fig)
+
+
+def _check_legends_inside(fig):
+    """Every legend of the figure and of its axes is drawn inside the figure (none clipped)."""
+    renderer = FigureCanvasAgg(fig).get_renderer()
+    fig.draw(renderer)
+    legends = list(fig.legends) + [ax.get_legend() for ax in fig.axes if ax.get_legend()]
+    for legend in legends:
+        box = legend.get_window_extent(renderer)
+        assert box.x0 >= fig.bbox.x0 - 1 and box.x1 <= fig.bbox.x1 + 1, (box, fig.bbox)
+        assert box.y0 >= fig.bbox.y0 - 1 and box.y1 <= fig.bbox.y1 + 1, (box, fig.bbox)
 
 
 def test_trajectory_figure_draws_the_path_and_each_legs_force_over_the_phases(tmp_path):
@@ -102,6 +116,17 @@ def test_viability_figure_has_a_running_and_a_walking_panel_per_energy(regions, 
         assert len(ax.collections) == 2  # one grey shade per Δα
     labels = {text.get_text() for legend in fig.legends for text in legend.get_texts()}
     assert labels == {"Δα = 1°", "Δα = 2°"}
+
+
+def test_viability_figure_legend_of_the_reproductions_eight_delta_alpha_fits(regions, tmp_path):
+    # The reproduction draws eight Δα values; in one row their legend ran off both sides.
+    viable = regions[["viable_run", "viable_walk"]]
+    eight = xr.concat([viable.assign_coords(delta_alpha=viable["delta_alpha"] + 2.0 * k)
+                       for k in range(4)], "delta_alpha", data_vars="all", coords="minimal",
+                      compat="override", join="outer")
+    fig = viability_figure(eight, [800.0, 840.0])
+    _check(fig, tmp_path, 4)
+    assert len(fig.legends[0].get_texts()) == 8
 
 
 def test_froude_figures(regions, tmp_path):

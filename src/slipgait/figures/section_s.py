@@ -58,5 +58,6 @@ def section_s_figure(trajectories: dict) -> Figure:
     handles += [Patch(color=colour, label=kind.name.lower().replace("_", " "))
                 for kind, colour in PHASE_COLOURS.items()]
     handles += [Patch(color=colour, label=f"leg {leg}") for leg, colour in enumerate(LEG_COLOURS)]
-    fig.legend(handles=handles, loc="outside lower center", ncols=5, fontsize="small")
+    ncols = 5 if len(trajectories) > 1 else 3  # one panel is too narrow for one row
+    fig.legend(handles=handles, loc="outside lower center", ncols=ncols, fontsize="small")
     return fig

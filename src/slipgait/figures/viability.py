@@ -32,6 +32,6 @@ def viability_figure(regions: xr.Dataset, energies: Iterable[float]) -> Figure:
                    xlabel="r [m]", ylabel="v_y [m/s]")
     handles = [axes[0, 1].plot([], [], "s", color=colour, label=f"Δα = {delta:g}°")[0]
                for colour, delta in zip(greys, deltas)]
-    fig.legend(handles=handles, loc="outside lower center", ncols=min(len(handles), 8),
-               fontsize="small")
+    fig.legend(handles=handles, loc="outside lower center", ncols=min(len(handles), 4),
+               fontsize="small")  # eight Δα in one row ran off both sides of the figure
     return fig

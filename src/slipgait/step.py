@@ -298,7 +298,9 @@ def step_angles(E: float, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
     n = (r_flat.size, alpha_rad.size)
     outcome = np.empty(n, dtype=np.int8)
     results = [np.empty(n) for _ in range(4)]
-    with numba_threads(threads):
+    # One state at a time to whichever thread is free: the states of a block cost from nothing
+    # (infeasible) to tens of ms, so equal static halves leave a thread idle (measured ~4 %).
+    with numba_threads(threads), numba.parallel_chunksize(1):
         step_map_angles_batch(r_flat, vy_flat, vx, alpha_rad, model, rule, tol, capacity,
                               outcome, *results)
     return outcome.reshape(shape), results[0].reshape(shape), results[1].reshape(shape)

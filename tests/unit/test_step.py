@@ -99,6 +99,16 @@ def test_results_identical_with_one_and_two_threads():
         np.testing.assert_array_equal(a, b)
 
 
+def test_map_kernel_identical_with_one_and_two_threads():
+    # step_angles hands states to threads one at a time, in whatever order they come free.
+    r, vy = np.meshgrid(np.linspace(0.93, 0.99, 7), np.linspace(-0.4, 0.4, 7), indexing="ij")
+    alpha = np.arange(60.0, 80.0, 0.5)
+    one = sg.step_angles(840.0, r, vy, alpha, threads=1)
+    two = sg.step_angles(840.0, r, vy, alpha, threads=2)
+    for a, b in zip(one, two):
+        np.testing.assert_array_equal(a, b)
+
+
 def test_falling_rule_has_no_grounded_running():
     state = STATES[Outcome.GROUNDED_RUN]
     falling = dataclasses.replace(P, touchdown_rule="falling")

@@ -28,6 +28,8 @@ import xarray as xr
 from numpy.typing import ArrayLike
 
 from ._version import __version__
+from . import section
+from .kernels import SOURCES_DIGEST
 from .kernels.codes import Outcome
 from .outputs import enum_flags
 from .params import (
@@ -130,16 +132,26 @@ def default_cache_dir() -> Path:
     return Path(os.environ.get(CACHE_ENV) or platformdirs.user_cache_dir("slipgait"))
 
 
+CODE_DIGEST = hashlib.sha256((SOURCES_DIGEST + Path(section.__file__).read_text()).encode()
+                             ).hexdigest()
+"""Digest of the code a map's values come from: the kernel sources and ``section.py`` (v_x
+from the energy, the ends of the r axis). Part of every map's cache key and attributes, so
+that an edit of that code (the package version unchanged, as during development) never
+serves a map of the old code."""
+
+
 def _map_inputs(E: float, grid: Grid, params: SLIPParams, options: SolverOptions) -> str:
-    """Every input of one energy's map and the package version, as canonical JSON."""
+    """Every input of one energy's map, the package version and the code digest, as canonical
+    JSON."""
     inputs = {"E": float(E), "grid": asdict(grid), "params": params.as_dict(),
               "options": options.as_dict(), "version": __version__,
-              "format": CACHE_FORMAT}
+              "format": CACHE_FORMAT, "code": CODE_DIGEST}
     return json.dumps(inputs, sort_keys=True)
 
 
 def map_key(E: float, grid: Grid, params: SLIPParams, options: SolverOptions) -> str:
-    """Cache key of one energy's map: a hash of every input and the package version."""
+    """Cache key of one energy's map: a hash of every input, the package version and the
+    digest of the code that computes it (``CODE_DIGEST``)."""
     return hashlib.sha256(_map_inputs(E, grid, params, options).encode()).hexdigest()[:24]
 
 
@@ -160,7 +172,7 @@ def _map_attrs(grid: Grid, params: SLIPParams, options: SolverOptions) -> dict:
     attrs = {f"param_{k}": v for k, v in params.as_dict().items()}
     attrs |= {f"solver_{k}": v for k, v in options.as_dict().items()}
     attrs |= {f"grid_{k}": v for k, v in asdict(grid).items()}
-    attrs |= {"slipgait_version": __version__,
+    attrs |= {"slipgait_version": __version__, "slipgait_code_sha256": CODE_DIGEST,
               "outcome_codes": json.dumps({o.name: int(o) for o in Outcome})}
     return attrs
 

@@ -71,6 +71,8 @@ def reference_step(E: float, r: float, vy: float, alpha_deg: float, p: SLIPParam
     alpha = math.radians(alpha_deg)
     height = p.r0 * math.sin(alpha)
     vx = math.sqrt(2.0 / p.m * (E - 0.5 * p.k * (p.r0 - r) ** 2 - p.m * p.g * r) - vy**2)
+    if vx <= 0.0:  # the leg is vertical and stays so: no step can move forward
+        return Outcome.BACKWARDS, math.nan, math.nan
     s, t = np.array([0.0, r, vx, vy]), 0.0
     falling_only = p.touchdown_rule == "falling"
     # Phase 1: single stance on the foot at x = 0.

@@ -78,3 +78,39 @@ def test_other_touchdown_rules_agree(rule):
             assert abs(ours.r - r_ref) <= STATE_TOLERANCE
             assert abs(ours.vy - vy_ref) <= STATE_TOLERANCE
     assert disagreements <= MAX_BOUNDARY_FRACTION * len(states)
+
+
+PAPER_ENERGIES = np.arange(780.0, 901.0, 10.0)
+"""The energies of the paper's analyses [J] (``slipgait reproduce``)."""
+REST_LENGTH_ANGLES = np.arange(50.0, 89.0, 5.0)
+
+
+def _agrees_with_reference(E, r, alpha, outcome, r1, vy1):
+    ref, r_ref, vy_ref = reference_step(E, r, 0.0, alpha, SLIPParams())
+    if ref != outcome:
+        return False
+    return not ref.is_gait or max(abs(r1 - r_ref), abs(vy1 - vy_ref)) <= STATE_TOLERANCE
+
+
+@pytest.mark.parametrize("E", PAPER_ENERGIES)
+def test_grid_state_at_rest_length_agrees(E):
+    """The map's grid point (r0, 0) (on every energy's r axis from 785 J up), and states within
+    a rounding error of it: the leg starts at rest length with no speed along it, and must not
+    lift off at once (it did: such steps flew and went backwards)."""
+    low, high = sg.Grid.paper().axes(E, SLIPParams())[0][[0, -1]]
+    for r in {high, high - 1e-12, high - 1e-9}:
+        codes, r1, vy1 = sg.step_angles(E, [r], [0.0], REST_LENGTH_ANGLES)[:3]
+        for j, alpha in enumerate(REST_LENGTH_ANGLES):
+            assert _agrees_with_reference(E, r, alpha, codes[0, j], r1[0, j], vy1[0, j]), (
+                E, r, alpha, Outcome(int(codes[0, j])))
+
+
+def test_rest_length_state_at_vertical_touchdown_is_the_limit_from_below():
+    """At α = 90° the touchdown height is r0 itself, so from (r0, 0) both guards start at zero;
+    the step is then the limit of the steps from just below r0 (scipy's reference instead
+    reports whatever its convention for an event at t = 0 gives)."""
+    for E in PAPER_ENERGIES[1:]:
+        at = sg.step(E, SLIPParams().r0, 0.0, 90.0)
+        below = sg.step(E, SLIPParams().r0 - 1e-12, 0.0, 90.0)
+        assert at.outcome == below.outcome == reference_step(E, SLIPParams().r0 - 1e-12, 0.0,
+                                                             90.0, SLIPParams())[0]

@@ -82,6 +82,28 @@ def test_any_changed_input_misses_the_cache(tmp_path, counted, change):
     assert ds.attrs["grid_alpha_step"] == kwargs["grid"].alpha_step
 
 
+def test_an_edited_kernel_misses_the_cache(tmp_path, counted, monkeypatch):
+    """The package version stays the same while a kernel is edited (during development): the
+    map of the old kernel must not be served for the new one."""
+    compute_maps([800.0], TINY, cache_dir=tmp_path)
+    monkeypatch.setattr(maps_module, "CODE_DIGEST", "0" * 64)
+    ds = compute_maps([800.0], TINY, cache_dir=tmp_path)
+    assert counted == [800.0, 800.0]
+    assert ds.attrs["slipgait_code_sha256"] == "0" * 64
+
+
+def test_the_code_digest_follows_every_kernel_source(tmp_path):
+    from slipgait.kernels import SOURCES_DIGEST, sources_digest
+    copy = tmp_path / "kernels"
+    shutil.copytree(Path(sg.kernels.__file__).parent, copy,
+                    ignore=shutil.ignore_patterns("__pycache__"))
+    assert sources_digest(copy) == SOURCES_DIGEST
+    integrator = copy / "integrator.py"
+    integrator.write_text(integrator.read_text().replace("COINCIDENCE_S = 1e-9",
+                                                         "COINCIDENCE_S = 2e-9"))
+    assert sources_digest(copy) != SOURCES_DIGEST
+
+
 def test_environment_variable_sets_the_cache(tmp_path, monkeypatch):
     monkeypatch.setenv("SLIPGAIT_CACHE_DIR", str(tmp_path / "env"))
     compute_maps([800.0], TINY)

@@ -9,7 +9,7 @@ from slipgait import Outcome, SLIPParams, SolverOptions
 from slipgait.kernels.dynamics import Model
 from slipgait.kernels.integrator import WORKSPACE_ROWS, Tolerances
 from slipgait.kernels.stepmap import double_stance
-from slipgait.section import apex, vy_limit
+from slipgait.section import apex, vx_from_energy, vy_limit
 from slipgait.step import SHARED_PHASE_STEPS
 
 from ..conftest import random_states
@@ -48,6 +48,36 @@ def test_timeout_when_the_body_hardly_moves():
                   options=SolverOptions(max_time_s=1.0))
     assert res.outcome == Outcome.TIMEOUT
     assert res.duration == pytest.approx(1.0)
+
+
+@pytest.mark.parametrize("E", [780.0, 840.0, 900.0])
+def test_state_without_forward_speed_goes_backwards_at_once(E):
+    """The ends of the feasible r range at v_y = 0 have v_x = 0: the leg is vertical and stays
+    so, and the step is classified at t = 0 (it integrated to the 10 s limit: TIMEOUT)."""
+    r_axis = sg.Grid.quick().axes(E, P)[0]
+    for r in r_axis[[0, -1]]:
+        if vx_from_energy(E, r, 0.0, P) > 0.0:
+            continue  # r = r0 from 785 J up, where v_x > 0
+        res = sg.step(E, r, 0.0, 70.0)
+        assert (res.outcome, res.duration) == (Outcome.BACKWARDS, 0.0)
+        codes = sg.step_angles(E, [r], [0.0], [60.0, 70.0, 80.0])[0]
+        assert np.all(codes == Outcome.BACKWARDS)
+
+
+def _first_events(E, r, vy, params=P):
+    events = sg.simulate(E, r, vy, [70.0], params=params).events
+    return list(events["kind"][:2]), float(events["t"].iloc[1])
+
+
+def test_rest_length_start_decided_by_the_leg_motion():
+    """On S with r = r0 and v_y = 0 the leg has L' = 0: slow (v_x² < g·r0) it compresses and
+    the step goes on in stance to touchdown; fast (v_x² > g·r0) it extends and lifts off at
+    t = 0; rising (v_y > 0) it lifts off at t = 0 too."""
+    kinds, t = _first_events(820.0, P.r0, 0.0)
+    assert kinds == ["midstance", "touchdown"] and t > 0.1
+    fast = SLIPParams(m=1.0)  # 20 J at r0 leaves v_x² = 2·(20 − g·r0) > g·r0
+    assert _first_events(20.0, fast.r0, 0.0, fast) == (["midstance", "liftoff"], 0.0)
+    assert _first_events(820.0, P.r0, 0.3) == (["midstance", "liftoff"], 0.0)
 
 
 def test_both_legs_lifting_off_together_is_double_to_flight():

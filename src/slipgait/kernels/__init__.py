@@ -17,19 +17,30 @@ _HERE = Path(__file__).resolve().parent
 _STAMP = "kernel-sources.sha256"
 
 
+def sources_digest(folder: Path = _HERE) -> str:
+    """SHA-256 (hex) of the names and bytes of the kernel sources ``folder/*.py``.
+
+    It changes with any edit of a kernel: numba's cache is dropped on it here, and the map
+    cache keys every map with it (``maps.map_key``), so that a map computed by an edited kernel
+    is never served as one of the current kernel.
+    """
+    digest = hashlib.sha256()
+    for source in sorted(folder.glob("*.py")):
+        digest.update(source.name.encode() + b"\0" + source.read_bytes())
+    return digest.hexdigest()
+
+
 def _drop_stale_cache(folder: Path = _HERE) -> bool:
     """Remove numba's cache files in ``folder/__pycache__`` if the kernel sources changed.
 
     Returns whether files were removed. An unwritable cache folder is left as it is (numba then
     does not cache either).
     """
-    digest = hashlib.sha256()
-    for source in sorted(folder.glob("*.py")):
-        digest.update(source.name.encode() + b"\0" + source.read_bytes())
+    digest = sources_digest(folder)
     cache = folder / "__pycache__"
     stamp = cache / _STAMP
     try:
-        if stamp.read_text() == digest.hexdigest():
+        if stamp.read_text() == digest:
             return False
     except OSError:
         pass
@@ -38,10 +49,13 @@ def _drop_stale_cache(folder: Path = _HERE) -> bool:
         stale = [*cache.glob("*.nbi"), *cache.glob("*.nbc")]
         for path in stale:
             path.unlink()
-        stamp.write_text(digest.hexdigest())
+        stamp.write_text(digest)
     except OSError:
         return False
     return bool(stale)
 
+
+SOURCES_DIGEST = sources_digest()
+"""``sources_digest()`` of the kernels as imported."""
 
 _drop_stale_cache()

@@ -120,23 +120,45 @@ def touchdown_reset(x, alpha, r0):
 
 
 @njit(cache=True)
-def rest_length_dip_time(s, f, foot):
-    """How long a leg now at rest length stays compressed before it would extend past r0 [s].
+def leg_length_motion(s, f, foot):
+    """First and second time derivatives of the length of the leg on ``foot``.
 
-    At touchdown the new leg has L = r0 and zero force. With ``L' < 0`` it first compresses,
-    but if ``L'' > 0`` it comes back to r0 after about ``τ = −2L'/L''`` (a parabola), where
-    ``L'' = (|v|² + (x − foot)·a_x + y·a_y − L'²)/L`` with ``f = (vx, vy, ax, ay)``. A short
-    dip can hide inside one integration step whose ends both have L ≥ r0, so the integrator
-    keeps its first step below τ. Returns 0 when the leg is already extending (it lifts off at
-    once) and +inf when it keeps compressing.
+    ``L' = ((x − foot)·v_x + y·v_y)/L`` and ``L'' = (|v|² + (x − foot)·a_x + y·a_y − L'²)/L``,
+    with ``f = (vx, vy, ax, ay)`` the time derivative of the state ``s``. Returns
+    ``(L', L'')`` [m/s, m/s²].
     """
     dx, y, vx, vy = s[0] - foot, s[1], s[2], s[3]
     length = math.sqrt(dx * dx + y * y)
     rate = (dx * vx + y * vy) / length
-    if rate >= 0.0:
-        return 0.0
     curvature = (vx * vx + vy * vy + dx * f[2] + y * f[3] - rate * rate) / length
-    if curvature <= 0.0:
+    return rate, curvature
+
+
+@njit(cache=True)
+def extends_past_rest_length(excess, rate, curvature, duration):
+    """Whether a leg near rest length is longer than r0 and extending ``duration`` [s] from now.
+
+    ``excess = L − r0`` [m] with ``L'`` and ``L''`` of ``leg_length_motion``, on the leg's
+    second-order Taylor model ``excess + L'·τ + L''·τ²/2``. A leg at rest length at the start
+    of a phase (just touched down, or on S with r = r0) is decided by its motion, not by the
+    sign of ``L'`` alone: at ``L' = 0`` it lifts off only if ``L'' > 0`` (on S with v_y = 0 that
+    is v_x² > g·r0), and a leg shorter than r0 by a rounding error lifts off at once only if
+    its motion really takes it past r0 within ``duration``.
+    """
+    later = excess + duration * (rate + 0.5 * curvature * duration)
+    return later >= 0.0 and rate + curvature * duration > 0.0
+
+
+@njit(cache=True)
+def rest_length_dip_time(rate, curvature):
+    """How long a leg at rest length and shortening stays shorter than r0 [s].
+
+    With ``L' < 0`` and ``L'' > 0`` (``leg_length_motion``) the leg comes back to r0 after about
+    ``τ = −2L'/L''`` (a parabola); a short dip can hide inside one integration step whose ends
+    both have L ≥ r0, so the integrator keeps its first step below τ. Returns +inf when the leg
+    is not shortening or keeps shortening.
+    """
+    if rate >= 0.0 or curvature <= 0.0:
         return math.inf
     return -2.0 * rate / curvature
 

@@ -22,7 +22,8 @@ from typing import NamedTuple
 from numba import njit
 
 from .dynamics import (GUARD_TOUCHDOWN, STATE_SIZE, acceleration, guard, guard_accepts,
-                       guard_direction, guard_foot, rest_length_dip_time, rhs, touchdown_guard)
+                       extends_past_rest_length, guard_direction, guard_foot, leg_length_motion,
+                       rest_length_dip_time, rhs, touchdown_guard)
 from .recording import record_sample, uniform_times
 from .tableau import A, D, E3, E5, ERROR_EXPONENT, INTERPOLATOR_POWER, N_STAGES, N_STAGES_EXTENDED
 
@@ -345,19 +346,24 @@ def may_cross(guards, G, rule):
 
 @njit(cache=True)
 def rest_length_start(guards, values, s, f, feet, h):
-    """Handle legs that start the phase at rest length (just touched down).
+    """Handle legs that start the phase at rest length (just touched down, or r = r0 on S).
 
-    Returns ``(index, h)``: the guard index of a leg that is already extending (it lifts off at
-    once) or NO_EVENT, and the first step size, kept below a quarter of any dip.
+    A lift-off guard within REST_LENGTH_TOLERANCE of zero is decided by the leg's motion
+    (``dynamics.extends_past_rest_length``): a leg that is longer than r0 and extending within
+    COINCIDENCE_S lifts off at once, which the sign test of ``crossed`` could miss for a guard
+    that starts a rounding error above zero. Every other such leg is integrated as usual, its
+    first step kept below a quarter of any dip below r0.
+    Returns ``(index, h)``: the guard index of a leg that lifts off at once or NO_EVENT, and
+    the first step size.
     """
     for i in range(guards.shape[0]):
         foot = guard_foot(guards[i], feet)
         if math.isnan(foot) or abs(values[i]) > REST_LENGTH_TOLERANCE:
             continue
-        dip = rest_length_dip_time(s, f, foot)
-        if dip <= COINCIDENCE_S:
+        rate, curvature = leg_length_motion(s, f, foot)
+        if extends_past_rest_length(values[i], rate, curvature, COINCIDENCE_S):
             return i, h
-        h = min(h, DIP_STEP_FRACTION * dip)
+        h = min(h, DIP_STEP_FRACTION * rest_length_dip_time(rate, curvature))
     return NO_EVENT, h
 
 

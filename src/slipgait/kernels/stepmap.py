@@ -164,6 +164,8 @@ def step_map(r, vy, vx, alpha, model, rule, tol, record, samples, events, counts
         record_event(events, counts, 0.0, EVENT_MIDSTANCE, s)
         if clock[0] == 0.0:
             record_sample(samples, counts, 0.0, s, SINGLE_STANCE, 0.0, math.nan, model)
+    if not moves_forward(vx):
+        return finish(BACKWARDS, s, 0.0, record, events, counts)
     index, _, t, h = integrate_phase(s, 0.0, INITIAL_STEP_S, tol.max_time_s,
                                      TO_TOUCHDOWN_GUARDS, feet, 1, model,
                                      model.r0 * math.sin(alpha), alpha, rule, tol,
@@ -171,6 +173,17 @@ def step_map(r, vy, vx, alpha, model, rule, tol, record, samples, events, counts
                                       clock), work)
     return after_first_stance(index, s, t, h, feet, model, alpha, rule, tol, record, samples,
                               events, counts, clock, work)
+
+
+@njit(cache=True, inline="always")
+def moves_forward(vx):
+    """Whether a step from S with forward speed ``vx`` [m/s] can start at all.
+
+    At v_x = 0 (the ends of the feasible range of r) the leg is vertical and stays so: the
+    body bounces in place for ever and the forward-speed guard, already at zero, never
+    crosses it. Such a state goes BACKWARDS at t = 0 instead of integrating to the time limit.
+    """
+    return vx > 0.0
 
 
 @njit(cache=True)
@@ -315,6 +328,11 @@ def step_map_angles(r, vy, vx, alphas, model, rule, tol, capacity, outcome, r_ne
     path = np.empty((capacity, PATH_COLUMNS))
     dense = np.empty((capacity, INTERPOLATOR_POWER, STATE_SIZE))
     samples, events, counts, clock = no_recorder()
+    if not moves_forward(vx):
+        for j in range(alphas.shape[0]):
+            outcome[j], r_next[j], vy_next[j], vx_next[j], duration[j] = step_map(
+                r, vy, vx, alphas[j], model, rule, tol, False, samples, events, counts, clock)
+        return
     start_on_section(s, feet, r, vy, vx)
     shared, _, t_shared, h_shared, n_steps = integrate_phase_path(
         s, 0.0, INITIAL_STEP_S, tol.max_time_s, ANGLE_FREE_GUARDS, feet, 1, model, 0.0, math.nan,

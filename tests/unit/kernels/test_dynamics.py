@@ -5,9 +5,11 @@ import math
 import numpy as np
 import pytest
 
-from slipgait.kernels.dynamics import (GUARD_LIFTOFF_FIRST, Model, flight_touchdown_time, guard,
-                                       leg_force, midstance_guard, rest_length_dip_time,
+from slipgait.kernels.dynamics import (GUARD_LIFTOFF_FIRST, Model, extends_past_rest_length,
+                                       flight_touchdown_time, guard, leg_force,
+                                       leg_length_motion, midstance_guard, rest_length_dip_time,
                                        touchdown_guard, touchdown_loads, touchdown_reset)
+from slipgait.kernels.integrator import COINCIDENCE_S
 
 K, R0, G = 20_000.0, 1.0, 9.81
 ALPHA = math.radians(70.0)
@@ -69,14 +71,31 @@ def test_flight_touchdown_time_closed_form():
     assert flight_touchdown_time(0.9, -0.1, 0.95, G) == -1.0  # below and falling
 
 
-def test_rest_length_dip_time():
-    # Foot right below the body, falling at 1 m/s: it compresses for ever in this model.
+def test_leg_length_motion_and_dip_time():
+    # Foot right below the body, falling at 1 m/s: shortening, and it keeps shortening.
     s = np.array([0.0, R0, 1.0, -1.0])
-    assert rest_length_dip_time(s, np.array([1.0, -1.0, 0.0, -G]), 0.0) == math.inf
-    # Rising: it extends at once.
+    rate, curvature = leg_length_motion(s, np.array([1.0, -1.0, 0.0, -G]), 0.0)
+    assert rate == pytest.approx(-1.0) and curvature == pytest.approx(1.0 / R0 - G)
+    assert rest_length_dip_time(rate, curvature) == math.inf
+    # Rising: lengthening, no dip.
     s = np.array([0.0, R0, 1.0, 0.5])
-    assert rest_length_dip_time(s, np.array([1.0, 0.5, 0.0, -G]), 0.0) == 0.0
+    assert rest_length_dip_time(*leg_length_motion(s, np.array([1.0, 0.5, 0.0, -G]), 0.0)) \
+        == math.inf
     # Foot far ahead, fast forward motion over it: the leg shortens then lengthens again.
     s = np.array([-0.3, math.sqrt(R0**2 - 0.09), 5.0, 0.0])
-    dip = rest_length_dip_time(s, np.array([5.0, 0.0, 0.0, -G]), 0.0)
+    dip = rest_length_dip_time(*leg_length_motion(s, np.array([5.0, 0.0, 0.0, -G]), 0.0))
     assert 0 < dip < math.inf
+
+
+@pytest.mark.parametrize("excess, rate, curvature, extends", [
+    (0.0, 0.5, -G, True),         # at rest length, lengthening
+    (1e-12, 0.5, -G, True),       # a rounding error longer, lengthening
+    (0.0, 0.0, -G, False),        # L' = 0 and L'' < 0: on S at r0 with v_y = 0, v_x² < g·r0
+    (0.0, 0.0, 5.0, True),        # L' = 0 and L'' > 0: v_x² > g·r0
+    (-1e-9, 0.0, -G, False),      # just shorter, at rest: never reaches r0
+    (-1e-9, 1e-6, -G, False),     # just shorter, lengthening too slowly to get there at once
+    (-1e-12, 0.5, -G, True),      # a rounding error shorter, lengthening: at once
+    (1e-12, -0.5, -G, False),     # just touched down, a rounding error long, shortening
+])
+def test_extends_past_rest_length(excess, rate, curvature, extends):
+    assert extends_past_rest_length(excess, rate, curvature, COINCIDENCE_S) is extends

@@ -440,8 +440,12 @@ def analyze(
     rec = load_recording(recording, time_column, hip_column, angle_column)
     if rec.hip_height is not None:
         result = analyze_phase(rec, guard_s=guard)
-        console.print(f"transition at t = {result.transition_time:.3f} s; phase change "
-                      f"{result.phase_change_deg:+.1f} deg (in (-180, 180])")
+        if result.finding == "transition":
+            console.print(f"transition at t = {result.transition_time:.3f} s; phase change "
+                          f"{result.phase_change_deg:+.1f} deg (in (-180, 180]): "
+                          f"{escape(result.reason)}")
+        else:
+            console.print(f"no transition found ({result.finding}): {escape(result.reason)}")
         if figure is not None:
             from .figures.phase_difference import phase_difference_figure
             from .figures.transition_point import transition_point_figure

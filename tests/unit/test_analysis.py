@@ -44,6 +44,31 @@ def test_phase_jump_with_noise_at_20_db(seed):
     assert abs(wrap_degrees(result.phase_change_deg - 80.0)) < 5.0
 
 
+@pytest.mark.parametrize("snr_db, finding", [(None, "no gait change"), (20.0, "no gait change"),
+                                              (3.0, "no oscillation")])
+def test_steady_oscillation_has_no_transition(snr_db, finding):
+    t, y = joined_sinusoids(0.0, f2=1.8, duration=20.0, noise_snr_db=snr_db)
+    result = analyze_phase(t=t, hip_height=y)
+    assert result.finding == finding and np.isnan(result.phase_change_deg), result.reason
+
+
+def test_ramp_and_noise_do_not_oscillate():
+    t = np.arange(0.0, 25.0, 1.0 / FS)
+    for hip in (0.9 + 0.01 * t, np.random.default_rng(1).normal(0.95, 0.01, t.size)):
+        result = analyze_phase(t=t, hip_height=hip)
+        assert result.finding == "no oscillation" and np.isnan(result.phase_change_deg)
+        assert "does not oscillate regularly" in result.reason
+    flat = analyze_phase(t=t, hip_height=np.full(t.size, 0.95))
+    assert flat.finding == "no oscillation" and "does not advance" in flat.reason
+
+
+def test_transition_found_says_so_with_its_numbers():
+    t, y = joined_sinusoids(55.0)
+    result = analyze_phase(t=t, hip_height=y)
+    assert result.finding == "transition" and "1.80 → 2.60 Hz" in result.reason
+    assert result.scatter_before < 0.05 and result.scatter_after < 0.05
+
+
 def test_wrap_degrees():
     assert wrap_degrees(190.0) == -170.0
     assert wrap_degrees(-180.0) == 180.0

@@ -117,6 +117,23 @@ def test_analyze_command(tmp_path):
     assert result.exit_code == 2 and "Give at least one signal" in result.output
 
 
+@pytest.mark.parametrize("signal", ["ramp", "noise", "steady"])
+def test_analyze_says_when_there_is_no_transition(tmp_path, signal):
+    """A ramp and noise have no oscillation; one steady oscillation has no gait change: none of
+    them has a transition or a phase change (one did: 'transition at t = 12.89 s; +11.3°')."""
+    t = np.arange(0.0, 25.0, 0.005)
+    hip = {"ramp": 0.9 + 0.01 * t,
+           "noise": np.random.default_rng(0).normal(0.95, 0.01, t.size),
+           "steady": 0.95 + 0.03 * np.cos(2 * np.pi * 1.8 * t)}[signal]
+    path = tmp_path / "rec.csv"
+    pd.DataFrame({"time": t, "hip_height": hip}).to_csv(path, index=False)
+    result = runner.invoke(app, ["analyze", str(path)])
+    assert result.exit_code == 0, result.output
+    expected = "no gait change" if signal == "steady" else "no oscillation"
+    assert f"no transition found ({expected})" in result.output
+    assert "phase change" not in result.output
+
+
 def test_transition_command(tmp_path):
     csv = tmp_path / "t.csv"
     result = runner.invoke(app, ["transition", "--energy", "840", "--grid", "quick",

@@ -23,6 +23,7 @@ def phase_difference_figure(analysis: PhaseAnalysis) -> Figure:
                 label=f"linear fit {label}")
     ax.axvline(0.0, color="0.5", lw=0.8)
     ax.set(xlabel="time from the transition [s]", ylabel="unwrapped phase [rad]",
-           title=f"Phase change Δφ = {analysis.phase_change_deg:.1f}°")
+           title=(f"Phase change Δφ = {analysis.phase_change_deg:.1f}°"
+                  if analysis.finding == "transition" else f"No transition: {analysis.finding}"))
     ax.legend(fontsize="small")
     return fig

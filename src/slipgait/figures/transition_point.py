@@ -20,7 +20,8 @@ def transition_point_figure(analysis: PhaseAnalysis) -> Figure:
         (analysis.t <= analysis.t[-1] - analysis.edge_s)
     low, high = analysis.frequency[inner].min(), analysis.frequency[inner].max()
     freq_ax.set_ylim(low - 0.1 * (high - low), high + 0.45 * (high - low))
-    freq_ax.annotate(f"transition, t = {analysis.transition_time:.2f} s",
+    label = "transition" if analysis.finding == "transition" else "frequency peak"
+    freq_ax.annotate(f"{label}, t = {analysis.transition_time:.2f} s",
                      xy=(analysis.transition_time, high),
                      xytext=(analysis.transition_time, high + 0.35 * (high - low)),
                      ha="center", arrowprops={"arrowstyle": "->"})

@@ -250,7 +250,7 @@ def simulate(
                SolverOptions(rtol=rtol, atol=atol), dt=dt)
     show(tables.steps_table(traj.steps, energy))
     if out is not None:
-        if out.suffix == ".csv":
+        if out.suffix.lower() == ".csv":
             _say_written("trajectory written to " + ", ".join(map(str, traj.to_csv(out))))
         else:
             traj.to_netcdf(out)

@@ -58,6 +58,12 @@ CACHE_FORMAT = 3
 3: the checksum covers coordinates and attributes, and each entry stores its inputs."""
 TEMPORARY_MARK = ".tmp-"
 """Infix of a store being written: ``map-<key>.zarr.tmp-<host>-<pid>-<random>``."""
+TEMPORARY_MARKER = "slipgait-temporary"
+"""File inside every temporary store of the cache: only folders with the exact name pattern
+(``TEMPORARY_NAME``) and this file are ever removed as stale, never a user's folder named
+alike."""
+TEMPORARY_NAME = re.compile(r"map-[0-9a-f]{24}\.zarr" + re.escape(TEMPORARY_MARK)
+                            + r"(?P<host>.+)-(?P<pid>\d+)-[a-z0-9_]{8}")
 STALE_TEMPORARY_S = 3600.0
 """Age [s] after which a temporary store whose writer cannot be seen alive (written on another
 host) is removed."""
@@ -379,6 +385,7 @@ def _store(ds: xr.Dataset, path: Path, inputs: str) -> None:
     tmp = Path(tempfile.mkdtemp(dir=path.parent, prefix=(
         f"{path.name}{TEMPORARY_MARK}{socket.gethostname()}-{os.getpid()}-")))
     try:
+        (tmp / TEMPORARY_MARKER).write_text("a map being written by slipgait\n")
         ds.to_zarr(tmp / "store.zarr", mode="w", zarr_format=2, consolidated=True)
         try:
             os.replace(tmp / "store.zarr", path)
@@ -401,12 +408,15 @@ def _process_running(pid: int) -> bool:
 
 
 def _is_stale(tmp: Path) -> bool:
-    """Whether the temporary store ``tmp`` was left by a writer that is gone: one on this host
-    that no longer runs, or, from another host, one older than ``STALE_TEMPORARY_S``."""
-    writer = tmp.name.partition(TEMPORARY_MARK)[2].rpartition("-")[0]  # "<host>-<pid>"
-    host, _, pid = writer.rpartition("-")
-    if host == socket.gethostname() and pid.isdigit():
-        return not _process_running(int(pid))
+    """Whether ``tmp`` is a temporary store of this package left by a writer that is gone: one
+    on this host that no longer runs, or, from another host, one older than
+    ``STALE_TEMPORARY_S``. A folder without the exact name pattern and marker file is never
+    stale."""
+    match = TEMPORARY_NAME.fullmatch(tmp.name)
+    if match is None or not (tmp / TEMPORARY_MARKER).is_file():
+        return False
+    if match["host"] == socket.gethostname():
+        return not _process_running(int(match["pid"]))
     return time.time() - tmp.stat().st_mtime > STALE_TEMPORARY_S
 
 

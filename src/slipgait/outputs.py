@@ -46,8 +46,8 @@ def check_output_file(path: str | Path, name: str, suffixes: tuple[str, ...]) ->
     Raises
     ------
     ValueError
-        If the name is empty, the suffix is not allowed, ``path`` is a folder, or its folder is
-        missing or not writable.
+        If the name is empty, the suffix is not allowed, ``path`` is a folder or another
+        non-regular file (a FIFO), or its folder is missing or not writable.
     """
     path = Path(path)
     if not str(path).strip() or not path.name or path.name.startswith("."):
@@ -56,6 +56,9 @@ def check_output_file(path: str | Path, name: str, suffixes: tuple[str, ...]) ->
         raise ValueError(f"`{name}` must end in {', '.join(suffixes)}, got {str(path)!r}.")
     if path.is_dir():
         raise ValueError(f"`{name}`: {str(path)!r} is a folder, not a file.")
+    if path.exists() and not path.is_file():  # a FIFO would block the writer for ever
+        raise ValueError(f"`{name}`: {str(path)!r} is not a regular file (a pipe, device or "
+                         "socket); give a file or a new name.")
     _writable_folder(path.parent, name)
     if path.exists() and not os.access(path, os.W_OK):
         raise ValueError(f"`{name}`: {str(path)!r} is not writable.")

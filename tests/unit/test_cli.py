@@ -1,3 +1,4 @@
+import os
 from pathlib import Path
 
 import numpy as np
@@ -261,6 +262,27 @@ def test_maps_out_never_deletes_a_users_folder(tmp_path):
                                  str(tmp_path / "cache"), "--out", str(mine)])
     assert result.exit_code == 2 and "not a slipgait map store" in result.output
     assert (mine / "notes.txt").read_text() == "keep"
+
+
+@pytest.mark.parametrize("command", [
+    SIMULATE + ["--out"], SIMULATE + ["--figure"],
+    ["gaits", "-E", "840", "--gait", "walk", "--grid", "quick", "--out"],
+])
+def test_an_output_that_is_a_fifo_is_refused_before_any_work(tmp_path, command):
+    """Writing into a FIFO blocks for ever: anything but a regular file or a new name is
+    refused up front."""
+    fifo = tmp_path / ("out.png" if command[-1] == "--figure" else "out.csv")
+    os.mkfifo(fifo)
+    result = runner.invoke(app, command + [str(fifo)])
+    assert result.exit_code == 2 and "is not a regular file" in result.output, result.output
+
+
+def test_a_suffix_in_capitals_picks_the_same_format(tmp_path):
+    """``walk.CSV`` is a CSV table (it was netCDF written into a file named .CSV)."""
+    out = tmp_path / "walk.CSV"
+    result = runner.invoke(app, SIMULATE + ["--out", str(out)])
+    assert result.exit_code == 0, result.output
+    assert out.read_text().startswith("t,")
 
 
 def test_written_paths_are_the_printed_ones(tmp_path):

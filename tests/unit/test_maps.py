@@ -244,15 +244,29 @@ def test_every_damage_to_an_entry_is_noticed(tmp_path, damage):
 
 
 def test_stale_temporaries_are_removed_and_live_ones_kept(tmp_path):
-    host = socket.gethostname()
-    dead = tmp_path / f"map-abc.zarr.tmp-{host}-{2**22 + 1}-x1"  # above Linux's largest pid
-    live = tmp_path / f"map-abc.zarr.tmp-{host}-{os.getpid()}-x2"
-    foreign_old = tmp_path / "map-abc.zarr.tmp-elsewhere-1-x3"
+    host, key = socket.gethostname(), "0123456789abcdef01234567"
+    dead = tmp_path / f"map-{key}.zarr.tmp-{host}-{2**22 + 1}-abcd1234"  # above Linux's pids
+    live = tmp_path / f"map-{key}.zarr.tmp-{host}-{os.getpid()}-abcd1235"
+    foreign_old = tmp_path / f"map-{key}.zarr.tmp-elsewhere-1-abcd1236"
     for folder in (dead, live, foreign_old):
         folder.mkdir()
+        (folder / maps_module.TEMPORARY_MARKER).write_text("")
     os.utime(foreign_old, (0, 0))
     compute_maps([800.0], TINY, cache_dir=tmp_path)
     assert not dead.exists() and not foreign_old.exists() and live.exists()
+
+
+def test_a_users_folder_named_like_a_temporary_is_never_removed(tmp_path):
+    """Only this package's temporaries (exact name pattern and marker file) are removed."""
+    host, key = socket.gethostname(), "0123456789abcdef01234567"
+    kept = [tmp_path / "map-notes.zarr.tmp-backup",
+            tmp_path / f"map-{key}.zarr.tmp-{host}-{2**22 + 1}-abcd1234"]  # no marker file
+    for folder in kept:
+        folder.mkdir()
+        (folder / "notes.txt").write_text("mine")
+        os.utime(folder, (0, 0))
+    compute_maps([800.0], TINY, cache_dir=tmp_path)
+    assert all((folder / "notes.txt").read_text() == "mine" for folder in kept)
 
 
 @pytest.mark.parametrize("unwritable", ["read-only folder", "file in place of the folder"])

@@ -317,7 +317,7 @@ def regions(
     deltas = parse_numbers(delta_alpha, "--delta-alpha", "deg")
     out = _file(out, "--out", NETCDF_SUFFIXES)
     figure = _file(figure, "--figure")
-    maps_ds = compute_maps(energies, _grid(grid), params, cache_dir=cache_dir, threads=threads,
+    maps_ds = compute_maps(energies, _grid_for(grid, deltas), params, cache_dir=cache_dir, threads=threads,
                            progress=True)
     reg = compute_regions(maps_ds, deltas, rule=rule)
     show(tables.areas_table(reg))
@@ -356,7 +356,7 @@ def plane(
     if len(values) > MAX_PLANE_PANELS:
         raise ValueError(f"`--energies` gives {len(values)} panels; at most "
                          f"{MAX_PLANE_PANELS} fit one figure.")
-    the_grid = _grid(grid)
+    the_grid = _grid_for(grid, delta_alpha)
     maps_ds = compute_maps(values, the_grid, params, cache_dir=cache_dir, threads=threads,
                            progress=True)
     regions_ds = compute_regions(maps_ds, [delta_alpha], rule=rule)
@@ -403,7 +403,8 @@ def gaits(
 
     out = _file(out, "--out", TABLE_SUFFIXES)
     figure = _file(figure, "--figure")
-    table = symmetric_gaits(energy, gait, params, grid=_grid(grid), delta_alpha=delta_alpha,
+    the_grid = _grid(grid) if delta_alpha is None else _grid_for(grid, delta_alpha)
+    table = symmetric_gaits(energy, gait, params, grid=the_grid, delta_alpha=delta_alpha,
                             cache_dir=cache_dir, threads=threads, progress=True)
     show(tables.gaits_table(table, energy))
     if out is not None:
@@ -489,7 +490,7 @@ def transition(
     out = _file(out, "--out", TABLE_SUFFIXES)
     figure = _file(figure, "--figure")
     result = plan_transition(energy, delta_alpha, start, strategy, ratio, params=params,
-                             grid=_grid(grid), cache_dir=cache_dir, threads=threads,
+                             grid=_grid_for(grid, delta_alpha), cache_dir=cache_dir, threads=threads,
                              progress=True)
     for name, gait in (("start", result.start), ("target", result.target)):
         console.print(f"{name}: symmetric {gait.gait}, r = {gait.r:.4f} m, alpha = "
@@ -524,7 +525,7 @@ def hop(
     from .transitions import find_hopping
 
     figure = _file(figure, "--figure")
-    cycle = find_hopping(energy, delta_alpha, params, grid=_grid(grid), cache_dir=cache_dir,
+    cycle = find_hopping(energy, delta_alpha, params, grid=_grid_for(grid, delta_alpha), cache_dir=cache_dir,
                          threads=threads, progress=True)
     console.print(f"start (r = {cycle.r:.5f} m, v_y = {cycle.vy:+.5f} m/s); walk at alpha = "
                   f"{cycle.alpha:.2f} deg in [{cycle.alpha_interval[0]:.2f}, "
@@ -557,7 +558,7 @@ def strategies(
     from .maps import compute_maps
 
     out = _file(out, "--out", TABLE_SUFFIXES)
-    the_grid = _grid(grid)
+    the_grid = _grid_for(grid, delta_alpha)
     maps = compute_maps([energy], the_grid, params, cache_dir=cache_dir, threads=threads,
                         progress=True)
     table = strategy_table(paper_transitions(energy, delta_alpha, params=params, grid=the_grid,
@@ -606,7 +607,7 @@ def sweep(
 
     out = _file(out, "--out", NETCDF_SUFFIXES)
     figure = _file(figure, "--figure")
-    result = run(param, values, energies, delta_alpha, _grid(grid), params,
+    result = run(param, values, energies, delta_alpha, _grid_for(grid, delta_alpha), params,
                  scale_energies=scale_energies, executor="dask" if dask else None,
                  scheduler=scheduler,
                  cache_dir=cache_dir, threads=threads, progress=True)
@@ -697,7 +698,7 @@ def montecarlo(
     figure, map_figure = _file(figure, "--figure"), _file(map_figure, "--map-figure")
     results = list(monte_carlo_by_energy(
         energy, gait=gait, delta_alpha=delta_alpha, policy=policy, n_walkers=walkers,
-        n_steps=steps, seed=seed, grid=_grid(grid), params=params, starts=starts, rule=rule,
+        n_steps=steps, seed=seed, grid=_grid_for(grid, delta_alpha), params=params, starts=starts, rule=rule,
         cache_dir=cache_dir, threads=threads, progress=True).values())
     show(tables.survival_table(results))
     if out is not None:
@@ -775,6 +776,16 @@ def reproduce(
                             + Text(f"stage(s) failed: {', '.join(result.failed)}; see "
                                    f"{result.report}"))
         raise typer.Exit(code=1)
+
+
+def _grid_for(name: str, delta_alpha):
+    """The ``Grid`` preset called ``name``, after checking the Δα [deg] to be used on it (one
+    value or several): both before any map is computed."""
+    from .regions import check_delta_alpha
+
+    grid = _grid(name)
+    check_delta_alpha(delta_alpha, grid.alpha_max - grid.alpha_min)
+    return grid
 
 
 def _grid(name: str):

@@ -55,12 +55,25 @@ def _check_maps(maps: xr.Dataset) -> float:
     return float(steps[0])
 
 
-def _check_delta_alpha(delta_alpha, angle_step: float, span: float) -> np.ndarray:
+def check_delta_alpha(delta_alpha: ArrayLike, span: float) -> np.ndarray:
+    """Smallest admissible angle intervals Δα [deg] as a 1-D array, after checking them.
+
+    ``span`` [deg] is the width of the angle axis (``Grid.alpha_max − Grid.alpha_min``, or of
+    a map's axis). Called by every command and function that takes Δα before its first map
+    is computed, so that a bad value costs no computation.
+
+    Raises
+    ------
+    ValueError
+        Unless every value is a finite angle in [0, span], given once.
+    """
     values = np.atleast_1d(np.asarray(delta_alpha, dtype=float))
     if values.ndim != 1 or values.size == 0 or not np.all(np.isfinite(values)) \
             or np.any(values < 0) or np.any(values > span):
         raise ValueError(f"`delta_alpha` must be finite angles in [0, {span:g}] deg (the span "
-                         f"of the map's angle axis), got {delta_alpha!r}.")
+                         f"of the angle axis), got {np.asarray(delta_alpha).tolist()!r}.")
+    if np.unique(values).size != values.size:
+        raise ValueError(f"`delta_alpha` lists a value more than once: {values.tolist()!r}.")
     return values
 
 
@@ -177,7 +190,7 @@ def compute_regions(maps: xr.Dataset, delta_alpha: ArrayLike,
     rule = membership_rule(rule)
     angle_step = _check_maps(maps)
     alpha = maps["alpha"].values
-    deltas = _check_delta_alpha(delta_alpha, angle_step, float(alpha[-1] - alpha[0]))
+    deltas = check_delta_alpha(delta_alpha, float(alpha[-1] - alpha[0]))
     per_energy = []
     for E in maps["energy"].values:
         one = maps.sel(energy=E)

@@ -1,4 +1,5 @@
 import os
+import re
 from pathlib import Path
 
 import numpy as np
@@ -471,3 +472,32 @@ def test_threads_and_cache_dir_reach_the_maps_of_a_transition(tmp_path, monkeypa
                                  "--cache-dir", str(tmp_path)])
     assert result.exit_code == 2 and "stop here" in result.output
     assert seen["threads"] == 1 and seen["cache_dir"] == tmp_path and seen["progress"] is True
+
+
+@pytest.mark.parametrize("command", [
+    ["regions", "-E", "840"], ["plane", "-E", "840"], ["gaits", "-E", "840"],
+    ["transition", "-E", "840"], ["hop", "-E", "840"], ["strategies", "-E", "840"],
+    ["sweep", "--param", "k", "--values", "2e4,3e4", "-E", "840"], ["montecarlo", "-E", "840"],
+])
+@pytest.mark.parametrize("delta", ["-1", "nan", "46"])
+def test_a_bad_delta_alpha_is_refused_before_any_map(command, delta, tmp_path, monkeypatch):
+    """A bad Δα cost 8–10 minutes of paper-grid maps before its one-line error."""
+    from slipgait import maps as maps_module
+
+    def trap(*args, **kwargs):
+        raise AssertionError("a map was computed before the input was checked")
+
+    monkeypatch.setattr(maps_module, "compute_block", trap)
+    result = runner.invoke(app, command + ["--grid", "quick", "--delta-alpha", delta,
+                                           "--cache-dir", str(tmp_path)])
+    assert result.exit_code == 2, result.output
+    assert re.search(r"delta.alpha` must be", result.output), result.output
+
+
+def test_a_delta_alpha_given_twice_is_refused_before_any_map(tmp_path, monkeypatch):
+    from slipgait import maps as maps_module
+
+    monkeypatch.setattr(maps_module, "compute_block", None)
+    result = runner.invoke(app, ["regions", "-E", "840", "--grid", "quick", "--delta-alpha",
+                                 "1,1", "--cache-dir", str(tmp_path)])
+    assert result.exit_code == 2 and "more than once" in result.output, result.output

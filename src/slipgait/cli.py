@@ -149,6 +149,9 @@ def _version(value: bool) -> None:
 def main(version: bool = typer.Option(False, "--version", callback=_version, is_eager=True,
                                       help="Show the version and exit.")) -> None:
     """Bipedal SLIP model of Martinez Salazar, Carbajal & Ivanenko."""
+    for stream in (sys.stdout, sys.stderr):  # an ASCII terminal shows '?' for α, not a crash
+        if callable(getattr(stream, "reconfigure", None)):
+            stream.reconfigure(errors="replace")
 
 
 THREADS = typer.Option(None, "--threads", min=1, help="Numba threads (default: all cores).")

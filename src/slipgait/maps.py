@@ -41,7 +41,7 @@ from .params import (
     parse_numbers,
 )
 from .section import check_energy, r_range, vy_limit
-from .step import ALPHA_MIN_DEG, step_angles
+from .step import ALPHA_MIN_DEG, check_threads, step_angles
 
 CACHE_ENV = "SLIPGAIT_CACHE_DIR"
 """Environment variable that overrides the cache folder."""
@@ -504,7 +504,8 @@ def compute_maps(energies: ArrayLike | str, grid: Grid | None = None,
     ------
     ValueError
         For an energy given twice or out of range, an output larger than this machine's
-        memory, an unknown executor, or an unreachable (or non-Dask) scheduler.
+        memory, a thread count this machine does not allow (checked even when every energy is
+        cached), an unknown executor, or an unreachable (or non-Dask) scheduler.
     TypeError
         For a ``grid``, ``params`` or ``options`` of the wrong type.
 
@@ -523,6 +524,7 @@ def compute_maps(energies: ArrayLike | str, grid: Grid | None = None,
     from .progress import map_progress
 
     executor = check_executor(executor, scheduler)
+    check_threads(threads)  # also when every energy comes from the cache
     grid = check_instance(grid, Grid, "grid")
     params = check_instance(params, SLIPParams, "params")
     options = check_instance(options, SolverOptions, "options")

@@ -14,10 +14,18 @@ NETCDF_SUFFIXES = (".nc",)
 
 
 def figure_suffixes() -> tuple[str, ...]:
-    """File suffixes matplotlib can write (``.png``, ``.pdf``, ``.svg``, …)."""
+    """File suffixes matplotlib can write here (``.png``, ``.pdf``, ``.svg``, …): ``.pgf``
+    only where its TeX system (``rcParams["pgf.texsystem"]``) is installed, since matplotlib
+    runs it for every text of a figure."""
+    import shutil
+
+    import matplotlib
     from matplotlib.backend_bases import FigureCanvasBase
 
-    return tuple(f".{name}" for name in sorted(FigureCanvasBase.get_supported_filetypes()))
+    names = sorted(FigureCanvasBase.get_supported_filetypes())
+    if shutil.which(matplotlib.rcParams["pgf.texsystem"]) is None:
+        names.remove("pgf")
+    return tuple(f".{name}" for name in names)
 
 
 def _writable_folder(folder: Path, name: str) -> None:

@@ -7,6 +7,7 @@ its own. Knows nothing of kernels (only the codes, ``codes.py``), grids or files
 from __future__ import annotations
 
 import math
+import numbers
 from dataclasses import asdict, dataclass
 from typing import Any
 
@@ -19,14 +20,24 @@ TOUCHDOWN_RULES = tuple(rule.spelling for rule in TouchdownRule)
 ("loading", "first-crossing", "falling"), in the order of their codes."""
 
 
-def check_number(name: str, value: float, unit: str, low: float, high: float) -> None:
-    """Raise ``ValueError`` unless ``low < value <= high`` and ``value`` is finite."""
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
+def check_number(name: str, value: float, unit: str, low: float, high: float) -> float:
+    """``value`` as a float, after checking that it is a finite real number (numpy's included:
+    a stiffness from ``np.arange``) with ``low < value <= high``.
+
+    Raises
+    ------
+    TypeError
+        For text, booleans and other objects.
+    ValueError
+        For a non-finite value or one out of range.
+    """
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
         raise TypeError(f"`{name}` must be a real number [{unit}], got {value!r}.")
     if not math.isfinite(value) or not (low < value <= high):
         raise ValueError(
             f"`{name}` must be a finite number in ({low:g}, {high:g}] {unit}, got {value!r}."
         )
+    return float(value)
 
 
 def as_real_array(name: str, value: object, unit: str) -> np.ndarray:
@@ -145,10 +156,10 @@ class SLIPParams:
     touchdown_rule: str = "loading"
 
     def __post_init__(self) -> None:
-        check_number("m", self.m, "kg", 0.0, 1e4)
-        check_number("k", self.k, "N/m", 0.0, 1e7)
-        check_number("r0", self.r0, "m", 0.0, 10.0)
-        check_number("g", self.g, "m/s^2", 0.0, 100.0)
+        for name, unit, high in (("m", "kg", 1e4), ("k", "N/m", 1e7), ("r0", "m", 10.0),
+                                 ("g", "m/s^2", 100.0)):  # stored as floats: one cache key
+            object.__setattr__(self, name, check_number(name, getattr(self, name), unit, 0.0,
+                                                        high))
         if self.touchdown_rule not in TOUCHDOWN_RULES:
             raise ValueError(
                 f"`touchdown_rule` must be one of {TOUCHDOWN_RULES}, got {self.touchdown_rule!r}."
@@ -225,10 +236,12 @@ class SolverOptions:
     max_time_s: float = 10.0
 
     def __post_init__(self) -> None:
-        check_number("rtol", self.rtol, "(relative)", 1e-14 * (1 - 1e-12), 1e-3)
-        check_number("atol", self.atol, "(absolute)", 0.0, 1e-3)
-        check_number("max_step_s", self.max_step_s, "s", 0.0, 1.0)
-        check_number("max_time_s", self.max_time_s, "s", 0.0, 1000.0)
+        for name, unit, low, high in (("rtol", "(relative)", 1e-14 * (1 - 1e-12), 1e-3),
+                                      ("atol", "(absolute)", 0.0, 1e-3),
+                                      ("max_step_s", "s", 0.0, 1.0),
+                                      ("max_time_s", "s", 0.0, 1000.0)):
+            object.__setattr__(self, name, check_number(name, getattr(self, name), unit, low,
+                                                        high))
 
     def as_dict(self) -> dict:
         """Fields as a plain dict (for metadata and cache keys)."""

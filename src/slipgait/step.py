@@ -40,6 +40,9 @@ EVENT_ROWS_PER_STEP = 8
 SHARED_PHASE_STEPS = 1024
 """Integration steps of a first stance phase kept for sharing among angles (``step_angles``);
 a longer phase (slow states near v_x = 0) is recomputed for each angle instead."""
+MAX_SHARED_PHASE_STEPS = 100_000
+"""Largest ``capacity`` of ``step_angles``: each thread allocates 336 bytes per kept step for
+every state (34 MB at this bound)."""
 
 
 @dataclass(frozen=True)
@@ -275,8 +278,8 @@ def step_angles(E: float, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
     params, options, threads : optional
         As for ``step_batch``.
     capacity : int
-        Steps of a shared first phase kept in memory; longer phases fall back to one
-        integration per angle (same results).
+        Steps of a shared first phase kept in memory, in [0, MAX_SHARED_PHASE_STEPS]; longer
+        phases fall back to one integration per angle (same results).
 
     Returns
     -------
@@ -289,8 +292,10 @@ def step_angles(E: float, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
     alpha_rad = np.ascontiguousarray(np.atleast_1d(alpha_to_radians(alpha)), dtype=float)
     if alpha_rad.ndim != 1 or alpha_rad.size == 0:
         raise ValueError("`alpha` must be a non-empty 1-D axis of angles [deg].")
-    if isinstance(capacity, bool) or not isinstance(capacity, int) or capacity < 0:
-        raise ValueError(f"`capacity` must be a non-negative integer, got {capacity!r}.")
+    if isinstance(capacity, bool) or not isinstance(capacity, int) \
+            or not 0 <= capacity <= MAX_SHARED_PHASE_STEPS:
+        raise ValueError(f"`capacity` must be an integer in [0, {MAX_SHARED_PHASE_STEPS}], got "
+                         f"{capacity!r}.")
     shape = r.shape + alpha_rad.shape
     r_flat, vy_flat = (np.ascontiguousarray(a, dtype=float).ravel() for a in (r, vy))
     vx = vx_from_energy(E, r_flat, vy_flat, params)

@@ -164,3 +164,9 @@ def test_a_long_gap_in_the_time_series_is_refused_not_resampled():
     t[50:] += 1e9  # one huge gap: resampling would ask for 1e11 samples
     with pytest.raises(ValueError, match="gap of 1e\\+09 s at t = 0.49 s"):
         make_recording(t, hip_height=np.ones_like(t))
+
+
+def test_a_path_in_place_of_a_recording_is_a_clear_error(tmp_path):
+    for analysis in (analyze_phase, detect_touchdowns):
+        with pytest.raises(TypeError, match="load_recording"):
+            analysis(str(tmp_path / "rec.csv"))

@@ -501,3 +501,16 @@ def test_a_delta_alpha_given_twice_is_refused_before_any_map(tmp_path, monkeypat
     result = runner.invoke(app, ["regions", "-E", "840", "--grid", "quick", "--delta-alpha",
                                  "1,1", "--cache-dir", str(tmp_path)])
     assert result.exit_code == 2 and "more than once" in result.output, result.output
+
+
+def test_an_ascii_terminal_gets_question_marks_not_a_crash(tmp_path):
+    """With an ASCII-only stdout, ``gaits`` failed after its work on the 'α' of a header."""
+    import subprocess
+    import sys
+
+    result = subprocess.run(
+        [sys.executable, "-c", "from slipgait.cli import app; app()", "gaits", "-E", "840",
+         "--gait", "walk", "--grid", "quick"],
+        capture_output=True, env=os.environ | {"PYTHONIOENCODING": "ascii"}, timeout=600)
+    assert result.returncode == 0, result.stderr.decode(errors="replace")
+    assert b"walk" in result.stdout and b"?" in result.stdout

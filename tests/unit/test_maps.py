@@ -327,3 +327,10 @@ def test_the_progress_of_a_map_counts_every_row(tmp_path, capsys):
     (9 rows = blocks of 8 and 1 here; it was left out, so a finished map said "312/403")."""
     compute_maps("800,820", TINY, cache_dir=tmp_path, progress=True)
     assert capsys.readouterr().err.splitlines()[-1].startswith("return maps: 18/18 completed")
+
+
+def test_a_bad_thread_count_is_refused_when_every_map_is_cached(tmp_path):
+    compute_maps([800.0], TINY, cache_dir=tmp_path)
+    for threads in (0, 10**6, 1.5):
+        with pytest.raises(ValueError, match="`threads` must be an integer"):
+            compute_maps([800.0], TINY, cache_dir=tmp_path, threads=threads)

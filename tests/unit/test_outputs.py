@@ -51,3 +51,18 @@ def test_complex_columns_are_written_as_real_and_imaginary_numbers(tmp_path):
     assert list(back.columns) == ["gait", "multiplier_1_real", "multiplier_1_imag", "period"]
     assert back.multiplier_1_real.tolist() == [1.81, 0.5]
     assert back.multiplier_1_imag.tolist() == [0.0, -0.25]
+
+
+def test_pgf_is_offered_only_with_its_tex_system(tmp_path):
+    """matplotlib runs TeX for every text of a .pgf figure: without it, ``--figure x.pgf``
+    was a traceback after the work."""
+    import shutil
+
+    import matplotlib
+
+    if shutil.which(matplotlib.rcParams["pgf.texsystem"]) is not None:
+        assert ".pgf" in figure_suffixes()
+        return
+    assert ".pgf" not in figure_suffixes() and ".png" in figure_suffixes()
+    with pytest.raises(ValueError, match="must end in"):
+        check_output_file(tmp_path / "x.pgf", "--figure", figure_suffixes())

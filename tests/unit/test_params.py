@@ -1,5 +1,6 @@
 import dataclasses
 
+import numpy as np
 import pytest
 
 from slipgait import SLIPParams, SolverOptions
@@ -62,3 +63,17 @@ def test_named_presets():
     assert calibrated.k == PRESETS["paper-calibrated"]["k"] and calibrated.m == SLIPParams().m
     with pytest.raises(ValueError, match="`preset` must be one of paper, paper-calibrated"):
         SLIPParams.preset("fast")
+
+
+def test_numpy_numbers_are_accepted_and_stored_as_floats():
+    """A stiffness from ``np.arange`` is a number like any other, and the same model gives
+    the same cache key whichever type its numbers came in."""
+    from slipgait.maps import Grid, map_key
+
+    for k in (np.int64(20_000), np.float32(20_000.0), 20_000):
+        p = SLIPParams(k=k)
+        assert type(p.k) is float and p == SLIPParams()
+        assert map_key(800.0, Grid.quick(), p, SolverOptions()) == map_key(
+            800.0, Grid.quick(), SLIPParams(), SolverOptions())
+    with pytest.raises(TypeError, match="must be a real number"):
+        SLIPParams(k=np.bool_(True))

@@ -215,3 +215,9 @@ def test_step_angles_rejects_bad_input():
         sg.step_angles(820.0, 0.97, 0.0, [60.0], capacity=-1)
     with pytest.raises(ValueError, match="r"):
         sg.step_angles(820.0, np.nan, 0.0, [60.0])
+
+
+def test_a_capacity_beyond_memory_is_refused():
+    """``capacity=10**12`` was a SystemError from inside numba's allocation."""
+    with pytest.raises(ValueError, match="`capacity` must be an integer in"):
+        sg.step_angles(820.0, [0.97], [0.0], [70.0], capacity=10**12)

@@ -19,7 +19,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.signal import detrend, hilbert
 
-from .recording import Recording, make_recording
+from .recording import Recording, recording_with
 
 GUARD_S = 0.5
 """Default half-width of the window around the transition left out of the fits [s]."""
@@ -197,10 +197,7 @@ def analyze_phase(recording: Recording | None = None, *, t: ArrayLike | None = N
     ValueError
         Without a hip-height signal, for windows that leave too few samples, or bad input.
     """
-    if recording is None:
-        recording = make_recording(t, hip_height=hip_height)
-    if recording.hip_height is None:
-        raise ValueError("The phase analysis needs a `hip_height` signal.")
+    recording = recording_with("hip_height", recording, t, hip_height)
     for name, value in (("guard_s", guard_s), ("edge_s", edge_s)):
         if not np.isfinite(value) or value < 0:
             raise ValueError(f"`{name}` must be a non-negative time [s], got {value!r}.")

@@ -59,6 +59,28 @@ def _check_signal(name: str, values, n: int) -> np.ndarray:
     return values
 
 
+def recording_with(signal: str, recording: Recording | None, t: ArrayLike | None,
+                   values: ArrayLike | None) -> Recording:
+    """The recording an analysis works on: ``recording``, or one made from the arrays ``t``
+    and ``values`` of ``signal`` (``"hip_height"`` or ``"limb_angle"``), holding ``signal``.
+
+    Raises
+    ------
+    TypeError
+        If ``recording`` is not a ``Recording`` (a path: read it with ``load_recording``).
+    ValueError
+        If the recording has no ``signal``, or as ``make_recording``.
+    """
+    if recording is None:
+        recording = make_recording(t, **{signal: values})
+    if not isinstance(recording, Recording):
+        raise TypeError(f"`recording` must be a Recording (`load_recording(path)` reads one from "
+                        f"a file), got {recording!r}.")
+    if getattr(recording, signal) is None:
+        raise ValueError(f"This analysis needs a `{signal}` signal.")
+    return recording
+
+
 def make_recording(t: ArrayLike, hip_height: ArrayLike | None = None,
                    limb_angle: ArrayLike | None = None) -> Recording:
     """Check signals and resample them to uniform time if needed (with a warning).

@@ -14,7 +14,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 from scipy.signal import find_peaks
 
-from .recording import Recording, make_recording
+from .recording import Recording, recording_with
 
 SWING_PROMINENCE = 0.15
 """A swing is a peak of forward angular velocity standing out by this fraction of the trace's
@@ -125,10 +125,7 @@ def detect_touchdowns(recording: Recording | None = None, *, t: ArrayLike | None
     ValueError
         Without a limb-angle signal, or when fewer than two swings are found.
     """
-    if recording is None:
-        recording = make_recording(t, limb_angle=limb_angle)
-    if recording.limb_angle is None:
-        raise ValueError("The touchdown analysis needs a `limb_angle` signal.")
+    recording = recording_with("limb_angle", recording, t, limb_angle)
     if not isinstance(reference_steps, int) or reference_steps < 1:
         raise ValueError(f"`reference_steps` must be a positive integer, got {reference_steps!r}.")
     t, angle = recording.t, recording.limb_angle

@@ -12,8 +12,9 @@ import pandas as pd
 
 from .gaits import transition_energy
 
-UNMEASURED = ("cause not measured yet: the paper's unstated m, k, r0 are a candidate "
-              "(calibration issue)")
+UNMEASURED = ("not measured in this run: the paper does not state m, k and r0; `slipgait "
+              "reproduce --preset paper-calibrated` shows how far the leg stiffness alone moves "
+              "this value (guide, 'Calibration')")
 FROUDE_TOLERANCE = 0.01
 """The paper gives Froude numbers to two decimals: ±0.01 (one unit of its last digit)."""
 HIP_TOLERANCE = 0.10
@@ -97,10 +98,21 @@ def measure_quantities(results: dict) -> dict[str, float]:
                    "hip_fit_target": 100 * float(fit.target.hip_amplitude),
                    "hip_constant_start": 100 * float(froude.start.hip_amplitude),
                    "hip_constant_target": 100 * float(froude.target.hip_amplitude)}
-        steps = pd.concat([pair[k].steps for pair in pairs.values() for k in (0, 1)])
+        steady = steady_steps(pairs)
         for gait in ("walk", "run"):
-            values[f"duty_{gait}"] = float(steps[steps.gait == gait].duty_factor.mean())
+            values[f"duty_{gait}"] = float(steady[steady.gait == gait].duty_factor.mean())
     return values
+
+
+def steady_steps(pairs: dict) -> pd.DataFrame:
+    """The steady steps (lead and hold) of every transition of ``{name: (walk→run, run→walk)}``,
+    with a column ``transition`` naming it: the paper speaks of the duty factor of the gaits
+    ("Walking has a duty factor around 0.7 and running has a duty factor around 0.4"), not of
+    the transition steps between them."""
+    frames = [pair[k].steps.assign(transition=f"{name} {('W→R', 'R→W')[k]}")
+              for name, pair in pairs.items() for k in (0, 1)]
+    steps = pd.concat(frames, ignore_index=True)
+    return steps[steps.phase.isin(("lead", "hold"))]
 
 
 def _agrees(values: dict, *names: str) -> bool:
@@ -146,6 +158,8 @@ def _region_claims(regions, refinement, values):
     rows = [_row("grounded running covers less than 15 % of S for Δα > 0.5°", "< 15 %",
                  f"≤ {grounded:.1f} %", "bound: ours below 15 %", grounded < 15,
                  "largest robust grounded running area over all energies and Δα > 0.5°")]
+    if "fraction_coverage_all" in regions:
+        rows += _grounded_coverage_claims(regions)
     if refinement is not None:
         grid, finest = refinement.iloc[0], refinement.iloc[-1]
         largest = values["largest_interval"]
@@ -158,6 +172,45 @@ def _region_claims(regions, refinement, values):
             f"{finest.factor:g}× finer around it",
             f"not resolution (refining {finest.factor:g}× changes it by "
             f"{largest - grid.interval:+.1f}°); {UNMEASURED}"))
+    return rows
+
+
+COVERAGE_TOLERANCE = 1.0
+"""Points of S by which two coverage curves of Fig. VxVblStbl c may differ and still be read
+as the same curve ("does not cover different initial conditions")."""
+GROUNDED_TRANSITION_BOUND = 10.0
+"""The paper's bound on the viable transition to robust grounded running [% of S]."""
+
+
+def _grounded_coverage_claims(regions) -> list[dict]:
+    """Two statements of §3.1 about grounded running, measured on the regions."""
+    over_half = regions.delta_alpha > 0.5
+    extra = 100 * (regions.fraction_coverage_all - regions.fraction_coverage_walk_run)
+    extra = extra.where(over_half)
+    where = extra.where(extra == extra.max(), drop=True)
+    E, delta = float(where.energy[0]), float(where.delta_alpha[0])
+    largest = float(extra.max())
+    rows = [_row("for Δα > 0.5° grounded running covers no states beyond walking and running",
+                 "no other states", f"{largest:.1f} points of S more ({E:g} J, Δα = {delta:g}°)",
+                 f"≤ {COVERAGE_TOLERANCE:g} point of S (one curve in Fig. VxVblStbl c)",
+                 largest <= COVERAGE_TOLERANCE,
+                 "'for a Δα bigger than 0.5° grounded running does not cover different initial "
+                 "conditions from walking and running': coverage of S by robust gaits and "
+                 "viable transitions with all gaits minus without grounded running, largest over "
+                 "the energies and Δα > 0.5°",
+                 f"measured: at {E:g} J and Δα = {delta:g}° grounded running and the transitions "
+                 f"to it cover {largest:.1f} % of S that walking and running do not; the paper's "
+                 "reason to leave grounded running out of the transition study does not hold "
+                 "here")]
+    above = 100 * regions.fraction_transition_to_grounded_run.where(regions.delta_alpha > 0.75)
+    bound = float(above.max())
+    rows.append(_row("for Δα > 0.75° the viable transition to robust grounded running covers "
+                     "less than 10 % of S", f"< {GROUNDED_TRANSITION_BOUND:g} %",
+                     f"≤ {bound:.1f} %", "bound: ours below 10 %",
+                     bound < GROUNDED_TRANSITION_BOUND,
+                     "largest area of the viable transition to robust grounded running over the "
+                     "energies and Δα > 0.75°",
+                     f"measured: the largest area is {bound:.1f} % of S"))
     return rows
 
 
@@ -206,12 +259,7 @@ def _transition_claims(transitions, values):
                          _agrees(values, start, target),
                          "amplitude (half the peak-to-peak body height over a stride) of the "
                          "symmetric start and target gaits, the paper's definition"))
-    rows.append(_row("duty factor near 0.7 walking and 0.4 running", "0.7 / 0.4",
-                     f"{values['duty_walk']:.2f} / {values['duty_run']:.2f}",
-                     f"±{DUTY_TOLERANCE:g} (half a unit of the paper's one decimal)",
-                     _agrees(values, "duty_walk", "duty_run"),
-                     "mean over every walking and every running step of the six transitions, their "
-                     "steady lead and hold steps included"))
+    rows.append(_duty_row(results))
     counts = [len(pair[k].transition) for pair in results.values()
               for k in (0, 1)]
     rows.append(_row("transitions take 3 to 8 steps", "3–8", f"{min(counts)}–{max(counts)}",
@@ -227,27 +275,66 @@ def _transition_claims(transitions, values):
     return rows
 
 
+def _duty_row(pairs: dict) -> dict:
+    """The duty-factor claim: each transition's steady steps of each gait, judged one by one
+    (a mean over all of them could hide a gait that misses)."""
+    every = pd.concat([pair[k].steps for pair in pairs.values() for k in (0, 1)])
+    means = steady_steps(pairs).groupby(["gait", "transition"]).duty_factor.mean()
+    spans = {gait: (float(means[gait].min()), float(means[gait].max()))
+             for gait in ("walk", "run")}
+    inside = all(_within(value, QUANTITIES[f"duty_{gait}"].paper, DUTY_TOLERANCE)
+                 for gait in spans for value in spans[gait])
+    mixed = {gait: float(every[every.gait == gait].duty_factor.mean()) for gait in spans}
+    return _row("duty factor near 0.7 walking and 0.4 running", "0.7 / 0.4",
+                " / ".join(f"{low:.2f}–{high:.2f}" for low, high in spans.values()),
+                f"±{DUTY_TOLERANCE:g} (half a unit of the paper's one decimal), for every "
+                "transition", inside,
+                "'Walking has a duty factor around 0.7 and running has a duty factor around "
+                "0.4': mean over each transition's steady steps of the gait (lead and hold), "
+                "lowest–highest of the six transitions",
+                f"measured: the steady gaits have these duty factors; averaging in the "
+                f"transition steps, which are no steady gait, would give "
+                f"{mixed['walk']:.2f} / {mixed['run']:.2f}")
+
+
 def _phase_row(row, paper: tuple[float, float], bands: list[tuple[float, float]]) -> dict:
-    """A phase-change claim judged by the band of our value over the analysis choices: not
-    comparable when a band is wider than ``PHASE_BAND_LIMIT_DEG``, else agrees when each
-    paper value lies in its band (values compared modulo 360°)."""
+    """A phase-change claim judged by the band of our value over the analysis choices the paper
+    leaves open (appendix C fixes the origin at the highest frequency peak): not comparable
+    when a band is wider than ``PHASE_BAND_LIMIT_DEG`` (or a choice found no transition), else
+    agrees when each paper value lies in its band (angles compared modulo 360°)."""
+    from .analysis.phase import wrap_degrees
     from .comparison import PHASE_BAND_LIMIT_DEG
 
     widths = [high - low for low, high in bands]
-    inside = [any(low <= value + turn <= high for turn in (-360.0, 0.0, 360.0))
-              for value, (low, high) in zip(paper, bands)]
-    comparable = max(widths) <= PHASE_BAND_LIMIT_DEG
+    gaps = [min(_angular_gap(value, low, high, turn) for turn in (-360.0, 0.0, 360.0))
+            for value, (low, high) in zip(paper, bands)]
+    comparable = bool(np.all(np.isfinite(widths))) and max(widths) <= PHASE_BAND_LIMIT_DEG
+    shown = [f"{central:+.1f}° [{wrap_degrees(low):+.0f}, {wrap_degrees(high):+.0f}]"
+             for central, (low, high) in zip((row.phase_walk_to_run, row.phase_run_to_walk),
+                                             bands)]
+    if not comparable:
+        cause = (f"the band is {max(widths):.0f}° wide: the value is fixed by analysis choices "
+                 "the paper does not state" if np.all(np.isfinite(widths)) else
+                 "for some analysis choice the phase analysis finds no transition")
+    else:
+        cause = ("measured: the paper's values lie " + ", ".join(
+            f"{gap:.0f}° outside our band" if gap > 0 else "inside" for gap in gaps)
+            + " (W→R, R→W); every analysis choice the paper leaves open is in the band")
     return _row(f"phase change, {row.strategy} (W→R, R→W)",
-                f"{paper[0]:.1f}°, {paper[1]:.1f}°",
-                f"{row.phase_walk_to_run:+.1f}° [{bands[0][0]:+.0f}, {bands[0][1]:+.0f}], "
-                f"{row.phase_run_to_walk:+.1f}° [{bands[1][0]:+.0f}, {bands[1][1]:+.0f}]",
+                f"{paper[0]:.1f}°, {paper[1]:.1f}°", ", ".join(shown),
                 f"band over the analysis choices (must be ≤ {PHASE_BAND_LIMIT_DEG:g}° wide)",
-                all(inside) if comparable else None,
-                "Hilbert phase of the simulated hip height: central choice [band over 2–4 "
-                "steady steps kept, fit guard 0.5–1.5 steps, origin at the frequency peak or the "
-                "gait change]",
-                f"the band is {max(widths):.0f}° wide: the value is fixed by analysis choices "
-                "the paper does not state" if not comparable else UNMEASURED)
+                all(gap == 0 for gap in gaps) if comparable else None,
+                "appendix C: 'Taking this point [the highest peak in the frequency signal] as "
+                "the origin of time … the change of phase is calculated as the difference of "
+                "these initial phases normalized to (−π, π]'; central choice [band over 2–4 "
+                "steady steps kept and a fit guard of 0.5–1.5 steps, which the paper does not "
+                "state]", cause)
+
+
+def _angular_gap(value: float, low: float, high: float, turn: float) -> float:
+    """How far [deg] ``value + turn`` lies outside [low, high] (0 inside)."""
+    shifted = value + turn
+    return max(low - shifted, shifted - high, 0.0)
 
 
 def evaluate_claims(results: dict) -> pd.DataFrame:

@@ -32,10 +32,9 @@ PHASE_LEAD_STEPS = (2, 3, 4)
 say how many it used); the central choice is all of them (``transitions.LEAD_STEPS``)."""
 PHASE_GUARD_PERIODS = (0.5, 1.0, 1.5)
 """Half-width of the window left out of the phase fits around the transition, in mean step
-durations; central 1."""
-PHASE_ORIGINS = ("frequency peak", "gait change")
-"""Transition instant of the phase fits: the peak of the instantaneous frequency (appendix C)
-or the start of the first step of the other gait; central the frequency peak."""
+durations (the paper does not say); central 1. The origin of time is not a choice: appendix C
+takes "the highest peak in the frequency signal" as the transition point and "this point as
+the origin of time"."""
 PHASE_BAND_LIMIT_DEG = 90.0
 """A phase change whose band over the choices above is wider than this is not comparable: it
 is fixed by choices the paper does not state rather than by the transition."""
@@ -61,49 +60,77 @@ def _gait_change_time(result: TransitionResult) -> float:
 
 
 def phase_change(result: TransitionResult, lead_steps: int | None = None,
-                 guard_periods: float = 1.0, origin: str = "frequency peak") -> float:
-    """Phase change [deg] of the hip oscillation across a simulated transition, for one choice
-    of the analysis (see ``PHASE_LEAD_STEPS``, ``PHASE_GUARD_PERIODS``, ``PHASE_ORIGINS``)."""
+                 guard_periods: float = 1.0) -> float:
+    """Phase change [deg] in (−180, 180] of the hip oscillation across a simulated transition,
+    by appendix C's analysis (origin at the highest peak of the instantaneous frequency), for
+    one choice of what the paper leaves open (``PHASE_LEAD_STEPS``, ``PHASE_GUARD_PERIODS``);
+    nan when the analysis finds no transition."""
     recording = transition_hip_signal(result, lead_steps)
     period = float(result.trajectory.steps["duration"].mean())
-    instant = _gait_change_time(result) if origin == "gait change" else None
-    return analyze_phase(recording, guard_s=guard_periods * period, edge_s=0.5 * period,
-                         transition_time=instant).phase_change_deg
+    return analyze_phase(recording, guard_s=guard_periods * period,
+                         edge_s=0.5 * period).phase_change_deg
 
 
 def phase_change_band(result: TransitionResult) -> dict:
-    """The phase change [deg] at the central choice and its band over every declared choice.
+    """The phase change [deg] at the central choice and its band over every open choice.
 
-    Returns ``{"central", "low", "high"}``; values are unwrapped around the central one, so
-    the band is an interval of at most 360°.
+    Returns ``{"central", "low", "high"}``: ``central`` in (−180, 180], the band unwrapped
+    around it (an interval of at most 360° holding it), nan where a choice found no
+    transition.
     """
     central = phase_change(result)
-    values = [central + wrap_degrees(phase_change(result, lead, guard, origin) - central)
-              for lead in PHASE_LEAD_STEPS for guard in PHASE_GUARD_PERIODS
-              for origin in PHASE_ORIGINS]
-    return {"central": central, "low": float(min(values)), "high": float(max(values))}
+    values = [central + wrap_degrees(phase_change(result, lead, guard) - central)
+              for lead in PHASE_LEAD_STEPS for guard in PHASE_GUARD_PERIODS]
+    return {"central": central, "low": float(np.min(values)), "high": float(np.max(values))}
 
 
 def _last_contact_peaks(result: TransitionResult):
     """GRF peaks of the last whole contact before the gait changes (it ends in the last step
     of the start gait)."""
     peaks = grf_peaks(result.trajectory)
-    switch = result.steps[result.steps.gait != result.steps.gait.iloc[0]]
-    first_other = int(switch["index"].iloc[0])
-    t_switch = float(result.trajectory.steps["duration"].iloc[:first_other].sum())
-    before = peaks[peaks.t_end <= t_switch]
+    before = peaks[peaks.t_end <= _gait_change_time(result)]
     return before.iloc[-1] if len(before) else None
+
+
+HIP_RATIO_TOLERANCE = 0.2
+"""Relative tolerance of the run/walk hip-excursion ratio against the experiment's."""
+
+
+def angle_steps(result: TransitionResult) -> np.ndarray:
+    """Changes of the angle of attack [deg] from the symmetric start gait's angle through each
+    transition step to the symmetric target gait's angle."""
+    sequence = [float(result.start.alpha), *result.transition["alpha"],
+                float(result.target.alpha)]
+    return np.diff(sequence)
+
+
+def is_progressive(result: TransitionResult) -> bool:
+    """Whether the angle of attack moves progressively from one gait's angle to the other's,
+    changing at each step (paper §3.3: "the system moves progressively from one gait to the
+    other changing the angle of attack at each step"): every change has the same sign."""
+    steps = angle_steps(result)
+    return bool(np.all(steps > 0) or np.all(steps < 0))
+
+
+def hip_ratio(result: TransitionResult) -> float:
+    """Hip excursion (amplitude) of the target gait over that of the start gait."""
+    return float(result.target.hip_amplitude / result.start.hip_amplitude)
 
 
 def strategy_row(name: str, walk_to_run: TransitionResult, run_to_walk: TransitionResult
                  ) -> dict:
-    """One row of the strategy comparison: a mark and its number per column."""
+    """One row of the strategy comparison: a mark and its number per column; the Δr and Δα
+    marks judge both directions."""
     n_steps = [len(r.transition) for r in (walk_to_run, run_to_walk)]
     froude = float(walk_to_run.start.froude)
-    hip_ratio = float(walk_to_run.target.hip_amplitude / walk_to_run.start.hip_amplitude)
+    ratios = [hip_ratio(walk_to_run), hip_ratio(run_to_walk)]
+    expected = [EXPERIMENT_HIP_RATIO, 1 / EXPERIMENT_HIP_RATIO]
+    hips_match = all(abs(ratio / want - 1) < HIP_RATIO_TOLERANCE
+                     for ratio, want in zip(ratios, expected))
     last = _last_contact_peaks(walk_to_run)
     peak_ratio = float(last.peak_ratio) if last is not None else np.nan
-    alpha_change = np.diff(walk_to_run.transition["alpha"].to_numpy())
+    progressive = [is_progressive(r) for r in (walk_to_run, run_to_walk)]
+    alpha_steps = [np.round(angle_steps(r), 1).tolist() for r in (walk_to_run, run_to_walk)]
     bands = {"walk": phase_change_band(walk_to_run), "run": phase_change_band(run_to_walk)}
     phases = {gait: band["central"] for gait, band in bands.items()}
     same_direction = all(np.sign(phases[g]) == np.sign(EXPERIMENT_PHASE_DEG[g]) for g in phases)
@@ -113,13 +140,13 @@ def strategy_row(name: str, walk_to_run: TransitionResult, run_to_walk: Transiti
                  f" ({n_steps[0]} W→R, {n_steps[1]} R→W)",
         "v_x": f"{'✓' if abs(froude - EXPERIMENT_FROUDE) < 0.1 else '✗'} "
                f"(Froude {froude:.2f} vs {EXPERIMENT_FROUDE})",
-        "Δr": f"{'✓' if abs(hip_ratio / EXPERIMENT_HIP_RATIO - 1) < 0.2 else '✗'} "
-              f"(run/walk hip {hip_ratio:.2f} vs {EXPERIMENT_HIP_RATIO:.2f})",
+        "Δr": f"{'✓' if hips_match else '✗'} (target/start hip W→R {ratios[0]:.2f} vs "
+              f"{expected[0]:.2f}, R→W {ratios[1]:.2f} vs {expected[1]:.2f})",
         "F_y": f"{'✓' if peak_ratio > 1 else '✗'} (" + (
             f"last walking contact peaks 1st/2nd {peak_ratio:.2f}" if np.isfinite(peak_ratio)
             else "last walking contact has a single peak") + ")",
-        "Δα": f"{'✓' if np.ptp(walk_to_run.transition['alpha']) > 0 else '✗'} "
-              f"(α steps {np.round(alpha_change, 1).tolist()})",
+        "Δα": f"{'✓' if all(progressive) else '✗'} (α steps from gait to gait: W→R "
+              f"{alpha_steps[0]}, R→W {alpha_steps[1]})",
         "Δφ": f"{'✓' if same_direction else '✗'} (W→R {phases['walk']:+.1f}°, "
               f"R→W {phases['run']:+.1f}°)",
         **{f"phase_{direction}{suffix}": bands[gait][key]

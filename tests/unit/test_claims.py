@@ -1,6 +1,8 @@
 """The claims logic on hand-built inputs: each verdict is reachable, tolerances are shown, and
 the transition energy follows the paper's measure (Froude number)."""
 
+from types import SimpleNamespace
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -93,3 +95,45 @@ def test_phase_claims_follow_their_bands(bands, verdict):
     result = _phase_row(row, (36.3, 35.3), bands)
     assert result["verdict"] == verdict
     assert (result["cause"] != "") == (verdict != "agrees")
+
+
+def _transition_steps(start, lead, middle, hold):
+    """Steps of one transition: steady lead steps of ``start``, transition steps, steady hold
+    steps of the other gait, each given as its duty factors."""
+    other = "run" if start == "walk" else "walk"
+    rows = ([("lead", start, d) for d in lead] + [("before", start, d) for d in middle]
+            + [("hold", other, d) for d in hold])
+    return SimpleNamespace(steps=pd.DataFrame(rows, columns=["phase", "gait", "duty_factor"]))
+
+
+def test_duty_factor_is_judged_on_each_transitions_steady_gaits():
+    """Steady walking at 0.62 with transition steps at 0.85 averages to ~0.7: the claim about
+    the gaits must see the 0.62 (it agreed on the average)."""
+    from slipgait.claims import _duty_row
+
+    pair = (_transition_steps("walk", [0.62] * 4, [0.85] * 4, [0.40] * 3),
+            _transition_steps("run", [0.40] * 4, [0.45], [0.70] * 3))
+    row = _duty_row({"a": pair})
+    assert row["verdict"] == "differs" and row["ours"] == "0.62–0.70 / 0.40–0.40"
+    good = (_transition_steps("walk", [0.70] * 4, [0.85] * 4, [0.40] * 3), pair[1])
+    assert _duty_row({"a": good})["verdict"] == "agrees"
+
+
+@pytest.mark.parametrize("extra, verdict", [(0.005, "agrees"), (0.06, "differs")])
+def test_grounded_running_coverage_is_measured_against_the_papers_words(extra, verdict):
+    """'for a Δα bigger than 0.5° grounded running does not cover different initial conditions
+    from walking and running': the coverage with all gaits minus without grounded running."""
+    delta = xr.DataArray([0.25, 1.0], dims="delta_alpha")
+    energy = xr.DataArray([820.0, 830.0], dims="energy")
+    base = xr.zeros_like(energy * delta) + 0.5
+    regions = xr.Dataset({
+        "fraction_robust_grounded_run": base * 0.0,
+        "fraction_coverage_walk_run": base,
+        "fraction_coverage_all": base + xr.where((energy == 820.0) & (delta == 1.0), extra, 0.0),
+        "fraction_transition_to_grounded_run": base * 0.1,
+    }, coords={"delta_alpha": delta, "energy": energy})
+    table = evaluate_claims({"regions": regions})
+    row = table[table.claim.str.startswith("for Δα > 0.5° grounded running")].iloc[0]
+    assert row.verdict == verdict and "820 J, Δα = 1°" in row.ours
+    bound = table[table.claim.str.contains("less than 10 %")].iloc[0]
+    assert bound.verdict == "agrees" and bound.ours == "≤ 5.0 %"

@@ -3,8 +3,10 @@
 import numpy as np
 import pytest
 
-from slipgait.comparison import (EXPERIMENT_PHASE_DEG, phase_change, phase_change_band,
-                                 phase_table, strategy_table, transition_hip_signal)
+from slipgait.analysis.phase import wrap_degrees
+from slipgait.comparison import (EXPERIMENT_PHASE_DEG, PHASE_GUARD_PERIODS, PHASE_LEAD_STEPS,
+                                 phase_change, phase_change_band, phase_table, strategy_table,
+                                 transition_hip_signal)
 from slipgait.maps import Grid, compute_maps
 from slipgait.transitions import plan_transition
 
@@ -27,12 +29,17 @@ def test_hip_signal_keeps_the_lead_steps_asked_for(pair):
     assert two.t[0] == pytest.approx(2 * pair[0].start.period, rel=1e-6)
 
 
-def test_phase_band_holds_every_choice_and_the_central_one(pair):
+def test_phase_band_spans_only_the_choices_the_paper_leaves_open(pair):
+    """Appendix C fixes the origin of time at the highest frequency peak: the band runs over
+    the steady steps kept and the fit guard only (it also tried the gait change as origin,
+    which widened every band past 90°)."""
     band = phase_change_band(pair[0])
-    assert band["low"] <= band["central"] <= band["high"]
-    assert band["central"] == phase_change(pair[0])
-    other = phase_change(pair[0], lead_steps=2, guard_periods=1.5, origin="gait change")
-    assert any(band["low"] <= other + turn <= band["high"] for turn in (-360, 0, 360))
+    central = band["central"]
+    assert -180 < central <= 180 and central == phase_change(pair[0])
+    values = [central + wrap_degrees(phase_change(pair[0], lead, guard) - central)
+              for lead in PHASE_LEAD_STEPS for guard in PHASE_GUARD_PERIODS]
+    assert (band["low"], band["high"]) == (min(values), max(values))
+    assert band["low"] <= central <= band["high"]
 
 
 def test_tables_have_a_number_behind_each_mark(pair):
@@ -45,3 +52,24 @@ def test_tables_have_a_number_behind_each_mark(pair):
     phases = phase_table(table)
     assert phases.iloc[-1]["W→R [deg]"] == EXPERIMENT_PHASE_DEG["walk"]
     assert phases.iloc[-1].strategy.endswith("(paper, quoted)")
+
+
+def _angles(start, transition, target):
+    import pandas as pd
+    from types import SimpleNamespace
+
+    return SimpleNamespace(start=pd.Series({"alpha": start}), target=pd.Series({"alpha": target}),
+                           transition=pd.DataFrame({"alpha": transition}))
+
+
+def test_the_angle_mark_needs_a_progressive_change_not_any_change():
+    """'the system moves progressively from one gait to the other changing the angle of attack
+    at each step': 66.7 → 73.5 → 78.8 → 73.0 → 82.8 → 79.3 changes, but not progressively (the
+    old mark passed on any change)."""
+    from slipgait.comparison import angle_steps, is_progressive
+
+    assert not is_progressive(_angles(66.7, [73.5, 78.8, 73.0, 82.8], 79.3))
+    assert is_progressive(_angles(66.7, [70.0, 74.0, 77.0], 79.3))
+    assert is_progressive(_angles(79.3, [77.0, 72.0], 66.7))
+    assert not is_progressive(_angles(66.7, [66.7, 74.0], 79.3))  # no change at one step
+    np.testing.assert_allclose(angle_steps(_angles(66.7, [70.0], 79.3)), [3.3, 9.3])

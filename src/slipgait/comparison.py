@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 
-from .analysis import analyze_phase
+from .analysis import PhaseAnalysis, analyze_phase
 from .analysis.phase import wrap_degrees
 from .analysis.recording import Recording
 from .observables import grf_peaks
@@ -59,16 +59,21 @@ def _gait_change_time(result: TransitionResult) -> float:
     return float(result.trajectory.steps["duration"].iloc[:first_other].sum())
 
 
-def phase_change(result: TransitionResult, lead_steps: int | None = None,
-                 guard_periods: float = 1.0) -> float:
-    """Phase change [deg] in (−180, 180] of the hip oscillation across a simulated transition,
-    by appendix C's analysis (origin at the highest peak of the instantaneous frequency), for
-    one choice of what the paper leaves open (``PHASE_LEAD_STEPS``, ``PHASE_GUARD_PERIODS``);
-    nan when the analysis finds no transition."""
+def phase_analysis(result: TransitionResult, lead_steps: int | None = None,
+                   guard_periods: float = 1.0) -> PhaseAnalysis:
+    """Appendix C's analysis (origin at the highest peak of the instantaneous frequency) of the
+    hip oscillation across a simulated transition, for one choice of what the paper leaves
+    open (``PHASE_LEAD_STEPS``, ``PHASE_GUARD_PERIODS``; the central choice by default)."""
     recording = transition_hip_signal(result, lead_steps)
     period = float(result.trajectory.steps["duration"].mean())
-    return analyze_phase(recording, guard_s=guard_periods * period,
-                         edge_s=0.5 * period).phase_change_deg
+    return analyze_phase(recording, guard_s=guard_periods * period, edge_s=0.5 * period)
+
+
+def phase_change(result: TransitionResult, lead_steps: int | None = None,
+                 guard_periods: float = 1.0) -> float:
+    """Phase change [deg] in (−180, 180] of ``phase_analysis``; nan when it finds no
+    transition."""
+    return phase_analysis(result, lead_steps, guard_periods).phase_change_deg
 
 
 def phase_change_band(result: TransitionResult) -> dict:

@@ -431,16 +431,17 @@ def _hopping(pipeline, maps, regions, setting):
 
 
 def _phase_figures(pipeline, transitions):
-    from .analysis import analyze_phase
-    from .comparison import transition_hip_signal
+    """The appendix C figures of the first strategy's walk→run transition, with the analysis
+    (and so the phase change) of the phase-change table's central choice."""
+    from .comparison import phase_analysis
     from .figures.phase_difference import phase_difference_figure
     from .figures.transition_point import transition_point_figure
 
-    first = next(iter(transitions["results"].values()))[0]
-    period = float(first.start.period)
-    analysis = analyze_phase(transition_hip_signal(first), guard_s=period, edge_s=0.5 * period)
-    pipeline.figure("fig_TransPoint", transition_point_figure(analysis))
-    pipeline.figure("fig_PhaseDiff", phase_difference_figure(analysis))
+    name, (first, _) = next(iter(transitions["results"].items()))
+    analysis = phase_analysis(first)
+    title = f"{name}, walk → run"
+    pipeline.figure("fig_TransPoint", transition_point_figure(analysis, title))
+    pipeline.figure("fig_PhaseDiff", phase_difference_figure(analysis, title))
 
 
 def _sensitivity(pipeline, setting):

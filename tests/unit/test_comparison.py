@@ -5,8 +5,8 @@ import pytest
 
 from slipgait.analysis.phase import wrap_degrees
 from slipgait.comparison import (EXPERIMENT_PHASE_DEG, PHASE_GUARD_PERIODS, PHASE_LEAD_STEPS,
-                                 phase_change, phase_change_band, phase_table, strategy_table,
-                                 transition_hip_signal)
+                                 phase_analysis, phase_change, phase_change_band, phase_table,
+                                 strategy_table, transition_hip_signal)
 from slipgait.maps import Grid, compute_maps
 from slipgait.transitions import plan_transition
 
@@ -39,6 +39,7 @@ def test_phase_band_spans_only_the_choices_the_paper_leaves_open(pair):
     values = [central + wrap_degrees(phase_change(pair[0], lead, guard) - central)
               for lead in PHASE_LEAD_STEPS for guard in PHASE_GUARD_PERIODS]
     assert (band["low"], band["high"]) == (min(values), max(values))
+    assert phase_analysis(pair[0]).phase_change_deg == central  # what fig_PhaseDiff shows
     assert band["low"] <= central <= band["high"]
 
 

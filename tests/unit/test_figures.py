@@ -151,6 +151,11 @@ def test_phase_figures(tmp_path):
     result = analyze_phase(t=t, hip_height=0.95 + 0.03 * y)
     _check(transition_point_figure(result), tmp_path, 1)
     _check(phase_difference_figure(result), tmp_path, 1)
+    named = phase_difference_figure(result, "const. Froude number, walk → run")
+    title = named.axes[0].get_title()
+    assert f"Δφ = {result.phase_change_deg:.1f}°" in title and "const. Froude number" in title
+    named = transition_point_figure(result, "const. Froude number, walk → run")
+    assert "const. Froude number" in named.axes[0].get_title()
 
 
 @pytest.fixture(scope="module")

@@ -7,8 +7,9 @@ from matplotlib.figure import Figure
 from ..analysis.phase import PhaseAnalysis
 
 
-def phase_difference_figure(analysis: PhaseAnalysis) -> Figure:
-    """Phase of each gait and its linear fit, with the phase change in the title."""
+def phase_difference_figure(analysis: PhaseAnalysis, what: str = "") -> Figure:
+    """Phase of each gait and its linear fit, with the phase change in the title; ``what``
+    names the signal there."""
     fig = Figure(figsize=(6.5, 4.2), layout="constrained")
     ax = fig.subplots()
     tau = analysis.t - analysis.transition_time
@@ -24,6 +25,7 @@ def phase_difference_figure(analysis: PhaseAnalysis) -> Figure:
     ax.axvline(0.0, color="0.5", lw=0.8)
     ax.set(xlabel="time from the transition [s]", ylabel="unwrapped phase [rad]",
            title=(f"Phase change Δφ = {analysis.phase_change_deg:.1f}°"
-                  if analysis.finding == "transition" else f"No transition: {analysis.finding}"))
+                  if analysis.finding == "transition" else f"No transition: {analysis.finding}")
+           + (f" ({what})" if what else ""))
     ax.legend(fontsize="small")
     return fig

@@ -6,13 +6,15 @@ from matplotlib.figure import Figure
 from ..analysis.phase import PhaseAnalysis
 
 
-def transition_point_figure(analysis: PhaseAnalysis) -> Figure:
-    """Detrended hip height and instantaneous frequency, the transition marked."""
+def transition_point_figure(analysis: PhaseAnalysis, what: str = "") -> Figure:
+    """Detrended hip height and instantaneous frequency, the transition marked; ``what`` names
+    the signal in the title (e.g. the strategy of a simulated transition)."""
     fig = Figure(figsize=(9, 3.8), layout="constrained")
     ax = fig.subplots()
     ax.plot(analysis.t, 100 * analysis.signal, color="0.3", lw=1.0)
     ax.set(xlabel="time t [s]", ylabel="hip height, detrended [cm]",
-           title="Transition point: peak of the instantaneous frequency")
+           title="Transition point: peak of the instantaneous frequency"
+           + (f" ({what})" if what else ""))
     freq_ax = ax.twinx()
     freq_ax.plot(analysis.t, analysis.frequency, color="#c0392b", lw=1.0)
     freq_ax.set_ylabel("instantaneous frequency [Hz]", color="#c0392b")

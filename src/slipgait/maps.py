@@ -41,7 +41,7 @@ from .params import (
     parse_numbers,
 )
 from .section import check_energy, r_range, vy_limit
-from .step import ALPHA_MIN_DEG, check_threads, step_angles
+from .step import ALPHA_MIN_DEG, check_threads, physical_memory_bytes, step_angles
 
 CACHE_ENV = "SLIPGAIT_CACHE_DIR"
 """Environment variable that overrides the cache folder."""
@@ -594,7 +594,7 @@ class _Cache:
 def _check_memory(shape: tuple[int, ...]) -> None:
     """Refuse an output that cannot fit in this machine's memory (17 bytes a grid point)."""
     needed = 17 * math.prod(shape)
-    total = os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+    total = physical_memory_bytes()
     if needed > total:
         raise ValueError(f"The maps would need {needed / 1e9:.1f} GB ({shape[0]} energies × "
                          f"{math.prod(shape[1:]):,} grid points), more than this machine's "

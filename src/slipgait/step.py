@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import contextlib
 import math
+import os
 from collections.abc import Iterator
 from dataclasses import dataclass
 
@@ -33,6 +34,10 @@ MAX_SIMULATED_STEPS = 10_000
 """Most steps of one ``simulate`` call (its recorded time series grows with every step)."""
 SAMPLE_INTERVAL_RANGE_S = (1e-5, 1.0)
 """Allowed uniform sampling interval ``dt`` [s] of ``simulate``."""
+TRAJECTORY_BYTES_PER_SAMPLE = 4 * 8 * SAMPLE_COLUMNS
+"""Memory a recorded sample costs at the peak of ``simulate`` [bytes]: the kernel's row, its
+copy in the trajectory, the per-leg forces and the tables built from them (measured with
+tracemalloc: 360 bytes, 3.75 rows, over 40 walking steps at dt = 1e-5 s; rounded up)."""
 SAMPLE_ROWS_PER_STEP = 4096
 """Initial room for samples of one recorded step; grown on demand."""
 EVENT_ROWS_PER_STEP = 8
@@ -361,11 +366,30 @@ def simulate(E: float, r: float, vy: float, alphas: ArrayLike, params: SLIPParam
                                                                 params, options, clock)
         records.append((math.degrees(alpha_rad), result, samples[: counts[0]],
                         events[: counts[1]]))
+        if len(records) == 1:
+            _check_trajectory_memory(int(counts[0]), alphas_rad.size)
         code, r, vy, vx, duration = result
         clock[2] += duration  # the next step's kernel time 0 on the trajectory's clock
         if not Outcome(code).is_gait:
             break
     return assemble_trajectory(E, records, params)
+
+
+def physical_memory_bytes() -> int:
+    """This machine's physical memory [bytes]."""
+    return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
+
+
+def _check_trajectory_memory(first_step_samples: int, n_steps: int) -> None:
+    """Refuse, after the first step, a simulation whose trajectory would not fit in half this
+    machine's memory if every step took as many samples as the first."""
+    needed = first_step_samples * n_steps * TRAJECTORY_BYTES_PER_SAMPLE
+    available = physical_memory_bytes() // 2
+    if needed > available:
+        raise ValueError(f"The trajectory would need about {needed / 1e9:.1f} GB ({n_steps} steps "
+                         f"of {first_step_samples:,} samples like the first), more than half of "
+                         f"this machine's {2 * available / 1e9:.1f} GB; sample less often "
+                         "(a larger `dt`) or simulate fewer steps.")
 
 
 def _check_sample_interval(dt) -> float:

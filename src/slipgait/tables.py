@@ -63,10 +63,11 @@ class TextTable:
         return [dict(zip(self.columns, map(_json_value, row))) for row in self.rows]
 
     def to_csv(self) -> str:
-        """The table as CSV text: a ``# title`` line, the header, the rows."""
+        """The table as CSV text: a ``# title`` line (one quoted field, so that a title with
+        commas is not split into columns), the header, the rows."""
         text = io.StringIO()
-        text.write(f"# {self.title}\n")
         writer = csv.writer(text, lineterminator="\n")
+        writer.writerow([f"# {self.title}"])
         writer.writerow(self.columns)
         writer.writerows(self.rows)
         return text.getvalue()

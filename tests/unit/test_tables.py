@@ -32,6 +32,15 @@ def test_csv_and_json_hold_the_same_cells():
                                 {"step": 1.0, "r' [m]": DASH, "gait": "fall, ground"}]
 
 
+def test_a_title_with_commas_stays_one_field():
+    """``maps --format csv`` printed 'Outcome … (state, angle) …' split into two columns."""
+    table = TextTable("Outcome over (state, angle) points [%]", ("E [J]", "walk"),
+                      (("840", "3.4"),))
+    rows = list(csv.reader(io.StringIO(table.to_csv())))
+    assert rows[0] == ["# Outcome over (state, angle) points [%]"]
+    assert rows[1:] == [["E [J]", "walk"], ["840", "3.4"]]
+
+
 def test_a_nan_or_inf_cell_stays_text_in_records():
     table = TextTable("t", ("x",), (("nan",), ("inf",), ("-2.5",)))
     assert [row["x"] for row in table.records()] == ["nan", "inf", -2.5]

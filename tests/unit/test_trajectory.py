@@ -162,3 +162,14 @@ def test_uniform_sampling_from_the_dense_output(gait, walking_fixed_point, runni
 def test_simulate_rejects_bad_sampling_intervals(dt, error):
     with pytest.raises(error, match="`dt`"):
         sg.simulate(820.0, 0.97, 0.0, [69.0], dt=dt)
+
+
+def test_a_trajectory_beyond_memory_is_refused_after_its_first_step(monkeypatch):
+    """``--steps 10000 --dt 1e-5`` needed ~33 GB and ended in a MemoryError."""
+    import importlib
+
+    step_module = importlib.import_module("slipgait.step")  # sg.step is the function
+    monkeypatch.setattr(step_module, "physical_memory_bytes", lambda: 2 * 10**9)
+    with pytest.raises(ValueError, match="sample less often"):
+        sg.simulate(820.0, 0.97, 0.0, [69.0] * 10_000, dt=1e-5)
+    assert len(sg.simulate(820.0, 0.97, 0.0, [69.0] * 3, dt=1e-3).steps) == 3

@@ -170,3 +170,27 @@ def test_a_path_in_place_of_a_recording_is_a_clear_error(tmp_path):
     for analysis in (analyze_phase, detect_touchdowns):
         with pytest.raises(TypeError, match="load_recording"):
             analysis(str(tmp_path / "rec.csv"))
+
+
+@pytest.mark.parametrize("suffix", [".zip", ".xz", ".tar", ".zst", ".gz"])
+def test_junk_under_a_compression_suffix_is_one_clear_error(tmp_path, suffix):
+    """pandas picked a decompressor from the suffix and raised from inside it."""
+    path = tmp_path / f"rec{suffix}"
+    path.write_bytes(np.random.default_rng(0).bytes(4000))
+    with pytest.raises(ValueError, match="not a readable CSV table|header line longer"):
+        load_recording(path)
+
+
+def test_a_huge_header_is_refused_without_reading_it_whole(tmp_path):
+    path = tmp_path / "wide.csv"
+    path.write_text(",".join(f"c{i}" for i in range(200_000)) + "\n")
+    with pytest.raises(ValueError, match="header line longer than 64 KiB"):
+        load_recording(path)
+
+
+def test_a_missing_column_message_stays_short(tmp_path):
+    path = tmp_path / "many.csv"
+    path.write_text(",".join(f"c{i}" for i in range(500)) + "\n" + ",".join("1" * 500) + "\n")
+    with pytest.raises(ValueError, match="and 480 more") as err:
+        load_recording(path)
+    assert len(str(err.value)) < 600

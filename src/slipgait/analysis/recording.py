@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import csv
 import warnings
 from dataclasses import dataclass
 from pathlib import Path
@@ -118,6 +119,45 @@ def make_recording(t: ArrayLike, hip_height: ArrayLike | None = None,
 
 
 DEFAULT_COLUMNS = {"time": "time", "hip_height": "hip_height", "limb_angle": "limb_angle"}
+MAX_LISTED_COLUMNS = 20
+"""Columns named in the message about a missing column; the rest are counted."""
+
+
+MAX_HEADER_BYTES = 2**16
+"""Longest header line of a recording [bytes] (a few hundred column names)."""
+
+
+def _header(path: Path) -> list[str]:
+    """The column names of the CSV file ``path``, read from its first line alone.
+
+    Raises
+    ------
+    ValueError
+        If that line is longer than ``MAX_HEADER_BYTES`` or not text.
+    """
+    with open(path, "rb") as file:
+        line = file.readline(MAX_HEADER_BYTES + 1)
+    if len(line) > MAX_HEADER_BYTES:
+        raise ValueError(f"The recording {path.name!r} has a header line longer than "
+                         f"{MAX_HEADER_BYTES // 1024} KiB: not a recording of a few signals.")
+    try:
+        return next(csv.reader([line.decode("utf-8-sig")]), [])
+    except UnicodeDecodeError as err:
+        raise ValueError(f"The recording {path.name!r} is not a readable CSV table "
+                         f"({type(err).__name__}: {str(err)[:200]}).") from None
+
+
+def _read_table(path: Path, **options) -> pd.DataFrame:
+    """``pandas.read_csv`` of a recording as plain text whatever its suffix (pandas would pick
+    a decompressor from ``.zip``, ``.xz``, ``.zst``, …), with anything unreadable as one
+    ``ValueError``. ``options`` go to ``read_csv`` (``usecols``, so that only the columns
+    used are held in memory)."""
+    try:
+        return pd.read_csv(path, compression=None, **options)
+    except (pd.errors.ParserError, pd.errors.EmptyDataError, UnicodeDecodeError,
+            ValueError) as err:
+        raise ValueError(f"The recording {path.name!r} is not a readable CSV table "
+                         f"({type(err).__name__}: {str(err)[:200]}).") from None
 
 
 def load_recording(path: str | Path, time: str = "time", hip_height: str | None = None,
@@ -137,16 +177,19 @@ def load_recording(path: str | Path, time: str = "time", hip_height: str | None 
     if path.stat().st_size > MAX_RECORDING_BYTES:
         raise ValueError(f"The recording {str(path)!r} is larger than "
                          f"{MAX_RECORDING_BYTES / 2**30:g} GiB.")
-    table = pd.read_csv(path)
+    columns = _header(path)
     chosen = {"time": time, "hip_height": hip_height, "limb_angle": limb_angle}
     missing = [column for column in chosen.values()
-               if column is not None and column not in table.columns]
+               if column is not None and column not in columns]
     if missing:
-        raise ValueError(f"{path.name} lacks the columns {missing}; it has "
-                         f"{list(table.columns)}. Name the right ones with the column options.")
+        shown = [str(name)[:40] for name in columns[:MAX_LISTED_COLUMNS]]
+        more = f" and {len(columns) - len(shown)} more" if len(columns) > len(shown) else ""
+        raise ValueError(f"{path.name} lacks the columns {missing}; it has {shown}{more}. Name "
+                         "the right ones with the column options.")
     for signal in ("hip_height", "limb_angle"):
-        if chosen[signal] is None and DEFAULT_COLUMNS[signal] in table.columns:
+        if chosen[signal] is None and DEFAULT_COLUMNS[signal] in columns:
             chosen[signal] = DEFAULT_COLUMNS[signal]
+    table = _read_table(path, usecols=[name for name in chosen.values() if name is not None])
     return make_recording(table[chosen["time"]].to_numpy(),
                           *(None if chosen[name] is None else table[chosen[name]].to_numpy()
                             for name in ("hip_height", "limb_angle")))

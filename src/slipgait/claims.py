@@ -71,8 +71,8 @@ QUANTITIES = {
     "hip_constant_target": Quantity(3.7, HIP_TOLERANCE * 3.7, "cm",
                                     "hip excursion (amplitude) of the target gait, const. "
                                     "Froude"),
-    "duty_walk": Quantity(0.7, DUTY_TOLERANCE, "1", "mean duty factor of walking steps"),
-    "duty_run": Quantity(0.4, DUTY_TOLERANCE, "1", "mean duty factor of running steps"),
+    "duty_walk": Quantity(0.7, DUTY_TOLERANCE, "1", "mean duty factor of steady walking steps"),
+    "duty_run": Quantity(0.4, DUTY_TOLERANCE, "1", "mean duty factor of steady running steps"),
 }
 """The claims that carry a number, by name: the claims table judges them, the calibration fits
 them (``calibration``)."""

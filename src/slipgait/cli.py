@@ -19,7 +19,7 @@ from rich.text import Text
 from . import tables
 from ._version import __version__
 from .outputs import (NETCDF_SUFFIXES, TABLE_SUFFIXES, check_output_file, figure_suffixes,
-                      write_table_csv)
+                      write_atomically, write_figure, write_table_csv)
 from .params import TOUCHDOWN_RULES, SLIPParams, SolverOptions, parse_numbers
 
 app = typer.Typer(
@@ -124,10 +124,10 @@ def _save(dataset, out: Path | None, what: str, figure: Path | None, draw) -> No
     """Write ``dataset`` to the netCDF file ``out`` and ``draw(dataset)`` to ``figure``, each
     when given, and say so."""
     if out is not None:
-        dataset.to_netcdf(out)
+        write_atomically(out, dataset.to_netcdf)
         _say_written(f"{what} written to {out}")
     if figure is not None:
-        draw(dataset).savefig(figure, dpi=150)
+        write_figure(draw(dataset), figure)
         _say_written(f"figure written to {figure}")
 
 
@@ -366,10 +366,10 @@ def plane(
     symmetric = {E: symmetric_gaits(E, "all", params, grid=the_grid,
                                     regions=regions_ds.sel(energy=[E])).r.values
                  for E in values}
-    region_plane_figure(regions_ds, values, delta_alpha,
-                        boundaries={E: feasible_boundary(E, params) for E in values},
-                        apexes={E: apex(E, params)[:2] for E in values},
-                        symmetric=symmetric).savefig(figure, dpi=150)
+    write_figure(region_plane_figure(regions_ds, values, delta_alpha,
+                                     boundaries={E: feasible_boundary(E, params) for E in values},
+                                     apexes={E: apex(E, params)[:2] for E in values},
+                                     symmetric=symmetric), figure)
     _say_written(f"figure written to {figure}")
 
 
@@ -415,8 +415,8 @@ def gaits(
     if figure is not None:
         from .figures.froude_hip import froude_hip_figure
 
-        froude_hip_figure(table, energy, robust_only=delta_alpha is not None).savefig(
-            figure, dpi=150)
+        write_figure(froude_hip_figure(table, energy, robust_only=delta_alpha is not None),
+                     figure)
         _say_written(f"figure written to {figure}")
 
 
@@ -454,9 +454,9 @@ def analyze(
             from .figures.phase_difference import phase_difference_figure
             from .figures.transition_point import transition_point_figure
 
-            transition_point_figure(result).savefig(figure, dpi=150)
+            write_figure(transition_point_figure(result), figure)
             second = figure.with_name(figure.stem + "_phase" + figure.suffix)
-            phase_difference_figure(result).savefig(second, dpi=150)
+            write_figure(phase_difference_figure(result), second)
             _say_written(f"figures written to {figure} and {second}")
     if rec.limb_angle is not None:
         show(tables.touchdowns_table(detect_touchdowns(rec)))
@@ -708,17 +708,17 @@ def montecarlo(
         for result in results:
             path = out if len(results) == 1 else out.with_stem(
                 f"{out.stem}-{result.attrs['energy']:g}J")
-            result.to_netcdf(path)
+            write_atomically(path, result.to_netcdf)
             _say_written(f"walkers written to {path}")
     if figure is not None:
         from .figures.survival import survival_figure
 
-        survival_figure(results).savefig(figure, dpi=150)
+        write_figure(survival_figure(results), figure)
         _say_written(f"figure written to {figure}")
     if map_figure is not None:
         from .figures.survival import survival_map_figure
 
-        survival_map_figure(results[0]).savefig(map_figure, dpi=150)
+        write_figure(survival_map_figure(results[0]), map_figure)
         _say_written(f"figure written to {map_figure}")
 
 
@@ -726,7 +726,7 @@ def save_trajectory_figure(traj, path: Path) -> None:
     """Write the body-path and GRF figure of a trajectory and say so."""
     from .figures.trajectory import trajectory_figure
 
-    trajectory_figure(traj).savefig(path, dpi=150)
+    write_figure(trajectory_figure(traj), path)
     _say_written(f"figure written to {path}")
 
 

@@ -95,6 +95,39 @@ def check_output_folder(path: str | Path, name: str) -> Path:
     return path
 
 
+def write_atomically(path: str | Path, write) -> Path:
+    """Call ``write(temporary)`` for a temporary file beside ``path`` (same folder, same
+    suffix), then rename it to ``path``: a write that fails (a full disk, an interrupt) leaves
+    no partial file and an existing ``path`` as it was.
+
+    Raises
+    ------
+    OSError
+        If the write fails, in one line naming ``path`` (netCDF's ``RuntimeError: NetCDF: HDF
+        error`` on a full disk included).
+    """
+    import tempfile
+
+    path = Path(path)
+    handle, name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=path.suffix)
+    os.close(handle)
+    temporary = Path(name)
+    try:
+        write(temporary)
+        os.replace(temporary, path)
+    except (OSError, RuntimeError) as err:
+        raise OSError(f"could not write {path} ({type(err).__name__}: {err}); nothing was "
+                      "written there") from err
+    finally:
+        temporary.unlink(missing_ok=True)
+    return path
+
+
+def write_figure(figure, path: str | Path) -> Path:
+    """Save a matplotlib figure at 150 dpi (the format from the suffix), atomically."""
+    return write_atomically(path, lambda target: figure.savefig(target, dpi=150))
+
+
 def real_columns(frame: pd.DataFrame) -> pd.DataFrame:  # noqa: F821 (pandas loads lazily)
     """``frame`` with each complex column replaced by its ``<name>_real`` and ``<name>_imag``
     parts, so that a CSV holds numbers, never text such as ``(1.81+0j)``."""
@@ -112,9 +145,9 @@ def real_columns(frame: pd.DataFrame) -> pd.DataFrame:  # noqa: F821 (pandas loa
 
 
 def write_table_csv(frame: pd.DataFrame, path: str | Path) -> Path:  # noqa: F821
-    """Write a table as CSV with numbers only in its numeric columns (``real_columns``)."""
-    real_columns(frame).to_csv(path, index=False)
-    return Path(path)
+    """Write a table as CSV with numbers only in its numeric columns (``real_columns``),
+    atomically (``write_atomically``)."""
+    return write_atomically(path, lambda target: real_columns(frame).to_csv(target, index=False))
 
 
 def cf_flags(codes: dict[str, int]) -> dict:

@@ -14,7 +14,7 @@ import pandas as pd
 import xarray as xr
 
 from .codes import EventKind, Outcome, Phase
-from .outputs import enum_flags
+from .outputs import enum_flags, write_atomically, write_table_csv
 from .params import SLIPParams
 
 LEGS = (0, 1)
@@ -107,14 +107,12 @@ class Trajectory:
         tables = {path: self.to_dataframe(),
                   path.with_name(f"{path.stem}_steps.csv"): self.steps,
                   path.with_name(f"{path.stem}_events.csv"): self.events}
-        for target, frame in tables.items():
-            frame.to_csv(target, index=False)
         columns = path.with_name(f"{path.stem}_columns.csv")
-        pd.DataFrame([{"file": target.name, "column": name, "units": unit, "meaning": text}
-                      for target, frame in tables.items() for name in frame.columns
-                      for unit, text in [_column_description(name)]]).to_csv(columns,
-                                                                              index=False)
-        return [*tables, columns]
+        tables[columns] = pd.DataFrame([
+            {"file": target.name, "column": name, "units": unit, "meaning": text}
+            for target, frame in tables.items() for name in frame.columns
+            for unit, text in [_column_description(name)]])
+        return [write_table_csv(frame, target) for target, frame in tables.items()]
 
     def to_xarray(self) -> xr.Dataset:
         """Samples on a unique, increasing ``time`` (at an event the state after it is kept;
@@ -145,9 +143,11 @@ class Trajectory:
                                                 for k, v in self.params.as_dict().items()}})
         return ds
 
-    def to_netcdf(self, path) -> None:
-        """Write ``to_xarray()`` to a netCDF file."""
-        self.to_xarray().to_netcdf(path)
+    def to_netcdf(self, path) -> Path:
+        """Write ``to_xarray()`` to a netCDF file, atomically (``outputs.write_atomically``);
+        returns its path."""
+        dataset = self.to_xarray()
+        return write_atomically(path, dataset.to_netcdf)
 
 
 COLUMNS = {

@@ -514,3 +514,20 @@ def test_an_ascii_terminal_gets_question_marks_not_a_crash(tmp_path):
         capture_output=True, env=os.environ | {"PYTHONIOENCODING": "ascii"}, timeout=600)
     assert result.returncode == 0, result.stderr.decode(errors="replace")
     assert b"walk" in result.stdout and b"?" in result.stdout
+
+
+def test_a_failed_netcdf_write_leaves_no_partial_file(tmp_path, monkeypatch):
+    """A full disk gave 'RuntimeError: NetCDF: HDF error' (exit 1) and a partial file."""
+    def full_disk(self, path, *args, **kwargs):
+        Path(path).write_bytes(b"\x89HDF partial")
+        raise RuntimeError("NetCDF: HDF error")
+
+    monkeypatch.setattr(xr.Dataset, "to_netcdf", full_disk)
+    out = tmp_path / "walk.nc"
+    result = runner.invoke(app, SIMULATE + ["--out", str(out)])
+    assert result.exit_code == 2 and "could not write" in result.output, result.output
+    assert "HDF error" in result.output and "Traceback" not in result.output
+    assert list(tmp_path.iterdir()) == []
+    out.write_text("before")  # an existing file stays as it was
+    result = runner.invoke(app, SIMULATE + ["--out", str(out)])
+    assert result.exit_code == 2 and out.read_text() == "before"

@@ -11,6 +11,8 @@ import numpy as np
 import pandas as pd
 
 from .gaits import transition_energy
+from .params import SLIPParams
+from .section import r_range
 
 UNMEASURED = ("not measured in this run: the paper does not state m, k and r0; `slipgait "
               "reproduce --preset paper-calibrated` shows how far the leg stiffness alone moves "
@@ -237,6 +239,55 @@ def _gait_claims(gaits, values):
     return rows
 
 
+def robust_walking(gaits: dict) -> dict[float, pd.DataFrame]:
+    """Energy [J] → the rows of robust symmetric walking of each ``symmetric_gaits`` table."""
+    return {float(E): table[(table.gait == "walk") & (table.robust == True)]  # noqa: E712
+            for E, table in sorted(gaits.items())}
+
+
+def _milestone_claims(gaits, regions) -> list[dict]:
+    """§3.1 on symmetric robust walking as energy grows: where it meets the apex of the
+    feasible region, when it is pushed to its rightmost side, where its top speed kinks."""
+    if not gaits or regions is None or "param_k" not in regions.attrs:
+        return []
+    attrs = regions.attrs
+    r_apex = attrs["param_r0"] - attrs["param_m"] * attrs["param_g"] / attrs["param_k"]
+    walking = robust_walking(gaits)
+    scans = [np.diff(np.sort(table.r.unique())) for table in gaits.values()]
+    step = float(min(np.min(d) for d in scans if d.size))  # the scan's spacing in r [m]
+    tolerance = "exact: an energy of the paper's own grid (780–900 J every 10 J, as ours)"
+    at_apex = [E for E, rows in walking.items() if np.any(np.abs(rows.r - r_apex) <= step)]
+    last_apex = max(at_apex) if at_apex else np.nan
+    params = SLIPParams(**{name: attrs[f"param_{name}"] for name in ("m", "k", "r0", "g")})
+    right = [E for E, rows in walking.items()
+             if len(rows) and rows.r.min() > 0.5 * (r_apex + r_range(E, params)[1])]
+    first_right = min(right) if right else np.nan
+    top = pd.Series({E: rows.froude.max() for E, rows in walking.items() if len(rows)})
+    slope = top.diff() / top.index.to_series().diff()
+    kink = float((slope.shift(-1) - slope).idxmin()) if top.size >= 3 else np.nan
+    return [
+        _row("symmetric robust walking reaches the apex up to 810 J", "810 J",
+             f"{last_apex:g} J", tolerance, last_apex == 810.0,
+             "'symmetric robust walking intersects the apex of the hemisphere producing the "
+             "fastest forward speed up to energies of 810 J': last energy with robust symmetric "
+             f"walking within one scan step ({1000 * step:.2f} mm) of the apex r = "
+             f"{r_apex:.4f} m",
+             f"measured: robust symmetric walking holds the apex up to {last_apex:g} J"),
+        _row("at 830 J symmetric robust walking is constrained to the rightmost side", "830 J",
+             f"{first_right:g} J", tolerance, first_right == 830.0,
+             "'At 830 J symmetric robust walking is constrained to the rightmost side of the "
+             "viability region': first energy where all robust symmetric walking lies in the "
+             "right half of the r range between the apex and its upper end",
+             f"measured: first at {first_right:g} J"),
+        _row("the top speed of symmetric robust walking changes slope suddenly at 830 J",
+             "830 J", f"{kink:g} J", tolerance, kink == 830.0,
+             "'the maximum speed of symmetric robust walking shows a strong slowdown with a "
+             "sudden change of slope' (Fig. VxVblStbl d, Froude number): the energy where the "
+             "slope of the largest Froude number of robust symmetric walking drops most",
+             f"measured: the largest drop of slope is at {kink:g} J"),
+    ]
+
+
 def _transition_claims(transitions, values):
     if transitions is None:
         return []
@@ -342,6 +393,7 @@ def evaluate_claims(results: dict) -> pd.DataFrame:
     values = measure_quantities(results)
     rows = (_region_claims(results.get("regions"), results.get("interval refinement"), values)
             + _gait_claims(results.get("symmetric gaits"), values)
+            + _milestone_claims(results.get("symmetric gaits"), results.get("regions"))
             + _transition_claims(results.get("transitions"), values))
     hop = results.get("hopping")
     found = "not found" if hop is None else (

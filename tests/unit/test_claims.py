@@ -137,3 +137,31 @@ def test_grounded_running_coverage_is_measured_against_the_papers_words(extra, v
     assert row.verdict == verdict and "820 J, Δα = 1°" in row.ours
     bound = table[table.claim.str.contains("less than 10 %")].iloc[0]
     assert bound.verdict == "agrees" and bound.ours == "≤ 5.0 %"
+
+
+def _walking_scan(robust_r, all_r):
+    """A symmetric-gait table: walking at every r of ``all_r``, robust at ``robust_r``, with a
+    Froude number rising with r."""
+    return pd.DataFrame({"gait": "walk", "r": all_r, "froude": 0.1 * np.asarray(all_r),
+                         "vx": 1.0, "robust": np.isin(all_r, robust_r)})
+
+
+def test_milestones_of_symmetric_walking_are_measured_on_the_papers_grid_energies():
+    """§3.1: walking meets the apex up to 810 J, is pushed right at 830 J, and its top speed
+    kinks there; each an exact energy of the shared 10 J grid."""
+    from slipgait.claims import _milestone_claims
+
+    attrs = {"param_m": 80.0, "param_g": 9.81, "param_k": 20_000.0, "param_r0": 1.0}
+    r = np.round(np.arange(0.950, 0.9905, 0.001), 4)  # the apex is at r = 0.96076 m
+    # r0 = 1 m is the upper end from 785 J up: "rightmost" is r > (0.96076 + 1) / 2 = 0.9804
+    gaits = {800.0: _walking_scan(r, r), 810.0: _walking_scan(r[5:30], r),
+             820.0: _walking_scan(r[15:35], r), 830.0: _walking_scan(r[31:], r),
+             840.0: _walking_scan(r[38:], r)}
+    gaits[840.0]["froude"] = 0.05  # the top speed rises up to 830 J, then drops: a kink
+    rows = _milestone_claims(gaits, xr.Dataset(attrs=attrs))
+    assert [row["ours"] for row in rows] == ["810 J", "830 J", "830 J"]
+    assert [row["verdict"] for row in rows] == ["agrees"] * 3
+    gaits[830.0] = _walking_scan(r[8:], r)  # still at the apex at 830 J: both move
+    rows = _milestone_claims(gaits, xr.Dataset(attrs=attrs))
+    assert [row["ours"] for row in rows[:2]] == ["830 J", "840 J"]
+    assert [row["verdict"] for row in rows[:2]] == ["differs", "differs"]

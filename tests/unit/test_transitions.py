@@ -154,5 +154,8 @@ def test_constant_hip_strategy_keeps_the_hip_excursion_closest_among_shortest_pl
                         lambda *args: original(*args[:6]))  # without the hip target
     plain = plan_transition(E, 1.0, "walk", "hip", grid=GRID, maps=maps)
     assert kept.start.r == plain.start.r and kept.target.r == plain.target.r
-    assert len(kept.transition) == len(plain.transition)  # still a shortest plan
+    # Both choose among the moves fewest planned steps from the target at every step; the
+    # realised lengths can differ because their continuous states differ. The hip target
+    # must not lengthen the plan (on this grid it is the shorter since the r = r0 fix).
+    assert len(kept.transition) <= len(plain.transition)
     assert deviation(kept) <= deviation(plain)

@@ -368,7 +368,8 @@ def _gait_figures(pipeline, regions, gaits, params):
     from .gaits import robust_froude_range
     from .section import apex, feasible_boundary
 
-    pipeline.figure("fig_VxVblStbl_d", froude_range_figure(robust_froude_range(regions, params)))
+    pipeline.figure("fig_VxVblStbl_d", froude_range_figure(robust_froude_range(regions, params),
+                                                           gaits, TRANSITION_DELTA))
     pipeline.figure("fig_SectionS", section_s_figure(_illustrated_steps(gaits, params)))
     shown = [800.0, 830.0, 840.0]
     pipeline.figure("fig_VxVblStbl_efg", region_plane_figure(

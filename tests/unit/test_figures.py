@@ -137,6 +137,16 @@ def test_froude_figures(regions, tmp_path):
     _check(froude_range_figure(robust_froude_range(regions)), tmp_path, 1)
     table = symmetric_gaits(840.0, "all", n_r=15, grid=GRID, regions=regions, delta_alpha=1.0)
     _check(froude_hip_figure(table, 840.0), tmp_path, 1)
+    # Panel (d) shows what the text reads off it: the symmetric robust gaits' Froude range
+    fig = froude_range_figure(robust_froude_range(regions), {840.0: table}, 1.0)
+    _check(fig, tmp_path, 1)
+    lines = {line.get_label(): line for line in fig.axes[0].get_lines()}
+    walking = table[(table.gait == "walk") & (table.robust == True)].froude  # noqa: E712
+    drawn = lines["symmetric robust walking, maximum (Δα = 1°)"].get_ydata()
+    assert drawn[0] == pytest.approx(walking.max()) if len(walking) else np.isnan(drawn[0])
+    assert lines["symmetric robust walking, maximum (Δα = 1°)"].get_linewidth() == 2.0
+    region_lines = [line for line in fig.axes[0].get_lines() if line.get_alpha() == 0.35]
+    assert region_lines  # the whole regions stay, lighter
 
 
 def test_phase_figures(tmp_path):

@@ -1,34 +1,70 @@
-"""Robust-region figure, panel (d): smallest and largest Froude number of robust walking and
-running against energy, one curve per Δα (paper fig. VxVblStbl d)."""
+"""Robust-region figure, panel (d): the Froude range of robust walking and running against
+energy (paper fig. VxVblStbl d).
+
+The paper's text reads this panel for the symmetric gaits ("the maximum speed of symmetric
+robust walking shows a strong slowdown with a sudden change of slope" at 830 J; at 840 J
+symmetric robust running and walking "share all the possible velocities"), so their smallest
+and largest Froude number is the main layer; the range over the whole robust region, one curve
+per Δα as the caption describes, is drawn lighter behind it.
+"""
 
 import numpy as np
+import pandas as pd
 import xarray as xr
 from matplotlib.figure import Figure
 
 from .robust_areas import delta_colours
 
 STYLES = {"walk": "--", "run": "-"}
+"""Line style per gait, as the paper's caption: walking dashed, running continuous."""
+NAMES = {"walk": "walking", "run": "running"}
+REGION_ALPHA = 0.35
+"""Opacity of the whole-region layer."""
 
 
-def froude_range_figure(froude: xr.Dataset) -> Figure:
-    """Plot ``gaits.robust_froude_range`` output: min and max Froude number per gait."""
+def symmetric_froude_range(gaits: dict[float, pd.DataFrame], gait: str) -> pd.DataFrame:
+    """Smallest and largest Froude number of the robust symmetric gaits of one kind.
+
+    ``gaits`` maps energy [J] → ``gaits.symmetric_gaits`` table; returns columns ``min`` and
+    ``max`` indexed by energy (nan where there is none).
+    """
+    rows = {}
+    for E, table in sorted(gaits.items()):
+        robust = table[(table.gait == gait) & (table.robust == True)].froude  # noqa: E712
+        rows[float(E)] = (robust.min(), robust.max()) if len(robust) else (np.nan, np.nan)
+    return pd.DataFrame.from_dict(rows, orient="index", columns=["min", "max"])
+
+
+def froude_range_figure(froude: xr.Dataset, symmetric: dict[float, pd.DataFrame] | None = None,
+                        symmetric_delta: float | None = None) -> Figure:
+    """Panel (d) from ``gaits.robust_froude_range`` output (the whole robust regions) and,
+    when given, the symmetric gait tables per energy found at Δα = ``symmetric_delta`` [deg]
+    (drawn as the main layer, the regions lighter)."""
     fig = Figure(figsize=(7.5, 4.2), layout="constrained")
     ax = fig.subplots()
     energy = froude["energy"].values
     deltas = froude["delta_alpha"].values
+    region_alpha = 1.0 if symmetric is None else REGION_ALPHA
     for colour, delta in zip(delta_colours(deltas), deltas):
         for gait, style in STYLES.items():
             for bound in ("min", "max"):
                 values = froude[f"froude_{bound}_{gait}"].sel(delta_alpha=delta).values
-                ax.plot(energy, values, style, color=colour, marker="." if bound == "max" else "")
+                ax.plot(energy, values, style, color=colour, lw=1.0, alpha=region_alpha)
+    if symmetric is not None:
+        for gait, style in STYLES.items():
+            span = symmetric_froude_range(symmetric, gait)
+            for bound, marker in (("min", "v"), ("max", "^")):
+                ax.plot(span.index, span[bound], style, color="k", lw=2.0, marker=marker,
+                        markersize=5, label=f"symmetric robust {NAMES[gait]}, {bound}imum"
+                        + (f" (Δα = {symmetric_delta:g}°)" if symmetric_delta else ""))
     for gait, style in STYLES.items():
-        name = "walking" if gait == "walk" else "running"
-        ax.plot([], [], style, color="k", label=f"robust {name}")
+        ax.plot([], [], style, color="0.5", alpha=region_alpha,
+                label=f"whole robust {NAMES[gait]} region, min and max")
     for colour, delta in zip(delta_colours(deltas), deltas):
-        ax.plot([], [], color=colour, label=f"Δα = {delta:g}°")
+        ax.plot([], [], color=colour, alpha=region_alpha, label=f"Δα = {delta:g}° (regions)")
     ax.set(xlabel="energy E [J]", ylabel="Froude number ω² r0 / g",
-           title="(d) Froude range of robust gaits on S (dots: maximum)")
-    ax.legend(fontsize="small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
+           title="(d) Froude range of robust gaits on S")
+    ax.legend(fontsize="x-small", loc="upper left", bbox_to_anchor=(1.01, 1.0))
     ax.grid(alpha=0.3)
     shown = np.concatenate([froude[v].values.ravel() for v in froude.data_vars
                             if "grounded" not in v])

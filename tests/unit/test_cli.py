@@ -531,3 +531,12 @@ def test_a_failed_netcdf_write_leaves_no_partial_file(tmp_path, monkeypatch):
     out.write_text("before")  # an existing file stays as it was
     result = runner.invoke(app, SIMULATE + ["--out", str(out)])
     assert result.exit_code == 2 and out.read_text() == "before"
+
+
+def test_python_dash_m_runs_the_command_line():
+    import subprocess
+    import sys
+
+    result = subprocess.run([sys.executable, "-m", "slipgait", "--version"], capture_output=True,
+                            text=True, timeout=120)
+    assert result.returncode == 0 and result.stdout.startswith("slipgait "), result.stderr

@@ -18,8 +18,8 @@ from rich.text import Text
 
 from . import tables
 from ._version import __version__
-from .outputs import (NETCDF_SUFFIXES, TABLE_SUFFIXES, check_output_file, figure_suffixes,
-                      write_atomically, write_figure, write_table_csv)
+from .outputs import (NETCDF_SUFFIXES, TABLE_SUFFIXES, check_companion_file, check_output_file,
+                      figure_suffixes, write_atomically, write_figure, write_table_csv)
 from .params import TOUCHDOWN_RULES, SLIPParams, SolverOptions, parse_numbers
 
 app = typer.Typer(
@@ -246,8 +246,12 @@ def simulate(
 ) -> None:
     """Simulate steps from a state on the section S and print one row per step."""
     from .step import simulate as run
+    from .trajectory import csv_paths, is_trajectory_csv
 
     out = _file(out, "--out", TABLE_SUFFIXES + NETCDF_SUFFIXES)
+    if out is not None and out.suffix.lower() == ".csv":
+        for companion in csv_paths(out)[1:]:
+            check_companion_file(companion, "--out", out, is_trajectory_csv)
     figure = _file(figure, "--figure")
     traj = run(energy, r, vy, parse_angles(alpha, steps), params,
                SolverOptions(rtol=rtol, atol=atol), dt=dt)
@@ -697,19 +701,24 @@ def montecarlo(
     """Check robustness by simulation: walkers pick noisy angles; who keeps the gait?"""
     from .montecarlo import monte_carlo_by_energy
 
+    from .maps import parse_energies
+    from .montecarlo import is_walkers_file, walkers_paths
+
     out = _file(out, "--out", NETCDF_SUFFIXES)
+    paths = {} if out is None else walkers_paths(out, parse_energies(energy))
+    for path in paths.values():
+        if path != out:
+            check_companion_file(path, "--out", out, is_walkers_file)
     figure, map_figure = _file(figure, "--figure"), _file(map_figure, "--map-figure")
     results = list(monte_carlo_by_energy(
         energy, gait=gait, delta_alpha=delta_alpha, policy=policy, n_walkers=walkers,
-        n_steps=steps, seed=seed, grid=_grid_for(grid, delta_alpha), params=params, starts=starts, rule=rule,
-        cache_dir=cache_dir, threads=threads, progress=True).values())
+        n_steps=steps, seed=seed, grid=_grid_for(grid, delta_alpha), params=params,
+        starts=starts, rule=rule, cache_dir=cache_dir, threads=threads, progress=True).values())
     show(tables.survival_table(results))
-    if out is not None:
-        for result in results:
-            path = out if len(results) == 1 else out.with_stem(
-                f"{out.stem}-{result.attrs['energy']:g}J")
-            write_atomically(path, result.to_netcdf)
-            _say_written(f"walkers written to {path}")
+    for result in results if out is not None else ():
+        path = paths[float(result.attrs["energy"])]
+        write_atomically(path, result.to_netcdf)
+        _say_written(f"walkers written to {path}")
     if figure is not None:
         from .figures.survival import survival_figure
 

@@ -299,6 +299,29 @@ def monte_carlo(E: float, gait: str = "walk", delta_alpha: float = 1.0,
     return _result(request, _Walkers(r, vy, classes, steps, end_code), regions_one)
 
 
+WALKERS_ATTRS = ("energy", "gait", "delta_alpha", "policy", "n_steps", "seed")
+"""Attributes every walkers dataset of ``monte_carlo`` carries: its fingerprint."""
+
+
+def walkers_paths(path: str | Path, energies) -> dict[float, Path]:
+    """Where ``slipgait montecarlo --out path`` writes each energy's walkers [J → file]:
+    ``path`` itself for one energy, ``<stem>-<E>J<suffix>`` beside it for several."""
+    path = Path(path)
+    values = [float(E) for E in energies]
+    if len(values) == 1:
+        return {values[0]: path}
+    return {E: path.with_stem(f"{path.stem}-{E:g}J") for E in values}
+
+
+def is_walkers_file(path: str | Path) -> bool:
+    """Whether ``path`` is a netCDF file of ``monte_carlo`` walkers (its attributes)."""
+    try:
+        with xr.open_dataset(path) as ds:
+            return all(name in ds.attrs for name in WALKERS_ATTRS)
+    except Exception:  # noqa: BLE001 — anything unreadable is not ours
+        return False
+
+
 def monte_carlo_by_energy(energies: ArrayLike | str, **kwargs) -> dict[float, xr.Dataset]:
     """``monte_carlo(E, **kwargs)`` at each of ``energies``, keyed by E [J].
 

@@ -73,6 +73,25 @@ def check_output_file(path: str | Path, name: str, suffixes: tuple[str, ...]) ->
     return path
 
 
+def check_companion_file(path: str | Path, name: str, named: Path, is_ours) -> Path:
+    """A file a command writes besides the one the user named ``named`` (``walk_steps.csv``
+    beside ``walk.csv``, ``mc-820J.nc`` for ``mc.nc``), checked before the work: it may be
+    replaced only if it is missing or ``is_ours(path)`` says this package wrote it.
+
+    Raises
+    ------
+    ValueError
+        If it cannot be written (as ``check_output_file``), or exists and is not ours: it is
+        never replaced silently.
+    """
+    path = check_output_file(path, name, (Path(path).suffix.lower(),))
+    if path.exists() and not is_ours(path):
+        raise ValueError(f"`{name}` {str(named)!r} also writes {str(path)!r}, which exists and "
+                         "was not written by slipgait; it is left untouched: move it or choose "
+                         "another name.")
+    return path
+
+
 def check_output_folder(path: str | Path, name: str) -> Path:
     """The folder ``path`` to write into (created later if missing), after checking that it,
     or the nearest folder above it that exists, is a writable folder.

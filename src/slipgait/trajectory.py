@@ -103,11 +103,8 @@ class Trajectory:
         """Write the samples (``to_dataframe``) to ``path`` and, beside it, the steps
         (``<stem>_steps.csv``), the events (``<stem>_events.csv``) and the units and meaning of
         every column of the three (``<stem>_columns.csv``). Returns the four paths."""
-        path = Path(path)
-        tables = {path: self.to_dataframe(),
-                  path.with_name(f"{path.stem}_steps.csv"): self.steps,
-                  path.with_name(f"{path.stem}_events.csv"): self.events}
-        columns = path.with_name(f"{path.stem}_columns.csv")
+        samples, steps, events, columns = csv_paths(path)
+        tables = {samples: self.to_dataframe(), steps: self.steps, events: self.events}
         tables[columns] = pd.DataFrame([
             {"file": target.name, "column": name, "units": unit, "meaning": text}
             for target, frame in tables.items() for name in frame.columns
@@ -148,6 +145,26 @@ class Trajectory:
         returns its path."""
         dataset = self.to_xarray()
         return write_atomically(path, dataset.to_netcdf)
+
+
+def csv_paths(path: str | Path) -> list[Path]:
+    """The four files ``Trajectory.to_csv(path)`` writes: ``path`` and beside it
+    ``<stem>_steps.csv``, ``<stem>_events.csv``, ``<stem>_columns.csv``."""
+    path = Path(path)
+    return [path, *(path.with_name(f"{path.stem}_{part}.csv")
+                    for part in ("steps", "events", "columns"))]
+
+
+def is_trajectory_csv(path: str | Path) -> bool:
+    """Whether the CSV file ``path`` is one of those ``Trajectory.to_csv`` writes: every name
+    of its header is a trajectory column (or of the columns table)."""
+    try:
+        with open(path, encoding="utf-8") as file:
+            header = file.readline(1 << 16).strip().split(",")
+    except (OSError, UnicodeDecodeError):
+        return False
+    known = set(COLUMNS) | {"file", "column", "units", "meaning"}
+    return all((name[:-2] if name.endswith(("_0", "_1")) else name) in known for name in header)
 
 
 COLUMNS = {

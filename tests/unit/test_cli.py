@@ -540,3 +540,29 @@ def test_python_dash_m_runs_the_command_line():
     result = subprocess.run([sys.executable, "-m", "slipgait", "--version"], capture_output=True,
                             text=True, timeout=120)
     assert result.returncode == 0 and result.stdout.startswith("slipgait "), result.stderr
+
+
+def test_simulate_never_replaces_a_companion_file_it_did_not_write(tmp_path):
+    """``--out s.csv`` also writes s_steps.csv, s_events.csv, s_columns.csv: a user's file of
+    such a name is refused before the work, one of an earlier run replaced."""
+    out = tmp_path / "s.csv"
+    mine = tmp_path / "s_steps.csv"
+    mine.write_text("my,own,notes\n1,2,3\n")
+    result = runner.invoke(app, SIMULATE + ["--out", str(out)])
+    assert result.exit_code == 2 and "was not written by slipgait" in result.output
+    assert mine.read_text() == "my,own,notes\n1,2,3\n" and not out.exists()
+    mine.unlink()
+    assert runner.invoke(app, SIMULATE + ["--out", str(out)]).exit_code == 0
+    again = runner.invoke(app, SIMULATE + ["--out", str(out)])  # its own files: replaced
+    assert again.exit_code == 0 and "s_columns.csv" in again.output
+
+
+def test_montecarlo_never_replaces_a_per_energy_file_it_did_not_write(tmp_path, monkeypatch):
+    from slipgait import maps as maps_module
+
+    monkeypatch.setattr(maps_module, "compute_block", None)  # refused before any map
+    (tmp_path / "mc-820J.nc").write_bytes(b"not netCDF")
+    result = runner.invoke(app, ["montecarlo", "-E", "820,840", "--grid", "quick", "--out",
+                                 str(tmp_path / "mc.nc"), "--cache-dir", str(tmp_path / "c")])
+    assert result.exit_code == 2 and "mc-820J.nc" in result.output, result.output
+    assert (tmp_path / "mc-820J.nc").read_bytes() == b"not netCDF"

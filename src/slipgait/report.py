@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
+import json
 import signal
 import threading
 import time
@@ -22,7 +23,7 @@ import pandas as pd
 from rich.text import Text
 
 from ._version import __version__
-from .outputs import real_columns, write_table_csv
+from .outputs import real_columns, write_atomically, write_table_csv
 from .params import SLIPParams, SolverOptions
 
 if TYPE_CHECKING:
@@ -104,16 +105,26 @@ class Pipeline:
     def figure(self, name: str, fig) -> None:
         """Write a figure as PNG and PDF under its paper label."""
         for suffix in (".png", ".pdf"):
-            path = self.out / f"{name}{suffix}"
-            fig.savefig(path, dpi=130)
+            path = self._target(f"{name}{suffix}")
+            write_atomically(path, lambda target: fig.savefig(target, dpi=130))
             self.files.append(path)
 
     def table(self, name: str, frame: pd.DataFrame) -> None:
         """Write a table as CSV and Markdown."""
-        csv, md = self.out / f"{name}.csv", self.out / f"{name}.md"
+        csv, md = self._target(f"{name}.csv"), self._target(f"{name}.md")
         write_table_csv(frame, csv)
-        md.write_text(real_columns(frame).to_markdown(index=False))
+        text = real_columns(frame).to_markdown(index=False)
+        write_atomically(md, lambda target: target.write_text(text, encoding="utf-8"))
         self.files += [csv, md]
+
+    def _target(self, name: str) -> Path:
+        """Where this run writes ``name``: refused (the stage fails) if a file of that name is
+        there that no run wrote (``clear_previous_run`` removed the earlier run's)."""
+        path = self.out / name
+        if path.exists() and path not in self.files:
+            raise ValueError(f"{str(path)!r} was not written by slipgait reproduce; it is left "
+                             "untouched")
+        return path
 
 
 @dataclasses.dataclass(frozen=True)
@@ -219,7 +230,7 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
     out = check_output_folder(out, "out")
     out.mkdir(parents=True, exist_ok=True)
     pipeline = Pipeline(out, console or Console())
-    pipeline.log.unlink(missing_ok=True)
+    clear_previous_run(out)
     started = time.perf_counter()
     with _remember_interrupts(pipeline):
         try:
@@ -230,10 +241,57 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
         except KeyboardInterrupt:
             pipeline.interrupted = True
     report = write_report(pipeline, setting, quick, time.perf_counter() - started, label)
+    _write_manifest(out, [*pipeline.files, report, pipeline.log])
     pipeline.console.print(f"report written to {report}", markup=False, soft_wrap=True)
     if pipeline.interrupted:
         raise KeyboardInterrupt
     return Reproduction(report, pipeline.failed)
+
+
+MANIFEST = ".slipgait-reproduction.json"
+"""File in a report folder listing what the last ``reproduce`` into it wrote."""
+
+
+def clear_previous_run(out: Path) -> list[Path]:
+    """Remove from the report folder ``out`` what an earlier ``reproduce`` wrote there (as its
+    manifest lists it), so that the folder holds exactly one run; returns the removed paths.
+    Anything else in the folder is the user's and stays untouched.
+
+    Raises
+    ------
+    ValueError
+        If a file this run writes whatever happens (``stages.log``, ``report.html``) is
+        there and was not written by a run: it is never replaced.
+    """
+    listed = _manifest(out)
+    for name in ("stages.log", "report.html"):
+        if (out / name).exists() and name not in listed:
+            raise ValueError(f"`out`: {str(out / name)!r} was not written by slipgait reproduce "
+                             "(it is not in the folder's manifest); it is left untouched: "
+                             "choose another folder or move it.")
+    removed = []
+    for name in listed:
+        path = out / name
+        if path.parent == out and path.is_file():
+            path.unlink()
+            removed.append(path)
+    (out / MANIFEST).unlink(missing_ok=True)
+    return removed
+
+
+def _manifest(out: Path) -> list[str]:
+    """Names of the files the manifest of ``out`` lists (none without one)."""
+    try:
+        names = json.loads((out / MANIFEST).read_text(encoding="utf-8"))["files"]
+    except (OSError, ValueError, KeyError, TypeError):
+        return []
+    return [name for name in names if isinstance(name, str) and Path(name).name == name]
+
+
+def _write_manifest(out: Path, files: list[Path]) -> None:
+    """List the files this run wrote into ``out`` (the next run removes exactly those)."""
+    names = sorted({path.name for path in files if path.parent == out and path.exists()})
+    (out / MANIFEST).write_text(json.dumps({"files": names}, indent=1), encoding="utf-8")
 
 
 def stages(pipeline: Pipeline, setting: Setting) -> None:

@@ -122,6 +122,33 @@ def test_a_failed_stage_exits_non_zero_and_the_report_says_which(tmp_path, monke
     assert "ZeroDivisionError" in (tmp_path / "stages.log").read_text()
 
 
+def test_the_report_folder_holds_exactly_one_run(tmp_path, monkeypatch):
+    """What the last run wrote is removed by the next (its manifest); the user's files stay
+    (a user's stages.log was deleted, and stale figures stayed beside a newer report)."""
+    def first(pipeline):
+        pipeline.run("tables", lambda: pipeline.table("table_old", pd.DataFrame({"a": [1]})))
+
+    def second(pipeline):
+        pipeline.run("tables", lambda: pipeline.table("table_new", pd.DataFrame({"a": [2]})))
+
+    (tmp_path / "notes.txt").write_text("mine")
+    assert _reproduce_with(first, tmp_path, monkeypatch).exit_code == 0
+    assert (tmp_path / "table_old.csv").exists()
+    assert _reproduce_with(second, tmp_path, monkeypatch).exit_code == 0
+    names = {path.name for path in tmp_path.iterdir()}
+    assert "table_old.csv" not in names and "table_old.md" not in names
+    assert {"table_new.csv", "report.html", "notes.txt"} <= names
+    assert (tmp_path / "notes.txt").read_text() == "mine"
+
+
+@pytest.mark.parametrize("name", ["stages.log", "report.html"])
+def test_a_users_file_of_the_reports_names_is_refused_up_front(tmp_path, monkeypatch, name):
+    (tmp_path / name).write_text("mine")
+    result = _reproduce_with(lambda pipeline: 1 / 0, tmp_path, monkeypatch)
+    assert result.exit_code == 2 and "was not written by slipgait reproduce" in result.output
+    assert (tmp_path / name).read_text() == "mine"
+
+
 def test_only_findings_without_result_exit_zero(tmp_path, monkeypatch):
     from slipgait.transitions import NoTransition
 

@@ -14,8 +14,8 @@ import os
 import re
 import shutil
 import socket
-import struct
 import tempfile
+import threading
 import time
 import warnings
 from collections.abc import Iterator
@@ -261,48 +261,45 @@ def dask_client(scheduler: str | None) -> Iterator["distributed.Client"]:  # noq
                           dashboard_address=None) as cluster, Client(cluster) as client:
             yield client
         return
-    _probe_scheduler(scheduler)
-    try:
-        client = Client(scheduler, timeout=SCHEDULER_TIMEOUT_S)
-    except (OSError, TimeoutError) as err:
-        raise ValueError(f"Cannot reach the Dask scheduler at {scheduler!r}: {err}") from err
-    with client:
+    with _connect(scheduler) as client:
         yield client
 
 
-MAX_HANDSHAKE_BYTES = 2**20
-"""Largest first message accepted from a scheduler [bytes]; Dask's handshake is about 100."""
+def _connect(address: str) -> "distributed.Client":  # noqa: F821
+    """A client of the Dask scheduler at ``address``, the whole connection (Dask's handshake
+    included) bounded by ``SCHEDULER_TIMEOUT_S``.
 
-
-def _probe_scheduler(address: str) -> None:
-    """Check, within ``SCHEDULER_TIMEOUT_S``, that a ``tcp://`` address speaks Dask.
-
-    A Dask scheduler sends its handshake as soon as a connection is accepted, framed by an
-    8-byte little-endian length. distributed itself waits without bound for a server that
-    accepts and stays silent, and asks for exabytes of memory when one answers with other bytes
-    (an HTTP server, say); this probe turns both into one clear error. Other protocols (tls,
-    inproc) are left to distributed.
+    distributed bounds the TCP connection by its ``timeout`` but not the handshake that
+    follows: a server that accepts and stays silent, or sends a plausible frame length and then
+    nothing, holds ``Client()`` for ever, and other bytes raise from inside its framing
+    (``struct.error``). The client is therefore made in a daemon thread that is given up on
+    after the bound; every failure is one ``ValueError``.
     """
-    from distributed.comm.addressing import parse_address, parse_host_port
+    from distributed import Client
 
-    protocol, location = parse_address(address)
-    if protocol != "tcp":
-        return
-    failure = f"The Dask scheduler at {address!r}"
-    try:
-        with socket.create_connection(parse_host_port(location),
-                                      timeout=SCHEDULER_TIMEOUT_S) as probe:
-            probe.settimeout(SCHEDULER_TIMEOUT_S)
-            header = probe.recv(8, socket.MSG_WAITALL)
-    except TimeoutError as err:
-        raise ValueError(f"{failure} accepted the connection but sent no Dask handshake "
-                         f"within {SCHEDULER_TIMEOUT_S} s; is it a Dask scheduler?") from err
-    except (OSError, ValueError) as err:
-        raise ValueError(f"Cannot reach the Dask scheduler at {address!r}: {err}") from err
-    size = struct.unpack("Q", header)[0] if len(header) == 8 else 0
-    if not 0 < size <= MAX_HANDSHAKE_BYTES:
-        raise ValueError(f"{failure} answered, but not with a Dask handshake; is it a Dask "
+    outcome: dict = {}
+
+    def connect() -> None:
+        try:
+            outcome["client"] = Client(address, timeout=SCHEDULER_TIMEOUT_S)
+        except BaseException as err:  # noqa: BLE001 — reported below, in this thread
+            outcome["error"] = err
+
+    thread = threading.Thread(target=connect, name="slipgait-dask-connect", daemon=True)
+    thread.start()
+    thread.join(SCHEDULER_TIMEOUT_S + 1)
+    error = outcome.get("error")
+    if thread.is_alive():
+        raise ValueError(f"The Dask scheduler at {address!r} accepted the connection but did not "
+                         f"complete a Dask handshake within {SCHEDULER_TIMEOUT_S} s; is it a Dask "
                          "scheduler?")
+    if isinstance(error, (OSError, TimeoutError)):
+        raise ValueError(f"Cannot reach the Dask scheduler at {address!r}: {error}") from error
+    if error is not None:
+        raise ValueError(f"The server at {address!r} answered, but not with a Dask handshake "
+                         f"({type(error).__name__}: {str(error)[:200]}); is it a Dask "
+                         "scheduler?") from error
+    return outcome["client"]
 
 
 def _compute_dask(energies, grid, params, options, threads, advance, scheduler):

@@ -5,6 +5,7 @@ import contextlib
 import os
 import signal
 import socket
+import struct
 import threading
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -148,8 +149,10 @@ def _server(reply: bytes | None):
 
 
 @pytest.mark.parametrize("reply, message", [
-    (None, "sent no Dask handshake within 1 s"),
-    (b"HTTP/1.1 400 Bad Request\r\n\r\n", "not with a Dask handshake"),
+    (None, "did not complete a Dask handshake within 1 s"),
+    (b"HTTP/1.1 400 Bad Request\r\n\r\n", "Dask handshake"),
+    (struct.pack("<Q", 100), "did not complete a Dask handshake within 1 s"),  # then nothing
+    (struct.pack("<Q", 24) + struct.pack("<Q", 99) + b"junk-bytes-junk!", "Dask handshake"),
 ])
 def test_a_server_that_is_not_dask_is_a_clear_error_within_the_timeout(monkeypatch, reply,
                                                                        message):

@@ -796,7 +796,7 @@ def _grid_for(name: str, delta_alpha):
     from .regions import check_delta_alpha
 
     grid = _grid(name)
-    check_delta_alpha(delta_alpha, grid.alpha_max - grid.alpha_min)
+    check_delta_alpha(delta_alpha, grid.alpha_span)
     return grid
 
 

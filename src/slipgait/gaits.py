@@ -205,6 +205,10 @@ def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = Non
     if not isinstance(n_r, int) or n_r < 2:
         raise ValueError(f"`n_r` must be an integer of at least 2, got {n_r!r}.")
     grid = check_instance(grid, Grid, "grid")
+    if delta_alpha is not None:
+        from .regions import check_delta_alpha
+
+        check_delta_alpha([delta_alpha], grid.alpha_span)
     alphas = grid.alpha
     regions = _regions_for_flag(E, grid, params, options, regions, delta_alpha,
                                 {"cache_dir": cache_dir, "threads": threads,

@@ -122,6 +122,11 @@ class Grid:
         return cls(n_r=31, n_vy=31, alpha_step=0.5)
 
     @property
+    def alpha_span(self) -> float:
+        """Width of the angle axis [deg], the largest Δα it can hold."""
+        return self.alpha_max - self.alpha_min
+
+    @property
     def alpha(self) -> np.ndarray:
         """The angle axis [deg]."""
         n = int(round((self.alpha_max - self.alpha_min) / self.alpha_step)) + 1

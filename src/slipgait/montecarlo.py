@@ -31,7 +31,7 @@ from .gridsets import (
 from .maps import Grid, compute_maps, select
 from .outputs import cf_flags
 from .params import SLIPParams, SolverOptions, check_instance
-from .regions import GAITS, compute_regions
+from .regions import GAITS, check_delta_alpha, compute_regions
 from .section import check_energy, is_feasible, r_range, vy_limit
 from .step import step_batch
 
@@ -344,10 +344,12 @@ def _check_request(E, gait, delta_alpha, policy, n_steps, seed, starts, rule, gr
         raise ValueError(f"`policy` must be one of {', '.join(POLICIES)}, got {policy!r}.")
     _quotas(0, starts)  # refuses an unknown ``starts``
     params = check_instance(params, SLIPParams, "params")
+    grid = check_instance(grid, Grid, "grid")
+    check_delta_alpha([delta_alpha], grid.alpha_span)
     return _Request(E=float(check_energy(E, params)), gait=key, delta_alpha=delta_alpha,
                     policy=policy, n_steps=_check_count("n_steps", n_steps, high=MAX_STEPS),
                     seed=_check_count("seed", seed, low=0), starts=starts,
-                    rule=membership_rule(rule), grid=check_instance(grid, Grid, "grid"),
+                    rule=membership_rule(rule), grid=grid,
                     params=params, options=options)
 
 

@@ -20,7 +20,7 @@ from .codes import Gait
 from .gaits import robust_froude_range, symmetric_gaits, transition_energy
 from .maps import Grid, check_executor, compute_maps, dask_client, parse_energies
 from .params import SLIPParams, SolverOptions, check_instance
-from .regions import compute_regions
+from .regions import check_delta_alpha, compute_regions
 from .section import check_energy
 
 SWEEP_PARAMETERS = {"k": ("leg stiffness k", "N/m"), "m": ("body mass m", "kg"),
@@ -104,6 +104,7 @@ def sweep(parameter: str, values: ArrayLike | str,
     if values.size == 0:
         raise ValueError("`values` needs at least one value.")
     grid = check_instance(grid, Grid, "grid", Grid.quick)
+    check_delta_alpha([delta_alpha], grid.alpha_span)
     base = check_instance(params, SLIPParams, "params")
     cases = _cases(parameter, values, energies, base, scale_energies)
     client = dask_client(scheduler) if executor == "dask" else contextlib.nullcontext()

@@ -24,7 +24,7 @@ from .gridsets import MembershipRule, contains, image_cells, in_runs, run_bounds
 from .maps import Grid, compute_maps, select
 from .observables import froude_at_section, hip_amplitude, hip_excursion_pp, step_duty_factor
 from .params import SLIPParams, SolverOptions, check_instance
-from .regions import GAITS, compute_regions
+from .regions import GAITS, check_delta_alpha, compute_regions
 from .step import simulate, step_angles, step_batch
 from .trajectory import Trajectory
 
@@ -308,9 +308,8 @@ def plan_transition(E: float, delta_alpha: float = 1.0, start: str = "walk",
     """
     _check_request(start, strategy, ratio, start_froude)
     params = check_instance(params, SLIPParams, "params")
-    if not np.isfinite(delta_alpha) or delta_alpha < 0:
-        raise ValueError(f"`delta_alpha` must be a non-negative angle [deg], got {delta_alpha!r}.")
     grid = check_instance(grid, Grid, "grid")
+    check_delta_alpha([delta_alpha], grid.alpha_span)
     if maps is None:
         maps = compute_maps([E], grid, params, options, cache_dir=cache_dir, threads=threads,
                             progress=progress)
@@ -488,6 +487,7 @@ def find_hopping(E: float, delta_alpha: float = 1.0, params: SLIPParams | None =
 
     params = check_instance(params, SLIPParams, "params")
     grid = check_instance(grid, Grid, "grid")
+    check_delta_alpha([delta_alpha], grid.alpha_span)
     if maps is None:
         maps = compute_maps([E], grid, params, options, cache_dir=cache_dir, threads=threads,
                             progress=progress)

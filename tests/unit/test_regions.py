@@ -118,3 +118,25 @@ def test_refined_largest_interval_starts_from_the_grid_value(tmp_path):
     assert table.interval.iloc[0] == pytest.approx(best)
     assert list(table.angle_step) == [1.0, 0.5]
     assert set(table.columns) >= {"gait", "energy", "r", "vy", "r_step", "vy_step"}
+
+
+@pytest.mark.parametrize("delta", [-1.0, float("nan"), 46.0])
+def test_every_function_taking_delta_alpha_checks_it_before_any_map(delta, monkeypatch):
+    """The library functions, not only the commands: a bad Δα costs no computation."""
+    from slipgait import maps as maps_module
+    from slipgait.gaits import symmetric_gaits
+    from slipgait.maps import Grid
+    from slipgait.montecarlo import monte_carlo
+    from slipgait.sweeps import sweep
+    from slipgait.transitions import find_hopping, plan_transition
+
+    monkeypatch.setattr(maps_module, "compute_block", None)  # any map computed would fail
+    grid = Grid.quick()
+    calls = [lambda: plan_transition(840.0, delta, grid=grid),
+             lambda: find_hopping(840.0, delta, grid=grid),
+             lambda: symmetric_gaits(840.0, "walk", grid=grid, delta_alpha=delta),
+             lambda: monte_carlo(840.0, delta_alpha=delta, grid=grid),
+             lambda: sweep("k", [2e4], [840.0], delta, grid)]
+    for call in calls:
+        with pytest.raises(ValueError, match="`delta_alpha` must be finite angles"):
+            call()

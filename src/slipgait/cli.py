@@ -569,7 +569,7 @@ def strategies(
     maps = compute_maps([energy], the_grid, params, cache_dir=cache_dir, threads=threads,
                         progress=True)
     table = strategy_table(paper_transitions(energy, delta_alpha, params=params, grid=the_grid,
-                                             maps=maps, threads=threads))
+                                             maps=maps, threads=threads), the_grid.alpha_max)
     show(tables.strategies_table(table, energy))
     show(tables.phase_changes_table(phase_table(table)))
     if out is not None:

@@ -117,15 +117,31 @@ def is_progressive(result: TransitionResult) -> bool:
     return bool(np.all(steps > 0) or np.all(steps < 0))
 
 
+def steps_at_axis_end(result: TransitionResult, alpha_max: float) -> list[int]:
+    """Transition steps (1 = the first) whose angle of attack is the end ``alpha_max`` [deg] of
+    the map's angle axis: their admissible interval may reach past it, unseen."""
+    alphas = result.transition["alpha"].to_numpy()
+    return [k + 1 for k in range(alphas.size) if alphas[k] >= alpha_max - 1e-9]
+
+
+def axis_end_note(pair, alpha_max: float) -> str:
+    """``"; R→W step 2 at α = 90°, the end of the angle axis"``, or "" when no step is."""
+    parts = [f"{direction} step {', '.join(map(str, steps))}" for direction, steps in
+             zip(("W→R", "R→W"), (steps_at_axis_end(r, alpha_max) for r in pair)) if steps]
+    return (f"; {' and '.join(parts)} at α = {alpha_max:g}°, the end of the angle axis"
+            if parts else "")
+
+
 def hip_ratio(result: TransitionResult) -> float:
     """Hip excursion (amplitude) of the target gait over that of the start gait."""
     return float(result.target.hip_amplitude / result.start.hip_amplitude)
 
 
-def strategy_row(name: str, walk_to_run: TransitionResult, run_to_walk: TransitionResult
-                 ) -> dict:
+def strategy_row(name: str, walk_to_run: TransitionResult, run_to_walk: TransitionResult,
+                 alpha_max: float = 90.0) -> dict:
     """One row of the strategy comparison: a mark and its number per column; the Δr and Δα
-    marks judge both directions."""
+    marks judge both directions, and the Δα column says which steps use the end
+    ``alpha_max`` [deg] of the angle axis."""
     n_steps = [len(r.transition) for r in (walk_to_run, run_to_walk)]
     froude = float(walk_to_run.start.froude)
     ratios = [hip_ratio(walk_to_run), hip_ratio(run_to_walk)]
@@ -151,7 +167,8 @@ def strategy_row(name: str, walk_to_run: TransitionResult, run_to_walk: Transiti
             f"last walking contact peaks 1st/2nd {peak_ratio:.2f}" if np.isfinite(peak_ratio)
             else "last walking contact has a single peak") + ")",
         "Δα": f"{'✓' if all(progressive) else '✗'} (α steps from gait to gait: W→R "
-              f"{alpha_steps[0]}, R→W {alpha_steps[1]})",
+              f"{alpha_steps[0]}, R→W {alpha_steps[1]}"
+              f"{axis_end_note((walk_to_run, run_to_walk), alpha_max)})",
         "Δφ": f"{'✓' if same_direction else '✗'} (W→R {phases['walk']:+.1f}°, "
               f"R→W {phases['run']:+.1f}°)",
         **{f"phase_{direction}{suffix}": bands[gait][key]
@@ -184,9 +201,11 @@ def paper_transitions(E: float = 840.0, delta_alpha: float = 1.0, **kwargs) -> d
     return results
 
 
-def strategy_table(results: dict) -> pd.DataFrame:
-    """The strategy comparison from ``{name: (walk_to_run, run_to_walk)}`` transitions."""
-    return pd.DataFrame([strategy_row(name, *pair) for name, pair in results.items()])
+def strategy_table(results: dict, alpha_max: float = 90.0) -> pd.DataFrame:
+    """The strategy comparison from ``{name: (walk_to_run, run_to_walk)}`` transitions planned
+    on an angle axis ending at ``alpha_max`` [deg]."""
+    return pd.DataFrame([strategy_row(name, *pair, alpha_max)
+                         for name, pair in results.items()])
 
 
 def phase_table(strategies: pd.DataFrame) -> pd.DataFrame:

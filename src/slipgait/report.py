@@ -447,14 +447,14 @@ def _transitions(pipeline, maps, regions, gaits, setting):
 
     results = paper_transitions(TRANSITION_ENERGY, TRANSITION_DELTA, params=setting.params,
                                 grid=setting.grid, maps=maps, threads=setting.threads)
-    table = strategy_table(results)
+    table = strategy_table(results, setting.grid.alpha_max)
     pipeline.table("table_StrategiesComp",
                    table.drop(columns=[c for c in table.columns if c.startswith("phase_")]))
     pipeline.table("table_SummPhaseDiff", phase_table(table))
     names = list(results)
     panels = {(name, start): results[name][k] for name in names
               for k, start in enumerate(("walk", "run"))}
-    pipeline.figure("fig_GRFTransition", grf_transitions_figure(panels))
+    pipeline.figure("fig_GRFTransition", grf_transitions_figure(panels, setting.grid.alpha_max))
     pipeline.figure("fig_DFE", dfe_figure({"(a) constant hip excursion": results[names[1]][0],
                                            "(b) constant Froude number": results[names[0]][0]}))
     pipeline.figure("fig_angleW2R", angle_sequence_figure(

@@ -74,3 +74,17 @@ def test_the_angle_mark_needs_a_progressive_change_not_any_change():
     assert is_progressive(_angles(79.3, [77.0, 72.0], 66.7))
     assert not is_progressive(_angles(66.7, [66.7, 74.0], 79.3))  # no change at one step
     np.testing.assert_allclose(angle_steps(_angles(66.7, [70.0], 79.3)), [3.3, 9.3])
+
+
+def test_steps_at_the_end_of_the_angle_axis_are_named():
+    """Two run→walk transitions of the paper grid step at α = 90°, the end of the axis: their
+    admissible interval may reach past it. The table and the GRF figure say so."""
+    from slipgait.comparison import axis_end_note, steps_at_axis_end
+
+    at_end = _angles(79.2, [77.6, 90.0, 65.7], 66.7)
+    assert steps_at_axis_end(at_end, 90.0) == [2]
+    assert steps_at_axis_end(at_end, 89.5) == [2]  # a shorter axis: 90 is beyond it anyway
+    inside = _angles(66.7, [70.0, 74.0], 79.3)
+    assert axis_end_note((inside, at_end), 90.0) == (
+        "; R→W step 2 at α = 90°, the end of the angle axis")
+    assert axis_end_note((inside, inside), 90.0) == ""

@@ -207,6 +207,7 @@ def test_per_step_figures_show_steady_steps_around_the_shaded_transition(transit
 
 
 def test_grf_transition_figure_shows_strides_before_the_change(transitions_840, tmp_path):
+    from slipgait.comparison import steps_at_axis_end
     from slipgait.figures.grf_transitions import grf_transitions_figure
     from slipgait.transitions import LEAD_STEPS
 
@@ -215,6 +216,13 @@ def test_grf_transition_figure_shows_strides_before_the_change(transitions_840, 
     _check(fig, tmp_path, 2)
     switch = fig.axes[0].lines[-1].get_xdata()[0]  # the dotted line at the gait change
     assert switch >= walk.trajectory.steps.duration.iloc[:LEAD_STEPS].sum() - 1e-9
+    # a panel whose transition steps at the end of the angle axis says so, the others do not
+    last = float(run.transition.alpha.iloc[0])
+    fig = grf_transitions_figure({("froude", "walk"): walk, ("froude", "run"): run}, last)
+    for ax, result in zip(fig.axes[:2], (walk, run)):
+        noted = any("the end of the angle axis" in text.get_text() for text in ax.texts)
+        assert noted == bool(steps_at_axis_end(result, last))
+    assert steps_at_axis_end(run, last)
 
 
 def test_transition_regions_figure_hatches_both_mechanisms_and_numbers_states(transitions_840,

@@ -9,7 +9,7 @@ from ..trajectory import LEGS
 from .style import LEG_COLOURS, shade_phases
 
 
-def grf_transitions_figure(results: dict) -> Figure:
+def grf_transitions_figure(results: dict, alpha_max: float = 90.0) -> Figure:
     """Panels of vertical GRF per leg for transitions.
 
     Parameters
@@ -17,7 +17,12 @@ def grf_transitions_figure(results: dict) -> Figure:
     results : dict
         ``{(strategy, start): TransitionResult}``; rows follow the strategies in insertion
         order, columns the start gaits (walk, run).
+    alpha_max : float
+        End of the maps' angle axis [deg]: a panel whose transition lands a step there says
+        so (its admissible interval may reach past the axis, unseen).
     """
+    from ..comparison import steps_at_axis_end
+
     strategies = list(dict.fromkeys(key[0] for key in results))
     fig = Figure(figsize=(11, 2.8 * len(strategies)), layout="constrained")
     axes = fig.subplots(len(strategies), 2, squeeze=False, sharey=True)
@@ -40,6 +45,11 @@ def grf_transitions_figure(results: dict) -> Figure:
                 ax.axvline(traj.events[traj.events.step == first].t.iloc[0], color="k",
                            ls=":", lw=1)
             ax.set(xlabel="time t [s]", ylabel="vertical GRF / (m g)")
+            at_end = steps_at_axis_end(result, alpha_max)
+            if at_end:
+                ax.text(0.99, 0.97, f"transition step {', '.join(map(str, at_end))} at "
+                        f"α = {alpha_max:g}°: the end of the angle axis", transform=ax.transAxes,
+                        ha="right", va="top", fontsize="x-small", color="#a04000")
     handles, labels = axes[0, 0].get_legend_handles_labels()
     fig.legend(handles, labels, loc="outside lower center", ncols=len(labels), fontsize="small")
     return fig

@@ -313,9 +313,7 @@ def _transition_claims(transitions, values):
     rows.append(_duty_row(results))
     counts = [len(pair[k].transition) for pair in results.values()
               for k in (0, 1)]
-    rows.append(_row("transitions take 3 to 8 steps", "3–8", f"{min(counts)}–{max(counts)}",
-                     "range: every count within 3–8", min(counts) >= 3 and max(counts) <= 8,
-                     "steps before the target is held"))
+    rows.append(_length_row(counts))
     table = transitions["table"]
     for row in table.itertuples():
         paper = PAPER_PHASES.get(row.strategy)
@@ -324,6 +322,20 @@ def _transition_claims(transitions, values):
                      (row.phase_run_to_walk_low, row.phase_run_to_walk_high)]
             rows.append(_phase_row(row, paper, bands))
     return rows
+
+
+def _length_row(counts: list[int]) -> dict:
+    """The transition-length claim: the span of our lengths must cover the paper's 3 to 8."""
+    return _row("the number of transition steps can be selected from at least 3 to 8",
+                "3–8", f"{min(counts)}–{max(counts)}",
+                "span: ours must reach from 3 (or fewer) to 8 (or more)",
+                min(counts) <= 3 and max(counts) >= 8,
+                "'the number of steps to execute them can be select in a wide range, at "
+                "least from 3 to 8 steps': steps before the target is held, over the six "
+                "transitions (three strategies, both directions)",
+                f"measured: the planner makes the shortest transition of each strategy "
+                f"({min(counts)}–{max(counts)} steps); transitions of a chosen, longer "
+                "length are not planned, so the paper's span is not shown")
 
 
 def _duty_row(pairs: dict) -> dict:

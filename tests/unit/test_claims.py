@@ -165,3 +165,13 @@ def test_milestones_of_symmetric_walking_are_measured_on_the_papers_grid_energie
     rows = _milestone_claims(gaits, xr.Dataset(attrs=attrs))
     assert [row["ours"] for row in rows[:2]] == ["830 J", "840 J"]
     assert [row["verdict"] for row in rows[:2]] == ["differs", "differs"]
+
+
+@pytest.mark.parametrize("counts, verdict", [([3, 4, 5, 3, 4, 4], "differs"),
+                                             ([3, 8, 5], "agrees"), ([4, 9], "differs")])
+def test_transition_lengths_must_span_the_papers_three_to_eight(counts, verdict):
+    """'can be selected in a wide range, at least from 3 to 8 steps' is a span to be shown; it
+    agreed with 3–5 because every count lay inside 3–8."""
+    from slipgait.claims import _length_row
+
+    assert _length_row(counts)["verdict"] == verdict

@@ -368,12 +368,12 @@ def plane(
                            progress=True)
     regions_ds = compute_regions(maps_ds, [delta_alpha], rule=rule)
     symmetric = {E: symmetric_gaits(E, "all", params, grid=the_grid,
-                                    regions=regions_ds.sel(energy=[E])).r.values
+                                    regions=regions_ds.sel(energy=[E]))
                  for E in values}
-    write_figure(region_plane_figure(regions_ds, values, delta_alpha,
-                                     boundaries={E: feasible_boundary(E, params) for E in values},
-                                     apexes={E: apex(E, params)[:2] for E in values},
-                                     symmetric=symmetric), figure)
+    boundaries = {E: feasible_boundary(E, params) for E in values}
+    apexes = {E: apex(E, params)[:2] for E in values}
+    write_figure(region_plane_figure(regions_ds, values, delta_alpha, boundaries=boundaries,
+                                     apexes=apexes, symmetric=symmetric), figure)
     _say_written(f"figure written to {figure}")
 
 

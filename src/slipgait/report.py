@@ -434,7 +434,7 @@ def _gait_figures(pipeline, regions, gaits, params):
         regions, shown, TRANSITION_DELTA,
         boundaries={E: feasible_boundary(E, params) for E in shown},
         apexes={E: apex(E, params)[:2] for E in shown},
-        symmetric={E: gaits[E].r.values for E in shown if E in gaits}))
+        symmetric={E: gaits[E] for E in shown if E in gaits}, letters="efg"))
 
 
 def _transitions(pipeline, maps, regions, gaits, setting):

@@ -106,14 +106,36 @@ def test_region_plane_figure_fills_the_regions_and_draws_boundary_and_apex(regio
                       "transition to robust walking"}
 
 
+def test_region_plane_draws_symmetric_gaits_as_lines_robust_apart(regions, tmp_path):
+    """The caption: "The solid black line depicts the symmetric gaits" (they were dots, robust
+    and not robust alike); panels lettered as the paper's (e)–(g)."""
+    import pandas as pd
+
+    table = pd.DataFrame({"r": [0.93, 0.94, 0.95, 0.96, 0.99],
+                          "robust": [True, True, False, False, True]})
+    fig = region_plane_figure(regions, [800.0], 1.0, symmetric={800.0: table}, letters="e")
+    _check(fig, tmp_path, 1)
+    ax = fig.axes[0]
+    assert ax.get_title().startswith("(e) E = 800 J")
+    drawn = [(line.get_xdata().tolist(), line.get_linewidth()) for line in ax.lines]
+    assert drawn == [([0.93, 0.94], 2.6), ([0.95, 0.96], 1.0), ([0.99], 2.6)]
+    labels = {text.get_text() for legend in fig.legends for text in legend.get_texts()}
+    assert {"symmetric gaits, robust", "symmetric gaits, not robust"} <= labels
+
+
 def test_viability_figure_has_a_running_and_a_walking_panel_per_energy(regions, tmp_path):
     fig = viability_figure(regions, [800.0, 840.0])
     _check(fig, tmp_path, 4)
     assert [ax.get_title() for ax in fig.axes] == [
         "viable running, E = 800 J", "viable walking, E = 800 J",
         "viable running, E = 840 J", "viable walking, E = 840 J"]
+    from slipgait.figures.robust_areas import delta_colours
+
+    shades = delta_colours(np.sort(regions["delta_alpha"].values))
     for ax in fig.axes:
-        assert len(ax.collections) == 2  # one grey shade per Δα
+        assert len(ax.collections) == 2  # one shade per Δα
+        drawn = [tuple(c.get_facecolor()[0][:3]) for c in ax.collections]
+        assert drawn == [tuple(shade[:3]) for shade in shades]  # the copper scale of (a)–(d)
     labels = {text.get_text() for legend in fig.legends for text in legend.get_texts()}
     assert labels == {"Δα = 1°", "Δα = 2°"}
 

@@ -2,7 +2,8 @@
 
 Robust running (blue) and robust walking (magenta) filled; viable transitions to robust running
 (by walking) and to robust walking (by running) hatched; the boundary of S; the apex star; the
-symmetric gaits on v_y = 0 when given (paper fig. VxVblStbl e–g).
+symmetric gaits on v_y = 0 when given, as the caption says "a solid line": thick black where
+robust, thin grey where not (paper fig. VxVblStbl e–g).
 """
 
 from __future__ import annotations
@@ -10,14 +11,32 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 import numpy as np
+import pandas as pd
 import xarray as xr
 from matplotlib.axes import Axes
 from matplotlib.colors import ListedColormap
 from matplotlib.figure import Figure
+from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
 RUN_COLOUR = "#3b7dd8"
 WALK_COLOUR = "#c2378f"
+SYMMETRIC_STYLES = {True: {"color": "k", "lw": 2.6}, False: {"color": "0.55", "lw": 1.0}}
+"""Line of the symmetric gaits on v_y = 0: robust, not robust."""
+
+
+def symmetric_segments(table: pd.DataFrame) -> list[tuple[np.ndarray, bool]]:
+    """Runs of a symmetric-gait table (``gaits.symmetric_gaits``: columns ``r``, ``robust``)
+    along r: consecutive scanned leg lengths [m] with the same robustness, as (r, robust)."""
+    flags = table.groupby("r").robust.max().fillna(False).astype(bool)
+    r, robust = flags.index.to_numpy(), flags.to_numpy()
+    if r.size == 0:
+        return []
+    gaps = np.diff(r)
+    spacing = gaps.min() if gaps.size else 0.0
+    breaks = np.flatnonzero((gaps > 1.5 * spacing) | (robust[1:] != robust[:-1])) + 1
+    return [(part, bool(flag[0])) for part, flag in zip(np.split(r, breaks),
+                                                        np.split(robust, breaks))]
 
 
 def fill_mask(ax: Axes, r: np.ndarray, vy: np.ndarray, mask: np.ndarray, colour: str,
@@ -34,7 +53,7 @@ def fill_mask(ax: Axes, r: np.ndarray, vy: np.ndarray, mask: np.ndarray, colour:
 
 def region_plane_figure(regions: xr.Dataset, energies: Iterable[float], delta_alpha: float,
                         boundaries: dict | None = None, apexes: dict | None = None,
-                        symmetric: dict | None = None) -> Figure:
+                        symmetric: dict | None = None, letters: str = "") -> Figure:
     """Robust and transition regions in the (r, v_y) plane, one panel per energy.
 
     Parameters
@@ -50,12 +69,14 @@ def region_plane_figure(regions: xr.Dataset, energies: Iterable[float], delta_al
     apexes : dict, optional
         Energy → (r, vy) of the apex (``section.apex``).
     symmetric : dict, optional
-        Energy → r values [m] of symmetric gaits (drawn on v_y = 0).
+        Energy → symmetric-gait table (``gaits.symmetric_gaits``), drawn on v_y = 0.
+    letters : str, optional
+        Panel letters, one per energy (``"efg"`` in the paper).
     """
     energies = list(energies)
     fig = Figure(figsize=(4.2 * len(energies), 4.0), layout="constrained")
     axes = np.atleast_1d(fig.subplots(1, len(energies), squeeze=False)[0])
-    for ax, E in zip(axes, energies):
+    for index, (ax, E) in enumerate(zip(axes, energies)):
         one = regions.sel(energy=E).sel(delta_alpha=delta_alpha)
         r, vy = one["r"].values, one["vy"].values
         fill_mask(ax, r, vy, one["robust_run"].values, RUN_COLOUR)
@@ -71,8 +92,11 @@ def region_plane_figure(regions: xr.Dataset, energies: Iterable[float], delta_al
         if apexes and E in apexes:
             ax.plot(*apexes[E], marker="*", color="k", ms=12, ls="none")
         if symmetric and E in symmetric:
-            ax.plot(symmetric[E], np.zeros_like(symmetric[E]), "k.", ms=3)
-        ax.set(title=f"E = {E:g} J, Δα = {delta_alpha:g}°", xlabel="r [m]")
+            for part, robust in symmetric_segments(symmetric[E]):
+                ax.plot(part, np.zeros_like(part), solid_capstyle="butt",
+                        **SYMMETRIC_STYLES[robust])
+        letter = f"({letters[index]}) " if letters else ""
+        ax.set(title=f"{letter}E = {E:g} J, Δα = {delta_alpha:g}°", xlabel="r [m]")
     axes[0].set_ylabel("v_y [m/s]")
     handles = [Patch(color=RUN_COLOUR, alpha=0.55, label="robust running"),
                Patch(color=WALK_COLOUR, alpha=0.55, label="robust walking"),
@@ -80,6 +104,9 @@ def region_plane_figure(regions: xr.Dataset, energies: Iterable[float], delta_al
                      label="transition to robust running"),
                Patch(facecolor="none", edgecolor=WALK_COLOUR, hatch="\\\\\\\\",
                      label="transition to robust walking")]
-    fig.legend(handles=handles, loc="outside lower center", ncols=min(4, 2 * len(energies)),
+    if symmetric:
+        handles += [Line2D([], [], label=f"symmetric gaits, {kind}", **SYMMETRIC_STYLES[robust])
+                    for robust, kind in ((True, "robust"), (False, "not robust"))]
+    fig.legend(handles=handles, loc="outside lower center", ncols=min(3, len(energies)),
                fontsize="small")
     return fig

@@ -1,7 +1,9 @@
-"""Appendix viability figures: viable running and walking regions, grey scale by Δα.
+"""Appendix viability figures: viable running and walking regions, copper scale by Δα.
 
-One row per energy, columns running and walking; darker grey for larger Δα, drawn over the
-lighter ones (paper figs. Viability3 for 780–810 J and Viability4 for 820–880 J).
+One row per energy, columns running and walking; one shade per Δα on the copper scale of the
+robust-region figure (small Δα dark, as in its panels (a)–(d)), each Δα's region drawn over
+those of the smaller ones, which hold it (paper figs. Viability3 for 780–810 J and Viability4
+for 820–880 J: "The (cooper) gray scale color represents the viability regions").
 """
 
 from __future__ import annotations
@@ -10,8 +12,9 @@ from collections.abc import Iterable
 
 import numpy as np
 import xarray as xr
-from matplotlib import colormaps
 from matplotlib.figure import Figure
+
+from .robust_areas import delta_colours
 
 
 def viability_figure(regions: xr.Dataset, energies: Iterable[float]) -> Figure:
@@ -20,18 +23,18 @@ def viability_figure(regions: xr.Dataset, energies: Iterable[float]) -> Figure:
     fig = Figure(figsize=(7.5, 2.6 * len(energies)), layout="constrained")
     axes = fig.subplots(len(energies), 2, squeeze=False)
     deltas = np.sort(regions["delta_alpha"].values)
-    greys = colormaps["Greys"](np.linspace(0.25, 0.95, deltas.size))
+    shades = delta_colours(deltas)
     for row, E in zip(axes, energies):
         one = regions.sel(energy=E)
         r, vy = one["r"].values, one["vy"].values
         for ax, gait in zip(row, ("run", "walk")):
-            for colour, delta in zip(greys, deltas):
+            for colour, delta in zip(shades, deltas):
                 mask = one[f"viable_{gait}"].sel(delta_alpha=delta).values
                 ax.contourf(r, vy, mask.T.astype(float), levels=[0.5, 1.5], colors=[colour])
             ax.set(title=f"viable {'running' if gait == 'run' else 'walking'}, E = {E:g} J",
                    xlabel="r [m]", ylabel="v_y [m/s]")
     handles = [axes[0, 1].plot([], [], "s", color=colour, label=f"Δα = {delta:g}°")[0]
-               for colour, delta in zip(greys, deltas)]
+               for colour, delta in zip(shades, deltas)]
     fig.legend(handles=handles, loc="outside lower center", ncols=min(len(handles), 4),
                fontsize="small")  # eight Δα in one row ran off both sides of the figure
     return fig

@@ -7,6 +7,7 @@ import pandas as pd
 from matplotlib.figure import Figure
 
 from .region_plane import RUN_COLOUR, WALK_COLOUR
+from .style import LABEL_BOX
 
 COLOURS = {"walk": WALK_COLOUR, "run": RUN_COLOUR, "grounded_run": "0.5"}
 
@@ -44,7 +45,7 @@ def froude_hip_figure(gaits: pd.DataFrame, energy: float, robust_only: bool = Tr
                     arrowprops={"arrowstyle": "->", "color": "k", "lw": 1.3})
         middle = [(a + b) / 2 for a, b in zip(_point(start), _point(target))]
         ax.annotate(f"({number})", middle, fontsize=9, xytext=(4, 4),
-                    textcoords="offset points")
+                    textcoords="offset points", zorder=5, bbox=LABEL_BOX)
         ax.plot([], [], " ", label=f"({number}) {label}")
     ax.set(xlabel="hip excursion (amplitude) [cm]", ylabel="Froude number ω² r0 / g",
            title=f"Symmetric {'robust ' if robust_only else ''}gaits at E = {energy:g} J")

@@ -11,11 +11,11 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Patch
 
 from ..trajectory import LEGS
+from .region_plane import RUN_COLOUR, WALK_COLOUR, fill_mask
+from .style import LABEL_BOX, LEG_COLOURS, shade_phases
 
 if TYPE_CHECKING:
     from ..transitions import HopCycle
-from .region_plane import RUN_COLOUR, WALK_COLOUR, fill_mask
-from .style import LEG_COLOURS, shade_phases
 
 
 def hopping_figure(regions_one: xr.Dataset, cycle: HopCycle) -> Figure:
@@ -41,7 +41,8 @@ def hopping_figure(regions_one: xr.Dataset, cycle: HopCycle) -> Figure:
         plane.annotate("", head, tail, arrowprops={"arrowstyle": "->", "lw": 1.5,
                                                    "color": "k",
                                                    "connectionstyle": "arc3,rad=0.3"})
-        plane.annotate(label, tail, fontsize=8, xytext=(6, -10), textcoords="offset points")
+        plane.annotate(label, tail, fontsize=8, xytext=(6, -10), textcoords="offset points",
+                       zorder=5, bbox=LABEL_BOX)
     plane.plot(*zip(start, middle), "ko", ms=4)
     plane.set(title=f"(a) transition regions in S, E = {cycle.trajectory.E:g} J",
               xlabel="r [m]", ylabel="v_y [m/s]")

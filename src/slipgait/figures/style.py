@@ -15,6 +15,8 @@ if TYPE_CHECKING:
 PHASE_COLOURS = {Phase.FLIGHT: "#f4c2c2", Phase.DOUBLE_STANCE: "#c9d9ee"}
 """Background colour of the phases that are shaded (single stance is left white)."""
 LEG_COLOURS = ("#1f4e9c", "#c0392b")
+LABEL_BOX = {"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha": 0.85}
+"""Background of a text label placed among markers and hatching, so that it stays legible."""
 
 
 def shade_phases(ax: Axes, time: np.ndarray, phase: np.ndarray) -> None:

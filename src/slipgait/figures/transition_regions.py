@@ -15,6 +15,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Patch
 
 from .region_plane import RUN_COLOUR, WALK_COLOUR, fill_mask
+from .style import LABEL_BOX
 
 TRANSITION_SETS = ("mechanism1_bridge", "mechanism1_entry", "mechanism2_walk_to_run",
                    "mechanism2_run_to_walk")
@@ -101,7 +102,8 @@ def transition_regions_figure(regions: xr.Dataset, energies: Iterable[float], de
             for label, k in _labels(states, number, cell):
                 star = "*" if _in_sets(one, *states[k]) else ""
                 ax.annotate(label + star, states[k], fontsize=8, xytext=offset,
-                            textcoords="offset points", color=colour, weight="bold")
+                            textcoords="offset points", color=colour, weight="bold", zorder=5,
+                            bbox=LABEL_BOX)
             number, previous_end = number + len(states), states[-1]
         ax.set(title=f"examples at E = {E:g} J", xlabel="r [m]")
         ax.legend(fontsize="small", loc="lower left")

@@ -89,12 +89,35 @@ def phase_change_band(result: TransitionResult) -> dict:
     return {"central": central, "low": float(np.min(values)), "high": float(np.max(values))}
 
 
-def _last_contact_peaks(result: TransitionResult):
-    """GRF peaks of the last whole contact before the gait changes (it ends in the last step
-    of the start gait)."""
+def start_gait_contacts(result: TransitionResult) -> pd.DataFrame:
+    """GRF peaks (``observables.grf_peaks``) of the contacts that begin in the last steady
+    step of the start gait or in a later step of that gait, in time order."""
     peaks = grf_peaks(result.trajectory)
-    before = peaks[peaks.t_end <= _gait_change_time(result)]
-    return before.iloc[-1] if len(before) else None
+    starts = np.cumsum([0.0, *result.trajectory.steps["duration"]])
+    step = np.searchsorted(starts, peaks.t_start.to_numpy() + 1e-9) - 1
+    steps = result.steps.set_index("index")
+    gait = steps.gait.reindex(step).to_numpy()
+    last_lead = int(steps.index[steps.phase == "lead"].max())
+    start = steps.gait.iloc[0]
+    return peaks[(step >= last_lead) & (gait == start)]
+
+
+def grf_progression(result: TransitionResult) -> tuple[bool, list[float]]:
+    """Whether the vertical GRF changes progressively over the transition, and the values.
+
+    Paper §3.3: walk→run, "a progressive change in the vertical component of the reaction
+    forces, i.e. the relation between the first and the second peak of the force during the
+    transition": the first/second peak ratio of the walking contacts, from the last steady
+    one on, rises at each contact; run→walk, "a progressive reduction of the force peak in
+    more than one step": the peak of the running contacts, from the last steady one on, falls
+    at each of at least two contacts.
+    """
+    contacts = start_gait_contacts(result)
+    if result.steps.gait.iloc[0] == "walk":
+        values = contacts.peak_ratio.dropna().to_numpy()
+        return bool(values.size >= 2 and np.all(np.diff(values) > 0)), values.tolist()
+    values = contacts.first_peak.to_numpy()
+    return bool(values.size >= 3 and np.all(np.diff(values) < 0)), values.tolist()
 
 
 HIP_RATIO_TOLERANCE = 0.2
@@ -148,8 +171,7 @@ def strategy_row(name: str, walk_to_run: TransitionResult, run_to_walk: Transiti
     expected = [EXPERIMENT_HIP_RATIO, 1 / EXPERIMENT_HIP_RATIO]
     hips_match = all(abs(ratio / want - 1) < HIP_RATIO_TOLERANCE
                      for ratio, want in zip(ratios, expected))
-    last = _last_contact_peaks(walk_to_run)
-    peak_ratio = float(last.peak_ratio) if last is not None else np.nan
+    forces = [grf_progression(r) for r in (walk_to_run, run_to_walk)]
     progressive = [is_progressive(r) for r in (walk_to_run, run_to_walk)]
     alpha_steps = [np.round(angle_steps(r), 1).tolist() for r in (walk_to_run, run_to_walk)]
     bands = {"walk": phase_change_band(walk_to_run), "run": phase_change_band(run_to_walk)}
@@ -163,9 +185,8 @@ def strategy_row(name: str, walk_to_run: TransitionResult, run_to_walk: Transiti
                f"(Froude {froude:.2f} vs {EXPERIMENT_FROUDE})",
         "Δr": f"{'✓' if hips_match else '✗'} (target/start hip W→R {ratios[0]:.2f} vs "
               f"{expected[0]:.2f}, R→W {ratios[1]:.2f} vs {expected[1]:.2f})",
-        "F_y": f"{'✓' if peak_ratio > 1 else '✗'} (" + (
-            f"last walking contact peaks 1st/2nd {peak_ratio:.2f}" if np.isfinite(peak_ratio)
-            else "last walking contact has a single peak") + ")",
+        "F_y": f"{'✓' if all(ok for ok, _ in forces) else '✗'} (W→R walking 1st/2nd peak "
+               f"{_arrow(forces[0][1])}, R→W running peak {_arrow(forces[1][1])} m g)",
         "Δα": f"{'✓' if all(progressive) else '✗'} (α steps from gait to gait: W→R "
               f"{alpha_steps[0]}, R→W {alpha_steps[1]}"
               f"{axis_end_note((walk_to_run, run_to_walk), alpha_max)})",
@@ -199,6 +220,11 @@ def paper_transitions(E: float = 840.0, delta_alpha: float = 1.0, **kwargs) -> d
                             **kwargs)
             for start in ("walk", "run"))
     return results
+
+
+def _arrow(values: list[float]) -> str:
+    """``1.00 → 1.57 → 1.81``, or ``none`` for no values."""
+    return " → ".join(f"{value:.2f}" for value in values) or "none"
 
 
 def strategy_table(results: dict, alpha_max: float = 90.0) -> pd.DataFrame:

@@ -88,3 +88,19 @@ def test_steps_at_the_end_of_the_angle_axis_are_named():
     assert axis_end_note((inside, at_end), 90.0) == (
         "; R→W step 2 at α = 90°, the end of the angle axis")
     assert axis_end_note((inside, inside), 90.0) == ""
+
+
+def test_the_force_mark_needs_a_progressive_change_in_both_directions(pair):
+    """Walk→run: the first/second peak ratio of the walking contacts rises at each contact;
+    run→walk: the running peak falls over more than one step (it was judged on the last
+    walking contact of walk→run alone)."""
+    from slipgait.comparison import grf_progression, start_gait_contacts
+
+    walk_to_run, run_to_walk = pair
+    ok, ratios = grf_progression(walk_to_run)
+    assert ok == (len(ratios) >= 2 and all(b > a for a, b in zip(ratios, ratios[1:])))
+    ok, peaks = grf_progression(run_to_walk)
+    assert ok == (len(peaks) >= 3 and all(b < a for a, b in zip(peaks, peaks[1:])))
+    assert len(peaks) == len(start_gait_contacts(run_to_walk))
+    row = strategy_table({"const. Froude": pair}).iloc[0]
+    assert "W→R walking 1st/2nd peak" in row["F_y"] and "R→W running peak" in row["F_y"]

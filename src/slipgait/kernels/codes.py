@@ -22,7 +22,7 @@ class Outcome(IntEnum):
     FALL = 10
     """The body reached the ground (y <= 0), or never came down to the touchdown height."""
     BACKWARDS = 11
-    """The forward speed became negative."""
+    """The forward speed reached zero (or was zero on S: the leg vertical for ever)."""
     NO_LOAD_TOUCHDOWN = 12
     """``first-crossing`` rule only: the swing leg reached the ground while it could not load."""
     FRONT_LIFTOFF = 13

@@ -324,8 +324,8 @@ def regions(
     deltas = parse_numbers(delta_alpha, "--delta-alpha", "deg")
     out = _file(out, "--out", NETCDF_SUFFIXES)
     figure = _file(figure, "--figure")
-    maps_ds = compute_maps(energies, _grid_for(grid, deltas), params, cache_dir=cache_dir, threads=threads,
-                           progress=True)
+    maps_ds = compute_maps(energies, _grid_for(grid, deltas), params, cache_dir=cache_dir,
+                           threads=threads, progress=True)
     reg = compute_regions(maps_ds, deltas, rule=rule)
     show(tables.areas_table(reg))
     from .figures.robust_areas import robust_areas_figure
@@ -497,8 +497,8 @@ def transition(
     out = _file(out, "--out", TABLE_SUFFIXES)
     figure = _file(figure, "--figure")
     result = plan_transition(energy, delta_alpha, start, strategy, ratio, params=params,
-                             grid=_grid_for(grid, delta_alpha), cache_dir=cache_dir, threads=threads,
-                             progress=True)
+                             grid=_grid_for(grid, delta_alpha), cache_dir=cache_dir,
+                             threads=threads, progress=True)
     for name, gait in (("start", result.start), ("target", result.target)):
         console.print(f"{name}: symmetric {gait.gait}, r = {gait.r:.4f} m, alpha = "
                       f"{gait.alpha:.3f} deg, Froude {gait.froude:.3f}, hip excursion "
@@ -532,8 +532,8 @@ def hop(
     from .transitions import find_hopping
 
     figure = _file(figure, "--figure")
-    cycle = find_hopping(energy, delta_alpha, params, grid=_grid_for(grid, delta_alpha), cache_dir=cache_dir,
-                         threads=threads, progress=True)
+    cycle = find_hopping(energy, delta_alpha, params, grid=_grid_for(grid, delta_alpha),
+                         cache_dir=cache_dir, threads=threads, progress=True)
     console.print(f"start (r = {cycle.r:.5f} m, v_y = {cycle.vy:+.5f} m/s); walk at alpha = "
                   f"{cycle.alpha:.2f} deg in [{cycle.alpha_interval[0]:.2f}, "
                   f"{cycle.alpha_interval[1]:.2f}] to (r = {cycle.middle[0]:.5f} m, v_y = "

@@ -1,4 +1,5 @@
-"""Symmetric gaits on the v_y = 0 line of S, their stability and observables (DESIGN.md §3).
+"""Symmetric gaits on the v_y = 0 line of S, their stability and observables (docs/model.md,
+'Gaits, observables and claims').
 
 A symmetric gait is a state (r, 0) and an angle α with P_α(r, 0) = (r, 0). Uses the step map
 (``step``), the observables (``observables``) and, for the robust flag, region masks.

@@ -1,5 +1,5 @@
 """Sets on the (r, v_y) grid of one energy: where an image lies, whether it lies in a set, and
-runs of admissible angles (DESIGN.md §2).
+runs of admissible angles (docs/model.md, 'Sets on S').
 
 The one home of these rules, between the maps and the regions: ``regions``, ``transitions``,
 ``montecarlo`` and ``gaits`` call it and nothing else of ``kernels.sets``. The membership rule

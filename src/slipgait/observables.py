@@ -1,5 +1,6 @@
 """Biomechanical observables of trajectories: Froude numbers, hip excursion, duty factor, step
-length, vertical ground reaction force peaks (paper §3.3; DESIGN.md §3).
+length, vertical ground reaction force peaks (paper §3.3; docs/model.md, 'Gaits, observables
+and claims').
 
 Functions of ``Trajectory`` objects and states on S; no simulation here.
 """

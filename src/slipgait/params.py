@@ -16,7 +16,7 @@ import numpy as np
 from .codes import TouchdownRule
 
 TOUCHDOWN_RULES = tuple(rule.spelling for rule in TouchdownRule)
-"""Names of the swing-leg touchdown rules (DESIGN.md §1): ``TouchdownRule`` spelled out
+"""Names of the swing-leg touchdown rules (docs/model.md): ``TouchdownRule`` spelled out
 ("loading", "first-crossing", "falling"), in the order of their codes."""
 
 
@@ -130,7 +130,7 @@ class SLIPParams:
     g : float
         Gravitational acceleration [m/s^2], in (0, 100].
     touchdown_rule : str
-        When the swing leg touches down during single stance (DESIGN.md §1):
+        When the swing leg touches down during single stance (docs/model.md):
         ``"loading"`` (default) at any crossing of the touchdown height at which the new leg
         would be compressed; ``"first-crossing"`` at any crossing, a non-loading one failing as
         ``NO_LOAD_TOUCHDOWN``; ``"falling"`` only while the body descends (no grounded running).

@@ -1,4 +1,5 @@
-"""Viability, robustness and transition regions on S (DESIGN.md §2, paper §2.1 and §3.2).
+"""Viability, robustness and transition regions on S (docs/model.md, 'Sets on S'; paper §2.1
+and §3.2).
 
 Takes stored return maps (``maps.compute_maps``) and returns boolean masks, areas and the
 longest admissible angle intervals, per energy and Δα. The grid-set rules

@@ -1,4 +1,4 @@
-"""An independent step map: the model of DESIGN.md §1 written again on scipy ``solve_ivp``.
+"""An independent step map: the model of docs/model.md written again on scipy ``solve_ivp``.
 
 Shares no code with ``slipgait.kernels``: equations, guards and phase logic are restated here
 and integrated by DOP853 at rtol = atol = 1e-12 with terminal events, so that the kernels can be
@@ -15,7 +15,7 @@ from scipy.integrate import solve_ivp
 from slipgait import Outcome, SLIPParams
 
 RTOL = ATOL = 1e-12
-"""Tolerances of the reference (DESIGN.md §6)."""
+"""Tolerances of the reference (docs/numerics.md, 'What the tests check')."""
 T_MAX = 10.0
 """Time bound of a step [s], as ``SolverOptions.max_time_s``."""
 RESTART_S = 1e-9

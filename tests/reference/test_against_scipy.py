@@ -1,4 +1,5 @@
-"""The compiled step map against the independent scipy DOP853 reference (DESIGN.md §6)."""
+"""The compiled step map against the independent scipy DOP853 reference (docs/numerics.md,
+'What the tests check')."""
 
 from collections import Counter
 
@@ -13,7 +14,7 @@ from .scipy_reference import reference_step
 
 N_STATES = 400
 STATE_TOLERANCE = 1e-8
-"""Largest allowed |Δr'| [m] and |Δv_y'| [m/s] (DESIGN.md §6)."""
+"""Largest allowed |Δr'| [m] and |Δv_y'| [m/s] (docs/numerics.md, 'What the tests check')."""
 BOUNDARY_PROBE_DEG = 1e-5
 """A disagreement counts as at an outcome boundary when the kernel's outcome changes within
 this many degrees of the angle."""

@@ -16,7 +16,8 @@ from slipgait import Phase
 
 P = sg.SLIPParams()
 POSITION_TOLERANCE = 1e-8
-"""Largest allowed difference of body position [m], as for the step map (DESIGN.md §6)."""
+"""Largest allowed difference of body position [m], as for the step map (docs/numerics.md,
+'What the tests check')."""
 
 
 def polar_rhs(rear_distance):

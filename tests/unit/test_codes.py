@@ -44,7 +44,7 @@ def test_touchdown_rule_names_are_the_kernel_codes_spelled_out():
     from slipgait.kernels.codes import TouchdownRule
     from slipgait.params import TOUCHDOWN_RULES
 
-    assert TOUCHDOWN_RULES == ("loading", "first-crossing", "falling")  # DESIGN.md §1
+    assert TOUCHDOWN_RULES == ("loading", "first-crossing", "falling")  # docs/model.md
     assert [int(TouchdownRule.from_spelling(name)) for name in TOUCHDOWN_RULES] == [0, 1, 2]
     with pytest.raises(ValueError, match="unknown touchdown rule 'first_crossing'"):
         TouchdownRule.from_spelling("first_crossing")

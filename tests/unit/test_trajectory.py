@@ -7,7 +7,7 @@ import slipgait as sg
 from slipgait import Outcome, Phase
 
 ENERGY_TOLERANCE = 1e-9
-"""Largest allowed relative energy error over a trajectory (DESIGN.md §1)."""
+"""Largest allowed relative energy error over a trajectory (docs/model.md)."""
 FIXED_POINT_TOLERANCE = 1e-9
 
 

@@ -8,7 +8,7 @@ from enum import IntEnum
 
 
 class Outcome(IntEnum):
-    """Result of one step of the map P_alpha on the section S (DESIGN.md §1).
+    """Result of one step of the map P_alpha on the section S (docs/model.md).
 
     Gaits are positive and below 10; failures are 10 and above.
     """
@@ -48,7 +48,7 @@ class Outcome(IntEnum):
 
 
 class TouchdownRule(IntEnum):
-    """When the swing leg touches down (DESIGN.md §1; ``SLIPParams.touchdown_rule``)."""
+    """When the swing leg touches down (docs/model.md; ``SLIPParams.touchdown_rule``)."""
 
     LOADING = 0
     """At the first crossing of the touchdown height at which the leg would load; crossings at

@@ -1,6 +1,6 @@
 """The step map P_alpha on the section S, single and batched (numba).
 
-One step (DESIGN.md §1): single stance on foot A from S until the swing leg touches down
+One step (docs/model.md): single stance on foot A from S until the swing leg touches down
 (double stance: walking or grounded running) or leg A lifts off (flight: running); then single
 stance on the new foot B until the body is above it, which is the next state on S.
 Kernel coordinates: the step starts at t = 0 with foot A at x = 0 and the body at (0, r).

@@ -63,3 +63,9 @@ def test_the_kernels_take_float_records():
     assert all(type(value) is float for value in (*model, *tol))
     assert (model.m, model.k, model.r0, tol.max_time_s) == (80.0, 20000.0, 1.0, 10.0)
     assert type(rule) is int and rule == 2
+
+
+def test_an_outcome_prints_as_its_label_and_stays_its_code():
+    """``print(res.outcome)`` printed ``1``."""
+    assert str(Outcome.WALK) == "walk" and f"{Outcome.GROUNDED_RUN}" == "grounded run"
+    assert int(Outcome.WALK) == 1 and Outcome.WALK == 1 and repr(Outcome.RUN) == "<Outcome.RUN: 3>"

@@ -46,6 +46,11 @@ class Outcome(IntEnum):
         """Lower-case name with spaces, for tables and legends (e.g. ``"grounded run"``)."""
         return self.name.lower().replace("_", " ")
 
+    def __str__(self) -> str:
+        """The label: ``print(res.outcome)`` shows ``walk``, not ``1`` (``int()`` gives the
+        code)."""
+        return self.label
+
 
 class TouchdownRule(IntEnum):
     """When the swing leg touches down (docs/model.md; ``SLIPParams.touchdown_rule``)."""

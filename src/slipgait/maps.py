@@ -266,7 +266,7 @@ def dask_client(scheduler: str | None) -> Iterator["distributed.Client"]:  # noq
                           dashboard_address=None) as cluster, Client(cluster) as client:
             yield client
         return
-    with _connect(scheduler) as client:
+    with _connect(scheduler) as client, client.as_current():
         yield client
 
 
@@ -278,23 +278,32 @@ def _connect(address: str) -> "distributed.Client":  # noqa: F821
     follows: a server that accepts and stays silent, or sends a plausible frame length and then
     nothing, holds ``Client()`` for ever, and other bytes raise from inside its framing
     (``struct.error``). The client is therefore made in a daemon thread that is given up on
-    after the bound; every failure is one ``ValueError``.
+    after the bound (a client it still makes later is closed at once); every failure is one
+    ``ValueError``. It is not made the process's default client: one that fails would leave
+    dask's global scheduler setting pointing at no client (``dask_client`` makes it current in
+    the caller's context instead).
     """
     from distributed import Client
 
     outcome: dict = {}
+    given_up = threading.Event()
 
     def connect() -> None:
         try:
-            outcome["client"] = Client(address, timeout=SCHEDULER_TIMEOUT_S)
+            client = Client(address, timeout=SCHEDULER_TIMEOUT_S, set_as_default=False)
         except BaseException as err:  # noqa: BLE001 — reported below, in this thread
             outcome["error"] = err
+            return
+        if given_up.is_set():
+            client.close()
+        outcome["client"] = client
 
     thread = threading.Thread(target=connect, name="slipgait-dask-connect", daemon=True)
     thread.start()
     thread.join(SCHEDULER_TIMEOUT_S + 1)
     error = outcome.get("error")
     if thread.is_alive():
+        given_up.set()
         raise ValueError(f"The Dask scheduler at {address!r} accepted the connection but did not "
                          f"complete a Dask handshake within {SCHEDULER_TIMEOUT_S} s; is it a Dask "
                          "scheduler?")

@@ -162,3 +162,18 @@ def test_a_server_that_is_not_dask_is_a_clear_error_within_the_timeout(monkeypat
         with pytest.raises(ValueError, match=message):
             compute_maps([800.0], GRID, executor="dask", scheduler=address, use_cache=False)
         assert time.monotonic() - start < 5
+
+
+def test_a_failed_connection_leaves_dask_configured_as_before(monkeypatch):
+    """A client that failed to connect inside the bounded thread left dask's global scheduler
+    set to 'dask.distributed' with no client: every later xarray/zarr load failed."""
+    import dask
+
+    monkeypatch.setattr(maps_module, "SCHEDULER_TIMEOUT_S", 1)
+    before = dask.config.get("scheduler", None)
+    for reply in (None, struct.pack("<Q", 24) + struct.pack("<Q", 99) + b"junk-bytes-junk!"):
+        with _server(reply) as address, pytest.raises(ValueError):
+            compute_maps([800.0], GRID, executor="dask", scheduler=address, use_cache=False)
+    time.sleep(1.5)  # the abandoned connection ends with the server
+    assert dask.config.get("scheduler", None) == before
+    xr.Dataset({"a": ("x", [1.0])}).chunk().load()  # runs on the usual scheduler

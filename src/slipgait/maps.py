@@ -15,7 +15,6 @@ import re
 import shutil
 import socket
 import tempfile
-import threading
 import time
 import warnings
 from collections.abc import Iterator
@@ -266,54 +265,89 @@ def dask_client(scheduler: str | None) -> Iterator["distributed.Client"]:  # noq
                           dashboard_address=None) as cluster, Client(cluster) as client:
             yield client
         return
-    with _connect(scheduler) as client, client.as_current():
+    _probe_scheduler(scheduler)
+    try:
+        client = Client(scheduler, timeout=SCHEDULER_TIMEOUT_S)
+    except (OSError, TimeoutError) as err:
+        raise ValueError(f"Cannot reach the Dask scheduler at {scheduler!r}: {err}") from err
+    with client:
         yield client
 
 
-def _connect(address: str) -> "distributed.Client":  # noqa: F821
-    """A client of the Dask scheduler at ``address``, the whole connection (Dask's handshake
-    included) bounded by ``SCHEDULER_TIMEOUT_S``.
+MAX_HANDSHAKE_BYTES = 2**20
+"""Largest first message accepted from a scheduler [bytes]; Dask's handshake is about 100."""
 
-    distributed bounds the TCP connection by its ``timeout`` but not the handshake that
-    follows: a server that accepts and stays silent, or sends a plausible frame length and then
-    nothing, holds ``Client()`` for ever, and other bytes raise from inside its framing
-    (``struct.error``). The client is therefore made in a daemon thread that is given up on
-    after the bound (a client it still makes later is closed at once); every failure is one
-    ``ValueError``. It is not made the process's default client: one that fails would leave
-    dask's global scheduler setting pointing at no client (``dask_client`` makes it current in
-    the caller's context instead).
+
+def _probe_scheduler(address: str) -> None:
+    """Check, within ``SCHEDULER_TIMEOUT_S`` in all, that a ``tcp://`` address speaks Dask.
+
+    A Dask scheduler sends its handshake as soon as a connection is accepted: an 8-byte length,
+    then that many bytes of frames. distributed bounds the TCP connection by its ``timeout`` but
+    not the handshake that follows: a server that accepts and stays silent, or sends a
+    plausible length and then nothing, holds ``Client()`` for ever, and other bytes raise from
+    inside its framing (``struct.error``) or ask for exabytes of memory. So the whole handshake
+    is read here, under one deadline, and decoded with distributed's own functions
+    (``unpack_frames``, ``loads``) before ``Client`` connects. (A client made in a thread given
+    up on after the deadline was tried: failed clients collected in other threads deadlocked
+    distributed's shared event loop.) Other protocols (tls, inproc) are left to distributed.
     """
-    from distributed import Client
+    from distributed.comm.addressing import parse_address, parse_host_port
 
-    outcome: dict = {}
-    given_up = threading.Event()
-
-    def connect() -> None:
-        try:
-            client = Client(address, timeout=SCHEDULER_TIMEOUT_S, set_as_default=False)
-        except BaseException as err:  # noqa: BLE001 — reported below, in this thread
-            outcome["error"] = err
-            return
-        if given_up.is_set():
-            client.close()
-        outcome["client"] = client
-
-    thread = threading.Thread(target=connect, name="slipgait-dask-connect", daemon=True)
-    thread.start()
-    thread.join(SCHEDULER_TIMEOUT_S + 1)
-    error = outcome.get("error")
-    if thread.is_alive():
-        given_up.set()
-        raise ValueError(f"The Dask scheduler at {address!r} accepted the connection but did not "
-                         f"complete a Dask handshake within {SCHEDULER_TIMEOUT_S} s; is it a Dask "
+    protocol, location = parse_address(address)
+    if protocol != "tcp":
+        return
+    failure = f"The Dask scheduler at {address!r}"
+    deadline = time.monotonic() + SCHEDULER_TIMEOUT_S
+    try:
+        with socket.create_connection(parse_host_port(location),
+                                      timeout=SCHEDULER_TIMEOUT_S) as probe:
+            header = _receive(probe, 8, deadline)
+            size = int.from_bytes(header, "little") if len(header) == 8 else 0
+            if not 0 < size <= MAX_HANDSHAKE_BYTES:
+                raise _NotDask("not with a Dask handshake")
+            message = _receive(probe, size, deadline)
+    except TimeoutError as err:
+        raise ValueError(f"{failure} accepted the connection but did not complete a Dask "
+                         f"handshake within {SCHEDULER_TIMEOUT_S} s; is it a Dask "
+                         "scheduler?") from err
+    except _NotDask as err:
+        raise ValueError(f"{failure} answered, but {err}; is it a Dask scheduler?") from None
+    except (OSError, ValueError) as err:
+        raise ValueError(f"Cannot reach the Dask scheduler at {address!r}: {err}") from err
+    if len(message) < size or not _is_handshake(message):
+        raise ValueError(f"{failure} answered, but not with a Dask handshake; is it a Dask "
                          "scheduler?")
-    if isinstance(error, (OSError, TimeoutError)):
-        raise ValueError(f"Cannot reach the Dask scheduler at {address!r}: {error}") from error
-    if error is not None:
-        raise ValueError(f"The server at {address!r} answered, but not with a Dask handshake "
-                         f"({type(error).__name__}: {str(error)[:200]}); is it a Dask "
-                         "scheduler?") from error
-    return outcome["client"]
+
+
+class _NotDask(Exception):
+    """The server's first bytes are not a Dask handshake."""
+
+
+def _receive(connection: socket.socket, size: int, deadline: float) -> bytes:
+    """Up to ``size`` bytes from ``connection`` before ``deadline`` (``time.monotonic``), fewer
+    when the peer closes; ``TimeoutError`` when the deadline passes first."""
+    data = bytearray()
+    while len(data) < size:
+        left = deadline - time.monotonic()
+        if left <= 0:
+            raise TimeoutError
+        connection.settimeout(left)
+        chunk = connection.recv(size - len(data))
+        if not chunk:
+            break
+        data += chunk
+    return bytes(data)
+
+
+def _is_handshake(message: bytes) -> bool:
+    """Whether ``message`` decodes, by distributed's own framing, to Dask's handshake (a dict)."""
+    from distributed.protocol.core import loads
+    from distributed.protocol.utils import unpack_frames
+
+    try:
+        return isinstance(loads(unpack_frames(message), deserialize=False), dict)
+    except Exception:  # noqa: BLE001 — any failure to decode is "not a handshake"
+        return False
 
 
 def _compute_dask(energies, grid, params, options, threads, advance, scheduler):

@@ -313,7 +313,7 @@ def _transition_claims(transitions, values):
     rows.append(_duty_row(results))
     counts = [len(pair[k].transition) for pair in results.values()
               for k in (0, 1)]
-    rows.append(_length_row(counts))
+    rows.append(_length_row(transitions.get("lengths"), counts))
     table = transitions["table"]
     for row in table.itertuples():
         paper = PAPER_PHASES.get(row.strategy)
@@ -324,18 +324,30 @@ def _transition_claims(transitions, values):
     return rows
 
 
-def _length_row(counts: list[int]) -> dict:
-    """The transition-length claim: the span of our lengths must cover the paper's 3 to 8."""
-    return _row("the number of transition steps can be selected from at least 3 to 8",
-                "3–8", f"{min(counts)}–{max(counts)}",
-                "span: ours must reach from 3 (or fewer) to 8 (or more)",
-                min(counts) <= 3 and max(counts) >= 8,
-                "'the number of steps to execute them can be select in a wide range, at "
-                "least from 3 to 8 steps': steps before the target is held, over the six "
-                "transitions (three strategies, both directions)",
-                f"measured: the planner makes the shortest transition of each strategy "
-                f"({min(counts)}–{max(counts)} steps); transitions of a chosen, longer "
-                "length are not planned, so the paper's span is not shown")
+def _length_row(lengths: pd.DataFrame | None, counts: list[int]) -> dict:
+    """The transition-length claim: every length from 3 to 8 must be made by some transition
+    (``comparison.paper_transition_lengths``); without that study, the shortest plans'
+    lengths ``counts`` alone, which cannot show a span."""
+    why = ("'the number of steps to execute them can be select in a wide range, at least from "
+           "3 to 8 steps': transition steps before the target is held")
+    wanted = set(range(3, 9))
+    if lengths is None:
+        return _row("the number of transition steps can be selected from at least 3 to 8",
+                    "3–8", f"{min(counts)}–{max(counts)}",
+                    "span: every length from 3 to 8 made by some transition",
+                    wanted <= set(counts), why + ", of the shortest plans only",
+                    "not measured: only the shortest transitions were planned")
+    made = set().union(*lengths.made)
+    missing = sorted(wanted - made)
+    shown = "; ".join(f"{row.strategy} {row.direction} "
+                      + (f"{row.shortest:g}–{row.longest:g}" if row.made else "none")
+                      for row in lengths.itertuples())
+    return _row("the number of transition steps can be selected from at least 3 to 8", "3–8",
+                f"{min(made, default=0)}–{max(made, default=0)} ({shown})",
+                "span: every length from 3 to 8 made by some transition", not missing,
+                why + f"; each strategy and direction planned for exactly n steps, n = "
+                f"{lengths.tried.iloc[0]} (`transitions.transition_lengths`)",
+                f"measured: no transition of {missing} steps" if missing else "")
 
 
 def _duty_row(pairs: dict) -> dict:

@@ -212,14 +212,40 @@ def paper_transitions(E: float = 840.0, delta_alpha: float = 1.0, **kwargs) -> d
     """
     from .transitions import plan_transition
 
-    results = {}
+    return {name: tuple(plan_transition(E, delta_alpha, start, strategy,
+                                        _direction_ratio(ratio, start), **kwargs)
+                        for start in ("walk", "run"))
+            for name, (strategy, ratio) in PAPER_STRATEGIES.items()}
+
+
+def _direction_ratio(ratio: float | None, start: str) -> float | None:
+    """A strategy's walk→run hip ratio as used from ``start``: inverted run→walk."""
+    return None if ratio is None else (ratio if start == "walk" else 1 / ratio)
+
+
+TRANSITION_LENGTHS = tuple(range(1, 11))
+"""Transition lengths [steps] tried for each strategy and direction (the paper: "at least from
+3 to 8 steps")."""
+
+
+def paper_transition_lengths(E: float = 840.0, delta_alpha: float = 1.0,
+                             lengths=TRANSITION_LENGTHS, **kwargs) -> pd.DataFrame:
+    """Which lengths of transition the planner makes for each of the paper's strategies and
+    directions (``transitions.transition_lengths``): one row each, with ``made`` (the lengths,
+    a list), ``shortest`` and ``longest``. ``kwargs`` as for ``paper_transitions``."""
+    from .transitions import transition_lengths
+
+    rows = []
     for name, (strategy, ratio) in PAPER_STRATEGIES.items():
-        results[name] = tuple(
-            plan_transition(E, delta_alpha, start, strategy,
-                            None if ratio is None else (ratio if start == "walk" else 1 / ratio),
-                            **kwargs)
-            for start in ("walk", "run"))
-    return results
+        for start, direction in (("walk", "W→R"), ("run", "R→W")):
+            made = transition_lengths(E, delta_alpha, start, strategy,
+                                      _direction_ratio(ratio, start), lengths, **kwargs)
+            steps = [n for n, result in made.items() if result is not None]
+            rows.append({"strategy": name, "direction": direction, "made": steps,
+                         "shortest": min(steps, default=np.nan),
+                         "longest": max(steps, default=np.nan),
+                         "tried": f"{min(lengths)}–{max(lengths)}"})
+    return pd.DataFrame(rows)
 
 
 def _arrow(values: list[float]) -> str:

@@ -438,7 +438,8 @@ def _gait_figures(pipeline, regions, gaits, params):
 
 
 def _transitions(pipeline, maps, regions, gaits, setting):
-    from .comparison import paper_transitions, phase_table, strategy_table
+    from .comparison import (paper_transition_lengths, paper_transitions, phase_table,
+                             strategy_table)
     from .figures.angle_sequence import angle_sequence_figure
     from .figures.dfe import dfe_figure
     from .figures.froude_hip import froude_hip_figure
@@ -475,7 +476,12 @@ def _transitions(pipeline, maps, regions, gaits, setting):
     pipeline.figure("fig_TrnstionRegion_b", froude_hip_figure(
         gaits[TRANSITION_ENERGY], TRANSITION_ENERGY,
         arrows={name: (result.start, result.target) for name, result in arrows.items()}))
-    return {"results": results, "table": table}
+    lengths = paper_transition_lengths(TRANSITION_ENERGY, TRANSITION_DELTA,
+                                       params=setting.params, grid=setting.grid, maps=maps,
+                                       threads=setting.threads)
+    pipeline.table("table_transition_lengths",
+                   lengths.assign(made=[", ".join(map(str, m)) for m in lengths.made]))
+    return {"results": results, "table": table, "lengths": lengths}
 
 
 def _hopping(pipeline, maps, regions, setting):

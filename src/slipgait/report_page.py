@@ -60,6 +60,10 @@ SECTIONS = [
        "constant hip excursion, fitted to the experiment; columns walk → run and run → walk."),
       ("table_StrategiesComp", "Table StrategiesComp.", "The strategies against the "
        "experiment, each mark with the number behind it."),
+      ("table_transition_lengths", "Transition lengths.", "For each strategy and direction, "
+       "the lengths (transition steps before the target is held) of the transitions the "
+       "planner makes when asked for exactly that many steps — the paper: 'at least from 3 to "
+       "8 steps'."),
       ("table_symmetric_gaits_840J", "Symmetric gaits at 840 J.", "Every symmetric gait with "
        "its angle, speed, Froude numbers, hip amplitude and peak-to-peak excursion, duty factor, "
        "step length, period, stability multipliers (never differenced across an outcome "

@@ -149,6 +149,23 @@ def _transition_graph(setting: _Setting):
     return coo_matrix((np.ones(src.size), (dst, src)), shape=(3 * nodes, 3 * nodes)).tocsr()
 
 
+def _exact_steps(setting: _Setting, graph, target_point: tuple[int, int],
+                 n_steps: int) -> np.ndarray:
+    """Which (phase, i, j) nodes reach the target grid point on the target gait in exactly
+    k moves, for k = 0 … ``n_steps``: a bool array (n_steps + 1, 3, n_r, n_vy).
+
+    Walks may revisit nodes (a step inside a robust gait's region, say), so every length from
+    the fewest on may be possible; the planner keeps to one with ``plan_transition(n_steps=)``.
+    """
+    n_r, n_vy = setting.r_axis.size, setting.vy_axis.size
+    reach = np.zeros((n_steps + 1, 3 * n_r * n_vy), dtype=bool)
+    reach[0, AFTER * n_r * n_vy + target_point[0] * n_vy + target_point[1]] = True
+    backwards = graph.T.tocsr()  # graph[dst, src] = 1 for a move src → dst
+    for k in range(1, n_steps + 1):
+        reach[k] = backwards @ reach[k - 1].astype(float) > 0
+    return reach.reshape(n_steps + 1, 3, n_r, n_vy)
+
+
 def _distance_to(setting: _Setting, graph, target_point: tuple[int, int]) -> np.ndarray:
     """Fewest steps from each (phase, i, j) node to the target grid point on the target gait."""
     n_r, n_vy = setting.r_axis.size, setting.vy_axis.size
@@ -180,14 +197,15 @@ def _nearest_point(setting: _Setting, r: float, vy: float) -> tuple[int, int]:
             int(np.argmin(np.abs(setting.vy_axis - vy))))
 
 
-def _choose(setting, distance, phase, r, vy, target_state, hip_target=None):
+def _choose(setting, distance, phase, r, vy, target_state, hip_target=None, strict=False):
     """Best admissible move from the continuous state (r, vy) in ``phase``.
 
     Scans every grid angle on the actual state; keeps angles inside runs (≥ Δα) whose steps
     have the move's gait and land in its destination set; takes one whose image is fewest
     planned steps from the target; among those, the one whose step's hip amplitude is nearest
     ``hip_target`` [m] when given (the constant-hip strategy), then the one whose image is
-    nearest the target. Returns (alpha, low, high, gait, next_phase, r', vy') or None.
+    nearest the target. Returns (alpha, low, high, gait, next_phase, r', vy') or None; with
+    ``strict``, None also when no move's image has a finite ``distance``.
     """
     scale = np.array([setting.r_axis[1] - setting.r_axis[0],
                       setting.vy_axis[1] - setting.vy_axis[0]])
@@ -205,6 +223,8 @@ def _choose(setting, distance, phase, r, vy, target_state, hip_target=None):
     if not candidates:
         return None
     fewest = min(candidate[0] for candidate in candidates)
+    if strict and not np.isfinite(fewest):
+        return None
     shortest = [candidate for candidate in candidates if candidate[0] == fewest]
 
     def key(candidate):
@@ -249,8 +269,12 @@ def _pairs(gaits: pd.DataFrame, start: str, target: str, strategy: str, ratio,
             for order, value, j in cost]
 
 
-def _check_request(start, strategy, ratio, start_froude):
+def _check_request(start, strategy, ratio, start_froude, n_steps=None):
     Gait.parse(start, (Gait.WALK, Gait.RUN), "start")
+    if n_steps is not None and (isinstance(n_steps, bool) or not isinstance(n_steps, int)
+                                or not 1 <= n_steps <= MAX_STEPS):
+        raise ValueError(f"`n_steps` must be an integer in [1, {MAX_STEPS}] or None, got "
+                         f"{n_steps!r}.")
     if strategy not in STRATEGIES:
         raise ValueError(f"`strategy` must be one of {STRATEGIES}, got {strategy!r}.")
     if strategy == "hip-ratio" and (ratio is None or not np.isfinite(ratio) or ratio <= 0):
@@ -265,8 +289,9 @@ def plan_transition(E: float, delta_alpha: float = 1.0, start: str = "walk",
                     strategy: str = "froude", ratio: float | None = None,
                     params: SLIPParams | None = None, options: SolverOptions | None = None,
                     grid: Grid | None = None, maps: xr.Dataset | None = None,
-                    start_froude: float | None = None, *, cache_dir: str | Path | None = None,
-                    threads: int | None = None, progress: bool = False) -> TransitionResult:
+                    start_froude: float | None = None, *, n_steps: int | None = None,
+                    cache_dir: str | Path | None = None, threads: int | None = None,
+                    progress: bool = False) -> TransitionResult:
     """Plan and execute a transition between symmetric robust gaits at energy E.
 
     Parameters
@@ -290,6 +315,10 @@ def plan_transition(E: float, delta_alpha: float = 1.0, start: str = "walk",
         that the strategies' Froude numbers compare with the paper's (which start near the top
         of the robust walking range). Should no admissible path leave it, the next start gait
         in that order is tried.
+    n_steps : int, optional
+        Make exactly this many transition steps (before the target gait is held), in
+        [1, ``MAX_STEPS``]; by default as few as the plan allows. Each step then goes to a
+        grid cell from which the target is exactly the remaining number of moves away.
     cache_dir, threads, progress : optional
         As for ``compute_maps``: the maps' cache folder, numba threads (also of the planning
         steps), and a progress bar while maps are computed.
@@ -302,17 +331,61 @@ def plan_transition(E: float, delta_alpha: float = 1.0, start: str = "walk",
     Raises
     ------
     NoTransition
-        When no symmetric robust gait of a kind exists, or no admissible path joins any pair.
+        When no symmetric robust gait of a kind exists, or no admissible path (of
+        ``n_steps`` moves, when given) joins any pair.
     ValueError
         For bad arguments.
     """
-    _check_request(start, strategy, ratio, start_froude)
+    _check_request(start, strategy, ratio, start_froude, n_steps)
+    prepared = _prepare(E, delta_alpha, start, params, options, grid, maps,
+                        {"cache_dir": cache_dir, "threads": threads, "progress": progress})
+    return _plan(prepared, strategy, ratio, start_froude, n_steps)
+
+
+def transition_lengths(E: float, delta_alpha: float = 1.0, start: str = "walk",
+                       strategy: str = "froude", ratio: float | None = None,
+                       lengths=range(1, 11), params: SLIPParams | None = None,
+                       options: SolverOptions | None = None, grid: Grid | None = None,
+                       maps: xr.Dataset | None = None, *, cache_dir: str | Path | None = None,
+                       threads: int | None = None, progress: bool = False
+                       ) -> dict[int, TransitionResult | None]:
+    """The transitions of exactly each of ``lengths`` steps that ``plan_transition`` can make
+    (None where it cannot), sharing one preparation (regions, symmetric gaits, the move graph).
+
+    Arguments as for ``plan_transition``; ``lengths`` are numbers of transition steps. Backs
+    the paper's "the number of steps … can be select[ed] in a wide range, at least from 3 to 8".
+    """
+    for n in lengths:
+        _check_request(start, strategy, ratio, None, n)
+    prepared = _prepare(E, delta_alpha, start, params, options, grid, maps,
+                        {"cache_dir": cache_dir, "threads": threads, "progress": progress})
+    made = {}
+    for n in lengths:
+        try:
+            made[int(n)] = _plan(prepared, strategy, ratio, None, int(n))
+        except NoTransition:
+            made[int(n)] = None
+    return made
+
+
+@dataclass(frozen=True)
+class _Prepared:
+    """What every plan at one energy, Δα and start gait shares."""
+
+    setting: _Setting
+    gaits: pd.DataFrame
+    graph: object
+    delta_alpha: float
+
+
+def _prepare(E, delta_alpha, start, params, options, grid, maps, compute) -> _Prepared:
+    """The planner's setting, the symmetric gaits and the move graph at E (maps computed with
+    ``compute`` = cache_dir, threads, progress when not given)."""
     params = check_instance(params, SLIPParams, "params")
     grid = check_instance(grid, Grid, "grid")
     check_delta_alpha([delta_alpha], grid.alpha_span)
     if maps is None:
-        maps = compute_maps([E], grid, params, options, cache_dir=cache_dir, threads=threads,
-                            progress=progress)
+        maps = compute_maps([E], grid, params, options, **compute)
     one = select(maps, "maps", energy=E)
     all_regions = compute_regions(maps.sel(energy=[E]), delta_alpha)
     regions = all_regions.isel(energy=0, delta_alpha=0)
@@ -326,11 +399,20 @@ def plan_transition(E: float, delta_alpha: float = 1.0, start: str = "walk",
         outcome=one["outcome"].values, r_next=one["r_next"].values,
         vy_next=one["vy_next"].values,
         run_points=run_points(delta_alpha, float(one.alpha[1] - one.alpha[0])),
-        params=params, options=options, threads=threads)
+        params=params, options=options, threads=compute["threads"])
     gaits = symmetric_gaits(E, "all", params, options, n_r=grid.n_r, grid=grid,
-                            regions=all_regions, threads=threads)
-    graph, distances, tried = _transition_graph(setting), {}, {}
-    for first, second, _ in _pairs(gaits, start, target, strategy, ratio, start_froude):
+                            regions=all_regions, threads=compute["threads"])
+    return _Prepared(setting, gaits, _transition_graph(setting), float(delta_alpha))
+
+
+def _plan(prepared: _Prepared, strategy, ratio, start_froude, n_steps) -> TransitionResult:
+    """The first start/target pair (``_pairs``) with an admissible path (of exactly
+    ``n_steps`` moves, when given), executed."""
+    setting, graph = prepared.setting, prepared.graph
+    start, target = setting.start, setting.target
+    distances, tried = {}, {}
+    for first, second, _ in _pairs(prepared.gaits, start, target, strategy, ratio,
+                                   start_froude):
         tried[first.r] = tried.get(first.r, 0) + 1
         if tried[first.r] > PAIRS_TRIED:
             continue  # this start's best targets are all unreachable: the next start
@@ -338,16 +420,25 @@ def plan_transition(E: float, delta_alpha: float = 1.0, start: str = "walk",
         if goal not in distances:
             distances[goal] = _distance_to(setting, graph, goal)
         i, j = _nearest_point(setting, first.r, 0.0)
-        if np.isfinite(distances[goal][BEFORE, i, j]):
+        if n_steps is None and np.isfinite(distances[goal][BEFORE, i, j]):
             return _execute(setting, distances[goal], first, second, strategy)
-    raise NoTransition(f"No admissible path at E = {E:g} J and Δα = {delta_alpha:g}° joins "
-                       f"a symmetric robust {start} gait to a symmetric robust {target} gait "
-                       f"(tried the {PAIRS_TRIED} best targets by '{strategy}' of each of "
-                       f"{len(tried)} start gaits).")
+        if n_steps is not None:
+            exact = _exact_steps(setting, graph, goal, n_steps)
+            if exact[n_steps, BEFORE, i, j]:
+                try:
+                    return _execute(setting, distances[goal], first, second, strategy, exact)
+                except NoTransition:
+                    continue  # the continuous states left the plan: the next pair
+    length = "" if n_steps is None else f" of exactly {n_steps} steps"
+    raise NoTransition(f"No admissible path{length} at E = {setting.E:g} J and Δα = "
+                       f"{prepared.delta_alpha:g}° joins a symmetric robust {start} gait to a "
+                       f"symmetric robust {target} gait (tried the {PAIRS_TRIED} best targets "
+                       f"by '{strategy}' of each of {len(tried)} start gaits).")
 
 
-def _execute(setting, distance, first, second, strategy) -> TransitionResult:
-    """Walk the plan on the continuous state, re-planning at every step."""
+def _execute(setting, distance, first, second, strategy, exact=None) -> TransitionResult:
+    """Walk the plan on the continuous state, re-planning at every step: by the fewest steps
+    to go (``distance``), or with ``exact`` (``_exact_steps``) in exactly its length."""
     r, vy, phase = float(first.r), 0.0, BEFORE
     target_state = np.array([float(second.r), 0.0])
     tolerance = np.array([setting.r_axis[1] - setting.r_axis[0],
@@ -362,17 +453,25 @@ def _execute(setting, distance, first, second, strategy) -> TransitionResult:
                                         setting.options, threads=setting.threads)
         r, vy = float(r_next), float(vy_next)
     mechanism, hold, arrived = 2, 0, False
+    remaining = None if exact is None else exact.shape[0] - 1
     for _ in range(MAX_STEPS + HOLD_STEPS):
-        arrived = arrived or (phase == AFTER
-                              and bool(np.all(np.abs([r, vy] - target_state) <= tolerance)))
+        near = phase == AFTER and bool(np.all(np.abs([r, vy] - target_state) <= tolerance))
+        if remaining == 0 and not arrived and not near:
+            raise NoTransition(f"The plan of {exact.shape[0] - 1} steps ended away from the "
+                               f"target (r = {r:.4f} m, v_y = {vy:+.4f} m/s).")
+        arrived = arrived or (near if remaining is None else remaining == 0)
         hold += arrived
         if hold > HOLD_STEPS:
             break
-        move = _choose(setting, distance, phase, r, vy, target_state,
-                       float(first.hip_amplitude) if strategy == "hip" else None)
+        exactly = remaining is not None and not arrived
+        plan = np.where(exact[remaining - 1], 0.0, np.inf) if exactly else distance
+        move = _choose(setting, plan, phase, r, vy, target_state,
+                       float(first.hip_amplitude) if strategy == "hip" else None, exactly)
         if move is None:
             raise NoTransition(f"Lost the plan at step {len(rows)}: no admissible step from "
                                f"(r = {r:.4f} m, v_y = {vy:+.4f} m/s).")
+        if exactly:
+            remaining -= 1
         alpha, low, high, gait, next_phase, r_next, vy_next = move
         mechanism = 1 if next_phase == BRIDGE else mechanism
         label = "hold" if arrived else ("before", "bridge", "after")[phase]

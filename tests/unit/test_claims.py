@@ -167,11 +167,23 @@ def test_milestones_of_symmetric_walking_are_measured_on_the_papers_grid_energie
     assert [row["verdict"] for row in rows[:2]] == ["differs", "differs"]
 
 
-@pytest.mark.parametrize("counts, verdict", [([3, 4, 5, 3, 4, 4], "differs"),
-                                             ([3, 8, 5], "agrees"), ([4, 9], "differs")])
-def test_transition_lengths_must_span_the_papers_three_to_eight(counts, verdict):
+def _lengths(*made):
+    return pd.DataFrame([{"strategy": "s", "direction": d, "made": m,
+                          "shortest": min(m, default=np.nan), "longest": max(m, default=np.nan),
+                          "tried": "1–10"} for d, m in zip(("W→R", "R→W"), made)])
+
+
+@pytest.mark.parametrize("lengths, verdict", [
+    (_lengths([3, 4, 5], [3, 4]), "differs"),            # the paper's 6–8 missing
+    (_lengths([3, 4, 5, 6, 7, 8], [4, 5]), "agrees"),     # every length made by some transition
+    (_lengths([4, 5, 6, 7, 8, 9], [4, 5]), "differs"),    # no transition of 3 steps
+    (None, "differs"),                                    # only the shortest plans: 3–5
+])
+def test_transition_lengths_must_span_the_papers_three_to_eight(lengths, verdict):
     """'can be selected in a wide range, at least from 3 to 8 steps' is a span to be shown; it
     agreed with 3–5 because every count lay inside 3–8."""
     from slipgait.claims import _length_row
 
-    assert _length_row(counts)["verdict"] == verdict
+    row = _length_row(lengths, [3, 4, 5, 3, 4, 4])
+    assert row["verdict"] == verdict
+    assert (row["cause"] != "") == (verdict != "agrees")

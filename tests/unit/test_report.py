@@ -17,7 +17,7 @@ FIGURES = ["fig_VxVblStbl_abc", "fig_VxVblStbl_d", "fig_VxVblStbl_efg", "fig_Via
            "fig_PhaseDiff", "fig_beyond_montecarlo_survival"]
 TABLES = ["table_region_areas", "table_symmetric_gaits_840J", "table_StrategiesComp",
           "table_SummPhaseDiff", "table_touchdown_rule_sensitivity", "table_claims",
-          "table_montecarlo_survival"]
+          "table_montecarlo_survival", "table_transition_lengths"]
 
 
 class Images(HTMLParser):

@@ -159,3 +159,22 @@ def test_constant_hip_strategy_keeps_the_hip_excursion_closest_among_shortest_pl
     # must not lengthen the plan (on this grid it is the shorter since the r = r0 fix).
     assert len(kept.transition) <= len(plain.transition)
     assert deviation(kept) <= deviation(plain)
+
+
+def test_transitions_of_a_chosen_length_are_made_exactly(maps):
+    """The paper: "the number of steps … can be select[ed] in a wide range, at least from 3 to
+    8 steps". A plan of exactly n steps has n transition steps, each admissible, and ends on the
+    symmetric target gait; lengths the move graph cannot make are None."""
+    from slipgait.transitions import transition_lengths
+
+    made = transition_lengths(E, 1.0, "walk", "froude", lengths=[1, 3, 8], grid=GRID, maps=maps)
+    assert made[1] is None  # no single step joins robust walking to robust running here
+    for n in (3, 8):
+        result = made[n]
+        assert result is not None and len(result.transition) == n
+        assert np.all(result.transition.interval_high - result.transition.interval_low >= 1.0
+                      - 1e-9)
+        assert (result.steps.phase == "hold").sum() == HOLD_STEPS
+        assert (result.steps[result.steps.phase == "hold"].gait == "run").all()
+    with pytest.raises(ValueError, match="`n_steps` must be an integer"):
+        plan_transition(E, 1.0, "walk", "froude", grid=GRID, maps=maps, n_steps=0)

@@ -536,6 +536,23 @@ def _sensitivity(pipeline, setting):
     return table
 
 
+def source_commit() -> str:
+    """The git commit of the package's sources (short hash, ``+`` when they have uncommitted
+    changes), or ``unknown`` outside a git checkout: written into every report, so that a
+    gallery or table copied from it says which code made it."""
+    import subprocess
+
+    folder = Path(__file__).resolve().parent
+    try:
+        commit = subprocess.run(["git", "-C", str(folder), "rev-parse", "--short", "HEAD"],
+                                capture_output=True, text=True, timeout=10, check=True)
+        dirty = subprocess.run(["git", "-C", str(folder), "status", "--porcelain", "--", "."],
+                               capture_output=True, text=True, timeout=10, check=True)
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    return commit.stdout.strip() + ("+" if dirty.stdout.strip() else "")
+
+
 def _banner(pipeline: Pipeline, quick: bool) -> list[str]:
     """Warnings a reader must see first: interruption, failed stages, a preview grid."""
     lines = []
@@ -569,7 +586,8 @@ def write_report(pipeline: Pipeline, setting: Setting, quick: bool, seconds: flo
                         f"({'custom' if label == 'custom' else f'preset {label!r}'})"),
               ("touchdown rule", params.touchdown_rule),
               ("energies, Δα", f"{ENERGIES} J; Δα ∈ {{{', '.join(f'{d:g}' for d in DELTAS)}}}°"),
-              ("slipgait", __version__),
+              ("slipgait", f"{__version__}, commit {source_commit()}"),
+              ("run", time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())),
               ("wall time", f"{seconds / 60:.1f} min ({seconds:.0f} s)")]
     inputs = [("parameters", str(params.as_dict())), ("solver", str(SolverOptions().as_dict())),
               ("grid", str(dataclasses.asdict(grid)))]

@@ -262,3 +262,17 @@ def test_long_stages_show_progress(output):
     for stage, bar in (("sensitivity", "return maps"), ("robustness by simulation", "walkers")):
         start = text.index(f"stage {stage}")
         assert bar in text[start:text.index(f"{stage}: ok", start)], stage
+
+
+def test_the_report_says_which_code_made_it_and_when(output):
+    """A gallery or table copied from a run must say its commit and date, written by the run
+    (they were typed by hand into the README)."""
+    import re
+
+    from slipgait.report import source_commit
+
+    text = (output / "report.html").read_text(encoding="utf-8")
+    commit = source_commit()
+    assert commit == "unknown" or re.fullmatch(r"[0-9a-f]{7,}\+?", commit)
+    assert f"commit {commit}" in text
+    assert re.search(r"20\d\d-\d\d-\d\d \d\d:\d\d UTC", text)

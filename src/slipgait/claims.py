@@ -159,7 +159,9 @@ def _region_claims(regions, refinement, values):
     grounded = 100 * float(regions.fraction_robust_grounded_run.where(big).max())
     rows = [_row("grounded running covers less than 15 % of S for Δα > 0.5°", "< 15 %",
                  f"≤ {grounded:.1f} %", "bound: ours below 15 %", grounded < 15,
-                 "largest robust grounded running area over all energies and Δα > 0.5°")]
+                 "'For a Δα bigger than 0.5°, the grounded running gait covers less than 15% of "
+                 "the initial conditions in the section S': largest robust grounded running "
+                 "area over all energies and Δα > 0.5°")]
     if "fraction_coverage_all" in regions:
         rows += _grounded_coverage_claims(regions)
     if refinement is not None:
@@ -169,7 +171,8 @@ def _region_claims(regions, refinement, values):
             "largest admissible angle interval", "23°", f"{largest:.1f}°",
             f"±{INTERVAL_TOLERANCE:g}° (a whole degree read off the figure)",
             _agrees(values, "largest_interval"),
-            f"longest run of one gait's angles ({finest.gait}, {finest.energy:g} J): "
+            f"'the biggest interval size found with the system is 23°': longest run of one "
+            f"gait's angles ({finest.gait}, {finest.energy:g} J): "
             f"{grid.interval:.1f}° on the grid, {largest:.1f}° with angles and states "
             f"{finest.factor:g}× finer around it",
             f"not resolution (refining {finest.factor:g}× changes it by "
@@ -210,8 +213,9 @@ def _grounded_coverage_claims(regions) -> list[dict]:
                      "less than 10 % of S", f"< {GROUNDED_TRANSITION_BOUND:g} %",
                      f"≤ {bound:.1f} %", "bound: ours below 10 %",
                      bound < GROUNDED_TRANSITION_BOUND,
-                     "largest area of the viable transition to robust grounded running over the "
-                     "energies and Δα > 0.75°",
+                     "'For a Δα bigger than 0.75°, the viable transition to robust grounded "
+                     "running gait covers less than 10% of the initial conditions in the section "
+                     "S': largest area of that transition over the energies and Δα > 0.75°",
                      f"measured: the largest area is {bound:.1f} % of S"))
     return rows
 
@@ -235,7 +239,9 @@ def _gait_claims(gaits, values):
         n = _segments(gaits[830.0], "walk")
         rows.append(_row("symmetric robust walking splits into two segments near 830 J",
                          "2 segments", f"{n} segment(s) at 830 J", "exact count", n == 2,
-                         "connected runs of robust symmetric walking along r at Δα = 1°"))
+                         "'at this energy the region of symmetric walking breaks down into two "
+                         "unconnected segments': connected runs of robust symmetric walking "
+                         "along r at Δα = 1°"))
     return rows
 
 
@@ -297,19 +303,27 @@ def _transition_claims(transitions, values):
     rows.append(_row("Froude number fitting the experiment's hip excursion", "0.16 → 0.08",
                      f"{values['froude_fit_start']:.3f} → {values['froude_fit_target']:.3f}",
                      froude_tolerance, _agrees(values, "froude_fit_start", "froude_fit_target"),
+                     "'When the transition matches the hip excursion of the experimental data, "
+                     "the Froude number varies from 0.16 in walking to 0.08 in running': "
                      "symmetric robust start and target gaits of the planned transition"))
     rows.append(_row("Froude number at constant Froude", "≈ 0.17",
                      f"{values['froude_constant']:.3f}", froude_tolerance,
-                     _agrees(values, "froude_constant"), "start gait of the transition"))
+                     _agrees(values, "froude_constant"),
+                     "'The simulated Froude number for this transition [constant Froude] is "
+                     "about 0.17': start gait of the transition"))
     hip_tolerance = f"±{100 * HIP_TOLERANCE:g} % of the paper's value"
+    said = {"fit": "'The hip excursion has an amplitude of 5.2 cm in walking and 8.3 cm'",
+            "constant": "'When the transition keeps the Froude number constant the hip "
+                        "excursion decreases from 5.7 cm in walking to 3.7 cm in running'"}
     for name, key in (("fitting the experiment", "fit"), ("at constant Froude", "constant")):
         start, target = f"hip_{key}_start", f"hip_{key}_target"
         rows.append(_row(f"hip excursion {name}",
                          f"{QUANTITIES[start].paper} → {QUANTITIES[target].paper} cm",
                          f"{values[start]:.1f} → {values[target]:.1f} cm", hip_tolerance,
                          _agrees(values, start, target),
-                         "amplitude (half the peak-to-peak body height over a stride) of the "
-                         "symmetric start and target gaits, the paper's definition"))
+                         f"{said[key]}: amplitude (half the peak-to-peak body height over a "
+                         "stride, the paper's 'amplitude of vertical oscillations of the hip') "
+                         "of the symmetric start and target gaits"))
     rows.append(_duty_row(results))
     counts = [len(pair[k].transition) for pair in results.values()
               for k in (0, 1)]
@@ -426,6 +440,8 @@ def evaluate_claims(results: dict) -> pd.DataFrame:
         f"{hop.beta_interval[1]:.1f}]")
     rows.append(_row("a robust hopping gait exists at 840 J", "exists", found, "existence",
                      hop is not None,
+                     "'By selecting alternatively the right angles of attack, the system can "
+                     "sequentially walk and run, producing the hopping gait' (at 840 J): a "
                      "closed W_α R_β cycle, both angles' admissible intervals inside the angle "
                      "axis, every phase ≥ 20 ms",
                      "resolution or validity: see the hopping stage's line"))

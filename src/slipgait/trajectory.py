@@ -69,6 +69,13 @@ class Trajectory:
     events: pd.DataFrame
     steps: pd.DataFrame
 
+    def __repr__(self) -> str:
+        """One line, not every sample: energy, steps and how they ended, duration, samples."""
+        outcomes = ", ".join(self.steps["outcome"].unique()) or "no step"
+        return (f"Trajectory(E={self.E:g} J, {len(self.steps)} steps ({outcomes}), "
+                f"{float(self.t[-1] - self.t[0]) if self.t.size else 0.0:.3f} s, "
+                f"{self.t.size} samples, {len(self.events)} events)")
+
     @property
     def grf_y(self) -> np.ndarray:
         """Vertical ground reaction force of each leg normalised by body weight m·g, (n, 2)."""

@@ -77,6 +77,13 @@ class TransitionResult:
     mechanism: int
     strategy: str
 
+    def __repr__(self) -> str:
+        """One line: strategy, gaits with their Froude numbers, length and mechanism."""
+        return (f"TransitionResult({self.strategy}: {self.start.gait} (Froude "
+                f"{float(self.start.froude):.3f}) → {self.target.gait} (Froude "
+                f"{float(self.target.froude):.3f}) in {len(self.transition)} steps, mechanism "
+                f"{self.mechanism})")
+
     @property
     def transition(self) -> pd.DataFrame:
         """The steps of the transition proper: neither the steady lead nor the hold steps."""

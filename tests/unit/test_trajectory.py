@@ -173,3 +173,11 @@ def test_a_trajectory_beyond_memory_is_refused_after_its_first_step(monkeypatch)
     with pytest.raises(ValueError, match="sample less often"):
         sg.simulate(820.0, 0.97, 0.0, [69.0] * 10_000, dt=1e-5)
     assert len(sg.simulate(820.0, 0.97, 0.0, [69.0] * 3, dt=1e-3).steps) == 3
+
+
+def test_a_trajectory_prints_in_one_line():
+    """Its repr dumped thousands of numbers into a notebook."""
+    traj = sg.simulate(820.0, 0.97, 0.0, [69.0] * 3)
+    text = repr(traj)
+    assert text.startswith("Trajectory(E=820 J, 3 steps (walk)") and "\n" not in text
+    assert len(text) < 200 and f"{traj.t.size} samples" in text

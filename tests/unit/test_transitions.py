@@ -178,3 +178,10 @@ def test_transitions_of_a_chosen_length_are_made_exactly(maps):
         assert (result.steps[result.steps.phase == "hold"].gait == "run").all()
     with pytest.raises(ValueError, match="`n_steps` must be an integer"):
         plan_transition(E, 1.0, "walk", "froude", grid=GRID, maps=maps, n_steps=0)
+
+
+def test_a_transition_prints_in_one_line(maps):
+    result = plan_transition(E, 1.0, "walk", "froude", grid=GRID, maps=maps)
+    text = repr(result)
+    assert text.startswith("TransitionResult(froude: walk (Froude ") and "\n" not in text
+    assert f"in {len(result.transition)} steps" in text and len(text) < 200

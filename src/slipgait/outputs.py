@@ -142,9 +142,9 @@ def write_atomically(path: str | Path, write) -> Path:
     return path
 
 
-def write_figure(figure, path: str | Path) -> Path:
-    """Save a matplotlib figure at 150 dpi (the format from the suffix), atomically."""
-    return write_atomically(path, lambda target: figure.savefig(target, dpi=150))
+def write_figure(figure, path: str | Path, dpi: int = 150) -> Path:
+    """Save a matplotlib figure (the format from the suffix), atomically."""
+    return write_atomically(path, lambda target: figure.savefig(target, dpi=dpi))
 
 
 def real_columns(frame: pd.DataFrame) -> pd.DataFrame:  # noqa: F821 (pandas loads lazily)

@@ -23,7 +23,7 @@ import pandas as pd
 from rich.text import Text
 
 from ._version import __version__
-from .outputs import real_columns, write_atomically, write_table_csv
+from .outputs import real_columns, write_atomically, write_figure, write_table_csv
 from .params import SLIPParams, SolverOptions
 
 if TYPE_CHECKING:
@@ -106,7 +106,7 @@ class Pipeline:
         """Write a figure as PNG and PDF under its paper label."""
         for suffix in (".png", ".pdf"):
             path = self._target(f"{name}{suffix}")
-            write_atomically(path, lambda target: fig.savefig(target, dpi=130))
+            write_figure(fig, path, dpi=130)
             self.files.append(path)
 
     def table(self, name: str, frame: pd.DataFrame) -> None:

@@ -171,7 +171,7 @@ def is_trajectory_csv(path: str | Path) -> bool:
     except (OSError, UnicodeDecodeError):
         return False
     known = set(COLUMNS) | {"file", "column", "units", "meaning"}
-    return all((name[:-2] if name.endswith(("_0", "_1")) else name) in known for name in header)
+    return all(_column_stem(name) in known for name in header)
 
 
 COLUMNS = {
@@ -192,9 +192,14 @@ COLUMNS = {
 """Units and meaning of every trajectory column, per-leg columns by their stem."""
 
 
+def _column_stem(name: str) -> str:
+    """The ``COLUMNS`` key of a trajectory column: ``grf_y`` for the per-leg ``grf_y_1``."""
+    return name[:-2] if name.endswith(("_0", "_1")) else name
+
+
 def _column_description(name: str) -> tuple[str, str]:
     """(units, meaning) of a trajectory column such as ``grf_y_1`` or ``r_next``."""
-    return COLUMNS[name[:-2] if name.endswith(("_0", "_1")) else name]
+    return COLUMNS[_column_stem(name)]
 
 
 FLAGS = {"phase": Phase, "code": Outcome, "kind": EventKind}

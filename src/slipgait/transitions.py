@@ -9,7 +9,7 @@ actual state.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
@@ -156,19 +156,23 @@ def _transition_graph(setting: _Setting):
     return coo_matrix((np.ones(src.size), (dst, src)), shape=(3 * nodes, 3 * nodes)).tocsr()
 
 
-def _exact_steps(setting: _Setting, graph, target_point: tuple[int, int],
-                 n_steps: int) -> np.ndarray:
+def _exact_steps(setting: _Setting, graph, target_point: tuple[int, int], n_steps: int,
+                 known: np.ndarray | None = None) -> np.ndarray:
     """Which (phase, i, j) nodes reach the target grid point on the target gait in exactly
-    k moves, for k = 0 … ``n_steps``: a bool array (n_steps + 1, 3, n_r, n_vy).
+    k moves, for k = 0 … ``n_steps``: a bool array (n_steps + 1, 3, n_r, n_vy); ``known``, the
+    answer for fewer steps, is extended rather than recomputed.
 
     Walks may revisit nodes (a step inside a robust gait's region, say), so every length from
     the fewest on may be possible; the planner keeps to one with ``plan_transition(n_steps=)``.
     """
     n_r, n_vy = setting.r_axis.size, setting.vy_axis.size
     reach = np.zeros((n_steps + 1, 3 * n_r * n_vy), dtype=bool)
-    reach[0, AFTER * n_r * n_vy + target_point[0] * n_vy + target_point[1]] = True
+    if known is None:
+        reach[0, AFTER * n_r * n_vy + target_point[0] * n_vy + target_point[1]] = True
+        known = reach[:1].reshape(1, 3, n_r, n_vy)
+    reach[:known.shape[0]] = known.reshape(known.shape[0], -1)
     backwards = graph.T.tocsr()  # graph[dst, src] = 1 for a move src → dst
-    for k in range(1, n_steps + 1):
+    for k in range(known.shape[0], n_steps + 1):
         reach[k] = backwards @ reach[k - 1].astype(float) > 0
     return reach.reshape(n_steps + 1, 3, n_r, n_vy)
 
@@ -377,12 +381,30 @@ def transition_lengths(E: float, delta_alpha: float = 1.0, start: str = "walk",
 
 @dataclass(frozen=True)
 class _Prepared:
-    """What every plan at one energy, Δα and start gait shares."""
+    """What every plan at one energy, Δα and start gait shares, with the searches of the move
+    graph done once per target point (``distance``, ``reach``) for all plans made from it."""
 
     setting: _Setting
     gaits: pd.DataFrame
     graph: object
     delta_alpha: float
+    distances: dict = field(default_factory=dict)
+    reaches: dict = field(default_factory=dict)
+
+    def distance(self, goal: tuple[int, int]) -> np.ndarray:
+        """``_distance_to`` the target grid point ``goal``."""
+        if goal not in self.distances:
+            self.distances[goal] = _distance_to(self.setting, self.graph, goal)
+        return self.distances[goal]
+
+    def reach(self, goal: tuple[int, int], n_steps: int) -> np.ndarray:
+        """``_exact_steps`` to ``goal`` for k = 0 … ``n_steps``, extending the longest one
+        computed so far."""
+        known = self.reaches.get(goal)
+        if known is None or known.shape[0] <= n_steps:
+            self.reaches[goal] = known = _exact_steps(self.setting, self.graph, goal, n_steps,
+                                                      known)
+        return known[:n_steps + 1]
 
 
 def _prepare(E, delta_alpha, start, params, options, grid, maps, compute) -> _Prepared:
@@ -415,25 +437,24 @@ def _prepare(E, delta_alpha, start, params, options, grid, maps, compute) -> _Pr
 def _plan(prepared: _Prepared, strategy, ratio, start_froude, n_steps) -> TransitionResult:
     """The first start/target pair (``_pairs``) with an admissible path (of exactly
     ``n_steps`` moves, when given), executed."""
-    setting, graph = prepared.setting, prepared.graph
+    setting = prepared.setting
     start, target = setting.start, setting.target
-    distances, tried = {}, {}
+    tried = {}
     for first, second, _ in _pairs(prepared.gaits, start, target, strategy, ratio,
                                    start_froude):
         tried[first.r] = tried.get(first.r, 0) + 1
         if tried[first.r] > PAIRS_TRIED:
             continue  # this start's best targets are all unreachable: the next start
         goal = _nearest_point(setting, second.r, 0.0)
-        if goal not in distances:
-            distances[goal] = _distance_to(setting, graph, goal)
+        distance = prepared.distance(goal)
         i, j = _nearest_point(setting, first.r, 0.0)
-        if n_steps is None and np.isfinite(distances[goal][BEFORE, i, j]):
-            return _execute(setting, distances[goal], first, second, strategy)
+        if n_steps is None and np.isfinite(distance[BEFORE, i, j]):
+            return _execute(setting, distance, first, second, strategy)
         if n_steps is not None:
-            exact = _exact_steps(setting, graph, goal, n_steps)
+            exact = prepared.reach(goal, n_steps)
             if exact[n_steps, BEFORE, i, j]:
                 try:
-                    return _execute(setting, distances[goal], first, second, strategy, exact)
+                    return _execute(setting, distance, first, second, strategy, exact)
                 except NoTransition:
                     continue  # the continuous states left the plan: the next pair
     length = "" if n_steps is None else f" of exactly {n_steps} steps"

@@ -104,3 +104,23 @@ def test_the_force_mark_needs_a_progressive_change_in_both_directions(pair):
     assert len(peaks) == len(start_gait_contacts(run_to_walk))
     row = strategy_table({"const. Froude": pair}).iloc[0]
     assert "W→R walking 1st/2nd peak" in row["F_y"] and "R→W running peak" in row["F_y"]
+
+
+@pytest.mark.parametrize("start, column, values, progressive", [
+    ("walk", "peak_ratio", [1.0, 1.5, 1.8], True),     # the second peak shrinks at each contact
+    ("walk", "peak_ratio", [1.5, 1.4], False),
+    ("walk", "peak_ratio", [1.5], False),              # one contact is no progression
+    ("run", "first_peak", [2.0, 1.9, 1.7], True),      # reduced over more than one step
+    ("run", "first_peak", [2.0, 2.2, 1.7], False),     # rises first
+    ("run", "first_peak", [2.0, 1.8], False),          # reduced in one step only
+])
+def test_the_force_criterion_on_known_contacts(monkeypatch, start, column, values, progressive):
+    import pandas as pd
+    from types import SimpleNamespace
+
+    import slipgait.comparison as comparison
+
+    peaks = pd.DataFrame({"peak_ratio": values, "first_peak": values})
+    monkeypatch.setattr(comparison, "start_gait_contacts", lambda result: peaks)
+    result = SimpleNamespace(steps=pd.DataFrame({"gait": [start]}))
+    assert comparison.grf_progression(result) == (progressive, values)

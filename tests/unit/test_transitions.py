@@ -185,3 +185,18 @@ def test_a_transition_prints_in_one_line(maps):
     text = repr(result)
     assert text.startswith("TransitionResult(froude: walk (Froude ") and "\n" not in text
     assert f"in {len(result.transition)} steps" in text and len(text) < 200
+
+
+def test_exact_reach_extended_equals_reach_computed_at_once(maps):
+    from slipgait.transitions import _exact_steps, _nearest_point, _prepare
+
+    prepared = _prepare(E, 1.0, "walk", None, None, GRID, maps, {"threads": None})
+    target = plan_transition(E, 1.0, "walk", "froude", grid=GRID, maps=maps).target
+    goal = _nearest_point(prepared.setting, float(target.r), 0.0)
+    whole = _exact_steps(prepared.setting, prepared.graph, goal, 6)
+    short = _exact_steps(prepared.setting, prepared.graph, goal, 2)
+    np.testing.assert_array_equal(
+        _exact_steps(prepared.setting, prepared.graph, goal, 6, short), whole)
+    np.testing.assert_array_equal(prepared.reach(goal, 2), short)
+    np.testing.assert_array_equal(prepared.reach(goal, 6), whole)  # extended in place
+    assert whole[0].sum() == 1 and whole[3:].any()  # the goal, then the nodes that reach it

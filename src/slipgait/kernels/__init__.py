@@ -30,13 +30,14 @@ def sources_digest(folder: Path = _HERE) -> str:
     return digest.hexdigest()
 
 
-def _drop_stale_cache(folder: Path = _HERE) -> bool:
-    """Remove numba's cache files in ``folder/__pycache__`` if the kernel sources changed.
+def _drop_stale_cache(folder: Path = _HERE, digest: str | None = None) -> bool:
+    """Remove numba's cache files in ``folder/__pycache__`` if the kernel sources changed
+    (``digest``: their ``sources_digest``, when already computed).
 
     Returns whether files were removed. An unwritable cache folder is left as it is (numba then
     does not cache either).
     """
-    digest = sources_digest(folder)
+    digest = digest or sources_digest(folder)
     cache = folder / "__pycache__"
     stamp = cache / _STAMP
     try:
@@ -58,4 +59,4 @@ def _drop_stale_cache(folder: Path = _HERE) -> bool:
 SOURCES_DIGEST = sources_digest()
 """``sources_digest()`` of the kernels as imported."""
 
-_drop_stale_cache()
+_drop_stale_cache(digest=SOURCES_DIGEST)

@@ -17,7 +17,17 @@ nav:
   - Home: index.md
   - Getting started: getting-started.md
   - The model and its conventions: model.md
-  - User guide: guide.md
+  - User guide:
+      - Overview, inputs and outputs: guide/index.md
+      - Return maps: guide/maps.md
+      - Regions: guide/regions.md
+      - Symmetric gaits: guide/gaits.md
+      - Transitions and hopping: guide/transitions.md
+      - Monte Carlo robustness: guide/montecarlo.md
+      - Sweeps and calibration: guide/sweeps.md
+      - Recorded signals: guide/recordings.md
+      - Reproducing the paper: guide/reproduction.md
+      - Dask: guide/dask.md
   - "Tutorial: robust walking at 840 J": tutorial.ipynb
   - Numerics and performance: numerics.md
   - Development: development.md
@@ -44,6 +54,7 @@ plugins:
             show_root_heading: true
             show_source: false
             members_order: source
+            show_category_heading: true
             filters: ["!^_"]
 markdown_extensions:
   - admonition
@@ -53,3 +64,11 @@ markdown_extensions:
   - pymdownx.highlight
   - pymdownx.inlinehilite
   - pymdownx.superfences
+  - pymdownx.arithmatex:
+      generic: true
+extra_javascript:
+  - assets/katex/katex.min.js
+  - assets/katex/auto-render.min.js
+  - assets/javascripts/katex.js
+extra_css:
+  - assets/katex/katex.min.css

@@ -147,8 +147,10 @@ def calibrate(values: ArrayLike | str, parameter: str = "k", grid: Grid | None =
         ``Grid.paper()``).
     params : SLIPParams, optional
         The other parameters (the paper preset by default).
-    training, held_out : sequence of str
-        Claim names of ``claims.QUANTITIES``: the fit uses ``training`` only.
+    training : sequence of str
+        Claim names of ``claims.QUANTITIES`` the fit uses.
+    held_out : sequence of str
+        Claim names of ``claims.QUANTITIES`` evaluated for validation only.
     evaluate : callable, optional
         ``evaluate(params) -> {claim: value}``; ``evaluate_claims_at`` on ``grid`` by default
         (tests pass a synthetic one).

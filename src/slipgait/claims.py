@@ -27,7 +27,7 @@ from .study import StudyResults, TransitionStudy
 
 UNMEASURED = ("not measured in this run: the paper does not state m, k and r0; `slipgait "
               "reproduce --preset paper-calibrated` shows how far the leg stiffness alone moves "
-              "this value (guide, 'Calibration')")
+              "this value (guide, 'Sweeps and calibration')")
 FROUDE_TOLERANCE = 0.01
 """The paper gives Froude numbers to two decimals: ±0.01 (one unit of its last digit)."""
 HIP_TOLERANCE = 0.10

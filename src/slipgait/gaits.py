@@ -170,8 +170,10 @@ def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = Non
         Total energy [J].
     gait : {"walk", "run", "grounded_run", "all"}
         Which gaits to look for.
-    params, options : optional
-        Model parameters and solver options.
+    params : SLIPParams, optional
+        Model parameters (the paper preset by default).
+    options : SolverOptions, optional
+        Solver options (the defaults by default).
     n_r : int
         Leg lengths scanned, evenly over ``section.r_range(E)``.
     grid : Grid, optional
@@ -182,9 +184,12 @@ def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = Non
         Δα [deg] of the robust flag: selects it in ``regions``, or, without ``regions``, the
         regions are computed at E on ``grid`` (maps cached as by ``compute_maps``). With
         neither, ``robust`` is None.
-    cache_dir, threads, progress : optional
-        As for ``compute_maps``: the maps' cache folder, numba threads (also of the scan) and a
-        progress bar while maps are computed.
+    cache_dir : path, optional
+        As for ``compute_maps``: the maps' cache folder.
+    threads : int, optional
+        Numba threads of the maps and of the scan (default: all cores).
+    progress : bool, optional
+        As for ``compute_maps``: a progress bar while maps are computed.
 
     Returns
     -------

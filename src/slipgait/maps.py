@@ -635,8 +635,10 @@ def compute_maps(energies: ArrayLike | str, grid: Grid | None = None,
         Total energies [J], e.g. ``[780, 790]`` or ``"780:900:10"`` (inclusive).
     grid : Grid, optional
         State and angle grid; ``Grid.paper()`` by default.
-    params, options : optional
-        Model parameters and solver options (paper preset and defaults).
+    params : SLIPParams, optional
+        Model parameters (the paper preset by default).
+    options : SolverOptions, optional
+        Solver options (the defaults by default).
     cache_dir : path, optional
         Cache folder; default ``$SLIPGAIT_CACHE_DIR`` or the user's cache folder.
     threads : int, optional

@@ -247,20 +247,29 @@ def monte_carlo(E: float, gait: str = Gait.WALK, delta_alpha: float = 1.0,
         ``"interval"``: at each step an admissible interval of the region data for the current
         state (``interval_angles``), α uniform in it. ``"symmetric"``: α uniform in
         [α* − Δα/2, α* + Δα/2] around the angle α* of the nearest symmetric gait.
-    n_walkers, n_steps : int
-        Walkers (at most ``MAX_WALKERS``), and steps each is asked to take (at most
-        ``MAX_STEPS``).
+    n_walkers : int
+        Walkers, at most ``MAX_WALKERS``.
+    n_steps : int
+        Steps each walker is asked to take, at most ``MAX_STEPS``.
     seed : int
         Seed of the random generator: the same seed gives the same result.
-    grid, params, options : optional
-        Grid of the maps and regions (``Grid.paper()``), model parameters, solver options.
+    grid : Grid, optional
+        Grid of the maps and regions (``Grid.paper()`` by default).
+    params : SLIPParams, optional
+        Model parameters (the paper preset by default).
+    options : SolverOptions, optional
+        Solver options (the defaults by default).
     starts : {"stratified", "uniform"}
         Starts drawn uniformly over S, a third in each class of START_CLASSES
         (``"stratified"``), or uniformly over all of S.
     rule : {"cell", "nearest"}
         Membership rule of the regions (``regions.compute_regions``).
-    cache_dir, threads, progress : optional
-        As for ``compute_maps``; steps run in parallel on ``threads`` numba threads.
+    cache_dir : path, optional
+        As for ``compute_maps``: the maps' cache folder.
+    threads : int, optional
+        Numba threads of the maps and of the walkers' steps (default: all cores).
+    progress : bool, optional
+        As for ``compute_maps``: a progress bar while maps are computed.
 
     Returns
     -------

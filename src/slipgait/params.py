@@ -68,8 +68,10 @@ def parse_numbers(text: str, name: str, unit: str) -> np.ndarray:
     ----------
     text : str
         The text given by the user.
-    name, unit : str
-        The argument's name and unit, for messages.
+    name : str
+        The argument's name, for messages.
+    unit : str
+        Its unit, for messages.
 
     Raises
     ------

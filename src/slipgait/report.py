@@ -225,9 +225,11 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
     params : SLIPParams, optional
         Model parameters instead of the preset's (the report calls them ``custom``); as for
         another preset, the numeric claims are also shown with the paper preset.
-    cache_dir, threads : optional
-        As for ``compute_maps``: the cache folder of every stage's maps and the numba threads
-        of every stage (default: ``$SLIPGAIT_CACHE_DIR`` or the user cache; all cores).
+    cache_dir : path, optional
+        As for ``compute_maps``: the cache folder of every stage's maps (default
+        ``$SLIPGAIT_CACHE_DIR`` or the user cache).
+    threads : int, optional
+        Numba threads of every stage (default: all cores).
 
     Returns
     -------

@@ -26,8 +26,10 @@ def total_energy(r: ArrayLike, vy: ArrayLike, vx: ArrayLike, params: SLIPParams)
     ----------
     r : float or ndarray
         Leg length, equal to the body height on S [m].
-    vy, vx : float or ndarray
-        Vertical and forward speed [m/s].
+    vy : float or ndarray
+        Vertical speed [m/s].
+    vx : float or ndarray
+        Forward speed [m/s].
     params : SLIPParams
         Model parameters.
     """
@@ -91,8 +93,12 @@ def apex(E: float, params: SLIPParams) -> tuple[float, float, float]:
 
     Returns
     -------
-    r, vy, vx : float
-        ``r = r0 − m·g/k`` [m], ``vy = 0`` [m/s] and the largest forward speed [m/s].
+    r : float
+        ``r0 − m·g/k`` [m].
+    vy : float
+        0 [m/s].
+    vx : float
+        The largest forward speed on S at E [m/s].
     """
     r = params.r0 - params.m * params.g / params.k
     return r, 0.0, float(vx_from_energy(E, r, 0.0, params))

@@ -59,8 +59,12 @@ class StepResult:
     ----------
     outcome : Outcome
         Gait of the step, or how it failed.
-    r, vy, vx : float
-        Next state on S: leg length [m], vertical and forward speed [m/s]; nan when failed.
+    r : float
+        Next leg length on S [m]; nan when failed.
+    vy : float
+        Next vertical speed on S [m/s]; nan when failed.
+    vx : float
+        Next forward speed on S [m/s]; nan when failed.
     duration : float
         Time from S to the next S [s] (up to the failure when failed).
     """
@@ -215,12 +219,16 @@ def step_batch(E: ArrayLike, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
     ----------
     E : array_like
         Total energy [J].
-    r, vy : array_like
-        State on S: leg length [m] and vertical speed [m/s].
+    r : array_like
+        Leg length on S [m].
+    vy : array_like
+        Vertical speed on S [m/s].
     alpha : array_like
         Angle of attack from the horizontal [deg], in [0.01, 90].
-    params, options : optional
-        As for ``step``.
+    params : SLIPParams, optional
+        Model parameters (the paper preset by default).
+    options : SolverOptions, optional
+        Solver options (the defaults by default).
     threads : int, optional
         Number of numba threads (default: all). Results do not depend on it.
 
@@ -228,10 +236,11 @@ def step_batch(E: ArrayLike, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
     -------
     outcome : ndarray of int8
         ``Outcome`` codes, of the broadcast shape.
-    r_next, vy_next : ndarray of float64
-        Next state on S [m, m/s]; nan where the step failed or the start was infeasible. (The
-        next forward speed follows from the energy, ``section.vx_from_energy``; ``step`` also
-        gives the duration.)
+    r_next : ndarray of float64
+        Next leg length on S [m]; nan where the step failed or the start was infeasible.
+    vy_next : ndarray of float64
+        Next vertical speed on S [m/s], likewise. (The next forward speed follows from the
+        energy, ``section.vx_from_energy``; ``step`` also gives the duration.)
 
     Raises
     ------
@@ -271,11 +280,17 @@ def step_angles(E: float, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
     ----------
     E : float
         Total energy [J].
-    r, vy : array_like
-        States on S [m, m/s], broadcast against each other.
+    r : array_like
+        Leg lengths on S [m], broadcast against ``vy``.
+    vy : array_like
+        Vertical speeds on S [m/s].
     alpha : array_like, 1-D
         Angles of attack [deg], each in [0.01, 90].
-    params, options, threads : optional
+    params : SLIPParams, optional
+        As for ``step_batch``.
+    options : SolverOptions, optional
+        As for ``step_batch``.
+    threads : int, optional
         As for ``step_batch``.
     capacity : int
         Steps of a shared first phase kept in memory, in [0, MAX_SHARED_PHASE_STEPS]; longer
@@ -283,8 +298,12 @@ def step_angles(E: float, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
 
     Returns
     -------
-    outcome, r_next, vy_next : ndarray, shape ``broadcast(r, vy).shape + (alpha.size,)``
-        As for ``step_batch``.
+    outcome : ndarray of int8, shape ``broadcast(r, vy).shape + (alpha.size,)``
+        ``Outcome`` codes.
+    r_next : ndarray of float64, the same shape
+        Next leg length on S [m]; nan where the step failed or the start was infeasible.
+    vy_next : ndarray of float64, the same shape
+        Next vertical speed on S [m/s], likewise.
     """
     params = check_instance(params, SLIPParams, "params")
     E = float(check_energy(E, params))
@@ -323,13 +342,17 @@ def simulate(E: float, r: float, vy: float, alphas: ArrayLike, params: SLIPParam
     ----------
     E : float
         Total energy [J].
-    r, vy : float
-        Start state on S [m, m/s].
+    r : float
+        Start leg length on S [m].
+    vy : float
+        Start vertical speed on S [m/s].
     alphas : sequence of float
         Angle of attack of each step [deg], each in [0.01, 90]; at most
         ``MAX_SIMULATED_STEPS`` steps.
-    params, options : optional
-        As for ``step``.
+    params : SLIPParams, optional
+        Model parameters (the paper preset by default).
+    options : SolverOptions, optional
+        Solver options (the defaults by default).
     dt : float, optional
         Sampling interval [s], in [1e-5, 1]: samples at t = 0, dt, 2·dt, … from the
         integrator's dense output (7th order, as accurate as its steps), for a uniform time

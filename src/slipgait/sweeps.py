@@ -74,16 +74,25 @@ def sweep(parameter: str, values: ArrayLike | str,
         780–900 J every 10 J.
     delta_alpha : float
         Δα [deg] of the robust regions.
-    grid, params, options : optional
-        Grid of the maps (``Grid.quick()`` by default: a sweep computes many maps), base model
-        parameters (paper preset) and solver options.
+    grid : Grid, optional
+        Grid of the maps (``Grid.quick()`` by default: a sweep computes many maps).
+    params : SLIPParams, optional
+        Base model parameters, the swept one replaced (the paper preset by default).
+    options : SolverOptions, optional
+        Solver options (the defaults by default).
     scale_energies : bool
         Scale ``energies`` by m·g·r0 relative to the paper preset at each value (see
         ``sweep_energies``); it changes nothing for a stiffness sweep.
-    executor, scheduler : optional
+    executor : {"local", "dask"}, optional
         As for ``compute_maps``; with Dask the symmetric-gait searches run on the workers too.
-    cache_dir, threads, progress : optional
-        As for ``compute_maps``.
+    scheduler : str, optional
+        As for ``compute_maps``: a Dask scheduler address (selects the Dask executor).
+    cache_dir : path, optional
+        As for ``compute_maps``: the maps' cache folder.
+    threads : int, optional
+        As for ``compute_maps``: numba threads (default: all cores).
+    progress : bool, optional
+        As for ``compute_maps``: a progress bar while maps are computed.
 
     Returns
     -------

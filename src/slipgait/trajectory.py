@@ -33,18 +33,24 @@ class Trajectory:
         Model parameters.
     t : ndarray, shape (n,)
         Time [s].
-    x, y : ndarray, shape (n,)
-        Body (CoM) position [m].
-    vx, vy : ndarray, shape (n,)
-        Body velocity [m/s].
+    x : ndarray, shape (n,)
+        Forward position of the body (CoM) [m].
+    y : ndarray, shape (n,)
+        Height of the body [m].
+    vx : ndarray, shape (n,)
+        Forward speed of the body [m/s].
+    vy : ndarray, shape (n,)
+        Vertical speed of the body [m/s].
     phase : ndarray of int8, shape (n,)
         ``Phase`` code of each sample (flight, single or double stance).
     step : ndarray of int, shape (n,)
         Index of the step each sample belongs to.
     foot_x : ndarray, shape (n, 2)
         Foot position of each leg while on the ground [m]; nan while in swing.
-    force_x, force_y : ndarray, shape (n, 2)
-        Force of each leg on the body [N].
+    force_x : ndarray, shape (n, 2)
+        Forward force of each leg on the body [N].
+    force_y : ndarray, shape (n, 2)
+        Vertical force of each leg on the body [N].
     events : pandas.DataFrame
         One row per event: ``step``, ``t`` [s], ``kind``, ``x``, ``y`` [m], ``vx``, ``vy``
         [m/s].

@@ -62,8 +62,10 @@ class TransitionResult:
         over the step), ``duty_factor``.
     trajectory : Trajectory
         The simulated transition.
-    start, target : pandas.Series
-        The symmetric gaits (rows of ``symmetric_gaits``).
+    start : pandas.Series
+        The symmetric gait it starts from (a row of ``symmetric_gaits``).
+    target : pandas.Series
+        The symmetric gait it ends on.
     mechanism : int
         1 (through non-robust viable walking) or 2 (robust to robust in one step).
     strategy : str
@@ -324,8 +326,13 @@ def plan_transition(E: float, delta_alpha: float = 1.0, start: str = Gait.WALK,
     strategy : {"froude", "hip", "hip-ratio"}
         Choose the target gait by equal Froude number, equal hip excursion (amplitude), or a
         given ratio of hip excursions (target / start, ``ratio``).
-    params, options, grid : optional
-        Model, solver and grid of the maps and regions (cached as by ``compute_maps``).
+    params : SLIPParams, optional
+        Model parameters (the paper preset by default).
+    options : SolverOptions, optional
+        Solver options (the defaults by default).
+    grid : Grid, optional
+        Grid of the maps and regions (``Grid.paper()`` by default; cached as by
+        ``compute_maps``).
     maps : xarray.Dataset, optional
         Return maps holding E (computed when not given).
     start_froude : float, optional
@@ -338,9 +345,12 @@ def plan_transition(E: float, delta_alpha: float = 1.0, start: str = Gait.WALK,
         Make exactly this many transition steps (before the target gait is held), in
         [1, ``MAX_STEPS``]; by default as few as the plan allows. Each step then goes to a
         grid cell from which the target is exactly the remaining number of moves away.
-    cache_dir, threads, progress : optional
-        As for ``compute_maps``: the maps' cache folder, numba threads (also of the planning
-        steps), and a progress bar while maps are computed.
+    cache_dir : path, optional
+        As for ``compute_maps``: the maps' cache folder.
+    threads : int, optional
+        Numba threads of the maps and of the planning steps (default: all cores).
+    progress : bool, optional
+        As for ``compute_maps``: a progress bar while maps are computed.
 
     Returns
     -------
@@ -550,12 +560,18 @@ class HopCycle:
 
     Attributes
     ----------
-    r, vy : float
-        Start state on S [m, m/s] (robust walking that can step into robust running).
-    alpha, beta : float
-        Angles of the walking and the running step [deg].
-    alpha_interval, beta_interval : tuple of float
-        Admissible intervals [deg] holding them on the cycle's own states.
+    r : float
+        Start leg length on S [m] (robust walking that can step into robust running).
+    vy : float
+        Start vertical speed on S [m/s].
+    alpha : float
+        Angle of the walking step [deg].
+    beta : float
+        Angle of the running step [deg].
+    alpha_interval : tuple of float
+        Admissible interval [deg] holding ``alpha`` on the cycle's own states.
+    beta_interval : tuple of float
+        Admissible interval [deg] holding ``beta`` on them.
     middle : tuple of float
         State on S after the walking step (robust running that can step back) [m, m/s].
     closure : float

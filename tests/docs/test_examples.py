@@ -14,7 +14,7 @@ import pytest
 from markdown_it import MarkdownIt
 
 ROOT = Path(__file__).resolve().parents[2]
-PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").glob("*.md"))]
+PAGES = [ROOT / "README.md", *sorted((ROOT / "docs").rglob("*.md"))]
 NOT_RUN = re.compile(r"<!--\s*example not run:\s*(.+?)\s*-->", re.S)
 
 
@@ -31,12 +31,19 @@ def examples(page: Path) -> list[tuple[int, str, str | None]]:
 
 
 def test_every_page_with_examples_is_found():
-    assert {page.name for page in PAGES if examples(page)} >= {"README.md", "guide.md",
-                                                               "getting-started.md"}
+    found = {name(page) for page in PAGES if examples(page)}
+    assert found >= {"README.md", "getting-started.md", "guide/maps.md", "guide/regions.md",
+                     "guide/gaits.md", "guide/transitions.md", "guide/montecarlo.md",
+                     "guide/sweeps.md", "guide/recordings.md", "guide/dask.md"}
+
+
+def name(page: Path) -> str:
+    """The page's path as the docs name it (``guide/maps.md``), the README by its name."""
+    return page.name if page.parent == ROOT else page.relative_to(ROOT / "docs").as_posix()
 
 
 @pytest.mark.docs_examples
-@pytest.mark.parametrize("page", [p for p in PAGES if examples(p)], ids=lambda p: p.name)
+@pytest.mark.parametrize("page", [p for p in PAGES if examples(p)], ids=name)
 def test_the_examples_of_a_page_run_as_written(page, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     namespace = {"__name__": "__main__"}  # the guide's Dask example guards on it
@@ -46,8 +53,8 @@ def test_the_examples_of_a_page_run_as_written(page, tmp_path, monkeypatch):
             skipped.append(f"line {line}: {reason}")
             continue
         try:
-            exec(compile(code, f"{page.name}:{line}", "exec"), namespace)
+            exec(compile(code, f"{name(page)}:{line}", "exec"), namespace)
         except Exception as err:
-            raise AssertionError(f"{page.name}, the example at line {line} fails: "
+            raise AssertionError(f"{name(page)}, the example at line {line} fails: "
                                  f"{type(err).__name__}: {err}") from err
     assert len(skipped) <= 2, skipped  # a page is its examples: almost all of them run

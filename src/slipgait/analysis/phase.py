@@ -66,15 +66,21 @@ class PhaseAnalysis:
         Instantaneous frequency, dφ/dt / 2π [Hz].
     transition_time : float
         Time of the highest peak of ``frequency`` [s].
-    fit_before, fit_after : tuple of float
-        (slope [rad/s], phase at the transition [rad]) of the straight-line fits.
+    fit_before : tuple of float
+        (slope [rad/s], phase at the transition [rad]) of the straight line fitted before it.
+    fit_after : tuple of float
+        The same for the straight line fitted after it.
     phase_change_deg : float
         Phase after minus phase before at the transition, in (−180, 180] [deg]; nan unless
         ``finding`` is ``"transition"``.
-    guard_s, edge_s : float
-        Windows excluded from the fits [s].
-    scatter_before, scatter_after : float
-        RMS of the phase about each fitted line [rad].
+    guard_s : float
+        Half-width of the window around the transition left out of the fits [s].
+    edge_s : float
+        Time cut from each end of the record, where the Hilbert transform is distorted [s].
+    scatter_before : float
+        RMS of the phase about the line fitted before the transition [rad].
+    scatter_after : float
+        RMS of the phase about the line fitted after it [rad].
     finding : str
         One of ``FINDINGS``: ``"transition"``, ``"no gait change"`` or ``"no oscillation"``.
     reason : str

@@ -35,8 +35,10 @@ class TouchdownAnalysis:
 
     Attributes
     ----------
-    t, angle : ndarray
-        Time [s] and limb angle from the vertical [deg].
+    t : ndarray
+        Time [s].
+    angle : ndarray
+        Limb angle from the vertical [deg].
     angular_velocity : ndarray
         d(angle)/dt [deg/s].
     touchdown_times : ndarray

@@ -3,6 +3,7 @@ repository."""
 
 import ast
 import graphlib
+import re
 from pathlib import Path
 
 import slipgait
@@ -85,3 +86,16 @@ def test_nothing_cites_a_file_outside_the_repository():
     for path in [*PACKAGE.rglob("*.py"), *(root / "tests").rglob("*.py"),
                  *(root / "docs").rglob("*.md")]:
         assert cited not in path.read_text(encoding="utf-8"), path
+
+
+def test_every_documented_parameter_has_its_own_entry():
+    """A grouped numpydoc entry (``a, b : float``) gives both names the first one's default on
+    the API pages; each name gets its own entry, so the pages show each default."""
+    grouped = re.compile(r"^\s+[a-z_0-9]+(?:, [a-z_0-9]+)+ : ", re.M)
+    found = []
+    for path in sorted(PACKAGE.rglob("*.py")):
+        for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
+            if isinstance(node, (ast.FunctionDef, ast.ClassDef, ast.Module)):
+                doc = ast.get_docstring(node, clean=False) or ""
+                found += [f"{path.name}: {m.group().strip()}" for m in grouped.finditer(doc)]
+    assert not found, found

@@ -145,8 +145,12 @@ def step_map(r, vy, vx, alpha, model, rule, tol, recorder):
 
     Parameters
     ----------
-    r, vy, vx : float
-        Leg length [m], vertical and forward speed [m/s] on S.
+    r : float
+        Leg length on S [m].
+    vy : float
+        Vertical speed on S [m/s].
+    vx : float
+        Forward speed on S [m/s].
     alpha : float
         Angle of attack from the horizontal [rad].
     model : dynamics.Model
@@ -163,8 +167,12 @@ def step_map(r, vy, vx, alpha, model, rule, tol, recorder):
     -------
     outcome : int
         ``Outcome`` code.
-    r_next, vy_next, vx_next : float
-        Next state on S [m, m/s, m/s]; nan when the step failed.
+    r_next : float
+        Next leg length on S [m]; nan when the step failed.
+    vy_next : float
+        Next vertical speed on S [m/s]; nan when the step failed.
+    vx_next : float
+        Next forward speed on S [m/s]; nan when the step failed.
     duration : float
         Time of the step [s]; when it failed, the time of the failure (of the lift-off for a
         flight that never comes down).

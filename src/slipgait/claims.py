@@ -91,6 +91,38 @@ QUANTITIES = {
 them (``calibration``)."""
 
 
+def claim_values(values: dict[str, float]) -> pd.DataFrame:
+    """The claims that carry a number as numbers (``VALUE_COLUMNS``): each ``QUANTITIES``
+    entry with the paper's value, the tolerance, ours (``values``, as ``measure_quantities``
+    gives them) and whether it agrees."""
+    return pd.DataFrame([{"name": name, "claim": quantity.description, "unit": quantity.unit,
+                          "paper": quantity.paper, "tolerance": quantity.tolerance,
+                          "ours": values[name], "agrees": _agrees(values, name)}
+                         for name, quantity in QUANTITIES.items()], columns=list(VALUE_COLUMNS))
+
+
+VALUE_COLUMNS = {
+    "name": ("text", "the claim's key in slipgait.claims.QUANTITIES"),
+    "claim": ("text", "what is measured"),
+    "unit": ("text", "unit of paper, tolerance and ours on this row"),
+    "paper": ("unit column", "the paper's value"),
+    "tolerance": ("unit column", "largest |ours − paper| that agrees"),
+    "ours": ("unit column", "our value"),
+    "agrees": ("1", "true when ours lies within the tolerance of the paper's value"),
+}
+"""Units and meaning of the columns of ``claim_values``."""
+CLAIM_COLUMNS = {
+    "claim": ("text", "the paper's claim, in short"),
+    "paper": ("text", "the paper's value, as it states it"),
+    "ours": ("text", "our value in the paper's terms (the numbers: claim_values)"),
+    "tolerance": ("text", "how far ours may lie from the paper's and still agree, and why"),
+    "verdict": ("text", "agrees, differs or not comparable"),
+    "why": ("text", "the paper's sentence, quoted, and how we measure it"),
+    "cause": ("text", "the measured cause of a difference, or why it is not comparable"),
+}
+"""Units and meaning of the columns of ``evaluate_claims``."""
+
+
 def measure_quantities(results: StudyResults) -> dict[str, float]:
     """Our value of every ``QUANTITIES`` entry from a study's results (nan where the stage it
     needs gave nothing): the refinement, the symmetric gaits and the transitions."""

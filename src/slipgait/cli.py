@@ -20,8 +20,8 @@ from rich.text import Text
 from . import tables
 from ._version import __version__
 from .outputs import (NETCDF_SUFFIXES, TABLE_SUFFIXES, check_companion_file, check_output_file,
-                      figure_suffixes, write_atomically, write_figure, write_netcdf,
-                      write_table_csv)
+                      columns_path, figure_suffixes, table_csv_text, table_json_text, write_figure,
+                      write_netcdf, write_table_csv)
 from .codes import POLICIES, STRATEGIES, Gait, same_spelling
 from .params import PRESETS, TOUCHDOWN_RULES, SLIPParams, SolverOptions, parse_numbers
 
@@ -123,14 +123,18 @@ def with_table_format(command):
     return wrapper
 
 
-def show(table: tables.TextTable) -> None:
-    """Print ``table`` in the command's ``--format``: whole, never cut."""
+def show(table: tables.TextTable, data=None) -> None:
+    """Print ``table`` in the command's ``--format``: whole, never cut. ``data``, a (frame,
+    columns) pair, is the table the command writes with ``--out``: csv and json then print it,
+    the same numbers in the same units as the file (``outputs.table_csv_text``), while
+    ``table`` is what the terminal shows."""
     if _FORMAT["value"] == "csv":
-        sys.stdout.write(table.to_csv())
+        sys.stdout.write(table.to_csv() if data is None else table_csv_text(*data, table.title))
         sys.stdout.flush()
         return
     if _FORMAT["value"] == "json":
-        sys.stdout.write(table.to_json() + "\n")
+        sys.stdout.write((table.to_json() if data is None else
+                          table_json_text(*data, table.title)) + "\n")
         return
     rich_table = Table(title=escape(table.title))
     for column in table.columns:
@@ -470,6 +474,7 @@ def gaits(
 ) -> None:
     """Symmetric gaits on the v_y = 0 line of S: angle, speed, Froude, hip excursion, duty
     factor, step length, period, stability multipliers, robustness."""
+    from .gaits import COLUMNS as GAIT_COLUMNS
     from .gaits import symmetric_gaits
 
     out = _file(out, "--out", TABLE_SUFFIXES)
@@ -477,9 +482,10 @@ def gaits(
     the_grid = _grid(grid) if delta_alpha is None else _grid_for(grid, delta_alpha)
     table = symmetric_gaits(energy, gait, params, options, grid=the_grid, delta_alpha=delta_alpha,
                             cache_dir=cache_dir, threads=threads, progress=True)
-    show(tables.gaits_table(table, energy))
+    show(tables.gaits_table(table, energy), (table, GAIT_COLUMNS))
     if out is not None:
-        _say_written(f"table written to {write_table_csv(table, out)}")
+        _say_written(f"table written to {write_table_csv(table, out, GAIT_COLUMNS)} (units: "
+                     f"{columns_path(out)})")
     if figure is not None:
         from .figures.froude_hip import froude_hip_figure
 
@@ -565,7 +571,7 @@ def transition(
     options: SolverOptions = SOLVER,
 ) -> None:
     """Plan and execute a walk-run transition between symmetric robust gaits."""
-    from .transitions import plan_transition
+    from .transitions import STEP_COLUMNS, plan_transition
 
     out = _file(out, "--out", TABLE_SUFFIXES)
     figure = _file(figure, "--figure")
@@ -579,10 +585,10 @@ def transition(
                       f"{100 * gait.hip_amplitude:.2f} cm (amplitude), duty factor "
                       f"{gait.duty_factor:.3f}")
     console.print(f"mechanism {result.mechanism}, {len(result.steps)} steps")
-    show(tables.transition_table(result, energy, delta_alpha))
+    show(tables.transition_table(result, energy, delta_alpha), (result.steps, STEP_COLUMNS))
     if out is not None:
-        write_table_csv(result.steps, out)
-        _say_written(f"steps written to {out}")
+        write_table_csv(result.steps, out, STEP_COLUMNS)
+        _say_written(f"steps written to {out} (units: {columns_path(out)})")
     if figure is not None:
         save_trajectory_figure(result.trajectory, figure)
 
@@ -607,18 +613,16 @@ def hop(
     options: SolverOptions = SOLVER,
 ) -> None:
     """Find a robust hopping cycle: a walking step then a running step back to the start."""
-    from .transitions import find_hopping
+    from .transitions import HOP_COLUMNS, find_hopping
 
     out = _file(out, "--out", TABLE_SUFFIXES)
     figure = _file(figure, "--figure")
     cycle = find_hopping(energy, delta_alpha, params, options, grid=_grid_for(grid, delta_alpha),
                          cache_dir=cache_dir, threads=threads, progress=True)
-    table = tables.hop_table(cycle, energy, delta_alpha)
-    show(table)
+    show(tables.hop_table(cycle, energy, delta_alpha), (cycle.steps, HOP_COLUMNS))
     if out is not None:
-        write_atomically(out, lambda target: target.write_text(table.to_csv(),
-                                                               encoding="utf-8"))
-        _say_written(f"table written to {out}")
+        write_table_csv(cycle.steps, out, HOP_COLUMNS)
+        _say_written(f"table written to {out} (units: {columns_path(out)})")
     if figure is not None:
         save_trajectory_figure(cycle.trajectory, figure)
 
@@ -641,7 +645,8 @@ def strategies(
     options: SolverOptions = SOLVER,
 ) -> None:
     """The paper's strategy comparison and phase-change tables from simulated transitions."""
-    from .comparison import paper_transitions, phase_table, strategy_table
+    from .comparison import (PHASE_COLUMNS, STRATEGY_COLUMNS, paper_transitions, phase_table,
+                             strategy_table)
     from .maps import compute_maps
 
     out = _file(out, "--out", TABLE_SUFFIXES)
@@ -651,10 +656,12 @@ def strategies(
     table = strategy_table(paper_transitions(energy, delta_alpha, params=params, options=options,
                            grid=the_grid,
                                              maps=maps, threads=threads), the_grid.alpha_max)
-    show(tables.strategies_table(table, energy))
-    show(tables.phase_changes_table(phase_table(table)))
+    phases = phase_table(table)
+    show(tables.strategies_table(table, energy), (table, STRATEGY_COLUMNS))
+    show(tables.phase_changes_table(phases), (phases, PHASE_COLUMNS))
     if out is not None:
-        _say_written(f"table written to {write_table_csv(table, out)}")
+        _say_written(f"table written to {write_table_csv(table, out, STRATEGY_COLUMNS)} "
+                     f"(units: {columns_path(out)})")
 
 
 @app.command()

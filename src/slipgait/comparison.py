@@ -252,6 +252,17 @@ TRANSITION_LENGTHS = tuple(range(1, 11))
 3 to 8 steps")."""
 
 
+LENGTH_COLUMNS = {
+    "strategy": ("text", "transition strategy"),
+    "direction": ("text", "W→R (walk to run) or R→W"),
+    "made": ("text", "lengths (transition steps) the planner made, comma-separated"),
+    "shortest": ("1", "fewest transition steps made"),
+    "longest": ("1", "most transition steps made"),
+    "tried": ("text", "lengths asked for, lowest–highest"),
+}
+"""Units and meaning of the columns of ``paper_transition_lengths`` (``made`` as text)."""
+
+
 def paper_transition_lengths(E: float = 840.0, delta_alpha: float = 1.0,
                              lengths=TRANSITION_LENGTHS, **kwargs) -> pd.DataFrame:
     """Which lengths of transition the planner makes for each of the paper's strategies and
@@ -288,16 +299,34 @@ def strategy_table(results: dict, alpha_max: float = 90.0) -> pd.DataFrame:
 
 def phase_table(strategies: pd.DataFrame) -> pd.DataFrame:
     """Phase changes per strategy beside the experiment (paper table SummPhaseDiff): the
-    central choice and the band over the declared analysis choices."""
-    rows = [{"strategy": row.strategy, "W→R [deg]": row.phase_walk_to_run,
-             "W→R band [deg]": (f"{row.phase_walk_to_run_low:+.0f} to "
-                                f"{row.phase_walk_to_run_high:+.0f}"),
-             "R→W [deg]": row.phase_run_to_walk,
-             "R→W band [deg]": (f"{row.phase_run_to_walk_low:+.0f} to "
-                                f"{row.phase_run_to_walk_high:+.0f}")}
+    central choice and the band (lowest, highest) over the declared analysis choices, in
+    degrees (``PHASE_COLUMNS``); the experiment's row has no band (nan)."""
+    names = [f"{direction}{suffix}" for direction in ("walk_to_run", "run_to_walk")
+             for suffix in ("", "_low", "_high")]
+    rows = [{"strategy": row.strategy, **{name: getattr(row, f"phase_{name}") for name in names}}
             for row in strategies.itertuples()]
-    rows.append({"strategy": "experiment (paper, quoted)",
-                 "W→R [deg]": EXPERIMENT_PHASE_DEG[Gait.WALK],
-                 "W→R band [deg]": "", "R→W [deg]": EXPERIMENT_PHASE_DEG[Gait.RUN],
-                 "R→W band [deg]": ""})
-    return pd.DataFrame(rows)
+    rows.append({"strategy": "experiment (paper, quoted)", **dict.fromkeys(names, np.nan),
+                 "walk_to_run": EXPERIMENT_PHASE_DEG[Gait.WALK],
+                 "run_to_walk": EXPERIMENT_PHASE_DEG[Gait.RUN]})
+    return pd.DataFrame(rows, columns=list(PHASE_COLUMNS))
+
+
+_PHASE_BAND = {"": "phase change {}, central analysis choice",
+               "_low": "phase change {}, lowest over the analysis choices",
+               "_high": "phase change {}, highest over the analysis choices"}
+PHASE_COLUMNS = {"strategy": ("text", "transition strategy (or the experiment)")} | {
+    f"{direction}{suffix}": ("deg", text.format(label))
+    for direction, label in (("walk_to_run", "walk → run"), ("run_to_walk", "run → walk"))
+    for suffix, text in _PHASE_BAND.items()}
+"""Units and meaning of the columns of ``phase_table``."""
+STRATEGY_COLUMNS = {
+    "strategy": ("text", "transition strategy"),
+    "steps": ("text", "mark: 3–8 transition steps each way, with the counts"),
+    "v_x": ("text", "mark: Froude number near the experiment's, with ours"),
+    "Δr": ("text", "mark: target / start hip excursion as in the experiment, both directions"),
+    "F_y": ("text", "mark: the GRF peaks change as in the experiment"),
+    "Δα": ("text", "mark: the angle of attack changes progressively"),
+    "Δφ": ("text", "mark: the phase change has the experiment's sign"),
+} | {f"phase_{name}": units_text for name, units_text in PHASE_COLUMNS.items()
+     if name != "strategy"}
+"""Units and meaning of the columns of ``strategy_table``."""

@@ -29,9 +29,25 @@ FIXED_POINT_TOLERANCE = 1e-9
 """|r' − r| [m] below which a root of v_y' is a fixed point (others are not symmetric)."""
 JACOBIAN_STEP = 1e-6
 """Central-difference step in r [m] and v_y [m/s] for the stability multipliers."""
-COLUMNS = ["gait", "r", "alpha", "vx", "froude", "froude_mean_speed", "hip_amplitude",
-           "hip_excursion_pp", "duty_factor", "step_length", "period", "multiplier_1",
-           "multiplier_2", "max_multiplier", "on_boundary", "robust"]
+COLUMNS = {
+    "gait": ("text", "walk, grounded_run or run"),
+    "r": ("m", "leg length on S (v_y = 0) of the fixed point"),
+    "alpha": ("deg", "angle of attack from the horizontal"),
+    "vx": ("m/s", "forward speed on S"),
+    "froude": ("1", "Froude number ω² r0 / g with ω = v_x / r on S (the paper's)"),
+    "froude_mean_speed": ("1", "Froude number of the mean forward speed, v̄² / (g r0)"),
+    "hip_amplitude": ("m", "hip excursion: half the peak-to-peak body height over a stride"),
+    "hip_excursion_pp": ("m", "peak-to-peak body height over a stride"),
+    "duty_factor": ("1", "fraction of a stride one foot is on the ground"),
+    "step_length": ("m", "forward distance between the footholds of two steps"),
+    "period": ("s", "duration of one step"),
+    "multiplier_1": ("1", "first eigenvalue of the return map's Jacobian"),
+    "multiplier_2": ("1", "second eigenvalue of the return map's Jacobian"),
+    "max_multiplier": ("1", "largest modulus of the two multipliers"),
+    "on_boundary": ("1", "true when a state within 2e-6 has another outcome"),
+    "robust": ("1", "true when (r, 0) is in the robust region for Δα (empty without Δα)"),
+}
+"""Units and meaning of the columns of ``symmetric_gaits``, in their order."""
 
 
 def _gaits(gait: str) -> list[Gait]:
@@ -229,7 +245,7 @@ def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = Non
                                           codes[i], params, options):
                 rows.append(_gait_row(E, one.value, float(r), alpha, params, options,
                                       _robust_at(regions, one, float(r))))
-    return pd.DataFrame(rows, columns=COLUMNS)
+    return pd.DataFrame(rows, columns=list(COLUMNS))
 
 
 def symmetric_gaits_by_energy(regions: xr.Dataset, params: SLIPParams | None = None,

@@ -6,6 +6,7 @@ computation), and tables written as CSV that any reader parses as numbers.
 from __future__ import annotations
 
 import os
+from collections.abc import Mapping
 from enum import IntEnum
 from pathlib import Path
 
@@ -163,10 +164,83 @@ def real_columns(frame: pd.DataFrame) -> pd.DataFrame:  # noqa: F821 (pandas loa
     return pd.DataFrame(columns, index=frame.index)
 
 
-def write_table_csv(frame: pd.DataFrame, path: str | Path) -> Path:  # noqa: F821
+def write_frame_csv(frame: pd.DataFrame, path: str | Path) -> Path:  # noqa: F821
     """Write a table as CSV with numbers only in its numeric columns (``real_columns``),
-    atomically (``write_atomically``)."""
+    atomically (``write_atomically``); no description beside it (``write_table_csv`` adds
+    one)."""
     return write_atomically(path, lambda target: real_columns(frame).to_csv(target, index=False))
+
+
+Columns = Mapping[str, tuple[str, str]]
+"""Units and meaning of a table's columns: column name → (units, meaning); ``"1"`` for a
+number without unit, ``"text"`` for a label."""
+
+
+def column_descriptions(frame: pd.DataFrame, columns: Columns) -> pd.DataFrame:  # noqa: F821
+    """The units and meaning of every column of ``real_columns(frame)``: a table of
+    ``column``, ``units``, ``meaning`` (the ``_real``/``_imag`` parts of a complex column
+    described by its own entry).
+
+    Raises
+    ------
+    ValueError
+        If a column has no entry in ``columns`` (a table is never written undescribed).
+    """
+    import pandas as pd
+
+    rows = []
+    for name in real_columns(frame).columns:
+        stem, _, part = name.rpartition("_")
+        if name in columns:
+            units, meaning = columns[name]
+        elif part in ("real", "imag") and stem in columns:
+            units, meaning = columns[stem][0], f"{columns[stem][1]} ({part} part)"
+        else:
+            raise ValueError(f"column {name!r} has no units or meaning in the table's "
+                             "description")
+        rows.append({"column": name, "units": units, "meaning": meaning})
+    return pd.DataFrame(rows, columns=["column", "units", "meaning"])
+
+
+def columns_path(path: str | Path) -> Path:
+    """Where ``write_table_csv`` describes the columns of the table at ``path``:
+    ``<stem>_columns.csv`` beside it."""
+    path = Path(path)
+    return path.with_name(f"{path.stem}_columns.csv")
+
+
+def write_table_csv(frame: pd.DataFrame, path: str | Path,  # noqa: F821
+                    columns: Columns) -> Path:
+    """Write a table as CSV (numbers only in its numeric columns) and beside it
+    ``<stem>_columns.csv`` with the units and meaning of each column, both atomically; the
+    description is checked before anything is written. Returns the table's path."""
+    described = column_descriptions(frame, columns)
+    write_frame_csv(frame, path)
+    write_frame_csv(described, columns_path(path))
+    return Path(path)
+
+
+def table_json_text(frame: pd.DataFrame, columns: Columns, title: str) -> str:  # noqa: F821
+    """The table ``write_table_csv`` writes as one JSON object: ``title``, ``columns``,
+    ``units`` and ``meanings`` (column → text) and ``rows`` (one object per row; nan as
+    null)."""
+    import json
+
+    described = column_descriptions(frame, columns)
+    frame = real_columns(frame)
+    rows = json.loads(frame.to_json(orient="records", force_ascii=False))
+    return json.dumps({"title": title, "columns": list(frame.columns),
+                       "units": dict(zip(described.column, described.units)),
+                       "meanings": dict(zip(described.column, described.meaning)),
+                       "rows": rows}, ensure_ascii=False)
+
+
+def table_csv_text(frame: pd.DataFrame, columns: Columns, title: str) -> str:  # noqa: F821
+    """The two tables ``write_table_csv`` writes, as CSV text for stdout: ``# <title>``, the
+    table, then ``# columns of <title>`` and its column descriptions."""
+    described = column_descriptions(frame, columns)
+    return (f"# {title}\n" + real_columns(frame).to_csv(index=False)
+            + f"# columns of {title}\n" + described.to_csv(index=False))
 
 
 def cf_flags(codes: dict[str, int]) -> dict:

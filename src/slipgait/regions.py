@@ -243,6 +243,20 @@ REFINE_HALF_WIDTH = 2
 """Half-width of the refined state patch around the best grid state, in grid cells."""
 
 
+REFINEMENT_COLUMNS = {
+    "factor": ("1", "refinement of the angle and state axes (1: the map's own grid)"),
+    "angle_step": ("deg", "angle step of the refined axis"),
+    "r_step": ("m", "leg-length step of the refined states"),
+    "vy_step": ("m/s", "vertical-speed step of the refined states"),
+    "gait": ("text", "gait of the longest run of angles"),
+    "energy": ("J", "energy where the map's largest interval is attained"),
+    "interval": ("deg", "largest admissible interval found at this refinement"),
+    "r": ("m", "leg length on S of the state that attains it"),
+    "vy": ("m/s", "vertical speed on S of that state"),
+}
+"""Units and meaning of the columns of ``refine_max_interval``."""
+
+
 def refine_max_interval(maps: xr.Dataset, regions: xr.Dataset, params: SLIPParams | None = None,
                         options: SolverOptions | None = None,
                         factors: tuple[int, ...] = REFINEMENTS, *,

@@ -25,10 +25,12 @@ from rich.text import Text
 
 from ._version import __version__
 from .calibration import evaluate_claims_at
-from .claims import QUANTITIES, evaluate_claims, measure_quantities
+from .claims import (CLAIM_COLUMNS, VALUE_COLUMNS, claim_values, evaluate_claims,
+                     measure_quantities)
 from .codes import Gait
-from .comparison import (PaperStrategy, paper_transition_lengths, paper_transitions,
-                         phase_analysis, phase_table, strategy_table)
+from .comparison import (LENGTH_COLUMNS, PHASE_COLUMNS, STRATEGY_COLUMNS, PaperStrategy,
+                         paper_transition_lengths, paper_transitions, phase_analysis,
+                         phase_table, strategy_table)
 from .figures.angle_sequence import angle_sequence_figure
 from .figures.dfe import dfe_figure
 from .figures.froude_hip import froude_hip_figure
@@ -43,13 +45,14 @@ from .figures.survival import survival_figure
 from .figures.transition_point import transition_point_figure
 from .figures.transition_regions import transition_regions_figure
 from .figures.viability import viability_figure
+from .gaits import COLUMNS as GAIT_COLUMNS
 from .gaits import robust_froude_range, symmetric_gaits_by_energy, transition_energy
 from .maps import Grid, compute_maps
 from .montecarlo import monte_carlo
-from .outputs import (check_output_folder, real_columns, write_atomically, write_figure,
-                      write_table_csv)
+from .outputs import (Columns, check_output_folder, column_descriptions, columns_path,
+                      real_columns, write_atomically, write_figure, write_table_csv)
 from .params import TOUCHDOWN_RULES, SLIPParams, SolverOptions, check_instance
-from .regions import REFINEMENTS, compute_regions, refine_max_interval
+from .regions import REFINEMENT_COLUMNS, REFINEMENTS, compute_regions, refine_max_interval
 from .report_page import OUTPUTS, render_report
 from .step import simulate
 from .study import PAPER, Resources, Stage, StudyResults, TransitionStudy, study_results
@@ -128,14 +131,20 @@ class Pipeline:
             write_figure(fig, path, dpi=130)
             self.files.append(path)
 
-    def table(self, name: str, frame: pd.DataFrame) -> None:
-        """Write a table as CSV and Markdown (its name one of ``report_page.OUTPUTS``)."""
+    def table(self, name: str, frame: pd.DataFrame, columns: Columns) -> None:
+        """Write a table (its name one of ``report_page.OUTPUTS``) as CSV with the units and
+        meaning of its columns beside it (``outputs.write_table_csv``), and as Markdown with
+        the units in its header."""
         _check_registered(name)
         csv, md = self._target(f"{name}.csv"), self._target(f"{name}.md")
-        write_table_csv(frame, csv)
-        text = real_columns(frame).to_markdown(index=False)
+        described = self._target(columns_path(csv).name)
+        write_table_csv(frame, csv, columns)
+        units = column_descriptions(frame, columns).units
+        headers = [f"{column} [{unit}]" if unit not in ("1", "text") else column
+                   for column, unit in zip(real_columns(frame).columns, units)]
+        text = real_columns(frame).to_markdown(index=False, headers=headers)
         write_atomically(md, lambda target: target.write_text(text, encoding="utf-8"))
-        self.files += [csv, md]
+        self.files += [csv, described, md]
 
     def _target(self, name: str) -> Path:
         """Where this run writes ``name``: refused (the stage fails) if a file of that name is
@@ -344,27 +353,26 @@ def stages(pipeline: Pipeline, setting: Setting) -> None:
 def _claims_by_preset(pipeline, setting, label):
     """The numeric claims with this run's model (``label``) beside the paper preset's, each
     judged."""
-    ours = measure_quantities(pipeline.study())
     default = evaluate_claims_at(SLIPParams(), setting.grid, resources=setting.resources,
                                  refinement_factors=REFINEMENTS)
-    rows = []
-    for name, quantity in QUANTITIES.items():
-        row = {"claim": quantity.description, "unit": quantity.unit, "paper": quantity.paper,
-               "tolerance": quantity.tolerance}
-        for column, values in ((label, ours), ("paper", default)):
-            row[f"ours ({column})"] = values[name]
-            row[f"agrees ({column})"] = bool(abs(values[name] - quantity.paper)
-                                             <= quantity.tolerance)
-        rows.append(row)
-    table = pd.DataFrame(rows)
-    pipeline.table("table_claims_by_preset", table)
+    shared = ["claim", "unit", "paper", "tolerance"]
+    table = claim_values(measure_quantities(pipeline.study()))[shared]
+    columns = {name: VALUE_COLUMNS[name] for name in shared}
+    for preset, values in ((label, measure_quantities(pipeline.study())), ("paper", default)):
+        measured = claim_values(values)
+        table[f"ours ({preset})"], table[f"agrees ({preset})"] = measured.ours, measured.agrees
+        columns |= {f"ours ({preset})": ("unit column", f"our value with the {preset} model"),
+                    f"agrees ({preset})": ("1", f"true when the {preset} model's value agrees")}
+    pipeline.table("table_claims_by_preset", table, columns)
     return table
 
 
 def _claims(pipeline):
     """The claims table from the stages that ran (those that gave nothing are left out)."""
     table = evaluate_claims(pipeline.study())
-    pipeline.table("table_claims", table)
+    pipeline.table("table_claims", table, CLAIM_COLUMNS)
+    pipeline.table("table_claim_values", claim_values(measure_quantities(pipeline.study())),
+                   VALUE_COLUMNS)
     return table
 
 
@@ -380,14 +388,14 @@ def _monte_carlo(pipeline, setting):
     rows = [{"gait": r.attrs["gait"], "energy": r.attrs["energy"], "start": str(name),
              "walkers": int(r["walkers"][i]), "survival_100_steps": float(r["survival_rate"][i])}
             for r in results for i, name in enumerate(r["start_class"].values)]
-    pipeline.table("table_montecarlo_survival", pd.DataFrame(rows))
+    pipeline.table("table_montecarlo_survival", pd.DataFrame(rows), SURVIVAL_COLUMNS)
     return results
 
 
 def _interval_refinement(pipeline, maps, regions, setting):
     """The largest admissible interval refined around the state that attains it."""
     table = refine_max_interval(maps, regions, setting.params, threads=setting.threads)
-    pipeline.table("table_largest_interval_refinement", table)
+    pipeline.table("table_largest_interval_refinement", table, REFINEMENT_COLUMNS)
     return table
 
 
@@ -395,9 +403,9 @@ def _region_figures(pipeline, regions):
     pipeline.figure("fig_VxVblStbl_abc", robust_areas_figure(regions))
     pipeline.figure("fig_Viability3", viability_figure(regions, [780.0, 790.0, 800.0, 810.0]))
     pipeline.figure("fig_Viability4", viability_figure(regions, [820.0, 840.0, 860.0, 880.0]))
-    areas = regions[[f"fraction_{kind}_{gait}" for kind in ("robust", "transition_to")
-                     for gait in Gait]].to_dataframe().reset_index()
-    pipeline.table("table_region_areas", areas.drop(columns=["r", "vy"], errors="ignore"))
+    names = [f"fraction_{kind}_{gait}" for kind in ("robust", "transition_to") for gait in Gait]
+    areas = regions[names].to_dataframe().reset_index()[["energy", "delta_alpha", *names]]
+    pipeline.table("table_region_areas", areas, _described_by(regions, areas.columns))
     return areas
 
 
@@ -405,7 +413,7 @@ def _gaits(pipeline, regions, setting):
     tables = symmetric_gaits_by_energy(regions, setting.params, grid=setting.grid,
                                        delta_alpha=PAPER.transition_delta,
                                        threads=setting.threads)
-    pipeline.table("table_symmetric_gaits_840J", tables[PAPER.transition_energy])
+    pipeline.table("table_symmetric_gaits_840J", tables[PAPER.transition_energy], GAIT_COLUMNS)
     return tables
 
 
@@ -441,8 +449,9 @@ def _transitions(pipeline, maps, regions, gaits, setting) -> TransitionStudy:
                               threads=setting.threads)
     table = strategy_table(pairs, setting.grid.alpha_max)
     pipeline.table("table_StrategiesComp",
-                   table.drop(columns=[c for c in table.columns if c.startswith("phase_")]))
-    pipeline.table("table_SummPhaseDiff", phase_table(table))
+                   table.drop(columns=[c for c in table.columns if c.startswith("phase_")]),
+                   STRATEGY_COLUMNS)
+    pipeline.table("table_SummPhaseDiff", phase_table(table), PHASE_COLUMNS)
     panels = {(strategy, start): pair[k] for strategy, pair in pairs.items()
               for k, start in enumerate((Gait.WALK, Gait.RUN))}
     pipeline.figure("fig_GRFTransition", grf_transitions_figure(panels, setting.grid.alpha_max))
@@ -468,7 +477,8 @@ def _transitions(pipeline, maps, regions, gaits, setting) -> TransitionStudy:
     lengths = paper_transition_lengths(E, delta, params=setting.params, grid=setting.grid,
                                        maps=maps, threads=setting.threads)
     pipeline.table("table_transition_lengths",
-                   lengths.assign(made=[", ".join(map(str, m)) for m in lengths.made]))
+                   lengths.assign(made=[", ".join(map(str, m)) for m in lengths.made]),
+                   LENGTH_COLUMNS)
     return TransitionStudy(pairs, table, lengths)
 
 
@@ -505,12 +515,36 @@ def _sensitivity(pipeline, setting):
         for E in regions.energy.values:
             one = regions.sel(energy=E).isel(delta_alpha=0)
             rows.append({"touchdown_rule": rule, "energy": float(E),
-                         **{f"robust_{gait}_%": 100 * float(one[f"fraction_robust_{gait}"])
+                         **{f"robust_{gait}": 100 * float(one[f"fraction_robust_{gait}"])
                             for gait in Gait},
-                         "transition_energy_J": crossing})
+                         "transition_energy": crossing})
     table = pd.DataFrame(rows)
-    pipeline.table("table_touchdown_rule_sensitivity", table)
+    pipeline.table("table_touchdown_rule_sensitivity", table, SENSITIVITY_COLUMNS)
     return table
+
+
+SURVIVAL_COLUMNS = {
+    "gait": ("text", "gait the walkers keep"), "energy": ("J", "total energy"),
+    "start": ("text", "start class: robust (inside ρ), viable (in V outside ρ), outside V"),
+    "walkers": ("1", "walkers of the class"),
+    "survival_100_steps": ("1", "fraction still in the gait after 100 steps"),
+}
+"""Units and meaning of the columns of ``table_montecarlo_survival``."""
+SENSITIVITY_COLUMNS = {
+    "touchdown_rule": ("text", "swing-leg touchdown rule"), "energy": ("J", "total energy"),
+    **{f"robust_{gait}": ("%", f"robust {gait} area, % of the feasible area of S at Δα = 1°")
+       for gait in Gait},
+    "transition_energy": ("J", "first energy where robust running covers walking's Froude "
+                               "range, under this rule"),
+}
+"""Units and meaning of the columns of ``table_touchdown_rule_sensitivity``."""
+
+
+def _described_by(dataset, names) -> Columns:
+    """Units and meaning of the columns ``names`` from the attributes of the variables and
+    coordinates of ``dataset`` they come from."""
+    return {name: (dataset[name].attrs.get("units", "1"), dataset[name].attrs["long_name"])
+            for name in names}
 
 
 def source_commit() -> str:

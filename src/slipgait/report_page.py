@@ -161,8 +161,11 @@ a stage of ``report.stages`` with ``pipeline.figure(name, ...)``."""
 CLAIMS = Output("table_claims", "Claims.", "The paper's claims beside ours, each with its "
                 "verdict.")
 """The claims table, shown first on the page rather than in a section."""
+CLAIM_VALUES = Output("table_claim_values", "Claims as numbers.", "The claims that carry a "
+                      "number: the paper's value, the tolerance, ours, whether it agrees.")
+"""The numbers of the claims table, linked beside it."""
 OUTPUTS = {output.name: output for section in SECTIONS for output in section.outputs} | {
-    CLAIMS.name: CLAIMS}
+    output.name: output for output in (CLAIMS, CLAIM_VALUES)}
 """Every registered output by name."""
 TEMPLATE = "report.html.j2"
 VERDICTS = ("agrees", "differs", "not comparable")

@@ -16,7 +16,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from .outputs import write_table_csv
+from .outputs import write_frame_csv
 
 SAMPLE_RATE_HZ = 200.0
 """Samples per second of the sample recording."""
@@ -73,7 +73,7 @@ def make_sample_recording(path: str | Path | None = None, seed: int = 1) -> pd.D
         "hip_height": np.interp(time, t, y) + rng.normal(0.0, HIP_NOISE_M, time.size),
         "limb_angle": np.interp(time, t, limb_angle(t, x, y, foot))
         + rng.normal(0.0, ANGLE_NOISE_DEG, time.size)})
-    write_table_csv(table.round({"time": 3, "hip_height": 5, "limb_angle": 3}),
+    write_frame_csv(table.round({"time": 3, "hip_height": 5, "limb_angle": 3}),
                     sample_recording() if path is None else Path(path))
     return table
 

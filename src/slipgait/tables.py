@@ -189,25 +189,32 @@ def transition_table(result: TransitionResult, energy: float, delta_alpha: float
                   (name for name, _ in TRANSITION_COLUMNS), rows)
 
 
-STRATEGY_COLUMNS = ("strategy", "steps", "v_x", "Δr", "F_y", "Δα", "Δφ")
+MARK_COLUMNS = ("strategy", "steps", "v_x", "Δr", "F_y", "Δα", "Δφ")
 """Columns of ``strategies_table`` (those of ``comparison.strategy_table``)."""
-PHASE_COLUMNS = ("strategy", "W→R [deg]", "W→R band [deg]", "R→W [deg]", "R→W band [deg]")
-"""Columns of ``phase_changes_table`` (those of ``comparison.phase_table``)."""
 
 
 def strategies_table(strategies: pd.DataFrame, energy: float) -> TextTable:
     """The strategy comparison with experiment (``comparison.strategy_table``)."""
-    rows = [tuple(str(row[c]) for c in STRATEGY_COLUMNS) for _, row in strategies.iterrows()]
+    rows = [tuple(str(row[c]) for c in MARK_COLUMNS) for _, row in strategies.iterrows()]
     return _table(f"Strategies vs experiment at E = {energy:g} J (✓ qualitative match)",
-                  STRATEGY_COLUMNS, rows, align_left=True)
+                  MARK_COLUMNS, rows, align_left=True)
 
 
 def phase_changes_table(phases: pd.DataFrame) -> TextTable:
     """Phase change of the hip oscillation per strategy (``comparison.phase_table``)."""
-    rows = [tuple(f"{row[c]:+.1f}" if isinstance(row[c], float) else str(row[c])
-                  for c in PHASE_COLUMNS) for _, row in phases.iterrows()]
+    def band(row, direction):
+        low, high = row[f"{direction}_low"], row[f"{direction}_high"]
+        if low != low and high != high:
+            return ""
+        return f"{number(low, '+.0f')} to {number(high, '+.0f')}"
+
+    rows = [(row.strategy, f"{row.walk_to_run:+.1f}", band(row, "walk_to_run"),
+             f"{row.run_to_walk:+.1f}", band(row, "run_to_walk"))
+            for _, row in phases.iterrows()]
     return _table("Phase change of the hip oscillation [deg]: central choice and band over the "
-                  "analysis choices", PHASE_COLUMNS, rows)
+                  "analysis choices",
+                  ("strategy", "W→R [deg]", "W→R band [deg]", "R→W [deg]", "R→W band [deg]"),
+                  rows)
 
 
 def survival_table(results: Sequence[xr.Dataset]) -> TextTable:
@@ -301,11 +308,10 @@ def cache_table(entries, folder) -> TextTable:
 
 def hop_table(cycle, energy: float, delta_alpha: float) -> TextTable:
     """A hopping cycle (``transitions.find_hopping``): its two states and two angles, each with
-    its admissible interval, and how closely the cycle closes."""
-    rows = (("walk", f"{cycle.r:.5f}", f"{cycle.vy:+.5f}", f"{cycle.alpha:.2f}",
-             f"{cycle.alpha_interval[0]:.2f}", f"{cycle.alpha_interval[1]:.2f}"),
-            ("run", f"{cycle.middle[0]:.5f}", f"{cycle.middle[1]:+.5f}", f"{cycle.beta:.2f}",
-             f"{cycle.beta_interval[0]:.2f}", f"{cycle.beta_interval[1]:.2f}"))
+    its admissible interval (``HopCycle.steps``), and how closely the cycle closes."""
+    rows = [(row.gait, f"{row.r:.5f}", f"{row.vy:+.5f}", f"{row.alpha:.2f}",
+             f"{row.interval_low:.2f}", f"{row.interval_high:.2f}")
+            for row in cycle.steps.itertuples()]
     return _table(f"Hopping cycle at E = {energy:g} J, Δα = {delta_alpha:g}° (closes to "
                   f"{cycle.closure:.1e})",
                   ("step", "r [m]", "v_y [m/s]", "angle [deg]", "interval low [deg]",

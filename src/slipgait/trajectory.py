@@ -14,7 +14,7 @@ import pandas as pd
 import xarray as xr
 
 from .codes import EventKind, Outcome, Phase
-from .outputs import enum_flags, notebook_html, write_netcdf, write_table_csv
+from .outputs import enum_flags, notebook_html, write_frame_csv, write_netcdf
 from .params import SLIPParams
 
 LEGS = (0, 1)
@@ -126,7 +126,7 @@ class Trajectory:
             {"file": target.name, "column": name, "units": unit, "meaning": text}
             for target, frame in tables.items() for name in frame.columns
             for unit, text in [_column_description(name)]])
-        return [write_table_csv(frame, target) for target, frame in tables.items()]
+        return [write_frame_csv(frame, target) for target, frame in tables.items()]
 
     def to_xarray(self) -> xr.Dataset:
         """Samples on a unique, increasing ``time`` (at an event the state after it is kept;

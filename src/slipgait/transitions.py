@@ -39,6 +39,22 @@ LEAD_STEPS = 4
 """Steps of the steady start gait simulated before the transition (phase ``lead``), so that
 every series shows the gait before it changes (paper fig. DFE: "several steps before and
 after each transition")."""
+STEP_COLUMNS = {
+    "index": ("1", "step number, from 0"),
+    "phase": ("text", "lead (steady start gait), before, bridge, after, hold (steady target)"),
+    "gait": ("text", "gait of the step"),
+    "alpha": ("deg", "angle of attack of the step"),
+    "interval_low": ("deg", "lower end of the admissible interval holding alpha"),
+    "interval_high": ("deg", "upper end of the admissible interval holding alpha"),
+    "r": ("m", "leg length on S at the step's start"),
+    "vy": ("m/s", "vertical speed on S at the step's start"),
+    "vx": ("m/s", "forward speed on S at the step's start"),
+    "froude": ("1", "Froude number ω² r0 / g with ω = v_x / r on S"),
+    "hip_excursion_pp": ("m", "peak-to-peak body height over the step"),
+    "hip_amplitude": ("m", "hip excursion: half of hip_excursion_pp"),
+    "duty_factor": ("1", "mean over both legs of the fraction of the step each is on the ground"),
+}
+"""Units and meaning of the columns of ``TransitionResult.steps``."""
 PAIRS_TRIED = 25
 """Targets tried for each start gait, best first by the strategy, before the next start."""
 
@@ -589,6 +605,20 @@ class HopCycle:
     middle: tuple[float, float]
     closure: float
     trajectory: Trajectory
+
+    @property
+    def steps(self) -> pd.DataFrame:
+        """The cycle's two steps, one row each (``HOP_COLUMNS``): gait, start state on S,
+        angle and its admissible interval."""
+        return pd.DataFrame(
+            [(str(Gait.WALK), self.r, self.vy, self.alpha, *self.alpha_interval),
+             (str(Gait.RUN), *self.middle, self.beta, *self.beta_interval)],
+            columns=list(HOP_COLUMNS))
+
+
+HOP_COLUMNS = {name: STEP_COLUMNS[name]
+               for name in ("gait", "r", "vy", "alpha", "interval_low", "interval_high")}
+"""Units and meaning of the columns of ``HopCycle.steps``."""
 
 
 CLOSURE_TOLERANCE = 1e-9

@@ -633,20 +633,26 @@ def test_every_model_command_takes_the_solver_tolerances(monkeypatch, tmp_path):
 
 def test_hop_writes_its_table_and_prints_it_in_every_format(tmp_path, monkeypatch):
     import json
-    from types import SimpleNamespace
 
     import slipgait.transitions as transitions
 
-    cycle = SimpleNamespace(r=0.97, vy=0.01, alpha=70.0, alpha_interval=(69.5, 70.5),
-                            middle=(0.95, -0.02), beta=75.0, beta_interval=(74.0, 76.0),
-                            closure=1e-10, trajectory=None)
+    cycle = transitions.HopCycle(r=0.97, vy=0.01, alpha=70.0, alpha_interval=(69.5, 70.5),
+                                 middle=(0.95, -0.02), beta=75.0, beta_interval=(74.0, 76.0),
+                                 closure=1e-10, trajectory=None)
     monkeypatch.setattr(transitions, "find_hopping", lambda *a, **k: cycle)
     out = tmp_path / "hop.csv"
     result = runner.invoke(app, ["hop", "--grid", "quick", "--out", str(out), "--format",
                                  "json"])
     assert result.exit_code == 0, result.output
     document = json.loads(result.stdout.splitlines()[0])
-    assert [row["step"] for row in document["rows"]] == ["walk", "run"]
-    assert document["rows"][1]["angle [deg]"] == 75.0
-    assert out.read_text().splitlines()[1] == "step,r [m],v_y [m/s],angle [deg]," \
-                                              "interval low [deg],interval high [deg]"
+    assert [row["gait"] for row in document["rows"]] == ["walk", "run"]
+    assert document["rows"][1]["alpha"] == 75.0 and document["units"]["alpha"] == "deg"
+    assert out.read_text().splitlines()[0] == "gait,r,vy,alpha,interval_low,interval_high"
+    units = (tmp_path / "hop_columns.csv").read_text().splitlines()
+    assert units[0] == "column,units,meaning" and units[2].startswith("r,m,")
+    printed = runner.invoke(app, ["hop", "--grid", "quick", "--format", "csv"]).stdout
+    title, *rest = printed.splitlines(keepends=True)
+    assert title.startswith("# Hopping cycle at E = 840 J")
+    table, _, described = "".join(rest).partition("# columns of ")
+    assert table == out.read_text()  # --out and --format csv: the same table
+    assert described.split("\n", 1)[1] == (tmp_path / "hop_columns.csv").read_text()

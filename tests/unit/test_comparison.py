@@ -51,7 +51,8 @@ def test_tables_have_a_number_behind_each_mark(pair):
     assert -180 < row.phase_walk_to_run <= 180
     assert row.phase_walk_to_run_low <= row.phase_walk_to_run <= row.phase_walk_to_run_high
     phases = phase_table(table)
-    assert phases.iloc[-1]["W→R [deg]"] == EXPERIMENT_PHASE_DEG["walk"]
+    assert phases.iloc[-1]["walk_to_run"] == EXPERIMENT_PHASE_DEG["walk"]
+    assert phases.iloc[0]["walk_to_run_low"] <= phases.iloc[0]["walk_to_run"]
     assert phases.iloc[-1].strategy.endswith("(paper, quoted)")
 
 

@@ -47,10 +47,41 @@ def test_complex_columns_are_written_as_real_and_imaginary_numbers(tmp_path):
 
     frame = pd.DataFrame({"gait": ["walk", "run"], "multiplier_1": [1.81 + 0j, 0.5 - 0.25j],
                           "period": [0.4, 0.3]})
-    back = pd.read_csv(write_table_csv(frame, tmp_path / "g.csv"))
+    columns = {"gait": ("text", "gait"), "multiplier_1": ("1", "first multiplier"),
+               "period": ("s", "duration of a step")}
+    back = pd.read_csv(write_table_csv(frame, tmp_path / "g.csv", columns))
     assert list(back.columns) == ["gait", "multiplier_1_real", "multiplier_1_imag", "period"]
     assert back.multiplier_1_real.tolist() == [1.81, 0.5]
     assert back.multiplier_1_imag.tolist() == [0.0, -0.25]
+    described = pd.read_csv(tmp_path / "g_columns.csv")
+    assert described.column.tolist() == list(back.columns)
+    assert described.units.tolist() == ["text", "1", "1", "s"]
+    assert described.meaning[2] == "first multiplier (imag part)"
+
+
+def test_a_table_is_never_written_without_the_units_of_every_column(tmp_path):
+    import pandas as pd
+
+    from slipgait.outputs import write_table_csv
+
+    frame = pd.DataFrame({"r": [0.97], "mystery": [1.0]})
+    with pytest.raises(ValueError, match="'mystery' has no units"):
+        write_table_csv(frame, tmp_path / "t.csv", {"r": ("m", "leg length")})
+    assert not list(tmp_path.iterdir())  # checked before anything is written
+
+
+def test_the_claim_values_and_the_hopping_steps_have_their_described_columns():
+    """(The report's and the commands' other tables are written through ``write_table_csv``,
+    which refuses an undescribed column: the reproduction and CLI tests write them all.)"""
+    from slipgait import claims, transitions
+
+    values = claims.claim_values(dict.fromkeys(claims.QUANTITIES, 1.0))
+    assert list(values.columns) == list(claims.VALUE_COLUMNS)
+    assert values.ours.tolist() == [1.0] * len(claims.QUANTITIES)
+    cycle = transitions.HopCycle(0.97, 0.0, 70.0, 75.0, (69.0, 71.0), (74.0, 76.0),
+                                 (0.95, 0.0), 1e-10, None)
+    assert list(cycle.steps.columns) == list(transitions.HOP_COLUMNS)
+    assert cycle.steps.alpha.tolist() == [70.0, 75.0]
 
 
 def test_pgf_is_offered_only_with_its_tex_system(tmp_path):

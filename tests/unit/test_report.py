@@ -150,16 +150,20 @@ def test_a_failed_stage_exits_non_zero_and_the_report_says_which(tmp_path, monke
     assert 'href="stages.log"' in text  # the tracebacks, one click away
 
 
+A = {"a": ("1", "a number")}
+"""The description of the one-column tables written by these tests."""
+
+
 def test_the_report_folder_holds_exactly_one_run(tmp_path, monkeypatch):
     """What the last run wrote is removed by the next (its manifest); the user's files stay
     (a user's stages.log was deleted, and stale figures stayed beside a newer report)."""
     def first(pipeline):
         pipeline.run(Stage.REGION_FIGURES,
-                     lambda: pipeline.table("table_region_areas", pd.DataFrame({"a": [1]})))
+                     lambda: pipeline.table("table_region_areas", pd.DataFrame({"a": [1]}), A))
 
     def second(pipeline):
         pipeline.run(Stage.GAITS, lambda: pipeline.table("table_symmetric_gaits_840J",
-                                                         pd.DataFrame({"a": [2]})))
+                                                         pd.DataFrame({"a": [2]}), A))
 
     (tmp_path / "notes.txt").write_text("mine")
     assert _reproduce_with(first, tmp_path, monkeypatch).exit_code == 0
@@ -167,6 +171,7 @@ def test_the_report_folder_holds_exactly_one_run(tmp_path, monkeypatch):
     assert _reproduce_with(second, tmp_path, monkeypatch).exit_code == 0
     names = {path.name for path in tmp_path.iterdir()}
     assert "table_region_areas.csv" not in names and "table_region_areas.md" not in names
+    assert "table_region_areas_columns.csv" not in names
     assert {"table_symmetric_gaits_840J.csv", "report.html", "notes.txt"} <= names
     assert (tmp_path / "notes.txt").read_text() == "mine"
 
@@ -314,8 +319,8 @@ def test_an_output_the_report_does_not_know_is_refused(tmp_path):
 
     pipeline = Pipeline(tmp_path, Console(quiet=True))
     with pytest.raises(ValueError, match="not registered in report_page.SECTIONS"):
-        pipeline.table("table_region_area", pd.DataFrame({"a": [1]}))
-    pipeline.table("table_region_areas", pd.DataFrame({"a": [1]}))
+        pipeline.table("table_region_area", pd.DataFrame({"a": [1]}), A)
+    pipeline.table("table_region_areas", pd.DataFrame({"a": [1]}), A)
     assert (tmp_path / "table_region_areas.csv").exists()
 
 

@@ -41,6 +41,7 @@ from .params import (
     check_number,
     parse_numbers,
 )
+from .progress import map_progress, say, wanted
 from .section import check_energy, r_range, vy_limit
 from .step import ALPHA_MIN_DEG, check_threads, physical_memory_bytes, step_angles
 
@@ -253,10 +254,18 @@ def check_executor(executor: str | None, scheduler: str | None) -> str:
     return executor
 
 
+DASHBOARD_ADDRESS = ":0"
+"""Where a LocalCluster serves its Dask dashboard: a free port (two clusters never collide);
+the link is printed when it starts."""
+
+
 @contextlib.contextmanager
-def dask_client(scheduler: str | None) -> Iterator["distributed.Client"]:  # noqa: F821
+def dask_client(scheduler: str | None,
+                progress: bool | None = None) -> Iterator["distributed.Client"]:  # noqa: F821
     """A Dask client: to ``scheduler`` ("tcp://host:port") if given, else the current client,
-    else a LocalCluster of one single-threaded worker process per core, closed afterwards."""
+    else a LocalCluster of one single-threaded worker process per core with its dashboard on
+    (``DASHBOARD_ADDRESS``), closed afterwards. Where a person watches (``progress``, as
+    ``progress.wanted`` reads it) the dashboard's link is printed."""
     from distributed import Client, LocalCluster
 
     if scheduler is None:
@@ -265,11 +274,12 @@ def dask_client(scheduler: str | None) -> Iterator["distributed.Client"]:  # noq
         except ValueError:  # no client in this process
             current = None
         if current is not None:
-            yield current
+            yield _announced(current, progress)
             return
         with LocalCluster(n_workers=os.cpu_count() or 1, threads_per_worker=1, processes=True,
-                          dashboard_address=None) as cluster, Client(cluster) as client:
-            yield client
+                          dashboard_address=DASHBOARD_ADDRESS) as cluster, \
+                Client(cluster) as client:
+            yield _announced(client, progress)
         return
     _probe_scheduler(scheduler)
     try:
@@ -277,7 +287,14 @@ def dask_client(scheduler: str | None) -> Iterator["distributed.Client"]:  # noq
     except (OSError, TimeoutError) as err:
         raise ValueError(f"Cannot reach the Dask scheduler at {scheduler!r}: {err}") from err
     with client:
-        yield client
+        yield _announced(client, progress)
+
+
+def _announced(client, progress: bool | None):
+    """``client``, after printing where its dashboard is (if it has one and a person watches)."""
+    if wanted(progress) and client.dashboard_link:
+        say(f"Dask dashboard: {client.dashboard_link}")
+    return client
 
 
 MAX_HANDSHAKE_BYTES = 2**20
@@ -356,7 +373,7 @@ def _is_handshake(message: bytes) -> bool:
         return False
 
 
-def _compute_dask(energies, grid, params, options, threads, advance, scheduler):
+def _compute_dask(energies, grid, params, options, threads, advance, scheduler, progress):
     """Yield ``(E, map)`` as the blocks of each energy come back from Dask workers.
 
     Every block of every energy is submitted at once (the workers stay busy across energies);
@@ -366,7 +383,7 @@ def _compute_dask(energies, grid, params, options, threads, advance, scheduler):
     from distributed import as_completed
 
     rows = _block_rows(grid)
-    with dask_client(scheduler) as client:
+    with dask_client(scheduler, progress) as client:
         futures = {client.submit(compute_block, E, block, grid, params, options, threads or 1,
                                  key=f"slipgait-map-{map_key(E, grid, params, options)}-{index}"):
                    (E, index) for E in energies for index, block in enumerate(rows)}
@@ -687,8 +704,6 @@ def compute_maps(energies: ArrayLike | str, grid: Grid | None = None,
     disk); concurrent writers of one entry (several processes or sweeps) cannot tear it: each
     writes a private temporary store and renames it into place, the first one winning.
     """
-    from .progress import map_progress, say, wanted
-
     executor = check_executor(executor, scheduler)
     check_threads(threads)  # also when every energy comes from the cache
     grid = check_instance(grid, Grid, "grid")
@@ -716,7 +731,8 @@ def compute_maps(energies: ArrayLike | str, grid: Grid | None = None,
         if missing and wanted(progress):
             say(work_estimate(missing, grid, params, None if executor == "dask" else threads))
         if executor == "dask":
-            computed = _compute_dask(missing, grid, params, options, threads, advance, scheduler)
+            computed = _compute_dask(missing, grid, params, options, threads, advance, scheduler,
+                                     progress)
         else:
             computed = _compute_local(missing, grid, params, options, threads, advance)
         for E, ds in computed:

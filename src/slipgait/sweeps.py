@@ -116,7 +116,8 @@ def sweep(parameter: str, values: ArrayLike | str,
     check_delta_alpha([delta_alpha], grid.alpha_span)
     base = check_instance(params, SLIPParams, "params")
     cases = _cases(parameter, values, energies, base, scale_energies)
-    client = dask_client(scheduler) if executor == "dask" else contextlib.nullcontext()
+    client = (dask_client(scheduler, progress) if executor == "dask" else
+              contextlib.nullcontext())
     with client:
         rows = [_one_value(case_params, case_energies, delta_alpha, grid, options, executor,
                            cache_dir, threads, progress)

@@ -177,3 +177,20 @@ def test_a_failed_connection_leaves_dask_configured_as_before(monkeypatch):
     time.sleep(1.5)  # the abandoned connection ends with the server
     assert dask.config.get("scheduler", None) == before
     xr.Dataset({"a": ("x", [1.0])}).chunk().load()  # runs on the usual scheduler
+
+
+def test_a_local_cluster_serves_its_dashboard_and_says_where(capsys):
+    """The dashboard was turned off; it is on, on a free port, and its link is printed where
+    a person watches."""
+    import urllib.request
+
+    from slipgait.maps import dask_client
+
+    with dask_client(None, progress=True) as client:
+        link = client.dashboard_link
+        with urllib.request.urlopen(link, timeout=30) as page:
+            assert page.status == 200
+    assert f"Dask dashboard: {link}" in capsys.readouterr().err
+    with dask_client(None, progress=False):
+        pass
+    assert "dashboard" not in capsys.readouterr().err

@@ -888,7 +888,7 @@ def reproduce(
         raise typer.Exit(code=1)
 
 
-cache_app = typer.Typer(help="List or clear the cache of return maps.", no_args_is_help=True,
+cache_app = typer.Typer(help="List, summarise or clear the cache of return maps.", no_args_is_help=True,
                         rich_markup_mode=None)
 app.add_typer(cache_app, name="cache")
 
@@ -905,6 +905,18 @@ def cache_list(cache_dir: Path = CACHE_DIR) -> None:
     show(tables.cache_table(cache_entries(folder), folder))
 
 
+@cache_app.command("info")
+@fail_cleanly
+@with_table_format
+def cache_info(cache_dir: Path = CACHE_DIR) -> None:
+    """The cache in summary: its maps by the slipgait version that wrote them, grid and
+    model — how many, their energies, whether this slipgait can use them, their size."""
+    from .maps import cache_entries, default_cache_dir
+
+    folder = default_cache_dir() if cache_dir is None else cache_dir
+    show(tables.cache_summary_table(cache_entries(folder), folder))
+
+
 @cache_app.command("clear")
 @fail_cleanly
 def cache_clear(
@@ -912,11 +924,13 @@ def cache_clear(
                                                       "(another version or kernel code)."),
     older_than: float = typer.Option(None, "--older-than", help="Only maps not modified for "
                                                                 "this many days."),
+    version: str = typer.Option(None, "--version", help="Only maps written by this slipgait "
+                                                        "version (see `slipgait cache info`)."),
     yes: bool = typer.Option(False, "--yes", "-y", help="Do not ask before removing."),
     cache_dir: Path = CACHE_DIR,
 ) -> None:
-    """Remove maps from the cache (all, or --stale / --older-than DAYS); nothing but cache
-    entries is touched."""
+    """Remove maps from the cache (all, or --stale / --older-than DAYS / --version V); nothing
+    but cache entries is touched."""
     from .maps import cache_entries, clear_cache, default_cache_dir
 
     folder = default_cache_dir() if cache_dir is None else cache_dir
@@ -924,8 +938,10 @@ def cache_clear(
     if not yes and len(entries):
         typer.confirm(f"Remove maps from {folder} ({'stale ones' if stale else 'all'}"
                       f"{f', older than {older_than:g} days' if older_than is not None else ''}"
-                      ")?", abort=True)
-    removed = clear_cache(folder, stale_only=stale, older_than_days=older_than)
+                      f"{f', of version {version}' if version is not None else ''})?",
+                      abort=True)
+    removed = clear_cache(folder, stale_only=stale, older_than_days=older_than,
+                          version=version)
     freed = float(entries[entries.path.isin([str(p) for p in removed])].megabytes.sum())
     _say_written(f"removed {len(removed)} map(s) from {folder}, {freed:.1f} MB")
 

@@ -525,11 +525,12 @@ def cache_entries(folder: str | Path | None = None) -> pd.DataFrame:
 
 
 def clear_cache(folder: str | Path | None = None, stale_only: bool = False,
-                older_than_days: float | None = None) -> list[Path]:
+                older_than_days: float | None = None, version: str | None = None) -> list[Path]:
     """Remove maps from the cache ``folder`` (default: ``default_cache_dir()``): all of them,
     or only those this slipgait cannot use (``stale_only``: another version or kernel code,
-    or unreadable), and/or only those not modified for ``older_than_days`` days. Returns the
-    removed paths; nothing but cache entries (``map-*.zarr``) is ever touched.
+    or unreadable), and/or only those not modified for ``older_than_days`` days, and/or only
+    those written by slipgait ``version``. Returns the removed paths; nothing but cache
+    entries (``map-*.zarr``) is ever touched.
 
     Raises
     ------
@@ -546,6 +547,8 @@ def clear_cache(folder: str | Path | None = None, stale_only: bool = False,
     if older_than_days is not None:
         cutoff = time.time() - 86400.0 * older_than_days
         entries = entries[[Path(path).stat().st_mtime < cutoff for path in entries.path]]
+    if version is not None:
+        entries = entries[entries.version == version]
     removed = []
     for path in map(Path, entries.path):
         shutil.rmtree(path, ignore_errors=True)

@@ -306,6 +306,23 @@ def cache_table(entries, folder) -> TextTable:
                    "version", "usable", "size [MB]", "modified [UTC]"), rows)
 
 
+def cache_summary_table(entries, folder) -> TextTable:
+    """The maps of a cache folder (``maps.cache_entries``) by the slipgait version that wrote
+    them, grid and model: how many, their energies, whether this slipgait can use them, their
+    size and when the newest was written."""
+    model = ["version", "grid", "k", "m", "r0", "touchdown_rule", "current"]
+    rows = []
+    for key, group in entries.groupby(model, sort=True, dropna=False) if len(entries) else ():
+        version, grid, k, m, r0, rule, current = key
+        rows.append((str(version), grid, f"k {k:g}, m {m:g}, r0 {r0:g}, {rule}",
+                     "yes" if current else "no", str(len(group)), span(group.energy, "g"),
+                     f"{group.megabytes.sum():.1f}", str(group.modified.max())))
+    total = float(entries.megabytes.sum()) if len(entries) else 0.0
+    return _table(f"Map cache {folder}: {len(entries)} maps, {total:.1f} MB",
+                  ("version", "grid", "model", "usable", "maps", "energies [J]", "size [MB]",
+                   "newest [UTC]"), rows)
+
+
 def hop_table(cycle, energy: float, delta_alpha: float) -> TextTable:
     """A hopping cycle (``transitions.find_hopping``): its two states and two angles, each with
     its admissible interval (``HopCycle.steps``), and how closely the cycle closes."""

@@ -572,7 +572,10 @@ def test_montecarlo_never_replaces_a_per_energy_file_it_did_not_write(tmp_path, 
     assert (tmp_path / "mc-820J.nc").read_bytes() == b"not netCDF"
 
 
-def test_cache_commands_list_and_clear(tmp_path):
+def test_cache_commands_list_summarise_and_clear(tmp_path):
+    import json
+
+    from slipgait import __version__
     from slipgait.maps import Grid, compute_maps
 
     compute_maps([840.0], Grid(n_r=9, n_vy=9, alpha_min=60.0, alpha_max=90.0, alpha_step=2.0),
@@ -581,6 +584,15 @@ def test_cache_commands_list_and_clear(tmp_path):
                                  "csv"])
     assert listed.exit_code == 0 and listed.output.count("\n") == 3  # title, header, one map
     assert "\n840," in listed.output and ",yes," in listed.output
+    info = runner.invoke(app, ["cache", "info", "--cache-dir", str(tmp_path), "--format",
+                               "json"])
+    summary = json.loads(info.stdout)
+    assert info.exit_code == 0 and len(summary["rows"]) == 1
+    assert summary["rows"][0]["maps"] == 1.0 and summary["rows"][0]["usable"] == "yes"
+    assert summary["rows"][0]["version"] == __version__
+    other = runner.invoke(app, ["cache", "clear", "--yes", "--version", "0.0.1",
+                                "--cache-dir", str(tmp_path)])
+    assert other.exit_code == 0 and "removed 0 map(s)" in other.output
     kept = runner.invoke(app, ["cache", "clear", "--cache-dir", str(tmp_path)], input="n\n")
     assert kept.exit_code == 1 and len(list(tmp_path.glob("map-*.zarr"))) == 1  # asked, no
     cleared = runner.invoke(app, ["cache", "clear", "--yes", "--cache-dir", str(tmp_path)])

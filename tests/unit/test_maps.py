@@ -358,6 +358,10 @@ def test_the_cache_lists_its_maps_and_clears_only_what_is_asked(tmp_path):
     (tmp_path / "map-notes").mkdir()  # not an entry's name
     listed = cache_entries(tmp_path)
     assert len(listed) == 3 and listed.set_index("path").current[str(old)] == False  # noqa: E712
+    assert clear_cache(tmp_path, version="0.0.2") == [] and old.exists()
+    assert clear_cache(tmp_path, version="0.0.1") == [old] and not old.exists()
+    shutil.copytree(entries.path[0], old)
+    zarr.open_group(str(old), mode="r+").attrs["inputs"] = group.attrs["inputs"]
     assert clear_cache(tmp_path, stale_only=True) == [old] and not old.exists()
     assert clear_cache(tmp_path, older_than_days=1.0) == []  # all written just now
     assert len(clear_cache(tmp_path)) == 2 and cache_entries(tmp_path).empty

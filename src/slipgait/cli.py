@@ -332,6 +332,62 @@ def simulate(
 
 @app.command()
 @fail_cleanly
+@with_model_options
+def animate(
+    energy: float = typer.Option(..., "--energy", "-E", help="Total energy E [J]."),
+    out: Path = typer.Option(..., "--out", "-o",
+                             help="The animation: .gif (pillow) or .mp4 (needs ffmpeg)."),
+    gait: str = choice(None, "--gait", choices=tuple(Gait),
+                       help="Animate the fastest symmetric gait of this kind at E (instead of "
+                            "--r and --alpha)."),
+    r: float = typer.Option(None, "--r", help="Leg length (body height) on S [m]."),
+    vy: float = typer.Option(0.0, "--vy", help="Vertical speed on S [m/s]."),
+    alpha: str = typer.Option(None, "--alpha", "-a",
+                              help="Angle of attack [deg]: one for every step, or one per "
+                                   "step, comma-separated."),
+    steps: int = typer.Option(None, "--steps", "-n", min=1,
+                              help="Number of steps (default: one per angle, 4 for --gait)."),
+    fps: float = typer.Option(25.0, "--fps", help="Frames per second of the film, 1 to 60."),
+    speed: float = typer.Option(0.5, "--speed",
+                                help="Film time over model time, 0.05 to 5 (0.5: half speed)."),
+    params: SLIPParams = MODEL,
+    options: SolverOptions = SOLVER,
+) -> None:
+    """Animate steps from a state on S, or a symmetric gait: the body, the legs on the ground
+    and the swing leg at its angle of attack."""
+    from .figures.animation import check_animation_writer, trajectory_animation, write_animation
+    from .step import simulate as run
+
+    out = _file(out, "--out", (".gif", ".mp4"))
+    check_animation_writer(out)
+    if gait is not None:
+        if r is not None or alpha is not None:
+            raise ValueError("give either `--gait` or `--r` and `--alpha`, not both.")
+        r, alpha = _fastest_symmetric(energy, gait, params, options)
+        steps = steps or 4
+    elif r is None or alpha is None:
+        raise ValueError("give `--r` and `--alpha` (a state and its angles), or `--gait`.")
+    traj = run(energy, r, vy, parse_angles(alpha, steps), params, options,
+               dt=min(speed / fps, 0.01))
+    write_animation(trajectory_animation(traj, fps, speed), out, fps)
+    _say_written(f"animation of {len(traj.steps)} steps ({traj.t[-1]:.2f} s) written to {out}")
+
+
+def _fastest_symmetric(energy, gait, params, options) -> tuple[float, str]:
+    """(r [m], angle as text [deg]) of the fastest symmetric gait of kind ``gait`` at E."""
+    from .gaits import symmetric_gaits
+
+    table = symmetric_gaits(energy, gait, params, options)
+    if table.empty:
+        raise ValueError(f"no symmetric {gait} gait at E = {energy:g} J.")
+    row = table.loc[table.froude.idxmax()]
+    console.print(f"fastest symmetric {gait}: r = {row.r:.4f} m, alpha = {row.alpha:.3f} deg, "
+                  f"Froude {row.froude:.3f}")
+    return float(row.r), repr(float(row.alpha))
+
+
+@app.command()
+@fail_cleanly
 @with_table_format
 @with_model_options
 def maps(
@@ -888,8 +944,8 @@ def reproduce(
         raise typer.Exit(code=1)
 
 
-cache_app = typer.Typer(help="List, summarise or clear the cache of return maps.", no_args_is_help=True,
-                        rich_markup_mode=None)
+cache_app = typer.Typer(help="List, summarise or clear the cache of return maps.",
+                        no_args_is_help=True, rich_markup_mode=None)
 app.add_typer(cache_app, name="cache")
 
 

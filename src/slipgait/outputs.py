@@ -132,6 +132,7 @@ def write_atomically(path: str | Path, write) -> Path:
     handle, name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=path.suffix)
     os.close(handle)
     temporary = Path(name)
+    temporary.chmod(0o666 & ~_umask())  # mkstemp makes it private; a file is as open() makes it
     try:
         write(temporary)
         os.replace(temporary, path)
@@ -141,6 +142,13 @@ def write_atomically(path: str | Path, write) -> Path:
     finally:
         temporary.unlink(missing_ok=True)
     return path
+
+
+def _umask() -> int:
+    """The process's file-mode creation mask (read by setting it and setting it back)."""
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
 
 
 def write_figure(figure, path: str | Path, dpi: int = 150) -> Path:

@@ -1,10 +1,12 @@
 """Every figure of slipgait in one place: ``import slipgait.plot as sp``, then
 ``sp.region_plane_figure(regions, [840.0], 1.0)``. Each function returns a matplotlib
-``Figure`` (shown inline in a notebook; ``fig.savefig(path)`` to write it). The functions live
-in the modules of ``slipgait.figures``, one per figure, where their docstrings say what each
-draws."""
+``Figure`` (shown inline in a notebook; ``fig.savefig(path)`` to write it), except
+``trajectory_animation``, which returns a ``FuncAnimation`` (``write_animation(anim,
+"walk.gif")``; ``anim.to_jshtml()`` in a notebook). The functions live in the modules of
+``slipgait.figures``, one per figure, where their docstrings say what each draws."""
 
 from .figures.angle_sequence import angle_sequence_figure
+from .figures.animation import trajectory_animation, write_animation
 from .figures.calibration import calibration_figure
 from .figures.dfe import dfe_figure
 from .figures.froude_hip import froude_hip_figure
@@ -27,6 +29,6 @@ __all__ = [
     "froude_range_figure", "grf_transitions_figure", "hopping_figure",
     "phase_difference_figure", "region_plane_figure", "robust_areas_figure",
     "section_s_figure", "survival_figure", "survival_map_figure", "sweep_figure",
-    "trajectory_figure", "transition_point_figure", "transition_regions_figure",
-    "viability_figure",
+    "trajectory_animation", "trajectory_figure", "transition_point_figure",
+    "transition_regions_figure", "viability_figure", "write_animation",
 ]

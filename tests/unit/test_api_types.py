@@ -61,8 +61,9 @@ def test_a_notebook_needs_only_import_slipgait():
     from pathlib import Path
 
     defined = {match for path in Path(figures_package.__file__).parent.glob("*.py")
-               for match in re.findall(r"^def (\w+_figure)\(", path.read_text(), re.M)}
-    assert drawn == defined  # every figure function, none forgotten
+               for match in re.findall(r"^def (\w+_figure|\w+_animation)\(", path.read_text(),
+                                       re.M)}
+    assert drawn == defined | {"write_animation"}  # every figure function, none forgotten
     traj = sg.simulate(820.0, 0.97, 0.0, [73.7697] * 2)
     page = traj._repr_html_()
     assert page.startswith("<p><code>Trajectory(E=820 J, 2 steps") and page.count("<tr") == 3

@@ -134,3 +134,18 @@ def test_every_netcdf_the_package_writes_describes_itself(tmp_path):
                 ds.attrs), what
             assert "arXiv:1403.0879" in ds.attrs["references"]
             assert undescribed_variables(ds) == [], what
+
+
+def test_a_written_file_has_the_mode_open_would_give_it(tmp_path):
+    """Written through a private temporary file, every output was readable by its owner only
+    (0600): a report copied to a shared folder could not be opened by the group."""
+    import os
+
+    from slipgait.outputs import write_atomically
+
+    mask = os.umask(0o022)
+    try:
+        path = write_atomically(tmp_path / "t.txt", lambda target: target.write_text("x"))
+    finally:
+        os.umask(mask)
+    assert path.stat().st_mode & 0o777 == 0o644

@@ -1,0 +1,150 @@
+"""Animation of one simulated trajectory: the body, its legs on the ground and the swing leg held
+at the angle of attack, frame by frame (matplotlib's ``FuncAnimation``; GIF through pillow, MP4
+through ffmpeg)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+from matplotlib import animation
+from matplotlib.backends.backend_agg import FigureCanvasAgg
+from matplotlib.figure import Figure
+
+from ..codes import Phase
+from ..outputs import write_atomically
+from ..trajectory import LEGS, Trajectory
+from .style import LEG_COLOURS, PHASE_COLOURS
+
+ANIMATION_SUFFIXES = (".gif", ".mp4")
+"""Files an animation is written to: GIF (pillow, always there) or MP4 (needs ffmpeg)."""
+MAX_FRAMES = 3000
+"""Most frames of one animation (two minutes at 25 frames/s): a longer one is refused."""
+
+
+def frame_times(traj: Trajectory, fps: float, speed: float) -> np.ndarray:
+    """Trajectory times [s] of the frames: ``fps`` frames per second of the film, the motion
+    slowed down (``speed`` < 1) or sped up."""
+    if not (np.isfinite(fps) and 1.0 <= fps <= 60.0):
+        raise ValueError(f"`fps` must be in [1, 60] frames per second, got {fps!r}.")
+    if not (np.isfinite(speed) and 0.05 <= speed <= 5.0):
+        raise ValueError(f"`speed` must be in [0.05, 5] (1: real time), got {speed!r}.")
+    times = np.arange(traj.t[0], traj.t[-1], speed / fps)
+    if times.size > MAX_FRAMES:
+        raise ValueError(f"{times.size} frames: at most {MAX_FRAMES} (fewer steps, a lower "
+                         "fps or a higher speed).")
+    return times
+
+
+def _next_contact(foot_x: np.ndarray) -> np.ndarray:
+    """For each sample and leg, the index of the first sample at or after it where that leg is
+    on the ground (len(foot_x) if never)."""
+    on_ground = np.isfinite(foot_x)
+    following = np.full(foot_x.shape, len(foot_x))
+    for leg in LEGS:
+        hits = np.flatnonzero(on_ground[:, leg])
+        where = np.searchsorted(hits, np.arange(len(foot_x)))
+        valid = where < hits.size
+        following[valid, leg] = hits[where[valid]]
+    return following
+
+
+def leg_lines(traj: Trajectory, i: int, next_contact: np.ndarray) -> list[tuple]:
+    """The legs drawn at sample ``i``: (leg, foot x, foot y, in swing) for each leg on the
+    ground, and for the swing leg that lands next, at rest length and the step's angle of
+    attack (the model's swing leg: it lands at that angle when the body comes down to
+    r0·sin α)."""
+    x, y = traj.x[i], traj.y[i]
+    lines = [(leg, traj.foot_x[i, leg], 0.0, False) for leg in LEGS
+             if np.isfinite(traj.foot_x[i, leg])]
+    swinging = [leg for leg in LEGS if not np.isfinite(traj.foot_x[i, leg])]
+    if swinging:
+        leg = min(swinging, key=lambda g: next_contact[i, g])
+        alpha = np.radians(float(traj.steps.alpha.iloc[min(int(traj.step[i]),
+                                                          len(traj.steps) - 1)]))
+        r0 = traj.params.r0
+        lines.append((leg, x + r0 * np.cos(alpha), y - r0 * np.sin(alpha), True))
+    return lines
+
+
+def trajectory_animation(traj: Trajectory, fps: float = 25.0,
+                         speed: float = 0.5) -> animation.FuncAnimation:
+    """An animation of a trajectory: the body (a disc), each leg on the ground (solid, its
+    colour as in the trajectory figure), the swing leg that lands next (dashed, at rest length
+    and the angle of attack), the ground, the path so far, and time, step and phase.
+
+    Parameters
+    ----------
+    traj : Trajectory
+        A simulation from ``slipgait.simulate``.
+    fps : float
+        Frames per second of the film, in [1, 60].
+    speed : float
+        Film time over model time, in [0.05, 5]: 0.5 shows the motion at half speed.
+
+    Returns
+    -------
+    matplotlib.animation.FuncAnimation
+        Write it with ``write_animation``; ``.to_jshtml()`` shows it in a notebook.
+    """
+    times = frame_times(traj, fps, speed)
+    samples = np.clip(np.searchsorted(traj.t, times), 0, len(traj.t) - 1)
+    next_contact = _next_contact(traj.foot_x)
+    fig = Figure(figsize=(8, 3.2), layout="constrained")
+    FigureCanvasAgg(fig)
+    ax = fig.subplots()
+    r0 = traj.params.r0
+    ax.set(xlim=(float(np.nanmin(traj.x)) - 0.6 * r0, float(np.nanmax(traj.x)) + 0.9 * r0),
+           ylim=(-0.05, 1.25 * r0), aspect="equal", xlabel="horizontal position x [m]",
+           ylabel="height y [m]", title=f"E = {traj.E:g} J, {len(traj.steps)} steps")
+    ax.axhline(0.0, color="0.3", lw=1.0)
+    path, = ax.plot([], [], color="0.6", lw=0.8)
+    legs = {(leg, swing): ax.plot([], [], color=LEG_COLOURS[leg], lw=2.0,
+                                  ls="--" if swing else "-")[0]
+            for leg in LEGS for swing in (False, True)}
+    body, = ax.plot([], [], "o", color="k", ms=9)
+    label = ax.text(0.01, 0.97, "", transform=ax.transAxes, va="top", fontsize="small")
+    backdrop = ax.axvspan(0, 0, color="none")  # coloured by the phase of each frame
+
+    def draw(frame: int):
+        i = samples[frame]
+        path.set_data(traj.x[:i + 1], traj.y[:i + 1])
+        body.set_data([traj.x[i]], [traj.y[i]])
+        for line in legs.values():
+            line.set_data([], [])
+        for leg, foot_x, foot_y, swing in leg_lines(traj, i, next_contact):
+            legs[leg, swing].set_data([foot_x, traj.x[i]], [foot_y, traj.y[i]])
+        phase = Phase(int(traj.phase[i]))
+        backdrop.set_color(PHASE_COLOURS.get(phase, "none"))
+        backdrop.set_alpha(0.35)
+        low, high = ax.get_xlim()
+        backdrop.set_x(low)
+        backdrop.set_width(high - low)
+        label.set_text(f"t = {traj.t[i]:.3f} s, step {int(traj.step[i]) + 1}, "
+                       f"{phase.name.lower().replace('_', ' ')}")
+        return [path, body, label, backdrop, *legs.values()]
+
+    return animation.FuncAnimation(fig, draw, frames=len(samples), interval=1000.0 / fps,
+                                   blit=False)
+
+
+def check_animation_writer(path: Path) -> None:
+    """Refuse, before any work, an animation file whose format cannot be written here: a
+    suffix other than ``ANIMATION_SUFFIXES``, or MP4 without ffmpeg."""
+    suffix = Path(path).suffix.lower()
+    if suffix not in ANIMATION_SUFFIXES:
+        raise ValueError(f"an animation is written as {' or '.join(ANIMATION_SUFFIXES)}, got "
+                         f"{str(path)!r}.")
+    if suffix == ".mp4" and not animation.writers.is_available("ffmpeg"):
+        raise ValueError("MP4 needs ffmpeg, which is not installed here; write a .gif "
+                         "(pillow) instead.")
+
+
+def write_animation(anim: animation.FuncAnimation, path: str | Path, fps: float = 25.0) -> Path:
+    """Write ``anim`` to ``path``: GIF through pillow, MP4 through ffmpeg (the suffix picks;
+    ``check_animation_writer`` says what is possible)."""
+    path = Path(path)
+    check_animation_writer(path)
+    writer = (animation.PillowWriter(fps=fps) if path.suffix.lower() == ".gif"
+              else animation.FFMpegWriter(fps=fps))
+    return write_atomically(path, lambda target: anim.save(target, writer=writer))

@@ -1,0 +1,72 @@
+"""The animation of a trajectory: what each frame draws, and the files it is written to."""
+
+import gc
+
+import numpy as np
+import pytest
+from typer.testing import CliRunner
+
+from slipgait import simulate
+from slipgait.cli import app
+from slipgait.figures.animation import (frame_times, leg_lines, trajectory_animation,
+                                        write_animation)
+
+
+@pytest.fixture(scope="module")
+def walk():
+    return simulate(820.0, 0.97, 0.0, [69.0, 69.0], dt=0.005)
+
+
+@pytest.mark.filterwarnings("ignore:Animation was deleted without rendering")
+def test_each_frame_draws_the_body_the_legs_on_the_ground_and_the_swing_leg(walk):
+    from matplotlib.lines import Line2D
+
+    anim = trajectory_animation(walk, fps=20.0, speed=1.0)
+    assert anim._save_count == len(frame_times(walk, 20.0, 1.0))
+    double = int(np.flatnonzero(np.isfinite(walk.foot_x).all(axis=1))[5])  # double stance
+    drawn = anim._func(int(np.searchsorted(frame_times(walk, 20.0, 1.0), walk.t[double])))
+    legs = [line for line in drawn if isinstance(line, Line2D) and len(line.get_xdata()) == 2
+            and line.get_marker() in ("None", None, "")]
+    solid = [line for line in legs if line.get_linestyle() == "-"]
+    assert len(solid) == 2  # both feet on the ground, each a line from foot to body
+    for line in solid:
+        (foot_x, body_x), (foot_y, body_y) = line.get_xdata(), line.get_ydata()
+        assert foot_y == 0.0 and np.hypot(body_x - foot_x, body_y) <= walk.params.r0 + 1e-9
+    del anim, drawn, legs, solid  # never saved: its warning is raised here, under the filter
+    gc.collect()
+
+
+def test_the_swing_leg_is_held_at_rest_length_and_the_angle_of_attack(walk):
+    single = int(np.flatnonzero(np.isfinite(walk.foot_x).sum(axis=1) == 1)[3])
+    from slipgait.figures.animation import _next_contact
+
+    lines = leg_lines(walk, single, _next_contact(walk.foot_x))
+    stance = [line for line in lines if not line[3]]
+    swing = [line for line in lines if line[3]]
+    assert len(stance) == 1 and len(swing) == 1 and swing[0][0] != stance[0][0]
+    _, foot_x, foot_y, _ = swing[0]
+    dx, dy = foot_x - walk.x[single], walk.y[single] - foot_y
+    assert np.hypot(dx, dy) == pytest.approx(walk.params.r0)
+    assert np.degrees(np.arctan2(dy, dx)) == pytest.approx(69.0)
+
+
+def test_a_gif_is_written_frame_by_frame(walk, tmp_path):
+    from PIL import Image
+
+    path = write_animation(trajectory_animation(walk, fps=10.0, speed=2.0), tmp_path / "w.gif",
+                           fps=10.0)
+    with Image.open(path) as gif:
+        assert gif.n_frames == len(frame_times(walk, 10.0, 2.0))
+
+
+@pytest.mark.parametrize("args, message", [
+    (["--out", "w.png", "--r", "0.97", "--alpha", "69"], "must end in .gif, .mp4"),
+    (["--out", "w.gif"], "give `--r` and `--alpha`"),
+    (["--out", "w.gif", "--gait", "walk", "--r", "0.97"], "either `--gait`"),
+    (["--out", "w.gif", "--r", "0.97", "--alpha", "69", "--fps", "500"], "`fps` must be"),
+])
+def test_animate_refuses_bad_input_in_one_line(args, message, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    result = CliRunner().invoke(app, ["animate", "-E", "820", *args])
+    assert result.exit_code == 2 and message in result.output, result.output
+    assert not list(tmp_path.iterdir())

@@ -1008,7 +1008,7 @@ def _grid_for(name: str, delta_alpha):
     from .regions import check_delta_alpha
 
     grid = _grid(name)
-    check_delta_alpha(delta_alpha, grid.alpha_span)
+    check_delta_alpha(delta_alpha, grid.alpha_span, grid.delta_alpha_floor)
     return grid
 
 

@@ -230,7 +230,7 @@ def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = Non
     if delta_alpha is not None:
         from .regions import check_delta_alpha
 
-        check_delta_alpha([delta_alpha], grid.alpha_span)
+        check_delta_alpha([delta_alpha], grid.alpha_span, grid.delta_alpha_floor)
     alphas = grid.alpha
     regions = _regions_for_flag(E, grid, params, options, regions, delta_alpha,
                                 {"cache_dir": cache_dir, "threads": threads,

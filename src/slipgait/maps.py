@@ -43,7 +43,7 @@ from .params import (
 )
 from .progress import map_progress, say, wanted
 from .section import check_energy, r_range, vy_limit
-from .step import ALPHA_MIN_DEG, check_threads, physical_memory_bytes, step_angles
+from .step import ALPHA_MIN_DEG, MAX_STRIDE, check_threads, physical_memory_bytes, step_angles
 
 CACHE_ENV = "SLIPGAIT_CACHE_DIR"
 """Environment variable that overrides the cache folder."""
@@ -71,6 +71,18 @@ STALE_TEMPORARY_S = 3600.0
 host) is removed."""
 
 
+RESOLVED_DELTA_ALPHA = 0.25
+"""Δα [deg] from which a grid's default angle scan gives exactly the regions of a full scan
+(``Grid.angle_stride``): the paper's smallest Δα."""
+
+
+def default_stride(alpha_step: float) -> int:
+    """The default ``Grid.angle_stride`` for an angle step [deg]: the largest k ≥ 2 with
+    (k − 2)·``alpha_step`` < ``RESOLVED_DELTA_ALPHA`` (4 for 0.1°, 2 from 0.25° up)."""
+    return int(min(MAX_STRIDE, 1 + max(1, math.ceil(RESOLVED_DELTA_ALPHA / alpha_step
+                                                     - 1e-9))))
+
+
 @dataclass(frozen=True)
 class Grid:
     """Grid of states on S and angles of attack for return maps.
@@ -92,6 +104,15 @@ class Grid:
     alpha_step : float
         Spacing of the angle axis [deg], in (0, 10]; the range must be a whole number of steps
         (to 1e-9 of a step), so that the axis ends exactly at ``alpha_max``; default 0.1.
+    angle_stride : int, optional
+        How the angles of a state are scanned, in [1, ``step.MAX_STRIDE``]: 1 integrates every
+        angle; k > 1 integrates every k-th angle first and between two that failed alike gives
+        the angles that failure without integrating them (``step.step_angles``). A band of
+        steps of one gait narrower than k angles between two such failures is then not seen:
+        it spans at most (k − 2)·``alpha_step``, so the regions of every Δα above that
+        (``delta_alpha_floor``) are exactly those of the full scan, and a smaller Δα is
+        refused. Default: the largest stride that resolves every Δα ≥ ``RESOLVED_DELTA_ALPHA``
+        (0.25°, the paper's smallest), at least 2: 4 on the paper grid, 2 from 0.25° steps up.
     """
 
     n_r: int = 121
@@ -99,6 +120,7 @@ class Grid:
     alpha_min: float = 45.0
     alpha_max: float = 90.0
     alpha_step: float = 0.1
+    angle_stride: int | None = None
 
     def __post_init__(self) -> None:
         for name in ("n_r", "n_vy"):
@@ -111,6 +133,12 @@ class Grid:
         if self.alpha_max < self.alpha_min:
             raise ValueError(f"`alpha_max` ({self.alpha_max!r} deg) must not be below "
                              f"`alpha_min` ({self.alpha_min!r} deg).")
+        if self.angle_stride is None:  # frozen: set through object.__setattr__
+            object.__setattr__(self, "angle_stride", default_stride(self.alpha_step))
+        if isinstance(self.angle_stride, bool) or not isinstance(self.angle_stride, int) \
+                or not 1 <= self.angle_stride <= MAX_STRIDE:
+            raise ValueError(f"`angle_stride` must be an integer in [1, {MAX_STRIDE}], got "
+                             f"{self.angle_stride!r}.")
         steps = (self.alpha_max - self.alpha_min) / self.alpha_step
         if abs(steps - round(steps)) > 1e-9:
             raise ValueError(f"The angle range {self.alpha_min:g}–{self.alpha_max:g} deg is not "
@@ -119,13 +147,35 @@ class Grid:
 
     @classmethod
     def paper(cls) -> Grid:
-        """The default: 121 × 121 states, α from 45° to 90° every 0.1°."""
+        """The default: 121 × 121 states, α from 45° to 90° every 0.1°, scanned every fourth
+        angle (Δα > 0.2° resolved exactly)."""
         return cls()
 
     @classmethod
     def quick(cls) -> Grid:
-        """A coarse grid for tests and previews: 31 × 31 states, α every 0.5°."""
+        """A coarse grid for tests and previews: 31 × 31 states, α every 0.5°, scanned every
+        second angle (every Δα > 0 resolved exactly)."""
         return cls(n_r=31, n_vy=31, alpha_step=0.5)
+
+    @property
+    def delta_alpha_floor(self) -> float:
+        """The Δα [deg] its maps resolve: every Δα above it (and, with ``angle_stride`` 1,
+        every Δα ≥ 0) gives exactly the regions of a full scan; −inf for a full scan."""
+        return -math.inf if self.angle_stride == 1 else (self.angle_stride - 2) * self.alpha_step
+
+    @classmethod
+    def of_maps(cls, attrs: dict) -> Grid | None:
+        """The grid a map Dataset was computed on, from its attributes (``compute_maps``
+        writes them), or None for a Dataset without them; maps written before
+        ``angle_stride`` existed scanned every angle."""
+        fields = {name: attrs[f"grid_{name}"] for name in ("n_r", "n_vy", "alpha_min",
+                                                           "alpha_max", "alpha_step")
+                  if f"grid_{name}" in attrs}
+        if len(fields) < 5:
+            return None
+        return cls(**{name: int(value) if name.startswith("n_") else float(value)
+                      for name, value in fields.items()},
+                   angle_stride=int(attrs.get("grid_angle_stride", 1)))
 
     @property
     def alpha_span(self) -> float:
@@ -208,7 +258,7 @@ def compute_block(E: float, rows: tuple[int, int], grid: Grid, params: SLIPParam
     r_axis, vy_axis = grid.axes(E, params)
     start, stop = rows
     return step_angles(E, r_axis[start:stop, None], vy_axis[None, :], grid.alpha, params,
-                       options, threads)
+                       options, threads, stride=grid.angle_stride)
 
 
 def _energy_from_blocks(E: float, grid: Grid, params: SLIPParams, blocks) -> xr.Dataset:
@@ -512,7 +562,8 @@ def cache_entries(folder: str | Path | None = None) -> pd.DataFrame:
         rows.append({
             "path": str(path), "energy": inputs.get("E", np.nan),
             "grid": (f"{grid['n_r']} × {grid['n_vy']}, α {grid['alpha_min']:g}–"
-                     f"{grid['alpha_max']:g}° every {grid['alpha_step']:g}°") if grid else "?",
+                     f"{grid['alpha_max']:g}° every {grid['alpha_step']:g}°, scanned by "
+                     f"{grid.get('angle_stride', 1)}") if grid else "?",
             **{name: params.get(name, np.nan) for name in ("k", "m", "r0")},
             "touchdown_rule": params.get("touchdown_rule", "?"),
             "version": inputs.get("version", "?"),

@@ -354,7 +354,7 @@ def _check_request(E, gait, delta_alpha, policy, n_steps, seed, starts, rule, gr
     _quotas(0, starts)  # refuses an unknown ``starts``
     params = check_instance(params, SLIPParams, "params")
     grid = check_instance(grid, Grid, "grid")
-    check_delta_alpha([delta_alpha], grid.alpha_span)
+    check_delta_alpha([delta_alpha], grid.alpha_span, grid.delta_alpha_floor)
     return _Request(E=float(check_energy(E, params)), gait=key, delta_alpha=delta_alpha,
                     policy=known_policy,
                     n_steps=_check_count("n_steps", n_steps, high=MAX_STEPS),

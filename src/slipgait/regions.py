@@ -26,7 +26,7 @@ from .gridsets import (
     robust_set,
     run_points,
 )
-from .maps import stack_energies
+from .maps import Grid, stack_energies
 from .params import SLIPParams, SolverOptions
 from .section import is_feasible
 
@@ -55,23 +55,29 @@ def _check_maps(maps: xr.Dataset) -> float:
     return float(steps[0])
 
 
-def check_delta_alpha(delta_alpha: ArrayLike, span: float) -> np.ndarray:
+def check_delta_alpha(delta_alpha: ArrayLike, span: float,
+                      floor: float = -np.inf) -> np.ndarray:
     """Smallest admissible angle intervals Δα [deg] as a 1-D array, after checking them.
 
-    ``span`` [deg] is the width of the angle axis (``Grid.alpha_max − Grid.alpha_min``, or of
-    a map's axis). Called by every command and function that takes Δα before its first map
-    is computed, so that a bad value costs no computation.
+    ``span`` [deg] is the width of the angle axis (``Grid.alpha_span``, or of a map's axis);
+    ``floor`` [deg] the Δα its maps resolve (``Grid.delta_alpha_floor``: a map scanned every
+    k-th angle resolves only Δα above it). Called by every command and function that takes Δα
+    before its first map is computed, so that a bad value costs no computation.
 
     Raises
     ------
     ValueError
-        Unless every value is a finite angle in [0, span], given once.
+        Unless every value is a finite angle in [0, span] above ``floor``, given once.
     """
     values = np.atleast_1d(np.asarray(delta_alpha, dtype=float))
     if values.ndim != 1 or values.size == 0 or not np.all(np.isfinite(values)) \
             or np.any(values < 0) or np.any(values > span):
         raise ValueError(f"`delta_alpha` must be finite angles in [0, {span:g}] deg (the span "
                          f"of the angle axis), got {np.asarray(delta_alpha).tolist()!r}.")
+    if np.any(values <= floor):
+        raise ValueError(f"`delta_alpha` must be above {floor:g} deg on maps scanned every "
+                         f"few angles (`Grid.angle_stride`), got {values.tolist()!r}; use a "
+                         "Grid with a smaller angle_stride (1: every angle) for a smaller Δα.")
     if np.unique(values).size != values.size:
         raise ValueError(f"`delta_alpha` lists a value more than once: {values.tolist()!r}.")
     return values
@@ -191,7 +197,9 @@ def compute_regions(maps: xr.Dataset, delta_alpha: ArrayLike,
     rule = membership_rule(rule)
     angle_step = _check_maps(maps)
     alpha = maps["alpha"].values
-    deltas = check_delta_alpha(delta_alpha, float(alpha[-1] - alpha[0]))
+    grid = Grid.of_maps(maps.attrs)
+    deltas = check_delta_alpha(delta_alpha, float(alpha[-1] - alpha[0]),
+                               -np.inf if grid is None else grid.delta_alpha_floor)
     per_energy = []
     for E in maps["energy"].values:
         one = maps.sel(energy=E)

@@ -20,7 +20,7 @@ from .kernels.codes import Outcome, TouchdownRule
 from .kernels.dynamics import Model
 from .kernels.integrator import Tolerances
 from .kernels.recording import EVENT_COLUMNS, SAMPLE_COLUMNS, Recorder, no_recorder
-from .kernels.stepmap import (R_NEXT, VY_NEXT, step_map, step_map_angles_batch,
+from .kernels.stepmap import (R_NEXT, VY_NEXT, AngleScan, step_map, step_map_angles_batch,
                               step_map_batch)
 from .params import SLIPParams, SolverOptions, as_real_array, check_instance
 from .section import check_energy, is_feasible, vx_from_energy
@@ -49,6 +49,8 @@ a longer phase (slow states near v_x = 0) is recomputed for each angle instead."
 MAX_SHARED_PHASE_STEPS = 100_000
 """Largest ``capacity`` of ``step_angles``: each thread allocates 336 bytes per kept step for
 every state (34 MB at this bound)."""
+MAX_STRIDE = 64
+"""Largest ``stride`` of ``step_angles``: coarser scans miss ever wider bands."""
 
 
 @dataclass(frozen=True)
@@ -268,7 +270,8 @@ def step_batch(E: ArrayLike, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
 def step_angles(E: float, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
                 params: SLIPParams | None = None,
                 options: SolverOptions | None = None, threads: int | None = None,
-                capacity: int = SHARED_PHASE_STEPS) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+                capacity: int = SHARED_PHASE_STEPS,
+                stride: int = 1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Apply P_alpha to many states, each for every angle of an axis: the return-map kernel.
 
     Gives exactly ``step_batch(E, r[..., None], vy[..., None], alpha)`` (bit for bit), about
@@ -295,6 +298,11 @@ def step_angles(E: float, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
     capacity : int
         Steps of a shared first phase kept in memory, in [0, MAX_SHARED_PHASE_STEPS]; longer
         phases fall back to one integration per angle (same results).
+    stride : int
+        1 (default): every angle integrated. k > 1: every k-th angle (and the last)
+        integrated first; between two of them that failed alike the angles get that failure
+        (with nan next states) without being integrated, elsewhere every angle is integrated
+        (``kernels.stepmap.fill_failure_bands``; at most ``MAX_STRIDE``).
 
     Returns
     -------
@@ -315,6 +323,8 @@ def step_angles(E: float, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
             or not 0 <= capacity <= MAX_SHARED_PHASE_STEPS:
         raise ValueError(f"`capacity` must be an integer in [0, {MAX_SHARED_PHASE_STEPS}], got "
                          f"{capacity!r}.")
+    if isinstance(stride, bool) or not isinstance(stride, int) or not 1 <= stride <= MAX_STRIDE:
+        raise ValueError(f"`stride` must be an integer in [1, {MAX_STRIDE}], got {stride!r}.")
     shape = r.shape + alpha_rad.shape
     r_flat, vy_flat = (np.ascontiguousarray(a, dtype=float).ravel() for a in (r, vy))
     vx = vx_from_energy(E, r_flat, vy_flat, params)
@@ -324,8 +334,8 @@ def step_angles(E: float, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
     # One state at a time to whichever thread is free: the states of a block cost from nothing
     # (infeasible) to tens of ms, so equal static halves leave a thread idle (measured ~4 %).
     with numba_threads(threads), numba.parallel_chunksize(1):
-        step_map_angles_batch(r_flat, vy_flat, vx, alpha_rad, model, rule, tol, capacity,
-                              outcome, values)
+        step_map_angles_batch(r_flat, vy_flat, vx, alpha_rad, model, rule, tol,
+                              AngleScan(capacity, stride), outcome, values)
     return (outcome.reshape(shape), values[:, R_NEXT].reshape(shape),
             values[:, VY_NEXT].reshape(shape))
 

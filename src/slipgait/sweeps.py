@@ -113,7 +113,7 @@ def sweep(parameter: str, values: ArrayLike | str,
     if values.size == 0:
         raise ValueError("`values` needs at least one value.")
     grid = check_instance(grid, Grid, "grid", Grid.quick)
-    check_delta_alpha([delta_alpha], grid.alpha_span)
+    check_delta_alpha([delta_alpha], grid.alpha_span, grid.delta_alpha_floor)
     base = check_instance(params, SLIPParams, "params")
     cases = _cases(parameter, values, energies, base, scale_energies)
     client = (dask_client(scheduler, progress) if executor == "dask" else

@@ -446,7 +446,7 @@ def _prepare(E, delta_alpha, start, params, options, grid, maps, compute) -> _Pr
     ``compute`` = cache_dir, threads, progress when not given)."""
     params = check_instance(params, SLIPParams, "params")
     grid = check_instance(grid, Grid, "grid")
-    check_delta_alpha([delta_alpha], grid.alpha_span)
+    check_delta_alpha([delta_alpha], grid.alpha_span, grid.delta_alpha_floor)
     if maps is None:
         maps = compute_maps([E], grid, params, options, **compute)
     one = select(maps, "maps", energy=E)
@@ -668,7 +668,7 @@ def find_hopping(E: float, delta_alpha: float = 1.0, params: SLIPParams | None =
 
     params = check_instance(params, SLIPParams, "params")
     grid = check_instance(grid, Grid, "grid")
-    check_delta_alpha([delta_alpha], grid.alpha_span)
+    check_delta_alpha([delta_alpha], grid.alpha_span, grid.delta_alpha_floor)
     if maps is None:
         maps = compute_maps([E], grid, params, options, cache_dir=cache_dir, threads=threads,
                             progress=progress)

@@ -349,7 +349,7 @@ def test_the_cache_lists_its_maps_and_clears_only_what_is_asked(tmp_path):
     assert sorted(entries.energy) == [840.0, 850.0] and entries.current.all()
     assert (entries.megabytes > 0).all() and set(entries.grid) == {
         f"{TINY.n_r} × {TINY.n_vy}, α {TINY.alpha_min:g}–{TINY.alpha_max:g}° every "
-        f"{TINY.alpha_step:g}°"}
+        f"{TINY.alpha_step:g}°, scanned by {TINY.angle_stride}"}
     old = tmp_path / "map-000000000000000000000000.zarr"  # as an older release wrote it
     shutil.copytree(entries.path[0], old)
     group = zarr.open_group(str(old), mode="r+")

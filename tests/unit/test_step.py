@@ -175,6 +175,51 @@ def test_step_angles_equals_step_batch_bit_for_bit(rule, E):
             assert np.array_equal(got, want, equal_nan=True)
 
 
+@pytest.mark.parametrize("stride", [2, 3, 4, 7])
+def test_a_strided_scan_integrates_its_angles_exactly_and_fills_only_failure_bands(stride):
+    """Every cell of a strided scan is the full scan's, bit for bit, or lies strictly between
+    two angles of the coarse scan whose steps failed with the same code, and got that code
+    (with nan next states); so a run of gait angles it misses is shorter than the stride."""
+    params = SLIPParams()
+    grid = sg.Grid(n_r=6, n_vy=6, alpha_min=55.0, alpha_max=90.0, alpha_step=0.1)
+    E = 840.0
+    r_axis, vy_axis = grid.axes(E, params)
+    full = sg.step_angles(E, r_axis[:, None], vy_axis[None, :], grid.alpha, params, stride=1)
+    scan = sg.step_angles(E, r_axis[:, None], vy_axis[None, :], grid.alpha, params,
+                          stride=stride)
+    n = grid.alpha.size
+    coarse = sorted({*range(0, n, stride), n - 1})
+    same = (scan[0] == full[0]) & np.isclose(scan[1], full[1], rtol=0, atol=0, equal_nan=True)
+    filled = np.zeros(full[0].shape, dtype=bool)
+    for a, b in zip(coarse[:-1], coarse[1:]):
+        alike = (full[0][..., a] == full[0][..., b]) & (full[0][..., a] >= Outcome.FALL)
+        filled[..., a + 1:b] = alike[..., None]
+        assert np.array_equal(scan[0][..., a + 1:b][alike], np.broadcast_to(
+            full[0][..., a][..., None], full[0][..., a + 1:b].shape)[alike])
+    assert np.all(same | filled) and filled.mean() > 0.3  # most failures not integrated
+    assert np.all(np.isnan(scan[1][filled])) and np.all(np.isnan(scan[2][filled]))
+    integrated = ~filled
+    for got, want in zip(scan, full):
+        assert np.array_equal(got[integrated], want[integrated], equal_nan=True)
+
+
+def test_maps_scanned_by_the_default_stride_give_the_regions_of_a_full_scan():
+    """The default scan (every 4th angle at 0.1°) resolves every Δα above 0.2° exactly; a
+    smaller Δα is refused on its maps."""
+    strided = sg.Grid(n_r=13, n_vy=13, alpha_min=55.0, alpha_max=90.0, alpha_step=0.1)
+    assert strided.angle_stride == 4 and strided.delta_alpha_floor == pytest.approx(0.2)
+    full = dataclasses.replace(strided, angle_stride=1)
+    deltas = [0.25, 0.5, 1.0, 2.0]
+    a = sg.compute_regions(sg.compute_maps([800.0, 860.0], strided, use_cache=False), deltas)
+    b = sg.compute_regions(sg.compute_maps([800.0, 860.0], full, use_cache=False), deltas)
+    masks = [name for name in b.data_vars if b[name].dtype == bool]
+    assert len(masks) > 10
+    for name in masks:
+        assert np.array_equal(a[name].values, b[name].values), name
+    with pytest.raises(ValueError, match="must be above 0.2 deg"):
+        sg.compute_regions(sg.compute_maps([800.0], strided, use_cache=False), [0.2])
+
+
 def test_step_angles_rejects_bad_input():
     with pytest.raises(ValueError, match="alpha"):
         sg.step_angles(820.0, 0.97, 0.0, [[60.0, 70.0]])
@@ -182,6 +227,8 @@ def test_step_angles_rejects_bad_input():
         sg.step_angles(820.0, 0.97, 0.0, [95.0])
     with pytest.raises(ValueError, match="capacity"):
         sg.step_angles(820.0, 0.97, 0.0, [60.0], capacity=-1)
+    with pytest.raises(ValueError, match="stride"):
+        sg.step_angles(820.0, 0.97, 0.0, [60.0], stride=0)
     with pytest.raises(ValueError, match="r"):
         sg.step_angles(820.0, np.nan, 0.0, [60.0])
 

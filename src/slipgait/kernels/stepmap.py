@@ -23,6 +23,7 @@ swing leg lands as a ``dynamics.Touchdown`` record and what it records as a
 """
 
 import math
+from collections import namedtuple
 
 import numpy as np
 from numba import njit, prange
@@ -354,27 +355,68 @@ def _infeasible(outcome, values, i):
         values[row, i] = math.nan
 
 
+AngleScan = namedtuple("AngleScan", ["capacity", "stride"])
+"""How ``step_map_angles`` scans the angles of one state: ``capacity``, the steps of a shared
+first phase kept in memory; ``stride``, 1 to integrate every angle, k > 1 to integrate every
+k-th angle (and the last) first and then only the angles between two that differ or that do
+not both fail alike (``fill_failure_bands``)."""
+SharedPhase = namedtuple("SharedPhase", ["index", "t", "h", "n_steps", "path", "dense", "end"])
+"""The first single stance of a state integrated once with the α-free guards: the guard that
+ended it (NO_EVENT: time bound), its end time and next step size [s], its accepted steps
+(``path``, ``n_steps`` rows; more than the capacity means not stored), their dense outputs as
+cached by ``replay_path``, and the state at its end."""
+StepInputs = namedtuple("StepInputs", ["state", "model", "rule", "tol"])
+"""What every angle's step from one state shares: the state on S (r [m], vy, vx [m/s]), the
+``dynamics.Model``, the ``TouchdownRule`` code and the ``integrator.Tolerances``."""
+FIRST_FAILURE = FALL
+"""The smallest failure ``Outcome`` code: codes below it are completed steps (gaits)."""
+
+
 @njit(cache=True)
-def step_map_angles(r, vy, vx, alphas, model, rule, tol, capacity, outcome, values):
+def angle_step(j, alphas, inputs, first, recorder, work):
+    """The step from ``inputs.state`` (r, vy, vx) with angle ``alphas[j]`` [rad], its first
+    single stance replayed from the shared phase ``first`` (a ``SharedPhase``) with the
+    touchdown guard of that angle added; as ``step_map`` (bit for bit)."""
+    (r, vy, vx), model, rule, tol = inputs
+    alpha = alphas[j]
+    if first.n_steps > first.path.shape[0]:
+        return step_map(r, vy, vx, alpha, model, rule, tol, recorder)
+    s, feet = work[WORKSPACE_ROWS], work[WORKSPACE_ROWS + 1, :2]
+    start_on_section(s, feet, r, vy, vx)
+    touchdown = touchdown_at(alpha, model, rule)
+    index, _, t, h = replay_path(
+        first.path, first.n_steps, first.dense, 1,
+        PhaseContext(TO_TOUCHDOWN_GUARDS, feet, 1, model, touchdown), s, work)
+    if index == NO_EVENT:  # the touchdown never came first: the shared ending
+        index = NO_EVENT if first.index == NO_EVENT else first.index + 1
+        copy_state(s, first.end)
+        t, h = first.t, first.h
+    return after_first_stance(index, s, t, h, feet, model, touchdown, tol, recorder, work)
+
+
+@njit(cache=True)
+def step_map_angles(r, vy, vx, alphas, model, rule, tol, scan, outcome, values):
     """``step_map`` from one state on S for every angle of ``alphas``, sharing the first phase.
 
     Until the swing leg touches down the motion does not depend on α, so the first single
     stance is integrated once, with the α-free guards only, its accepted steps kept
     (``integrate_phase_path``), and replayed for each α with its touchdown guard added
-    (``replay_path``): the result equals ``step_map``'s bit for bit. A first phase of more than
-    ``capacity`` steps falls back to ``step_map`` for each angle. Outputs are over
-    ``alphas``: ``outcome`` (n_alpha,) and ``values`` (4, n_alpha), as for ``step_map_batch``.
+    (``replay_path``): each integrated angle equals ``step_map``'s result bit for bit. A first
+    phase of more than ``scan.capacity`` steps falls back to ``step_map`` for each angle. With
+    ``scan.stride`` > 1 the failure bands along α are filled rather than integrated
+    (``fill_failure_bands``). Outputs are over ``alphas``: ``outcome`` (n_alpha,) and
+    ``values`` (4, n_alpha), as for ``step_map_batch``.
     """
     work = np.empty((WORKSPACE_ROWS + 3, STATE_SIZE))
     s, feet, end = work[WORKSPACE_ROWS], work[WORKSPACE_ROWS + 1, :2], work[WORKSPACE_ROWS + 2]
-    path = np.empty((capacity, PATH_COLUMNS))
-    dense = np.empty((capacity, INTERPOLATOR_POWER, STATE_SIZE))
     recorder = no_recorder()
     if not moves_forward(vx):
         for j in range(alphas.shape[0]):
             _store(outcome, values, j, step_map(r, vy, vx, alphas[j], model, rule, tol,
                                                 recorder))
         return
+    path = np.empty((scan.capacity, PATH_COLUMNS))
+    dense = np.empty((scan.capacity, INTERPOLATOR_POWER, STATE_SIZE))
     start_on_section(s, feet, r, vy, vx)
     angle_free = PhaseContext(ANGLE_FREE_GUARDS, feet, 1, model, touchdown_at(math.nan, model,
                                                                               rule))
@@ -382,28 +424,48 @@ def step_map_angles(r, vy, vx, alphas, model, rule, tol, capacity, outcome, valu
         s, 0.0, INITIAL_STEP_S, tol.max_time_s, angle_free, tol,
         _phase_recorder(recorder, SINGLE_STANCE, 0.0, math.nan), work, path)
     copy_state(end, s)
-    dense[:min(n_steps, capacity), 0, 0] = math.nan  # no dense output computed yet
-    for j in range(alphas.shape[0]):
-        alpha = alphas[j]
-        if n_steps > capacity:
-            result = step_map(r, vy, vx, alpha, model, rule, tol, recorder)
+    dense[:min(n_steps, scan.capacity), 0, 0] = math.nan  # no dense output computed yet
+    first = SharedPhase(shared, t_shared, h_shared, n_steps, path, dense, end)
+    inputs = StepInputs((r, vy, vx), model, rule, tol)
+    if scan.stride <= 1:
+        for j in range(alphas.shape[0]):
+            _store(outcome, values, j, angle_step(j, alphas, inputs, first, recorder, work))
+        return
+    fill_failure_bands(scan.stride, alphas, inputs, first, recorder, work, outcome, values)
+
+
+@njit(cache=True)
+def fill_failure_bands(stride, alphas, inputs, first, recorder, work, outcome, values):
+    """Scan the angles of one state by bands: integrate every ``stride``-th angle and the last,
+    then, between two neighbours of that coarse scan, give every angle their failure code
+    when both failed with the same code (``values`` nan, the duration too: not computed), and
+    integrate every angle otherwise. Outcomes come in bands along α, so most failures are
+    decided from the coarse scan; a band narrower than ``stride`` angles between two equal
+    failures is not seen (what that costs is measured in docs/numerics.md)."""
+    n = alphas.shape[0]
+    j = 0
+    while True:
+        _store(outcome, values, j, angle_step(j, alphas, inputs, first, recorder, work))
+        if j == n - 1:
+            break
+        j = min(j + stride, n - 1)
+    a = 0
+    while a < n - 1:
+        b = min(a + stride, n - 1)
+        if outcome[a] == outcome[b] and outcome[a] >= FIRST_FAILURE:
+            for k in range(a + 1, b):
+                outcome[k] = outcome[a]
+                for row in range(values.shape[0]):
+                    values[row, k] = math.nan
         else:
-            start_on_section(s, feet, r, vy, vx)
-            touchdown = touchdown_at(alpha, model, rule)
-            index, _, t, h = replay_path(
-                path, n_steps, dense, 1,
-                PhaseContext(TO_TOUCHDOWN_GUARDS, feet, 1, model, touchdown), s, work)
-            if index == NO_EVENT:  # the touchdown never came first: the shared ending
-                index = NO_EVENT if shared == NO_EVENT else shared + 1
-                copy_state(s, end)
-                t, h = t_shared, h_shared
-            result = after_first_stance(index, s, t, h, feet, model, touchdown, tol, recorder,
-                                        work)
-        _store(outcome, values, j, result)
+            for k in range(a + 1, b):
+                _store(outcome, values, k, angle_step(k, alphas, inputs, first, recorder,
+                                                      work))
+        a = b
 
 
 @njit(cache=True, parallel=True)
-def step_map_angles_batch(r, vy, vx, alphas, model, rule, tol, capacity, outcome, values):
+def step_map_angles_batch(r, vy, vx, alphas, model, rule, tol, scan, outcome, values):
     """``step_map_angles`` for flat arrays of states, in parallel, into ``outcome``
     (n_states, n_alpha) and ``values`` (n_states, 4, n_alpha).
 
@@ -414,5 +476,5 @@ def step_map_angles_batch(r, vy, vx, alphas, model, rule, tol, capacity, outcome
             outcome[i] = INFEASIBLE
             values[i] = math.nan
             continue
-        step_map_angles(r[i], vy[i], vx[i], alphas, model, rule, tol, capacity, outcome[i],
+        step_map_angles(r[i], vy[i], vx[i], alphas, model, rule, tol, scan, outcome[i],
                         values[i])

@@ -8,8 +8,9 @@ from slipgait import Outcome, SLIPParams
 from slipgait.kernels.dynamics import Model, touchdown_at
 from slipgait.kernels.integrator import WORKSPACE_ROWS, Tolerances
 from slipgait.kernels.recording import no_recorder
-from slipgait.kernels.stepmap import (DURATION, R_NEXT, VX_NEXT, VY_NEXT, double_stance,
-                                      step_map, step_map_angles_batch, step_map_batch)
+from slipgait.kernels.stepmap import (DURATION, R_NEXT, VX_NEXT, VY_NEXT, AngleScan,
+                                      double_stance, step_map, step_map_angles_batch,
+                                      step_map_batch)
 from slipgait.section import vx_from_energy
 
 P = SLIPParams()
@@ -45,8 +46,8 @@ def test_batched_outputs_hold_step_map_results_in_their_rows():
                 values[DURATION, i]] == [r1, vy1, vx1, t] or math.isnan(r1)
     assert outcome[2] == Outcome.INFEASIBLE and np.isnan(values[:, 2]).all()
     grid_outcome, grid_values = np.empty((3, 3), dtype=np.int8), np.empty((3, 4, 3))
-    step_map_angles_batch(r, vy, vx, alpha, MODEL, LOADING, TOL, 1024, grid_outcome,
-                          grid_values)
+    step_map_angles_batch(r, vy, vx, alpha, MODEL, LOADING, TOL, AngleScan(1024, 1),
+                          grid_outcome, grid_values)
     assert np.array_equal(np.diag(grid_outcome), outcome)
     assert np.array_equal(grid_values[[0, 1], :, [0, 1]], values[:, :2].T, equal_nan=True)
     assert (grid_outcome[2] == Outcome.INFEASIBLE).all()

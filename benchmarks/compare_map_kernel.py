@@ -11,9 +11,11 @@ Times ``step_angles`` on one thread, best of three, on 150 random states of ``Gr
 (the feasible ones) at each of 780, 840 and 900 J with every angle of the grid (162 360
 (state, angle) steps), and saves the outcomes and next states to the ``.npz`` file given, so
 that two checkouts can be compared bit for bit (``numpy.array_equal`` with ``equal_nan``).
-With ``--full``, times instead the whole map of one energy (840 J) of ``Grid.paper()`` with
-``compute_maps`` on one thread, once, and saves it likewise (about 2 minutes here; works with
-checkouts back to release 0.1.0).
+With ``--full [E]``, times instead the whole map of one energy (840 J by default) of
+``Grid.paper()`` with ``compute_maps`` on one thread, once, and saves it likewise (about 2
+minutes here; works with checkouts back to release 0.1.0): the map as each checkout computes
+it by default (from the angle scan by bands on, ``Grid.angle_stride`` 4), which is what the
+speed goals of issue #28 compare.
 """
 
 from __future__ import annotations
@@ -56,8 +58,8 @@ def full_map(label: str, out: str, E: float = 840.0) -> None:
 
 def main() -> None:
     label, out = sys.argv[1], sys.argv[2]
-    if sys.argv[3:] == ["--full"]:
-        return full_map(label, out)
+    if sys.argv[3:4] == ["--full"]:
+        return full_map(label, out, *map(float, sys.argv[4:5]))
     grid, params = sg.Grid.paper(), sg.SLIPParams()
     states = sample(grid, params)
     sg.step_angles(840.0, states[840.0][0][:2], states[840.0][1][:2], grid.alpha[:3], threads=1)

@@ -467,6 +467,8 @@ def plane(
                                       help="Smallest admissible angle interval [deg]."),
     figure: Path = typer.Option(Path("regions_plane.png"), "--figure", "-f",
                                 help="Figure file; the suffix picks the format."),
+    out: Path = typer.Option(None, "--out", "-o", help="Also write the regions drawn to a .nc "
+                                                       "file."),
     grid: str = choice("paper", "--grid", choices=GRIDS,
                        help="State/angle grid: 'paper' or 'quick'."),
     rule: str = choice("cell", "--rule", choices=MEMBERSHIP_RULES,
@@ -484,6 +486,7 @@ def plane(
     from .regions import compute_regions
 
     figure = _file(figure, "--figure")
+    out = _file(out, "--out", NETCDF_SUFFIXES)
     values = [float(E) for E in parse_energies(energies)]
     if len(values) > MAX_PLANE_PANELS:
         raise ValueError(f"`--energies` gives {len(values)} panels; at most "
@@ -495,9 +498,8 @@ def plane(
     symmetric = {E: symmetric_gaits(E, "all", params, options, grid=the_grid,
                                     regions=regions_ds.sel(energy=[E]))
                  for E in values}
-    write_figure(region_plane_figure(regions_ds, values, delta_alpha, symmetric=symmetric),
-                 figure)
-    _say_written(f"figure written to {figure}")
+    _save(regions_ds, out, "regions", figure,
+          lambda ds: region_plane_figure(ds, values, delta_alpha, symmetric=symmetric))
 
 
 MAX_PLANE_PANELS = 6

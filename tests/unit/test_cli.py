@@ -353,9 +353,15 @@ def test_plane_command_draws_the_regions_at_chosen_energies(tmp_path, monkeypatc
     monkeypatch.setattr(region_plane, "region_plane_figure", spy)
     png = tmp_path / "plane.png"
     result = runner.invoke(app, ["plane", "-E", "800,840", "--grid", "quick", "--figure",
-                                 str(png), "--cache-dir", str(tmp_path / "cache")])
+                                 str(png), "--out", str(tmp_path / "plane.nc"), "--cache-dir",
+                                 str(tmp_path / "cache")])
     assert result.exit_code == 0, result.output
     assert png.stat().st_size > 10_000 and f"figure written to {png}" in result.output
+    import xarray as xr
+
+    with xr.open_dataset(tmp_path / "plane.nc") as written:  # the regions drawn
+        assert written.energy.values.tolist() == [800.0, 840.0]
+        assert written.delta_alpha.values.tolist() == [1.0] and "robust_walk" in written
     # the boundary of S (both halves) on each panel, from the regions' own model
     assert drawn == {"energies": [800.0, 840.0], "panels": 2, "boundaries": [2, 2]}
     too_many = runner.invoke(app, ["plane", "-E", "780:900:10", "--grid", "quick"])

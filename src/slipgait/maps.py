@@ -106,12 +106,13 @@ class Grid:
         (to 1e-9 of a step), so that the axis ends exactly at ``alpha_max``; default 0.1.
     angle_stride : int, optional
         How the angles of a state are scanned, in [1, ``step.MAX_STRIDE``]: 1 integrates every
-        angle; k > 1 integrates every k-th angle first and between two that failed alike gives
-        the angles that failure without integrating them (``step.step_angles``). A band of
-        steps of one gait narrower than k angles between two such failures is then not seen:
-        it spans at most (k − 2)·``alpha_step``, so the regions of every Δα above that
-        (``delta_alpha_floor``) are exactly those of the full scan, and a smaller Δα is
-        refused. Default: the largest stride that resolves every Δα ≥ ``RESOLVED_DELTA_ALPHA``
+        angle; k > 1 integrates every k-th angle first and, deep inside a band of falls or
+        roll-backs, gives the angles between that failure without integrating them
+        (``step.step_angles``). A band of steps of one gait narrower than k angles there
+        would not be seen: it spans at most (k − 2)·``alpha_step``, so the regions of every
+        Δα above that (``delta_alpha_floor``) are exactly those of the full scan, and a
+        smaller Δα is refused (on the paper grid no completed step is missed at all:
+        docs/numerics.md). Default: the largest stride that resolves every Δα ≥ ``RESOLVED_DELTA_ALPHA``
         (0.25°, the paper's smallest), at least 2: 4 on the paper grid, 2 from 0.25° steps up.
     """
 

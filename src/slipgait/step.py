@@ -300,9 +300,10 @@ def step_angles(E: float, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
         phases fall back to one integration per angle (same results).
     stride : int
         1 (default): every angle integrated. k > 1: every k-th angle (and the last)
-        integrated first; between two of them that failed alike the angles get that failure
-        (with nan next states) without being integrated, elsewhere every angle is integrated
-        (``kernels.stepmap.fill_failure_bands``; at most ``MAX_STRIDE``).
+        integrated first; deep inside a band of falls or roll-backs (two neighbours of that
+        scan and one more on each side with the same failure) the angles between get that
+        failure (with nan next states) without being integrated, elsewhere every angle is
+        integrated (``kernels.stepmap.fill_failure_bands``; at most ``MAX_STRIDE``).
 
     Returns
     -------

@@ -178,8 +178,9 @@ def test_step_angles_equals_step_batch_bit_for_bit(rule, E):
 @pytest.mark.parametrize("stride", [2, 3, 4, 7])
 def test_a_strided_scan_integrates_its_angles_exactly_and_fills_only_failure_bands(stride):
     """Every cell of a strided scan is the full scan's, bit for bit, or lies strictly between
-    two angles of the coarse scan whose steps failed with the same code, and got that code
-    (with nan next states); so a run of gait angles it misses is shorter than the stride."""
+    two angles of the coarse scan that fell or rolled back alike, as did the coarse angle
+    beyond each, and got that code (with nan next states); so a run of gait angles it
+    misses is shorter than the stride."""
     params = SLIPParams()
     grid = sg.Grid(n_r=6, n_vy=6, alpha_min=55.0, alpha_max=90.0, alpha_step=0.1)
     E = 840.0
@@ -191,12 +192,15 @@ def test_a_strided_scan_integrates_its_angles_exactly_and_fills_only_failure_ban
     coarse = sorted({*range(0, n, stride), n - 1})
     same = (scan[0] == full[0]) & np.isclose(scan[1], full[1], rtol=0, atol=0, equal_nan=True)
     filled = np.zeros(full[0].shape, dtype=bool)
-    for a, b in zip(coarse[:-1], coarse[1:]):
-        alike = (full[0][..., a] == full[0][..., b]) & (full[0][..., a] >= Outcome.FALL)
+    codes = full[0]
+    for g, (a, b) in enumerate(zip(coarse[:-1], coarse[1:])):
+        around = coarse[max(g - 1, 0):g + 3]
+        alike = np.all(codes[..., around] == codes[..., a][..., None], axis=-1) & np.isin(
+            codes[..., a], [Outcome.FALL, Outcome.BACKWARDS])
         filled[..., a + 1:b] = alike[..., None]
         assert np.array_equal(scan[0][..., a + 1:b][alike], np.broadcast_to(
             full[0][..., a][..., None], full[0][..., a + 1:b].shape)[alike])
-    assert np.all(same | filled) and filled.mean() > 0.3  # most failures not integrated
+    assert np.all(same | filled) and filled.mean() > 0.1  # many failures not integrated
     assert np.all(np.isnan(scan[1][filled])) and np.all(np.isnan(scan[2][filled]))
     integrated = ~filled
     for got, want in zip(scan, full):

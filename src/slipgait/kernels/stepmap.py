@@ -358,8 +358,8 @@ def _infeasible(outcome, values, i):
 AngleScan = namedtuple("AngleScan", ["capacity", "stride"])
 """How ``step_map_angles`` scans the angles of one state: ``capacity``, the steps of a shared
 first phase kept in memory; ``stride``, 1 to integrate every angle, k > 1 to integrate every
-k-th angle (and the last) first and then only the angles between two that differ or that do
-not both fail alike (``fill_failure_bands``)."""
+k-th angle (and the last) first and then the angles between, except deep inside a band of
+falls or roll-backs (``fill_failure_bands``)."""
 SharedPhase = namedtuple("SharedPhase", ["index", "t", "h", "n_steps", "path", "dense", "end"])
 """The first single stance of a state integrated once with the α-free guards: the guard that
 ended it (NO_EVENT: time bound), its end time and next step size [s], its accepted steps
@@ -368,8 +368,12 @@ cached by ``replay_path``, and the state at its end."""
 StepInputs = namedtuple("StepInputs", ["state", "model", "rule", "tol"])
 """What every angle's step from one state shares: the state on S (r [m], vy, vx [m/s]), the
 ``dynamics.Model``, the ``TouchdownRule`` code and the ``integrator.Tolerances``."""
-FIRST_FAILURE = FALL
-"""The smallest failure ``Outcome`` code: codes below it are completed steps (gaits)."""
+BAND_FAILURES = (FALL, BACKWARDS)
+"""The failures a strided scan fills in without integrating (``fill_failure_bands``): the
+body falling or rolling back, which fill wide bands along α. The other failures are not
+filled: slivers of one to three walking angles sit inside bands of lift-off before midstance
+(measured on the paper grid: 1 607 such cells, 1–3 angles wide, the same at rtol 1e-10 to
+1e-12, so no tolerance noise), and of grounded running inside front lift-off."""
 
 
 @njit(cache=True)
@@ -436,12 +440,13 @@ def step_map_angles(r, vy, vx, alphas, model, rule, tol, scan, outcome, values):
 
 @njit(cache=True)
 def fill_failure_bands(stride, alphas, inputs, first, recorder, work, outcome, values):
-    """Scan the angles of one state by bands: integrate every ``stride``-th angle and the last,
-    then, between two neighbours of that coarse scan, give every angle their failure code
-    when both failed with the same code (``values`` nan, the duration too: not computed), and
-    integrate every angle otherwise. Outcomes come in bands along α, so most failures are
-    decided from the coarse scan; a band narrower than ``stride`` angles between two equal
-    failures is not seen (what that costs is measured in docs/numerics.md)."""
+    """Scan the angles of one state by bands: integrate every ``stride``-th angle and the last
+    (the coarse scan), then integrate every angle between two neighbours of the coarse scan
+    unless the four coarse angles around them (those two and one more on each side, where
+    the axis has one) all fell or all rolled back (``BAND_FAILURES``): the angles between get
+    that failure (``values`` nan, the duration too: not computed). A band of another outcome
+    narrower than ``stride`` angles there is not seen; docs/numerics.md has what that costs
+    (on the paper grid: no completed step)."""
     n = alphas.shape[0]
     j = 0
     while True:
@@ -452,7 +457,7 @@ def fill_failure_bands(stride, alphas, inputs, first, recorder, work, outcome, v
     a = 0
     while a < n - 1:
         b = min(a + stride, n - 1)
-        if outcome[a] == outcome[b] and outcome[a] >= FIRST_FAILURE:
+        if _deep_in_failure_band(outcome, a, b, stride):
             for k in range(a + 1, b):
                 outcome[k] = outcome[a]
                 for row in range(values.shape[0]):
@@ -462,6 +467,20 @@ def fill_failure_bands(stride, alphas, inputs, first, recorder, work, outcome, v
                 _store(outcome, values, k, angle_step(k, alphas, inputs, first, recorder,
                                                       work))
         a = b
+
+
+@njit(cache=True, inline="always")
+def _deep_in_failure_band(outcome, a, b, stride):
+    """Whether the coarse angles ``a`` < ``b`` (``stride`` apart, ``b`` the last angle or not)
+    and their coarse neighbours on either side (where the axis has them) share one of the
+    ``BAND_FAILURES``."""
+    code = outcome[a]
+    if code != outcome[b] or code not in BAND_FAILURES:
+        return False
+    if a > 0 and outcome[max(a - stride, 0)] != code:
+        return False
+    n = outcome.shape[0]
+    return b == n - 1 or outcome[min(b + stride, n - 1)] == code
 
 
 @njit(cache=True, parallel=True)

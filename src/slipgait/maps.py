@@ -112,8 +112,9 @@ class Grid:
         would not be seen: it spans at most (k − 2)·``alpha_step``, so the regions of every
         Δα above that (``delta_alpha_floor``) are exactly those of the full scan, and a
         smaller Δα is refused (on the paper grid no completed step is missed at all:
-        docs/numerics.md). Default: the largest stride that resolves every Δα ≥ ``RESOLVED_DELTA_ALPHA``
-        (0.25°, the paper's smallest), at least 2: 4 on the paper grid, 2 from 0.25° steps up.
+        docs/numerics.md). Default: the largest stride that resolves every Δα ≥
+        ``RESOLVED_DELTA_ALPHA`` (0.25°, the paper's smallest), at least 2: 4 on the paper
+        grid, 2 from 0.25° steps up.
     """
 
     n_r: int = 121
@@ -650,6 +651,10 @@ STEP_COST_S = (7e-6, 15e-6)
 """Time of one (state, angle) step of a map on one core [s], the range measured on the 2-core
 machines of record (``benchmarks/compare_map_kernel.py``: 6.9–11.8 µs on feasible states of
 the paper grid, 2026-12-18; their speed swings 2× from day to day)."""
+STRIDED_SHARE = (0.6, 0.8)
+"""Time of a map scanned by bands (``Grid.angle_stride`` > 1) over that of the full scan: 0.65
+at 840 J and about 0.73 at 780 J on the paper grid (``compare_map_kernel.py --full``, side by
+side, 2026-12-18)."""
 
 
 def work_estimate(energies, grid: Grid, params: SLIPParams, threads: int | None) -> str:
@@ -664,7 +669,8 @@ def work_estimate(energies, grid: Grid, params: SLIPParams, threads: int | None)
         steps += int(np.count_nonzero(section.is_feasible(float(E), r[:, None], vy[None, :],
                                                           params))) * grid.alpha.size
     cores = threads or numba.config.NUMBA_NUM_THREADS
-    low, high = (steps * cost / cores for cost in STEP_COST_S)
+    share = STRIDED_SHARE if grid.angle_stride > 1 else (1.0, 1.0)
+    low, high = (steps * cost * part / cores for cost, part in zip(STEP_COST_S, share))
     name = ("Grid.paper()" if grid == Grid.paper() else "Grid.quick()" if grid == Grid.quick()
             else "this grid")
     count = len(energies)

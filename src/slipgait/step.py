@@ -327,7 +327,8 @@ def step_angles(E: float, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
     if isinstance(stride, bool) or not isinstance(stride, int) or not 1 <= stride <= MAX_STRIDE:
         raise ValueError(f"`stride` must be an integer in [1, {MAX_STRIDE}], got {stride!r}.")
     shape = r.shape + alpha_rad.shape
-    r_flat, vy_flat = (np.ascontiguousarray(a, dtype=float).ravel() for a in (r, vy))
+    # copies: a broadcast view passed to numba is read-only (numpy warns it will refuse it)
+    r_flat, vy_flat = (np.array(a, dtype=float).ravel() for a in (r, vy))
     vx = vx_from_energy(E, r_flat, vy_flat, params)
     model, rule, tol = _kernel_arguments(params, options)
     n = (r_flat.size, alpha_rad.size)

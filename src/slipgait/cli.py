@@ -317,9 +317,10 @@ def simulate(
         for companion in csv_paths(out)[1:]:
             check_companion_file(companion, "--out", out, is_trajectory_csv)
     figure = _file(figure, "--figure")
-    traj = run(energy, r, vy, parse_angles(alpha, steps), params,
-               options, dt=dt)
+    angles = parse_angles(alpha, steps)
+    traj = run(energy, r, vy, angles, params, options, dt=dt)
     show(tables.steps_table(traj.steps, energy))
+    _say_why_it_stopped(traj, len(angles))
     if out is not None:
         if out.suffix.lower() == ".csv":
             _say_written("trajectory written to " + ", ".join(map(str, traj.to_csv(out))))
@@ -885,6 +886,21 @@ def montecarlo(
 
         write_figure(survival_map_figure(results[0]), map_figure)
         _say_written(f"figure written to {map_figure}")
+
+
+def _say_why_it_stopped(traj, asked: int) -> None:
+    """After a simulation that ended in a failure before the steps asked for, one line saying
+    where and why, and what a walker that keeps going needs."""
+    from .codes import Outcome
+
+    last = traj.steps.iloc[-1]
+    if Outcome(int(last.code)).is_gait:
+        return
+    console.print(f"the walker failed at step {int(last.step)} of {asked} "
+                  f"({last.outcome}): with the same angle every step the state drifts unless it "
+                  "starts on a symmetric gait of that angle; `slipgait gaits -E "
+                  f"{traj.E:g}` lists them (r and alpha), or give one angle per step.",
+                  markup=False, highlight=False, soft_wrap=True)
 
 
 def save_trajectory_figure(traj, path: Path) -> None:

@@ -674,3 +674,17 @@ def test_hop_writes_its_table_and_prints_it_in_every_format(tmp_path, monkeypatc
     table, _, described = "".join(rest).partition("# columns of ")
     assert table == out.read_text()  # --out and --format csv: the same table
     assert described.split("\n", 1)[1] == (tmp_path / "hop_columns.csv").read_text()
+
+
+def test_simulate_says_where_and_why_a_walker_stops():
+    """The README's walker (69° every step from r = 0.97 m) falls at step 6 of 10: that was a
+    table ending in a failure, without a word."""
+    failed = runner.invoke(app, ["simulate", "-E", "820", "--r", "0.97", "--alpha", "69",
+                                 "--steps", "10"])
+    assert failed.exit_code == 0
+    assert "the walker failed at step 6 of 10 (liftoff before midstance)" in failed.output
+    assert "slipgait gaits -E 820" in failed.output
+    steady = runner.invoke(app, ["simulate", "-E", "820", "--r", "0.97", "--alpha", "73.7697",
+                                 "--steps", "3"])
+    assert steady.exit_code == 0 and "the walker failed" not in steady.output
+

@@ -148,6 +148,13 @@ def show(table: tables.TextTable, data=None) -> None:
     wide.print(rich_table)
 
 
+def _write_table(frame, out: Path, columns) -> None:
+    """Write a command's table to ``out`` with its column descriptions beside it
+    (``outputs.write_table_csv``) and say where both went."""
+    write_table_csv(frame, out, columns)
+    _say_written(f"table written to {out} (units: {columns_path(out)})")
+
+
 def _say_written(message: str) -> None:
     """Print a message naming written files literally and unwrapped, so a path can be copied."""
     console.print(message, markup=False, highlight=False, soft_wrap=True)
@@ -543,8 +550,7 @@ def gaits(
                             cache_dir=cache_dir, threads=threads, progress=True)
     show(tables.gaits_table(table, energy), (table, GAIT_COLUMNS))
     if out is not None:
-        _say_written(f"table written to {write_table_csv(table, out, GAIT_COLUMNS)} (units: "
-                     f"{columns_path(out)})")
+        _write_table(table, out, GAIT_COLUMNS)
     if figure is not None:
         from .figures.froude_hip import froude_hip_figure
 
@@ -646,8 +652,7 @@ def transition(
     console.print(f"mechanism {result.mechanism}, {len(result.steps)} steps")
     show(tables.transition_table(result, energy, delta_alpha), (result.steps, STEP_COLUMNS))
     if out is not None:
-        write_table_csv(result.steps, out, STEP_COLUMNS)
-        _say_written(f"steps written to {out} (units: {columns_path(out)})")
+        _write_table(result.steps, out, STEP_COLUMNS)
     if figure is not None:
         save_trajectory_figure(result.trajectory, figure)
 
@@ -680,8 +685,7 @@ def hop(
                          cache_dir=cache_dir, threads=threads, progress=True)
     show(tables.hop_table(cycle, energy, delta_alpha), (cycle.steps, HOP_COLUMNS))
     if out is not None:
-        write_table_csv(cycle.steps, out, HOP_COLUMNS)
-        _say_written(f"table written to {out} (units: {columns_path(out)})")
+        _write_table(cycle.steps, out, HOP_COLUMNS)
     if figure is not None:
         save_trajectory_figure(cycle.trajectory, figure)
 
@@ -712,15 +716,14 @@ def strategies(
     the_grid = _grid_for(grid, delta_alpha)
     maps = compute_maps([energy], the_grid, params, options, cache_dir=cache_dir, threads=threads,
                         progress=True)
-    table = strategy_table(paper_transitions(energy, delta_alpha, params=params, options=options,
-                           grid=the_grid,
-                                             maps=maps, threads=threads), the_grid.alpha_max)
+    pairs = paper_transitions(energy, delta_alpha, params=params, options=options,
+                              grid=the_grid, maps=maps, threads=threads)
+    table = strategy_table(pairs, the_grid.alpha_max)
     phases = phase_table(table)
     show(tables.strategies_table(table, energy), (table, STRATEGY_COLUMNS))
     show(tables.phase_changes_table(phases), (phases, PHASE_COLUMNS))
     if out is not None:
-        _say_written(f"table written to {write_table_csv(table, out, STRATEGY_COLUMNS)} "
-                     f"(units: {columns_path(out)})")
+        _write_table(table, out, STRATEGY_COLUMNS)
 
 
 @app.command()

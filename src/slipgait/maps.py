@@ -18,7 +18,7 @@ import tempfile
 import time
 import warnings
 from collections.abc import Iterator
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 
 import numpy as np
@@ -43,7 +43,8 @@ from .params import (
 )
 from .progress import map_progress, say, wanted
 from .section import check_energy, r_range, vy_limit
-from .step import ALPHA_MIN_DEG, MAX_STRIDE, check_threads, physical_memory_bytes, step_angles
+from .step import (ALPHA_MIN_DEG, MAX_STRIDE, check_stride, check_threads,
+                   physical_memory_bytes, step_angles)
 
 CACHE_ENV = "SLIPGAIT_CACHE_DIR"
 """Environment variable that overrides the cache folder."""
@@ -137,10 +138,7 @@ class Grid:
                              f"`alpha_min` ({self.alpha_min!r} deg).")
         if self.angle_stride is None:  # frozen: set through object.__setattr__
             object.__setattr__(self, "angle_stride", default_stride(self.alpha_step))
-        if isinstance(self.angle_stride, bool) or not isinstance(self.angle_stride, int) \
-                or not 1 <= self.angle_stride <= MAX_STRIDE:
-            raise ValueError(f"`angle_stride` must be an integer in [1, {MAX_STRIDE}], got "
-                             f"{self.angle_stride!r}.")
+        check_stride(self.angle_stride, "angle_stride")
         steps = (self.alpha_max - self.alpha_min) / self.alpha_step
         if abs(steps - round(steps)) > 1e-9:
             raise ValueError(f"The angle range {self.alpha_min:g}–{self.alpha_max:g} deg is not "
@@ -170,13 +168,11 @@ class Grid:
         """The grid a map Dataset was computed on, from its attributes (``compute_maps``
         writes them), or None for a Dataset without them; maps written before
         ``angle_stride`` existed scanned every angle."""
-        fields = {name: attrs[f"grid_{name}"] for name in ("n_r", "n_vy", "alpha_min",
-                                                           "alpha_max", "alpha_step")
-                  if f"grid_{name}" in attrs}
-        if len(fields) < 5:
+        axes = [field for field in fields(cls) if field.name != "angle_stride"]
+        if any(f"grid_{field.name}" not in attrs for field in axes):
             return None
-        return cls(**{name: int(value) if name.startswith("n_") else float(value)
-                      for name, value in fields.items()},
+        return cls(**{field.name: type(field.default)(attrs[f"grid_{field.name}"])
+                      for field in axes},
                    angle_stride=int(attrs.get("grid_angle_stride", 1)))
 
     @property

@@ -356,9 +356,10 @@ def _claims_by_preset(pipeline, setting, label):
     default = evaluate_claims_at(SLIPParams(), setting.grid, resources=setting.resources,
                                  refinement_factors=REFINEMENTS)
     shared = ["claim", "unit", "paper", "tolerance"]
-    table = claim_values(measure_quantities(pipeline.study()))[shared]
+    ours = measure_quantities(pipeline.study())
+    table = claim_values(ours)[shared]
     columns = {name: VALUE_COLUMNS[name] for name in shared}
-    for preset, values in ((label, measure_quantities(pipeline.study())), ("paper", default)):
+    for preset, values in ((label, ours), ("paper", default)):
         measured = claim_values(values)
         table[f"ours ({preset})"], table[f"agrees ({preset})"] = measured.ours, measured.agrees
         columns |= {f"ours ({preset})": ("unit column", f"our value with the {preset} model"),

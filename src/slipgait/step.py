@@ -53,6 +53,19 @@ MAX_STRIDE = 64
 """Largest ``stride`` of ``step_angles``: coarser scans miss ever wider bands."""
 
 
+def check_stride(value: object, name: str) -> int:
+    """An angle stride (``step_angles``' ``stride``, ``Grid.angle_stride``), checked.
+
+    Raises
+    ------
+    ValueError
+        Unless ``value`` is an integer in [1, ``MAX_STRIDE``] (named ``name``).
+    """
+    if isinstance(value, bool) or not isinstance(value, int) or not 1 <= value <= MAX_STRIDE:
+        raise ValueError(f"`{name}` must be an integer in [1, {MAX_STRIDE}], got {value!r}.")
+    return value
+
+
 @dataclass(frozen=True)
 class StepResult:
     """Outcome of one step of P_alpha and the next state on S.
@@ -324,8 +337,7 @@ def step_angles(E: float, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
             or not 0 <= capacity <= MAX_SHARED_PHASE_STEPS:
         raise ValueError(f"`capacity` must be an integer in [0, {MAX_SHARED_PHASE_STEPS}], got "
                          f"{capacity!r}.")
-    if isinstance(stride, bool) or not isinstance(stride, int) or not 1 <= stride <= MAX_STRIDE:
-        raise ValueError(f"`stride` must be an integer in [1, {MAX_STRIDE}], got {stride!r}.")
+    check_stride(stride, "stride")
     shape = r.shape + alpha_rad.shape
     # copies: a broadcast view passed to numba is read-only (numpy warns it will refuse it)
     r_flat, vy_flat = (np.array(a, dtype=float).ravel() for a in (r, vy))

@@ -20,9 +20,11 @@ TOUCHDOWN_RULES = tuple(rule.spelling for rule in TouchdownRule)
 ("loading", "first-crossing", "falling"), in the order of their codes."""
 
 
-def check_number(name: str, value: float, unit: str, low: float, high: float) -> float:
+def check_number(name: str, value: float, unit: str, low: float, high: float,
+                 low_allowed: bool = False) -> float:
     """``value`` as a float, after checking that it is a finite real number (numpy's included:
-    a stiffness from ``np.arange``) with ``low < value <= high``.
+    a stiffness from ``np.arange``) with ``low < value <= high`` (``low <= value`` with
+    ``low_allowed``).
 
     Raises
     ------
@@ -33,10 +35,10 @@ def check_number(name: str, value: float, unit: str, low: float, high: float) ->
     """
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
         raise TypeError(f"`{name}` must be a real number [{unit}], got {value!r}.")
-    if not math.isfinite(value) or not (low < value <= high):
-        raise ValueError(
-            f"`{name}` must be a finite number in ({low:g}, {high:g}] {unit}, got {value!r}."
-        )
+    above_low = low <= value if low_allowed else low < value
+    if not math.isfinite(value) or not (above_low and value <= high):
+        interval = f"{'[' if low_allowed else '('}{low:g}, {high:g}]"
+        raise ValueError(f"`{name}` must be a finite number in {interval} {unit}, got {value!r}.")
     return float(value)
 
 
@@ -52,6 +54,9 @@ def as_real_array(name: str, value: object, unit: str) -> np.ndarray:
     return raw.astype(float)
 
 
+MAX_RETRACTION_RATE = 2000.0
+"""Fastest swing-leg retraction a model may have [deg/s]: a leg that turns by more than a
+right angle in under 0.05 s (a short double stance) is no longer a swing leg."""
 PRESETS = {"paper": {}, "paper-calibrated": {"k": 18_000.0}}
 """Named parameter sets: field → value, the rest from the defaults. ``paper-calibrated`` is the
 best leg stiffness of the calibration (``slipgait calibrate``; screening 10–40 kN/m and
@@ -136,6 +141,10 @@ class SLIPParams:
         ``"loading"`` (default) at any crossing of the touchdown height at which the new leg
         would be compressed; ``"first-crossing"`` at any crossing, a non-loading one failing as
         ``NO_LOAD_TOUCHDOWN``; ``"falling"`` only while the body descends (no grounded running).
+    retraction_rate : float
+        Swing-leg retraction rate ω [deg/s], in [0, 2000]: the swing leg's angle from the
+        horizontal grows as α + ω·t from the start of the step on S until it touches down
+        (docs/model.md, 'Swing-leg retraction'). 0 (default) is the paper's leg, held at α.
 
     Raises
     ------
@@ -156,6 +165,7 @@ class SLIPParams:
     r0: float = 1.0
     g: float = 9.81
     touchdown_rule: str = "loading"
+    retraction_rate: float = 0.0
 
     def __post_init__(self) -> None:
         for name, unit, high in (("m", "kg", 1e4), ("k", "N/m", 1e7), ("r0", "m", 10.0),
@@ -168,6 +178,9 @@ class SLIPParams:
                 f"`touchdown_rule` must be one of {TOUCHDOWN_RULES}, got {self.touchdown_rule!r}."
             )
         object.__setattr__(self, "touchdown_rule", rule)  # one spelling: '-' and '_' alike
+        object.__setattr__(self, "retraction_rate", check_number(
+            "retraction_rate", self.retraction_rate, "deg/s", 0.0, MAX_RETRACTION_RATE,
+            low_allowed=True))
         if self.m * self.g / self.k >= self.r0:
             raise ValueError(
                 f"The legs cannot carry the body: static compression m*g/k = "

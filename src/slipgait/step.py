@@ -124,7 +124,8 @@ def _kernel_arguments(params: SLIPParams,
     """Parameters and options as the kernels take them: the model record, the touchdown rule's
     code and the tolerance record, all of floats."""
     options = check_instance(options, SolverOptions, "options")
-    model = Model(float(params.m), float(params.k), float(params.r0), float(params.g))
+    model = Model(float(params.m), float(params.k), float(params.r0), float(params.g),
+                  math.radians(params.retraction_rate))
     tol = Tolerances(float(options.rtol), float(options.atol), float(options.max_step_s),
                      float(options.max_time_s))
     return model, int(TouchdownRule.from_spelling(params.touchdown_rule)), tol

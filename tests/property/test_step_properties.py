@@ -34,6 +34,17 @@ def test_completed_step_conserves_energy(state):
         assert np.isnan(res.r) and np.isnan(res.vy)
 
 
+@settings(max_examples=100, deadline=None)
+@given(states(), st.floats(0.0, 400.0))
+def test_a_step_with_a_retracting_leg_conserves_energy(state, retraction_rate):
+    """Retraction moves only where the massless swing leg lands, never the body's energy."""
+    E = state[0]
+    params = sg.SLIPParams(retraction_rate=retraction_rate)
+    res = sg.step(*state, params=params)
+    if res.outcome.is_gait:
+        assert abs(total_energy(res.r, res.vy, res.vx, params) - E) / E < ENERGY_TOLERANCE
+
+
 @settings(max_examples=60, deadline=None)
 @given(st.lists(states(), min_size=1, max_size=8))
 def test_step_and_step_batch_agree(batch):

@@ -81,6 +81,37 @@ def test_other_touchdown_rules_agree(rule):
     assert disagreements <= MAX_BOUNDARY_FRACTION * len(states)
 
 
+@pytest.mark.parametrize("rule, retraction_rate", [("loading", 40.0), ("loading", 150.0),
+                                                    ("loading", 600.0), ("first-crossing", 150.0),
+                                                    ("falling", 150.0)])
+def test_a_retracting_swing_leg_agrees(rule, retraction_rate):
+    """With swing-leg retraction (the leg's angle α + ω·t, docs/model.md) the compiled map and
+    the reference agree as without: outcomes away from boundaries, next states to 1e-8, for
+    walking, grounded running, running (whose flight is then integrated) and failures."""
+    params = SLIPParams(touchdown_rule=rule, retraction_rate=retraction_rate)
+    states = random_states(120, seed=21)
+    E, r, vy, alpha = map(np.array, zip(*states))
+    codes, r1, vy1 = sg.step_batch(E, r, vy, alpha, params)
+    compared, mismatches = Counter(), []
+    for i, state in enumerate(states):
+        outcome, r_ref, vy_ref = reference_step(*state, params)
+        if outcome != codes[i]:
+            mismatches.append(i)
+            continue
+        compared[outcome] += 1
+        if outcome.is_gait:
+            assert abs(r1[i] - r_ref) <= STATE_TOLERANCE
+            assert abs(vy1[i] - vy_ref) <= STATE_TOLERANCE
+    assert len(mismatches) <= MAX_BOUNDARY_FRACTION * len(states)
+    for i in mismatches:
+        nearby = [sg.step(*states[i][:3], states[i][3] + d, params).outcome
+                  for d in (-BOUNDARY_PROBE_DEG, BOUNDARY_PROBE_DEG)]
+        assert any(o != Outcome(int(codes[i])) for o in nearby), states[i]
+    assert compared[Outcome.WALK] >= 3 and sum(compared.values()) >= 100, compared
+    if retraction_rate <= 150.0 and rule != "first-crossing":
+        assert compared[Outcome.RUN] >= 3, compared
+
+
 PAPER_ENERGIES = np.arange(780.0, 901.0, 10.0)
 """The energies of the paper's analyses [J] (``slipgait reproduce``)."""
 REST_LENGTH_ANGLES = np.arange(50.0, 89.0, 5.0)

@@ -27,6 +27,10 @@ def test_minimum_energy_is_rest_on_compressed_leg():
     ("r0", 0.0, r"`r0` must be"),
     ("g", float("inf"), r"`g` must be"),
     ("touchdown_rule", "sometimes", r"`touchdown_rule` must be one of"),
+    ("retraction_rate", -1.0,
+     r"`retraction_rate` must be a finite number in \[0, 2000\] deg/s, got -1.0"),
+    ("retraction_rate", float("nan"), r"`retraction_rate` must be a finite number"),
+    ("retraction_rate", 2000.5, r"`retraction_rate` must be .* got 2000.5"),
 ])
 def test_invalid_parameters_raise(field, value, match):
     with pytest.raises(ValueError, match=match):
@@ -88,3 +92,10 @@ def test_parameters_round_trip_through_a_datasets_attributes():
     assert SLIPParams.from_attrs({"param_k": 30_000.0}) == SLIPParams(k=30_000.0)
     with pytest.raises(ValueError, match="carries no model parameters"):
         SLIPParams.from_attrs({"grid_n_r": 61})
+
+
+def test_a_retraction_rate_of_zero_and_up_to_2000_deg_per_s_is_accepted():
+    assert SLIPParams().retraction_rate == 0.0
+    assert SLIPParams(retraction_rate=2000).retraction_rate == 2000.0
+    with pytest.raises(TypeError, match="`retraction_rate` must be a real number"):
+        SLIPParams(retraction_rate="50")

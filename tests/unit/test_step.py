@@ -156,12 +156,15 @@ def test_bad_batch_input_raises():
         sg.step_batch(820.0, 0.97, 0.0, 69.0, threads=0)
 
 
-@pytest.mark.parametrize("rule", ["loading", "first-crossing", "falling"])
+@pytest.mark.parametrize("rule, retraction_rate", [("loading", 0.0), ("first-crossing", 0.0),
+                                                    ("falling", 0.0), ("loading", 120.0),
+                                                    ("falling", 300.0)])
 @pytest.mark.parametrize("E", [780.0, 860.0])
-def test_step_angles_equals_step_batch_bit_for_bit(rule, E):
-    """Sharing the first stance phase among angles changes nothing, under every touchdown rule,
-    also when the shared phase overflows its capacity and each angle is recomputed."""
-    params = SLIPParams(touchdown_rule=rule)
+def test_step_angles_equals_step_batch_bit_for_bit(rule, retraction_rate, E):
+    """Sharing the first stance phase among angles changes nothing, under every touchdown rule
+    and with a retracting swing leg, also when the shared phase overflows its capacity and
+    each angle is recomputed."""
+    params = SLIPParams(touchdown_rule=rule, retraction_rate=retraction_rate)
     grid = sg.Grid(n_r=7, n_vy=7, alpha_step=1.5)
     r_axis, vy_axis = grid.axes(E, params)
     expected = sg.step_batch(E, r_axis[:, None, None], vy_axis[None, :, None],

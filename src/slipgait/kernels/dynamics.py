@@ -27,6 +27,7 @@ from .codes import TouchdownRule
 
 STATE_SIZE = 4
 LOADING = int(TouchdownRule.LOADING)
+FALLING = int(TouchdownRule.FALLING)
 
 
 class Model(NamedTuple):
@@ -44,26 +45,39 @@ class Model(NamedTuple):
     """Leg rest length [m]."""
     g: float
     """Gravity [m/s²]."""
+    retraction_rate: float = 0.0
+    """Swing-leg retraction rate ω [rad/s]: the swing leg's angle grows as α + ω·t from the
+    start of the step (docs/model.md, 'Swing-leg retraction'); 0 holds it at α."""
 
 
 class Touchdown(NamedTuple):
     """How the swing leg lands in this step, as the kernels take it (numba types it as a tuple
-    of two floats and an integer; build it with ``touchdown_at``)."""
+    of three floats and an integer; build it with ``touchdown_at``)."""
 
     height: float
     """Body height at which the swing leg, at rest length and angle ``alpha``, reaches the
     ground: ``r0·sin α`` [m]."""
     alpha: float
-    """Angle of attack from the horizontal [rad] (nan while it is not yet chosen)."""
+    """Angle of attack from the horizontal at the start of the step, on S [rad] (nan while it
+    is not yet chosen)."""
+    retraction_rate: float
+    """Swing-leg retraction rate ω [rad/s] (``Model.retraction_rate``)."""
     rule: int
     """``TouchdownRule`` code."""
 
 
 @njit(cache=True, inline="always")
 def touchdown_at(alpha, model, rule):
-    """The ``Touchdown`` record of a leg of rest length ``model.r0`` landing at ``alpha`` [rad]
-    under touchdown rule ``rule``."""
-    return Touchdown(model.r0 * math.sin(alpha), alpha, rule)
+    """The ``Touchdown`` record of a leg of rest length ``model.r0`` chosen at ``alpha`` [rad]
+    on S, retracting at ``model.retraction_rate``, under touchdown rule ``rule``."""
+    return Touchdown(model.r0 * math.sin(alpha), alpha, model.retraction_rate, rule)
+
+
+@njit(cache=True, inline="always")
+def landing_angle(touchdown, t):
+    """Angle of the swing leg from the horizontal [rad] at time ``t`` [s] of the step:
+    ``α + ω·t`` (exactly ``α`` for ω = 0)."""
+    return touchdown.alpha + touchdown.retraction_rate * t
 
 
 @njit(cache=True, inline="always")
@@ -114,13 +128,21 @@ def rhs(s, feet, n_legs, model, out):
 
 
 @njit(cache=True, inline="always")
-def touchdown_guard(y, touchdown_height):
-    """Zero when the swing leg, held at the angle of attack, reaches the ground [m].
+def touchdown_guard(y, vy, t, touchdown, r0):
+    """Height of the swing leg's foot above the ground [m] at time ``t`` [s] of the step, and
+    its rate [m/s]; zero when the swing leg reaches the ground.
 
-    The swing leg of rest length r0 at angle α from the horizontal reaches down to
-    ``y − r0·sin α``; it touches the ground when the body height equals ``r0·sin α``.
+    The swing leg of rest length r0 at angle α(t) from the horizontal reaches down to
+    ``y − r0·sin α(t)``, with α(t) = α + ω·t (``landing_angle``), so its rate is
+    ``v_y − r0·ω·cos α(t)``. Without retraction (ω = 0) the foot's height is ``y − r0·sin α``
+    with the stored ``touchdown.height`` and its rate ``v_y``, computed without the
+    trigonometry (the guard is evaluated several times per integration step).
     """
-    return y - touchdown_height
+    if touchdown.retraction_rate == 0.0:
+        return y - touchdown.height, vy
+    angle = landing_angle(touchdown, t)
+    return (y - r0 * math.sin(angle),
+            vy - r0 * touchdown.retraction_rate * math.cos(angle))
 
 
 @njit(cache=True)
@@ -220,14 +242,18 @@ GUARD_GROUND = 4
 """Body reaches the ground: y = 0 while descending."""
 GUARD_FORWARD = 5
 """Forward speed reaches zero while decreasing."""
-N_GUARDS = 6
-"""Number of guard codes (``GUARD_TOUCHDOWN`` … ``GUARD_FORWARD``)."""
+GUARD_FLIGHT_TOUCHDOWN = 6
+"""Swing leg reaches the ground from above, in flight: ``touchdown_guard`` crossing downward
+under every rule (a retracting leg only: without retraction flight is solved in closed form,
+``flight_touchdown_time``)."""
+N_GUARDS = 7
+"""Number of guard codes (``GUARD_TOUCHDOWN`` … ``GUARD_FLIGHT_TOUCHDOWN``)."""
 
 GUARD_DIRECTIONS = np.array([
-    # touchdown, lift-off first, lift-off second, midstance, ground, forward
-    [0, 1, 1, 1, -1, -1],  # TouchdownRule.LOADING
-    [0, 1, 1, 1, -1, -1],  # TouchdownRule.FIRST_CROSSING
-    [-1, 1, 1, 1, -1, -1],  # TouchdownRule.FALLING: touchdown only while descending
+    # touchdown, lift-off first, lift-off second, midstance, ground, forward, flight touchdown
+    [0, 1, 1, 1, -1, -1, -1],  # TouchdownRule.LOADING
+    [0, 1, 1, 1, -1, -1, -1],  # TouchdownRule.FIRST_CROSSING
+    [-1, 1, 1, 1, -1, -1, -1],  # TouchdownRule.FALLING: touchdown only while descending
 ], dtype=np.int64)
 """Crossing direction that fires each guard, indexed ``[rule code, guard code]``: +1 upward,
 −1 downward, 0 either way."""
@@ -238,15 +264,17 @@ if GUARD_DIRECTIONS.shape != (len(TouchdownRule), N_GUARDS):
 
 
 @njit(cache=True, inline="always")
-def guard(kind, s, feet, model, touchdown_height):
-    """Value of guard ``kind`` at state ``s`` [m or m/s] and its time derivative.
+def guard(kind, s, t, feet, model, touchdown):
+    """Value of guard ``kind`` at state ``s`` and time ``t`` [s] of the step [m or m/s], and its
+    time derivative.
 
     The guard fires where its value crosses zero. The derivative [m/s] serves to find an
     extremum inside a step, where a guard may cross zero and come back; it is nan for the
-    speed guard, whose extrema are not tracked.
+    speed guard, whose extrema are not tracked. Only the touchdown guards depend on ``t``
+    (through a retracting swing leg) and on ``touchdown`` (a ``Touchdown``).
     """
-    if kind == GUARD_TOUCHDOWN:
-        return touchdown_guard(s[1], touchdown_height), s[3]
+    if kind == GUARD_TOUCHDOWN or kind == GUARD_FLIGHT_TOUCHDOWN:
+        return touchdown_guard(s[1], s[3], t, touchdown, model.r0)
     if kind == GUARD_GROUND:
         return s[1], s[3]
     if kind == GUARD_MIDSTANCE:
@@ -276,16 +304,20 @@ def guard_direction(kind, rule):
 
 
 @njit(cache=True)
-def guard_accepts(kind, s, feet, touchdown):
-    """Whether a located crossing of guard ``kind`` is a real event.
+def guard_accepts(kind, s, t, feet, touchdown):
+    """Whether a located crossing of guard ``kind`` at time ``t`` [s] is a real event.
 
     A touchdown needs the body ahead of the stance foot; under the ``loading`` rule a crossing
-    at which the new leg would not load leaves the leg in swing and is passed over.
+    at which the new leg (at its angle then, ``landing_angle``) would not load leaves the leg
+    in swing and is passed over, and under the ``falling`` rule so does one while the body
+    rises (a retracting leg can reach the ground then; a fixed one cannot).
     """
-    if kind != GUARD_TOUCHDOWN:
+    if kind != GUARD_TOUCHDOWN and kind != GUARD_FLIGHT_TOUCHDOWN:
         return True
     if s[0] <= feet[0]:
         return False
     if touchdown.rule == LOADING:
-        return touchdown_loads(s[2], s[3], touchdown.alpha)
+        return touchdown_loads(s[2], s[3], landing_angle(touchdown, t))
+    if touchdown.rule == FALLING:
+        return s[3] <= 0.0
     return True

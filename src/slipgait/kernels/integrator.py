@@ -313,21 +313,24 @@ def may_hide_crossings(before, after, rate_before, rate_after, direction):
 
 
 @njit(cache=True, inline="always")
-def guard_on_interpolant(kind, rate, s, F, theta, context, probe):
-    """Guard value (or its rate, if ``rate``) at fraction ``theta`` of the step."""
+def guard_on_interpolant(kind, rate, s, F, t, h, theta, context, probe):
+    """Guard value (or its rate, if ``rate``) at fraction ``theta`` of the step of size ``h``
+    [s] from ``(t, s)``."""
     dense_state(s, F, theta, probe)
-    value, derivative = guard(kind, probe, context.feet, context.model, context.touchdown.height)
+    value, derivative = guard(kind, probe, t + theta * h, context.feet, context.model,
+                              context.touchdown)
     return derivative if rate else value
 
 
 @njit(cache=True)
-def illinois(kind, rate, s, F, a, fa, b, fb, context, probe):
-    """Zero in [a, b] (fractions of the step, fa·fb ≤ 0) of the guard or its rate."""
+def illinois(kind, rate, s, F, t, h, a, fa, b, fb, context, probe):
+    """Zero in [a, b] (fractions of the step of size ``h`` [s] from ``(t, s)``, fa·fb ≤ 0) of
+    the guard or its rate."""
     for _ in range(200):
         if abs(b - a) <= ROOT_TOLERANCE or fb == 0.0:
             break
         c = b - fb * (b - a) / (fb - fa)
-        fc = guard_on_interpolant(kind, rate, s, F, c, context, probe)
+        fc = guard_on_interpolant(kind, rate, s, F, t, h, c, context, probe)
         if fc * fb < 0.0:
             a, fa = b, fb
         else:
@@ -337,8 +340,9 @@ def illinois(kind, rate, s, F, a, fa, b, fb, context, probe):
 
 
 @njit(cache=True)
-def guard_crossing(i, G, s, F, context, probe):
-    """Fraction of the step of the first accepted crossing of guard ``i``, or 2.0 if none.
+def guard_crossing(i, G, s, F, t, h, context, probe):
+    """Fraction of the step of size ``h`` [s] from ``(t, s)`` of the first accepted crossing of
+    guard ``i``, or 2.0 if none.
 
     Where the guard's rate changes sign inside the step, the step is split at the extremum so
     that a guard crossing zero and coming back within one step is not missed.
@@ -349,25 +353,27 @@ def guard_crossing(i, G, s, F, context, probe):
     split, f_split = 1.0, after  # the end of the first bracket: the extremum, if any
     n_brackets = 1
     if may_hide_crossings(before, after, G[RATE_BEFORE, i], G[RATE_AFTER, i], direction):
-        split = illinois(kind, True, s, F, 0.0, G[RATE_BEFORE, i], 1.0, G[RATE_AFTER, i],
-                         context, probe)
-        f_split = guard_on_interpolant(kind, False, s, F, split, context, probe)
+        split = illinois(kind, True, s, F, t, h, 0.0, G[RATE_BEFORE, i], 1.0,
+                         G[RATE_AFTER, i], context, probe)
+        f_split = guard_on_interpolant(kind, False, s, F, t, h, split, context, probe)
         n_brackets = 2
     start, f_start = 0.0, before
     for j in range(n_brackets):
         end, f_end = (split, f_split) if j == 0 else (1.0, after)
         if crossed(f_start, f_end, direction):
-            theta = illinois(kind, False, s, F, start, f_start, end, f_end, context, probe)
+            theta = illinois(kind, False, s, F, t, h, start, f_start, end, f_end, context,
+                             probe)
             dense_state(s, F, theta, probe)
-            if guard_accepts(kind, probe, context.feet, context.touchdown):
+            if guard_accepts(kind, probe, t + theta * h, context.feet, context.touchdown):
                 return theta
         start, f_start = end, f_end
     return 2.0
 
 
 @njit(cache=True)
-def first_event(G, s, F, h, context, probe):
-    """Earliest accepted guard crossing inside the step whose dense output is ``F``.
+def first_event(G, s, F, t, h, context, probe):
+    """Earliest accepted guard crossing inside the step of size ``h`` [s] from ``(t, s)`` whose
+    dense output is ``F``.
 
     Returns ``(index, theta, second)``: the index into ``guards`` of the first event (or
     NO_EVENT), its step fraction, and the index of a second event within COINCIDENCE_S of it
@@ -376,7 +382,7 @@ def first_event(G, s, F, h, context, probe):
     first, second = NO_EVENT, NO_EVENT
     theta_first, theta_second = 2.0, 2.0
     for i in range(context.guards.shape[0]):
-        theta = guard_crossing(i, G, s, F, context, probe)
+        theta = guard_crossing(i, G, s, F, t, h, context, probe)
         if theta < theta_first:
             first, theta_second, second, theta_first = i, theta_first, first, theta
         elif theta < theta_second:
@@ -458,7 +464,7 @@ def integrate_phase_path(s, t, h, t_end, context, tol, recorder, work, path):
     record = recorder.record
     uniform = record and recorder.clock[0] > 0.0
     K, F, f, s_new, stage, probe, G = _workspace(work, guards.shape[0])
-    _guards_at(context, s, G, VALUE_BEFORE, RATE_BEFORE)
+    _guards_at(context, s, t, G, VALUE_BEFORE, RATE_BEFORE)
     rhs(s, feet, n_legs, model, f)
     index, h = rest_length_start(guards, G[VALUE_BEFORE], s, f, feet, h)
     if index != NO_EVENT:
@@ -477,12 +483,13 @@ def integrate_phase_path(s, t, h, t_end, context, tol, recorder, work, path):
             if n_steps < path.shape[0]:
                 store_step(path[n_steps], t, h, s, f, s_new)
         n_steps += 1
-        _guards_at(context, s_new, G, VALUE_AFTER, RATE_AFTER)
+        _guards_at(context, s_new, t + h, G, VALUE_AFTER, RATE_AFTER)
         dense_ready = False
         if may_cross(guards, G, touchdown.rule):
             if uniform:  # the event overwrites s; the samples before it need the step's start
                 work[STEP_START_ROW, :] = s
-            index, second, theta = event_in_step(s, f, s_new, h, K, F, stage, probe, G, context)
+            index, second, theta = event_in_step(s, f, s_new, t, h, K, F, stage, probe, G,
+                                                 context)
             if index != NO_EVENT:
                 if uniform:
                     record_on_clock(recorder, work[STEP_START_ROW], F, t, h, t + theta * h,
@@ -540,35 +547,36 @@ def _workspace(work, n_guards):
 
 
 @njit(cache=True, inline="always")
-def _guards_at(context, s, G, value_row, rate_row):
-    """Values and rates of every guard of ``context`` at state ``s``, into rows of the guard
-    table ``G``."""
-    guards, height = context.guards, context.touchdown.height
+def _guards_at(context, s, t, G, value_row, rate_row):
+    """Values and rates of every guard of ``context`` at state ``s`` and time ``t`` [s], into
+    rows of the guard table ``G``."""
+    guards = context.guards
     for i in range(guards.shape[0]):
-        G[value_row, i], G[rate_row, i] = guard(guards[i], s, context.feet, context.model,
-                                                height)
+        G[value_row, i], G[rate_row, i] = guard(guards[i], s, t, context.feet, context.model,
+                                                context.touchdown)
 
 
 @njit(cache=True)
-def event_in_step(s, f, s_new, h, K, F, stage, probe, G, context):
-    """First event inside the accepted step from ``s`` to ``s_new`` (stages in ``K``), for a
-    step where ``may_cross``.
+def event_in_step(s, f, s_new, t, h, K, F, stage, probe, G, context):
+    """First event inside the accepted step of size ``h`` [s] from ``(t, s)`` to ``s_new``
+    (stages in ``K``), for a step where ``may_cross``.
 
     Fills the step's dense output ``F`` and returns as ``event_on_dense``.
     """
     dense_coefficients(s, s_new, h, K, context.feet, context.n_legs, context.model, F, stage)
-    return event_on_dense(s, f, s_new, h, K, F, probe, G, context)
+    return event_on_dense(s, f, s_new, t, h, K, F, probe, G, context)
 
 
 @njit(cache=True)
-def event_on_dense(s, f, s_new, h, K, F, probe, G, context):
-    """First event inside the step from ``s`` whose dense output is ``F``.
+def event_on_dense(s, f, s_new, t, h, K, F, probe, G, context):
+    """First event inside the step of size ``h`` [s] from ``(t, s)`` whose dense output is
+    ``F``.
 
     Returns ``(index, second, theta)`` as ``first_event``; when a guard fired, ``s`` is set to
     the state at the event, computed by a true Runge–Kutta step of length ``theta·h`` (which
     overwrites ``K`` and ``s_new``).
     """
-    index, theta, second = first_event(G, s, F, h, context, probe)
+    index, theta, second = first_event(G, s, F, t, h, context, probe)
     if index != NO_EVENT:
         rk_step(s, f, theta * h, K, context.feet, context.n_legs, context.model, s_new)
         copy_state(s, s_new)
@@ -590,19 +598,21 @@ def store_step(row, t, h, s, f, s_new):
 
 
 @njit(cache=True, inline="always")
-def touchdown_may_cross(path, n, touchdown_height, direction):
+def touchdown_may_cross(path, n, touchdown, r0, direction):
     """``may_cross`` for the touchdown guard alone over stored step ``n`` of ``path``, on the
-    stored heights and vertical speeds (the guard's values and rates) without copying the
-    states: the same arithmetic, so the same decision bit for bit, at a fraction of the cost
-    (most stored steps of a replay are passed over by it). Evaluating ``guard`` on views of
-    the row instead, for any guards, measured ~8 % slower per map step (seven alternations):
-    the views and the guard dispatch cost what the copy did."""
-    before = touchdown_guard(path[n, STORED_START + 1], touchdown_height)  # y, then v_y
-    after = touchdown_guard(path[n, STORED_END + 1], touchdown_height)
+    stored times, heights and vertical speeds without copying the states: the same
+    arithmetic, so the same decision bit for bit, at a fraction of the cost (most stored
+    steps of a replay are passed over by it). Evaluating ``guard`` on views of the row
+    instead, for any guards, measured ~8 % slower per map step (seven alternations): the
+    views and the guard dispatch cost what the copy did."""
+    t, h = path[n, 0], path[n, 1]
+    before, rate_before = touchdown_guard(path[n, STORED_START + 1], path[n, STORED_START + 3],
+                                          t, touchdown, r0)  # y, then v_y
+    after, rate_after = touchdown_guard(path[n, STORED_END + 1], path[n, STORED_END + 3],
+                                        t + h, touchdown, r0)
     if crossed(before, after, direction):
         return True
-    return may_hide_crossings(before, after, path[n, STORED_START + 3], path[n, STORED_END + 3],
-                              direction)
+    return may_hide_crossings(before, after, rate_before, rate_after, direction)
 
 
 @njit(cache=True)
@@ -631,7 +641,7 @@ def replay_path(path, n_steps, dense, n_new, context, s, work):
     touchdown_direction = guard_direction(GUARD_TOUCHDOWN, touchdown.rule)
     for n in range(n_steps):
         if touchdown_only and n < n_steps - 1 and not touchdown_may_cross(
-                path, n, touchdown.height, touchdown_direction):
+                path, n, touchdown, model.r0, touchdown_direction):
             continue  # the decision ``may_cross`` makes below, read off the stored row
         watched = PhaseContext(guards if n == n_steps - 1 else new_guards, feet, n_legs, model,
                                touchdown)
@@ -640,15 +650,15 @@ def replay_path(path, n_steps, dense, n_new, context, s, work):
             s[j] = path[n, STORED_START + j]
             f[j] = path[n, STORED_START + STATE_SIZE + j]
             s_new[j] = path[n, STORED_END + j]
-        _guards_at(watched, s, G, VALUE_BEFORE, RATE_BEFORE)
-        _guards_at(watched, s_new, G, VALUE_AFTER, RATE_AFTER)
+        _guards_at(watched, s, t, G, VALUE_BEFORE, RATE_BEFORE)
+        _guards_at(watched, s_new, t + h, G, VALUE_AFTER, RATE_AFTER)
         if not may_cross(watched.guards, G, touchdown.rule):
             continue
         F = dense[n]
         if math.isnan(F[0, 0]):
             rk_step(s, f, h, K, feet, n_legs, model, s_new)  # the stages, for the dense output
             dense_coefficients(s, s_new, h, K, feet, n_legs, model, F, stage)
-        index, second, theta = event_on_dense(s, f, s_new, h, K, F, probe, G, watched)
+        index, second, theta = event_on_dense(s, f, s_new, t, h, K, F, probe, G, watched)
         if index != NO_EVENT:
             return index, second, t + theta * h, h
     return NO_EVENT, NO_EVENT, math.nan, math.nan

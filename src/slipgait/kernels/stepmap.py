@@ -30,6 +30,7 @@ from numba import njit, prange
 
 from .codes import EventKind, Outcome, Phase
 from .dynamics import (
+    GUARD_FLIGHT_TOUCHDOWN,
     GUARD_FORWARD,
     GUARD_GROUND,
     GUARD_LIFTOFF_FIRST,
@@ -38,6 +39,7 @@ from .dynamics import (
     GUARD_TOUCHDOWN,
     STATE_SIZE,
     flight_touchdown_time,
+    landing_angle,
     touchdown_at,
     touchdown_loads,
     touchdown_reset,
@@ -57,6 +59,8 @@ DOUBLE_STANCE_GUARDS = phase_guards(GUARD_LIFTOFF_FIRST, GUARD_LIFTOFF_SECOND, G
                                     GUARD_FORWARD)
 TO_MIDSTANCE_GUARDS = phase_guards(GUARD_MIDSTANCE, GUARD_LIFTOFF_FIRST, GUARD_GROUND,
                                    GUARD_FORWARD)
+FLIGHT_GUARDS = phase_guards(GUARD_FLIGHT_TOUCHDOWN, GUARD_GROUND)
+"""The guards of a flight integrated numerically (a retracting swing leg, ``fly``)."""
 ANGLE_FREE_GUARDS = TO_TOUCHDOWN_GUARDS[1:]
 """The guards of the first single stance phase that do not depend on the angle of attack (all
 but the first, the touchdown)."""
@@ -105,17 +109,24 @@ def common_failure(index):
 
 
 @njit(cache=True)
-def fly(s, t, touchdown_height, model, recorder, probe):
-    """Advance ``s`` through ballistic flight to touchdown; return the time [s] or −1 (FALL).
+def fly(s, t, h, feet, model, touchdown, tol, recorder, work):
+    """Advance ``s`` through ballistic flight from lift-off at ``t`` [s] to touchdown.
 
-    ``probe`` is scratch space of length STATE_SIZE.
+    Returns ``(failure, t, h)``: ``failure`` 0 with ``s`` the state at touchdown at time ``t``,
+    or FALL (the swing leg never reaches the ground from above: ``s`` and ``t`` stay those of
+    the lift-off) or TIMEOUT. A leg held at its angle lands where the parabola meets
+    ``r0·sin α`` (``flight_touchdown_time``); a retracting one (``retraction_rate`` > 0) is
+    integrated (``fly_retracting``).
     """
+    if touchdown.retraction_rate != 0.0:
+        return fly_retracting(s, t, h, feet, model, touchdown, tol, recorder, work)
     g = model.g
     record, samples, counts, clock = (recorder.record, recorder.samples, recorder.counts,
                                       recorder.clock)
-    duration = flight_touchdown_time(s[1], s[3], touchdown_height, g)
+    probe = work[0]
+    duration = flight_touchdown_time(s[1], s[3], touchdown.height, g)
     if duration < 0.0:
-        return -1.0
+        return FALL, t, h
     x0, y0, vy0 = s[0], s[1], s[3]
     if record and clock[0] > 0.0:
         for time in uniform_times(clock, t, t + duration):
@@ -128,7 +139,24 @@ def fly(s, t, touchdown_height, model, recorder, probe):
             record_sample(samples, counts, t + tau, probe, FLIGHT, math.nan, math.nan, model)
     _flight_state(x0, y0, s[2], vy0, duration, g, probe)
     copy_state(s, probe)
-    return t + duration
+    return 0, t + duration, h
+
+
+@njit(cache=True)
+def fly_retracting(s, t, h, feet, model, touchdown, tol, recorder, work):
+    """``fly`` for a retracting swing leg: the foot's height ``y − r0·sin(α + ω·t)`` has no
+    closed-form zero, so flight (no leg in stance) is integrated by ``integrate_phase`` with
+    the flight touchdown and the ground as guards. Its stages are exact on the parabola (the
+    error estimate vanishes, so the steps grow to ``max_step_s``), and the touchdown is
+    located on the dense output as every other event."""
+    x0, y0, vx0, vy0 = s[0], s[1], s[2], s[3]
+    index, _, t_end, h = integrate_phase(
+        s, t, h, tol.max_time_s, PhaseContext(FLIGHT_GUARDS, feet, 0, model, touchdown), tol,
+        _phase_recorder(recorder, FLIGHT, math.nan, math.nan), work)
+    if index == 0:
+        return 0, t_end, h
+    s[0], s[1], s[2], s[3] = x0, y0, vx0, vy0  # a failure is reported at the lift-off
+    return (FALL if index == 1 else TIMEOUT), t, h
 
 
 @njit(cache=True, inline="always")
@@ -229,9 +257,10 @@ def after_first_stance(index, s, t, h, feet, model, touchdown, tol, recorder, wo
     bound), ``s`` the state then, at time ``t`` [s] with next step size ``h`` [s]; the swing leg
     lands as ``touchdown`` (a ``dynamics.Touchdown``). Returns as ``step_map``.
     """
-    r0, alpha = model.r0, touchdown.alpha
+    r0 = model.r0
     record, events, counts = recorder.record, recorder.events, recorder.counts
     if index == 0:
+        alpha = landing_angle(touchdown, t)
         if not touchdown_loads(s[2], s[3], alpha):
             return finish(NO_LOAD_TOUCHDOWN, s, t, recorder)
         gait = WALK if s[3] < 0.0 else GROUNDED_RUN
@@ -245,10 +274,12 @@ def after_first_stance(index, s, t, h, feet, model, touchdown, tol, recorder, wo
         gait = RUN
         if record:
             record_event(events, counts, t, EVENT_LIFTOFF, s)
-        t_touchdown = fly(s, t, touchdown.height, model, recorder, work[0])
-        if t_touchdown < 0.0:
-            return finish(FALL, s, t, recorder)
-        t = t_touchdown
+        failure, t, h = fly(s, t, h, feet, model, touchdown, tol, recorder, work)
+        if failure != 0:
+            return finish(failure, s, t, recorder)
+        alpha = landing_angle(touchdown, t)
+        if not touchdown_loads(s[2], s[3], alpha):  # a leg retracted past the vertical
+            return finish(NO_LOAD_TOUCHDOWN, s, t, recorder)
         feet[1] = touchdown_reset(s[0], alpha, r0)
         if record:
             record_event(events, counts, t, EVENT_FLIGHT_TOUCHDOWN, s)

@@ -5,9 +5,11 @@ import math
 import numpy as np
 import pytest
 
-from slipgait.kernels.dynamics import (GUARD_LIFTOFF_FIRST, Model, extends_past_rest_length,
-                                       flight_touchdown_time, guard, leg_force,
-                                       leg_length_motion, midstance_guard, rest_length_dip_time,
+from slipgait.kernels.codes import TouchdownRule
+from slipgait.kernels.dynamics import (GUARD_LIFTOFF_FIRST, Model, Touchdown,
+                                       extends_past_rest_length, flight_touchdown_time, guard,
+                                       landing_angle, leg_force, leg_length_motion,
+                                       midstance_guard, rest_length_dip_time, touchdown_at,
                                        touchdown_guard, touchdown_loads, touchdown_reset)
 from slipgait.kernels.integrator import COINCIDENCE_S
 
@@ -15,11 +17,41 @@ K, R0, G = 20_000.0, 1.0, 9.81
 ALPHA = math.radians(70.0)
 
 
+LOADING = int(TouchdownRule.LOADING)
+
+
 def test_touchdown_guard_sign_around_the_height():
+    held = touchdown_at(ALPHA, Model(80.0, K, R0, G), LOADING)
     height = R0 * math.sin(ALPHA)
-    assert touchdown_guard(height + 1e-6, height) > 0
-    assert touchdown_guard(height, height) == 0
-    assert touchdown_guard(height - 1e-6, height) < 0
+    assert touchdown_guard(height + 1e-6, -0.2, 0.3, held, R0) == ((height + 1e-6) - height,
+                                                                    -0.2)
+    assert touchdown_guard(height, 0.1, 0.3, held, R0) == (0.0, 0.1)
+    assert touchdown_guard(height - 1e-6, 0.0, 0.3, held, R0)[0] < 0
+
+
+@pytest.mark.parametrize("t", [0.0, 0.05, 0.2, 0.31])
+def test_retracting_touchdown_guard_follows_the_turning_leg(t):
+    """With ω > 0 the foot of a leg at angle α + ω·t is at y − r0·sin(α + ω·t); its rate,
+    v_y − r0·ω·cos(α + ω·t), is the central difference of the guard along a flight."""
+    omega = math.radians(150.0)
+    retracting = touchdown_at(ALPHA, Model(80.0, K, R0, G, omega), LOADING)
+    assert landing_angle(retracting, t) == ALPHA + omega * t
+
+    def foot_height(time):  # body in flight from y = 0.98 with v_y = 0.4
+        y, vy = 0.98 + 0.4 * time - 0.5 * G * time**2, 0.4 - G * time
+        return touchdown_guard(y, vy, time, retracting, R0)
+
+    value, rate = foot_height(t)
+    y = 0.98 + 0.4 * t - 0.5 * G * t**2
+    assert value == pytest.approx(y - R0 * math.sin(ALPHA + omega * t), abs=1e-15)
+    dt = 1e-6
+    assert rate == pytest.approx((foot_height(t + dt)[0] - foot_height(t - dt)[0]) / (2 * dt),
+                                 abs=1e-7)
+
+
+def test_held_leg_lands_at_its_angle_at_any_time():
+    held = Touchdown(R0 * math.sin(ALPHA), ALPHA, 0.0, LOADING)
+    assert landing_angle(held, 0.37) == ALPHA  # bit for bit: the maps of ω = 0 are today's
 
 
 def test_touchdown_reset_places_foot_at_rest_length():
@@ -44,8 +76,8 @@ def test_touchdown_loads_at_the_crossing():
 
 def _liftoff_guard(y, vy):
     model = Model(80.0, K, R0, G)
-    return guard(GUARD_LIFTOFF_FIRST, np.array([0.0, y, 0.0, vy]), np.array([0.0, np.nan]),
-                 model, 0.0)
+    return guard(GUARD_LIFTOFF_FIRST, np.array([0.0, y, 0.0, vy]), 0.0, np.array([0.0, np.nan]),
+                 model, touchdown_at(ALPHA, model, LOADING))
 
 
 def test_liftoff_guard_and_force_around_rest_length():

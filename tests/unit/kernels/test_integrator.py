@@ -9,8 +9,8 @@ from hypothesis import strategies as st
 
 from slipgait.kernels.codes import TouchdownRule
 from slipgait.kernels.dynamics import (GUARD_FORWARD, GUARD_GROUND, GUARD_LIFTOFF_FIRST,
-                                       GUARD_TOUCHDOWN, Model, Touchdown, guard, guard_direction,
-                                       rhs)
+                                       GUARD_TOUCHDOWN, N_GUARDS, Model, Touchdown, guard,
+                                       guard_direction, rhs)
 from slipgait.kernels.integrator import (NO_EVENT, PATH_COLUMNS, RATE_AFTER, RATE_BEFORE,
                                          VALUE_AFTER, VALUE_BEFORE, WORKSPACE_ROWS, PhaseContext,
                                          PhaseRecorder, Tolerances, crossed, dense_coefficients,
@@ -34,7 +34,7 @@ def quiet_phase():
 def single_stance(guards, feet, touchdown_height, alpha):
     """The ``PhaseContext`` of single stance on ``feet[0]`` watching ``guards``."""
     return PhaseContext(phase_guards(*guards), feet, 1, MODEL,
-                        Touchdown(touchdown_height, alpha, int(TouchdownRule.LOADING)))
+                        Touchdown(touchdown_height, alpha, 0.0, int(TouchdownRule.LOADING)))
 
 
 @pytest.mark.parametrize("before, after, direction, expected", [
@@ -96,24 +96,28 @@ SPEEDS = st.sampled_from([-0.3, 0.0, 0.3]) | st.floats(-1.0, 1.0)
 
 @settings(max_examples=300, deadline=None)
 @given(y_before=HEIGHTS, y_after=HEIGHTS, vy_before=SPEEDS, vy_after=SPEEDS,
-       touchdown_height=st.sampled_from([0.95, 0.97]) | st.floats(0.85, 1.0),
+       alpha=st.floats(1.0, 1.5), t=st.floats(0.0, 0.6),
+       retraction_rate=st.sampled_from([0.0, 0.0, 1.0, 5.0]) | st.floats(0.0, 30.0),
        rule=st.sampled_from(list(TouchdownRule)))
 def test_touchdown_pre_check_on_a_stored_row_equals_may_cross(y_before, y_after, vy_before,
-                                                              vy_after, touchdown_height, rule):
+                                                              vy_after, alpha, t,
+                                                              retraction_rate, rule):
     """The replay skips a stored step by ``touchdown_may_cross``; it must decide exactly as
-    ``may_cross`` on the guard table of that step would."""
+    ``may_cross`` on the guard table of that step would, for a held and a retracting leg."""
     s, s_new = np.array([0.1, y_before, 1.0, vy_before]), np.array([0.2, y_after, 1.0, vy_after])
+    h = 0.01
     path = np.zeros((1, PATH_COLUMNS))
-    store_step(path[0], 0.0, 0.01, s, np.zeros(4), s_new)
+    store_step(path[0], t, h, s, np.zeros(4), s_new)
     guards = np.array([GUARD_TOUCHDOWN])
     table = np.empty((4, 1))
     feet = np.array([0.0, math.nan])
-    table[VALUE_BEFORE, 0], table[RATE_BEFORE, 0] = guard(GUARD_TOUCHDOWN, s, feet, MODEL,
-                                                          touchdown_height)
-    table[VALUE_AFTER, 0], table[RATE_AFTER, 0] = guard(GUARD_TOUCHDOWN, s_new, feet, MODEL,
-                                                        touchdown_height)
+    touchdown = Touchdown(R0 * math.sin(alpha), alpha, retraction_rate, int(rule))
+    table[VALUE_BEFORE, 0], table[RATE_BEFORE, 0] = guard(GUARD_TOUCHDOWN, s, t, feet, MODEL,
+                                                          touchdown)
+    table[VALUE_AFTER, 0], table[RATE_AFTER, 0] = guard(GUARD_TOUCHDOWN, s_new, t + h, feet,
+                                                        MODEL, touchdown)
     direction = guard_direction(GUARD_TOUCHDOWN, int(rule))
-    assert touchdown_may_cross(path, 0, touchdown_height, direction) == may_cross(
+    assert touchdown_may_cross(path, 0, touchdown, R0, direction) == may_cross(
         guards, table, int(rule))
 
 
@@ -128,7 +132,7 @@ def test_a_phase_with_more_guards_than_the_workspace_holds_is_refused():
     with pytest.raises(ValueError, match="distinct codes"):
         phase_guards(0, 0)
     with pytest.raises(ValueError, match="distinct codes"):
-        phase_guards(0, 6)
+        phase_guards(0, N_GUARDS)
     with pytest.raises(ValueError, match="got 0"):
         phase_guards()
 
@@ -136,12 +140,12 @@ def test_a_phase_with_more_guards_than_the_workspace_holds_is_refused():
 @pytest.mark.parametrize("rule", list(TouchdownRule))
 def test_guard_directions_as_documented(rule):
     """The direction table: touchdown either way except under ``falling``; lift-off and
-    midstance upward; ground and forward speed downward."""
+    midstance upward; ground, forward speed and the touchdown in flight downward."""
     from slipgait.kernels import dynamics as d
 
     touchdown = -1 if rule == TouchdownRule.FALLING else 0
     expected = {d.GUARD_TOUCHDOWN: touchdown, d.GUARD_LIFTOFF_FIRST: 1,
                 d.GUARD_LIFTOFF_SECOND: 1, d.GUARD_MIDSTANCE: 1, d.GUARD_GROUND: -1,
-                d.GUARD_FORWARD: -1}
+                d.GUARD_FORWARD: -1, d.GUARD_FLIGHT_TOUCHDOWN: -1}
     assert len(expected) == d.N_GUARDS
     assert {kind: guard_direction(kind, int(rule)) for kind in expected} == expected

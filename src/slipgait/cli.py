@@ -22,7 +22,7 @@ from ._version import __version__
 from .outputs import (NETCDF_SUFFIXES, TABLE_SUFFIXES, check_companion_file, check_output_file,
                       columns_path, figure_suffixes, table_csv_text, table_json_text, write_figure,
                       write_netcdf, write_table_csv)
-from .codes import POLICIES, STRATEGIES, Gait, same_spelling
+from .codes import POLICIES, STRATEGIES, SWEEP_PARAMETERS, Gait, same_spelling
 from .params import PRESETS, TOUCHDOWN_RULES, SLIPParams, SolverOptions, parse_numbers
 
 app = typer.Typer(
@@ -71,6 +71,8 @@ STIFFNESS_HELP = "Leg stiffness k [N/m]."
 REST_LENGTH_HELP = "Leg rest length r0 [m]."
 GRAVITY_HELP = "Gravity g [m/s^2]."
 RULE_HELP = f"Swing-leg touchdown rule, one of {', '.join(TOUCHDOWN_RULES)}."
+RETRACTION_HELP = ("Swing-leg retraction rate ω [deg/s], 0 to 2000: the swing leg's angle "
+                   "grows as α + ω·t from S until it lands (0: held at α, the paper's).")
 
 
 def fail_cleanly(command):
@@ -203,7 +205,8 @@ CACHE_DIR = typer.Option(None, "--cache-dir", help="Cache folder of the maps (de
 
 MODEL = None
 """Marks the ``params`` argument of a command: ``with_model_options`` replaces it by the model
-options --m, --k, --r0, --g and --touchdown-rule and passes the ``SLIPParams`` they make."""
+options --m, --k, --r0, --g, --touchdown-rule and --retraction-rate and passes the
+``SLIPParams`` they make."""
 SOLVER_OPTIONS = {"rtol": "Relative tolerance of the integrator (maps computed with other "
                           "tolerances are cached apart).",
                   "atol": "Absolute tolerance of the integrator [m, m/s]."}
@@ -212,7 +215,7 @@ SOLVER = None
 """Marks the ``options`` argument of a command: ``with_model_options`` replaces it by --rtol
 and --atol and passes the ``SolverOptions`` they make."""
 MODEL_OPTIONS = {"m": MASS_HELP, "k": STIFFNESS_HELP, "r0": REST_LENGTH_HELP, "g": GRAVITY_HELP,
-                 "touchdown_rule": RULE_HELP}
+                 "touchdown_rule": RULE_HELP, "retraction_rate": RETRACTION_HELP}
 
 
 def with_model_options(command):
@@ -731,8 +734,9 @@ def strategies(
 @with_table_format
 @with_model_options
 def sweep(
-    param: str = typer.Option(..., "--param", "-p",
-                              help="Parameter to sweep: k [N/m], m [kg], r0 [m] or energy [J]."),
+    param: str = choice(..., "--param", "-p", choices=SWEEP_PARAMETERS,
+                        help="Parameter to sweep: k [N/m], m [kg], r0 [m], retraction-rate "
+                             "(swing-leg retraction ω [deg/s]) or energy [J]."),
     values: str = typer.Option(..., "--values", "-v",
                                help="Its values: 'start:stop:step' (inclusive) or a "
                                     "comma-separated list, e.g. 10000:40000:5000."),
@@ -760,8 +764,8 @@ def sweep(
     params: SLIPParams = MODEL,
     options: SolverOptions = SOLVER,
 ) -> None:
-    """Sweep stiffness, mass, leg length or energy: transition energy, robust areas, Froude
-    range at each value."""
+    """Sweep stiffness, mass, leg length, swing-leg retraction or energy: transition energy,
+    robust areas, Froude range, self-stable angles at each value."""
     from .sweeps import sweep as run
 
     out = _file(out, "--out", NETCDF_SUFFIXES)
@@ -929,8 +933,9 @@ def reproduce(
                                help="Model parameters: 'paper' (80 kg, 20 kN/m, 1 m) or "
                                     "'paper-calibrated' (the calibrated leg stiffness; the "
                                     "numeric claims are shown beside the paper preset's). "
-                                    "--m, --k, --r0, --g and --touchdown-rule change single "
-                                    "values of it (the report then says 'custom')."),
+                                    "--m, --k, --r0, --g, --touchdown-rule and "
+                                    "--retraction-rate change single values of it (the "
+                                    "report then says 'custom')."),
     threads: int = THREADS,
     cache_dir: Path = CACHE_DIR,
     params: dict = MODEL,

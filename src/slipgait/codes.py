@@ -23,6 +23,11 @@ STRATEGIES = ("froude", "hip", "hip-ratio")
 the same Froude number, the same hip excursion, or a hip excursion ratio."""
 POLICIES = ("interval", "symmetric")
 """How a Monte Carlo walker picks its angles (``montecarlo.monte_carlo``)."""
+SWEEP_PARAMETERS = {"k": ("leg stiffness k", "N/m"), "m": ("body mass m", "kg"),
+                    "r0": ("leg rest length r0", "m"),
+                    "retraction_rate": ("swing-leg retraction rate ω", "deg/s"),
+                    "energy": ("energy E", "J")}
+"""Parameters a sweep may vary (``sweeps.sweep``): name → (description, unit)."""
 
 
 def same_spelling(value: object, names: Iterable[str]) -> str | None:

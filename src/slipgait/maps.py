@@ -543,7 +543,7 @@ ENTRY_PATTERN = "map-*.zarr"
 def cache_entries(folder: str | Path | None = None) -> pd.DataFrame:
     """The maps in the cache ``folder`` (default: ``default_cache_dir()``), one row each:
     ``path``, ``energy`` [J], ``grid`` (n_r × n_vy, α range and step), ``k`` [N/m], ``m``
-    [kg], ``r0`` [m], ``touchdown_rule``, ``version`` (of slipgait that wrote it), ``current``
+    [kg], ``r0`` [m], ``touchdown_rule``, ``retraction_rate`` [deg/s], ``version`` (of slipgait that wrote it), ``current``
     (whether this slipgait can use it: same version and kernel code), ``megabytes`` and
     ``modified`` (UTC). An entry that cannot be read is listed with ``current`` False."""
     folder = default_cache_dir() if folder is None else Path(folder)
@@ -564,12 +564,13 @@ def cache_entries(folder: str | Path | None = None) -> pd.DataFrame:
                      f"{grid.get('angle_stride', 1)}") if grid else "?",
             **{name: params.get(name, np.nan) for name in ("k", "m", "r0")},
             "touchdown_rule": params.get("touchdown_rule", "?"),
+            "retraction_rate": params.get("retraction_rate", 0.0),  # maps before it held α
             "version": inputs.get("version", "?"),
             "current": inputs.get("version") == __version__ and inputs.get("code") == CODE_DIGEST,
             "megabytes": size / 1e6,
             "modified": time.strftime("%Y-%m-%d %H:%M", time.gmtime(path.stat().st_mtime))})
     return pd.DataFrame(rows, columns=["path", "energy", "grid", "k", "m", "r0",
-                                       "touchdown_rule", "version", "current", "megabytes",
+                                       "touchdown_rule", "retraction_rate", "version", "current", "megabytes",
                                        "modified"])
 
 

@@ -39,6 +39,7 @@ from .figures.grf_transitions import grf_transitions_figure
 from .figures.hopping import hopping_figure
 from .figures.phase_difference import phase_difference_figure
 from .figures.region_plane import region_plane_figure
+from .figures.retraction import retracted_step_figure, retraction_figure
 from .figures.robust_areas import robust_areas_figure
 from .figures.section_s import section_s_figure
 from .figures.survival import survival_figure
@@ -50,11 +51,13 @@ from .gaits import robust_froude_range, symmetric_gaits_by_energy, transition_en
 from .maps import Grid, compute_maps
 from .montecarlo import monte_carlo
 from .outputs import (Columns, check_output_folder, column_descriptions, columns_path,
-                      real_columns, write_atomically, write_figure, write_table_csv)
+                      real_columns, write_atomically, write_figure, write_netcdf,
+                      write_table_csv)
 from .params import TOUCHDOWN_RULES, SLIPParams, SolverOptions, check_instance
 from .regions import REFINEMENT_COLUMNS, REFINEMENTS, compute_regions, refine_max_interval
 from .report_page import OUTPUTS, render_report
 from .step import simulate
+from .sweeps import ANSWER_COLUMNS, SWEEP_COLUMNS, retraction_answers, sweep, sweep_frame
 from .study import PAPER, Resources, Stage, StudyResults, TransitionStudy, study_results
 from .transitions import NoTransition, find_hopping
 
@@ -145,6 +148,14 @@ class Pipeline:
         text = real_columns(frame).to_markdown(index=False, headers=headers)
         write_atomically(md, lambda target: target.write_text(text, encoding="utf-8"))
         self.files += [csv, described, md]
+
+    def dataset(self, name: str, dataset) -> None:
+        """Write the netCDF file of a registered table (``<name>.nc``, CF attributes and
+        units: ``outputs.write_netcdf``), linked beside the table on the page."""
+        _check_registered(name)
+        path = self._target(f"{name}.nc")
+        write_netcdf(dataset, path, f"slipgait reproduce: {OUTPUTS[name].label}")
+        self.files.append(path)
 
     def _target(self, name: str) -> Path:
         """Where this run writes ``name``: refused (the stage fails) if a file of that name is
@@ -347,6 +358,7 @@ def stages(pipeline: Pipeline, setting: Setting) -> None:
                  needs=(Stage.TRANSITIONS,))
     pipeline.run(Stage.SENSITIVITY, _sensitivity, pipeline, setting)
     pipeline.run(Stage.MONTE_CARLO, _monte_carlo, pipeline, setting)
+    pipeline.run(Stage.RETRACTION, _retraction, pipeline, setting)
     pipeline.run(Stage.CLAIMS, _claims, pipeline)
 
 
@@ -391,6 +403,26 @@ def _monte_carlo(pipeline, setting):
             for r in results for i, name in enumerate(r["start_class"].values)]
     pipeline.table("table_montecarlo_survival", pd.DataFrame(rows), SURVIVAL_COLUMNS)
     return results
+
+
+def _retraction(pipeline, setting):
+    """Beyond the paper: swing-leg retraction through the robustness machinery — robust areas,
+    transition energy and self-stable symmetric running against the retraction rate, at the
+    paper's energies and Δα = 1°, on this run's grid; and one retracted step."""
+    result = sweep("retraction_rate", PAPER.retraction_rates, PAPER.energies,
+                   PAPER.transition_delta, grid=setting.grid, params=setting.params,
+                   cache_dir=setting.resources.cache_dir, threads=setting.threads,
+                   progress=True)
+    pipeline.figure("fig_beyond_retraction", retraction_figure(result))
+    pipeline.table("table_retraction_answers", retraction_answers(result), ANSWER_COLUMNS)
+    pipeline.table("table_retraction", sweep_frame(result), SWEEP_COLUMNS)
+    pipeline.dataset("table_retraction", result)
+    E, r, vy, alpha = PAPER.retraction_step
+    pipeline.figure("fig_beyond_retraction_step", retracted_step_figure({
+        rate: simulate(E, r, vy, [alpha], dataclasses.replace(setting.params,
+                                                              retraction_rate=rate))
+        for rate in PAPER.retraction_rates}))
+    return result
 
 
 def _interval_refinement(pipeline, maps, regions, setting):
@@ -593,6 +625,9 @@ def write_report(pipeline: Pipeline, setting: Setting, quick: bool, seconds: flo
                         f"g = {params.g:g} m/s² "
                         f"({'custom' if label == 'custom' else f'preset {label!r}'})"),
               ("touchdown rule", params.touchdown_rule),
+              ("swing-leg retraction", f"ω = {params.retraction_rate:g} deg/s"
+                                       + (" (held at α, the paper's)"
+                                          if params.retraction_rate == 0 else "")),
               ("energies, Δα", f"{PAPER.energies} J; Δα ∈ "
                                f"{{{', '.join(f'{d:g}' for d in PAPER.deltas)}}}°"),
               ("slipgait", f"{__version__}, commit {source_commit()}"),

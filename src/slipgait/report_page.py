@@ -24,6 +24,7 @@ from .figures.grf_transitions import grf_transitions_figure
 from .figures.hopping import hopping_figure
 from .figures.phase_difference import phase_difference_figure
 from .figures.region_plane import region_plane_figure
+from .figures.retraction import retracted_step_figure, retraction_figure
 from .figures.robust_areas import robust_areas_figure
 from .figures.section_s import section_s_figure
 from .figures.survival import survival_figure
@@ -149,6 +150,24 @@ _SECTIONS = [
        survival_figure),
       ("table_montecarlo_survival", "Monte Carlo survival.", "Survival after 100 steps per "
        "start class.")]),
+    ("retraction", "Beyond the paper: swing-leg retraction", "the swing leg turns at ω from S "
+     "until it lands (Seyfarth, Geyer & Herr 2003); ω = 0 is the paper's model",
+     [("table_retraction_answers", "Retraction: the answers.", "Does retraction widen the "
+       "robust regions, move the walk–run transition, widen the angles of self-stable "
+       "symmetric running? Each answer in the sweep's numbers, at the paper's energies and "
+       "Δα = 1°, on this run's grid."),
+      ("fig_beyond_retraction", "Retraction: robustness against ω.", "(a)–(c) Robust walking, "
+       "grounded running and running against energy, one curve per retraction rate ω (copper "
+       "scale, slow dark); (d) the transition energy against ω; (e) the angles of attack on S "
+       "of the self-stable symmetric running gaits against ω, one bar per energy (light: high "
+       "energy); (f) how many self-stable symmetric gaits of each kind were found.",
+       retraction_figure),
+      ("table_retraction", "Retraction sweep.", "Per retraction rate and energy: robust areas, "
+       "the angles and number of self-stable symmetric gaits, the transition energy."),
+      ("fig_beyond_retraction_step", "A retracted step.", "One running step from the same "
+       "state on S and angle of attack at each retraction rate: (a) the body's path and the new "
+       "leg at touchdown; (b) the swing leg's angle from S until it lands.",
+       retracted_step_figure)]),
 ]
 """The page's sections in the paper's order: (anchor, title, paper reference, outputs), each
 output (name, paper label, caption[, drawing function])."""
@@ -185,6 +204,7 @@ class Item:
     data: str = ""
     html: str = ""
     rows: int = 0
+    netcdf: bool = False
 
 
 def format_value(value) -> str:
@@ -227,7 +247,7 @@ def _item(path_by_name: dict, output: Output) -> Item | None:
     if f"{name}.csv" in path_by_name:
         frame = pd.read_csv(path_by_name[f"{name}.csv"])
         return Item("table", name, label, caption, html=Markup(table_html(frame)),
-                    rows=len(frame))
+                    rows=len(frame), netcdf=f"{name}.nc" in path_by_name)
     return None
 
 

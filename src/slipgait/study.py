@@ -50,6 +50,13 @@ class PaperSettings:
         Beyond the paper: the gaits and energies [J] of the robustness-by-simulation stage.
     monte_carlo_walkers : int
         Walkers per Monte Carlo run.
+    retraction_rates : tuple of float
+        Beyond the paper: the swing-leg retraction rates [deg/s] of the retraction stage, from
+        the paper's held leg (0) to twice the fastest moderate rate; Seyfarth, Geyer & Herr
+        (2003) show running with 50 deg/s.
+    retraction_step : tuple of float
+        The state on S and angle of attack of the retracted step drawn on the model page:
+        (E [J], r [m], v_y [m/s], α [deg]), a running step.
     """
 
     energies: str = "780:900:10"
@@ -59,6 +66,8 @@ class PaperSettings:
     transition_region_energies: tuple[float, float] = (830.0, 840.0)
     monte_carlo: tuple[tuple[Gait, float], ...] = ((Gait.WALK, 820.0), (Gait.RUN, 860.0))
     monte_carlo_walkers: int = 600
+    retraction_rates: tuple[float, ...] = (0.0, 25.0, 50.0, 100.0, 200.0)
+    retraction_step: tuple[float, float, float, float] = (860.0, 0.95, 0.0, 68.0)
 
 
 PAPER = PaperSettings()
@@ -180,6 +189,7 @@ class Stage(Enum):
     PHASE = ("phase analysis", None)
     SENSITIVITY = ("sensitivity", "sensitivity")
     MONTE_CARLO = ("robustness by simulation", "monte_carlo")
+    RETRACTION = ("swing-leg retraction", None)
     CLAIMS = ("claims", None)
     CLAIMS_BY_PRESET = ("claims by preset", None)
 

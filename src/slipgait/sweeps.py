@@ -1,9 +1,11 @@
-"""Parameter sweeps beyond the paper: how the transition energy, the robust areas and the Froude
-range of robust gaits move with leg stiffness, body mass, leg length or energy.
+"""Parameter sweeps beyond the paper: how the transition energy, the robust areas, the Froude
+range of robust gaits and the angles of self-stable gaits move with leg stiffness, body mass,
+leg length, swing-leg retraction or energy.
 
 For each value of the swept parameter: return maps (``maps.compute_maps``, on the local or the
-Dask executor), regions at Δα, symmetric gaits with their robust flag at each energy, then the
-transition energy where the speeds of symmetric robust walking and running meet (paper §3.1).
+Dask executor), regions at Δα, symmetric gaits with their robust flag and multipliers at each
+energy, then the transition energy where the Froude range of symmetric robust running covers
+walking's (paper §3.1).
 """
 
 from __future__ import annotations
@@ -13,10 +15,11 @@ import dataclasses
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import xarray as xr
 from numpy.typing import ArrayLike
 
-from .codes import Gait
+from .codes import SWEEP_PARAMETERS, Gait, same_spelling
 from .study import PAPER
 from .gaits import robust_froude_range, symmetric_gaits, transition_energy
 from .maps import Grid, check_executor, compute_maps, dask_client, parse_energies
@@ -24,9 +27,6 @@ from .params import SLIPParams, SolverOptions, check_instance
 from .regions import check_delta_alpha, compute_regions
 from .section import check_energy
 
-SWEEP_PARAMETERS = {"k": ("leg stiffness k", "N/m"), "m": ("body mass m", "kg"),
-                    "r0": ("leg rest length r0", "m"), "energy": ("energy E", "J")}
-"""Parameters a sweep may vary: name → (description, unit)."""
 ENERGY_DECIMALS = 9
 """Scaled energies are rounded to this many decimals [J], so that a factor of one gives back
 the very energies asked for (and their cached maps)."""
@@ -65,8 +65,9 @@ def sweep(parameter: str, values: ArrayLike | str,
 
     Parameters
     ----------
-    parameter : {"k", "m", "r0", "energy"}
-        What varies: stiffness [N/m], mass [kg], rest length [m], or the energy [J] itself.
+    parameter : {"k", "m", "r0", "retraction_rate", "energy"}
+        What varies: stiffness [N/m], mass [kg], rest length [m], swing-leg retraction rate
+        [deg/s], or the energy [J] itself.
     values : array_like or str
         Its values, e.g. ``"10000:40000:5000"`` (inclusive) or a sequence.
     energies : array_like or str
@@ -101,12 +102,17 @@ def sweep(parameter: str, values: ArrayLike | str,
         attrs) and ``energy(value, energy_index)`` [J]: ``fraction_robust_<gait>`` (of the
         feasible area of S), ``froude_min_<gait>``/``froude_max_<gait>`` over the robust
         regions, ``speed_walk``/``speed_run`` (fastest symmetric robust gait, v_x on S [m/s]),
-        and ``transition_energy`` (value) [J]; for an energy sweep, the one crossing over all
-        values, repeated.
+        ``stable_alpha_min_<gait>``/``stable_alpha_max_<gait>`` [deg] (the angles of attack
+        of the self-stable symmetric gaits: both multipliers of modulus below 1; nan if none)
+        and ``stable_count_<gait>``, and ``transition_energy`` (value) [J]; for an energy
+        sweep, the one crossing over all values, repeated. Attributes: ``parameter``,
+        ``delta_alpha`` [deg] and the base model (``param_<field>``; the swept field varies).
     """
-    if parameter not in SWEEP_PARAMETERS:
+    known = same_spelling(parameter, SWEEP_PARAMETERS)
+    if known is None:
         raise ValueError(f"`parameter` must be one of {', '.join(SWEEP_PARAMETERS)}, got "
                          f"{parameter!r}.")
+    parameter = known
     executor = check_executor(executor, scheduler)
     values = parse_values(values) if isinstance(values, str) else np.atleast_1d(
         np.asarray(values, dtype=float))
@@ -122,7 +128,8 @@ def sweep(parameter: str, values: ArrayLike | str,
         rows = [_one_value(case_params, case_energies, delta_alpha, grid, options, executor,
                            cache_dir, threads, progress)
                 for case_params, case_energies in cases]
-    return _sweep_dataset(parameter, values, rows)
+    return _sweep_dataset(parameter, values, rows).assign_attrs(
+        delta_alpha=float(delta_alpha), **base.as_attrs())
 
 
 def _cases(parameter, values, energies, base: SLIPParams, scale: bool):
@@ -152,7 +159,20 @@ def _one_value(params, energies, delta_alpha, grid, options, executor, cache_dir
         for bound in ("min", "max"):
             row[f"froude_{bound}_{gait}"] = froude[f"froude_{bound}_{gait}"].values
         row[f"speed_{gait}"] = np.array([_fastest(tables[E], gait) for E in sorted(tables)])
+    for gait in GAIT_NAMES:
+        stable = [_stable_angles(tables[E], gait) for E in sorted(tables)]
+        row[f"stable_alpha_min_{gait}"] = np.array([a.min() if a.size else np.nan
+                                                    for a in stable])
+        row[f"stable_alpha_max_{gait}"] = np.array([a.max() if a.size else np.nan
+                                                    for a in stable])
+        row[f"stable_count_{gait}"] = np.array([a.size for a in stable])
     return row
+
+
+def _stable_angles(table, gait: str) -> np.ndarray:
+    """Angles of attack [deg] of the self-stable symmetric gaits of one kind (both multipliers
+    of modulus below 1)."""
+    return table.alpha[(table.gait == gait) & (table.max_multiplier < 1.0)].to_numpy(float)
 
 
 def _gait_tables(regions, params, options, grid, delta_alpha, executor) -> dict:
@@ -202,4 +222,144 @@ def _sweep_dataset(parameter: str, values: np.ndarray, rows: list[dict]) -> xr.D
     for gait in Gait:
         ds[f"fraction_robust_{gait}"].attrs = {
             "units": "1", "long_name": f"robust {gait.noun}, fraction of the feasible area of S"}
+        for bound in ("min", "max"):
+            ds[f"stable_alpha_{bound}_{gait}"].attrs = {
+                "units": "degree", "long_name": f"{bound}imum angle of attack of self-stable "
+                                                f"symmetric {gait.noun}"}
+        ds[f"stable_count_{gait}"].attrs = {
+            "units": "1", "long_name": f"self-stable symmetric {gait.noun} found on the v_y = 0 "
+                                       "line"}
     return ds.assign_attrs(parameter=parameter)
+
+
+SWEEP_COLUMNS = {
+    "value": ("the swept parameter's unit", "value of the swept parameter"),
+    "energy": ("J", "total energy"),
+    **{f"robust_{gait}": ("%", f"robust {gait.noun}, of the feasible area of S")
+       for gait in Gait},
+    **{f"stable_alpha_{bound}_{gait}": ("deg", f"{bound}imum angle of attack on S of the "
+                                               f"self-stable symmetric {gait.noun}")
+       for gait in Gait for bound in ("min", "max")},
+    **{f"stable_count_{gait}": ("1", f"self-stable symmetric {gait.noun} found")
+       for gait in Gait},
+    "transition_energy": ("J", "transition energy of this value (symmetric robust running "
+                               "covers walking's Froude range)"),
+}
+"""Units and meaning of the columns of ``sweep_frame``."""
+
+
+def sweep_frame(result: xr.Dataset) -> pd.DataFrame:
+    """A sweep (``sweep``) as one row per (value, energy), areas in % (``SWEEP_COLUMNS``)."""
+    rows = []
+    for index, value in enumerate(result["value"].values):
+        one = result.isel(value=index)
+        for j, energy in enumerate(one["energy"].values):
+            row = {"value": float(value), "energy": float(energy)}
+            for gait in Gait:
+                row[f"robust_{gait}"] = 100 * float(one[f"fraction_robust_{gait}"][j])
+            for gait in Gait:
+                for bound in ("min", "max"):
+                    row[f"stable_alpha_{bound}_{gait}"] = float(
+                        one[f"stable_alpha_{bound}_{gait}"][j])
+            for gait in Gait:
+                row[f"stable_count_{gait}"] = int(one[f"stable_count_{gait}"][j])
+            row["transition_energy"] = float(one["transition_energy"])
+            rows.append(row)
+    return pd.DataFrame(rows, columns=list(SWEEP_COLUMNS))
+
+
+MODERATE_RETRACTION_RATE = 100.0
+"""Retraction rates up to this [deg/s] count as moderate in ``retraction_answers``' comparison
+with Seyfarth, Geyer & Herr (2003), whose running example retracts at 50 deg/s."""
+ANSWER_COLUMNS = {"question": ("text", "the question of the retraction study"),
+                  "answer": ("text", "what the sweep measured, with its numbers")}
+"""Units and meaning of the columns of ``retraction_answers``."""
+
+
+def retraction_answers(result: xr.Dataset) -> pd.DataFrame:
+    """The questions a retraction sweep (``sweep("retraction_rate", ...)`` including ω = 0)
+    answers, each in numbers: the robust areas per gait against ω = 0 at every energy, the
+    transition energy, and the angles of attack of self-stable symmetric running, set beside
+    the monopod result of Seyfarth et al. (2003).
+
+    Raises
+    ------
+    ValueError
+        If ``result`` is not a sweep of the retraction rate that includes ω = 0.
+    """
+    if result.attrs.get("parameter") != "retraction_rate" or 0.0 not in result["value"].values:
+        raise ValueError("`result` must be a sweep of 'retraction_rate' that includes 0 deg/s.")
+    rates = result["value"].values
+    held = result.sel(value=0.0)
+    rows = []
+    for gait in Gait:
+        parts = [_area_change(result.sel(value=rate), held, gait, rate) for rate in rates
+                 if rate != 0.0]
+        rows.append({"question": f"Does retraction widen robust {gait.noun}? (Δα = "
+                                 f"{result.attrs['delta_alpha']:g}°, against ω = 0)",
+                     "answer": "; ".join(parts)})
+    crossings = [f"{_energy_text(float(result.sel(value=rate).transition_energy))} at "
+                 f"ω = {rate:g}" for rate in rates]
+    rows.append({"question": "Does it move the walk–run transition energy (Froude ranges)?",
+                 "answer": "; ".join(crossings)})
+    ranges = [_stable_range_text(result.sel(value=rate), rate) for rate in rates]
+    rows.append({"question": "Angles of attack on S of self-stable symmetric running "
+                             "(both multipliers |λ| < 1)",
+                 "answer": "; ".join(ranges)})
+    rows.append({"question": "Does that range widen with moderate retraction (ω ≤ "
+                             f"{MODERATE_RETRACTION_RATE:g} deg/s), as Seyfarth et al. (2003) "
+                             "find for the monopod?",
+                 "answer": _seyfarth_verdict(result)})
+    return pd.DataFrame(rows, columns=list(ANSWER_COLUMNS))
+
+
+def _area_change(one: xr.Dataset, held: xr.Dataset, gait: Gait, rate: float) -> str:
+    """'ω = 25: larger at 9, smaller at 3 of 13 energies (−4.2 to +8.4 points)'."""
+    change = 100 * (one[f"fraction_robust_{gait}"].values - held[f"fraction_robust_{gait}"].values)
+    larger, smaller = int((change > 0).sum()), int((change < 0).sum())
+    return (f"ω = {rate:g}: larger at {larger}, smaller at {smaller} of {change.size} energies "
+            f"({change.min():+.1f} to {change.max():+.1f} points)")
+
+
+def _energy_text(energy: float) -> str:
+    """'840 J', or 'none' where running never covers walking's Froude range."""
+    return f"{energy:g} J" if np.isfinite(energy) else "none"
+
+
+def _stable_widths(one: xr.Dataset) -> np.ndarray:
+    """Width [deg] of the self-stable running angles at each energy, nan where there are
+    none."""
+    return one["stable_alpha_max_run"].values - one["stable_alpha_min_run"].values
+
+
+def _stable_range_text(one: xr.Dataset, rate: float) -> str:
+    """'ω = 50: 62.9–69.7° at 8 of 13 energies (widest 2.8°)', or 'ω = 0: none'."""
+    low, high = one["stable_alpha_min_run"].values, one["stable_alpha_max_run"].values
+    found = np.isfinite(low)
+    if not found.any():
+        return f"ω = {rate:g}: none"
+    return (f"ω = {rate:g}: {np.nanmin(low):.1f}–{np.nanmax(high):.1f}° at {int(found.sum())} "
+            f"of {found.size} energies (widest at one energy {np.nanmax(_stable_widths(one)):.1f}°)")
+
+
+def _seyfarth_verdict(result: xr.Dataset) -> str:
+    """Whether self-stable symmetric running covers more energies or a wider range of angles
+    at some moderate ω > 0 than at ω = 0."""
+    def extent(rate):
+        one = result.sel(value=rate)
+        widths = _stable_widths(one)
+        found = np.isfinite(widths)
+        return int(found.sum()), float(np.nanmax(widths)) if found.any() else -np.inf
+
+    held = extent(0.0)
+    moderate = [rate for rate in result["value"].values if 0 < rate <= MODERATE_RETRACTION_RATE]
+    if not moderate:
+        return "not measured: no moderate retraction rate in the sweep"
+    wider = [rate for rate in moderate if extent(rate) > held]
+    if not wider:
+        return ("no: at no moderate ω does self-stable symmetric running cover more energies "
+                "or a wider range of angles than at ω = 0")
+    if held[0] == 0:
+        return (f"yes, more than widens: none at ω = 0, found at ω = "
+                f"{', '.join(f'{rate:g}' for rate in wider)} deg/s")
+    return f"yes: more energies or a wider range at ω = {', '.join(f'{r:g}' for r in wider)} deg/s"

@@ -263,11 +263,13 @@ def sweep_table(result: xr.Dataset) -> TextTable:
         for gait in (Gait.WALK, Gait.RUN):
             cells.append(span(np.concatenate([row[f"froude_min_{gait}"].values,
                                               row[f"froude_max_{gait}"].values]), ".2f"))
+        cells.append(span(np.concatenate([row["stable_alpha_min_run"].values,
+                                          row["stable_alpha_max_run"].values]), ".1f"))
         rows.append(cells)
     return _table(f"Sweep of {name}",
                   (f"{result.attrs['parameter']} [{unit}]", "E [J]", "transition E [J]",
                    "robust walk [% of S]", "robust run [% of S]", "Froude robust walk",
-                   "Froude robust run"), rows)
+                   "Froude robust run", "self-stable run α [deg]"), rows)
 
 
 def calibration_table(result: xr.Dataset) -> TextTable:
@@ -295,7 +297,7 @@ def calibration_table(result: xr.Dataset) -> TextTable:
 def cache_table(entries, folder) -> TextTable:
     """The maps in a cache folder (``maps.cache_entries``), one row each, with the total."""
     rows = tuple((f"{row.energy:g}", row.grid, f"{row.k:g}", f"{row.m:g}", f"{row.r0:g}",
-                  str(row.touchdown_rule), str(row.version), "yes" if row.current else "no",
+                  str(row.touchdown_rule), f"{row.retraction_rate:g}", str(row.version), "yes" if row.current else "no",
                   f"{row.megabytes:.1f}", str(row.modified))
                  for row in entries.itertuples())
     total = float(entries.megabytes.sum()) if len(entries) else 0.0
@@ -303,18 +305,18 @@ def cache_table(entries, folder) -> TextTable:
     return _table(f"Map cache {folder}: {len(entries)} maps, {usable} usable by this slipgait, "
                   f"{total:.1f} MB",
                   ("E [J]", "grid", "k [N/m]", "m [kg]", "r0 [m]", "touchdown rule",
-                   "version", "usable", "size [MB]", "modified [UTC]"), rows)
+                   "retraction [deg/s]", "version", "usable", "size [MB]", "modified [UTC]"), rows)
 
 
 def cache_summary_table(entries, folder) -> TextTable:
     """The maps of a cache folder (``maps.cache_entries``) by the slipgait version that wrote
     them, grid and model: how many, their energies, whether this slipgait can use them, their
     size and when the newest was written."""
-    model = ["version", "grid", "k", "m", "r0", "touchdown_rule", "current"]
+    model = ["version", "grid", "k", "m", "r0", "touchdown_rule", "retraction_rate", "current"]
     rows = []
     for key, group in entries.groupby(model, sort=True, dropna=False) if len(entries) else ():
-        version, grid, k, m, r0, rule, current = key
-        rows.append((str(version), grid, f"k {k:g}, m {m:g}, r0 {r0:g}, {rule}",
+        version, grid, k, m, r0, rule, omega, current = key
+        rows.append((str(version), grid, f"k {k:g}, m {m:g}, r0 {r0:g}, {rule}, ω {omega:g} deg/s",
                      "yes" if current else "no", str(len(group)), span(group.energy, "g"),
                      f"{group.megabytes.sum():.1f}", str(group.modified.max())))
     total = float(entries.megabytes.sum()) if len(entries) else 0.0

@@ -55,9 +55,12 @@ class Trajectory:
         One row per event: ``step``, ``t`` [s], ``kind``, ``x``, ``y`` [m], ``vx``, ``vy``
         [m/s].
     steps : pandas.DataFrame
-        One row per step: ``step``, ``alpha`` [deg], ``outcome`` (label), ``code``
-        (``Outcome`` value), ``r``, ``vy``, ``vx`` (start
-        state on S) and ``r_next``, ``vy_next``, ``vx_next`` (end state), ``duration`` [s].
+        One row per step: ``step``, ``alpha`` [deg] (the angle of attack chosen on S),
+        ``landing_alpha`` [deg] (the angle the new leg touched down at: ``alpha`` + ω·t with
+        the retraction rate ω of ``params``, ``alpha`` itself without retraction; nan for a
+        step that failed before touchdown), ``outcome`` (label), ``code`` (``Outcome``
+        value), ``r``, ``vy``, ``vx`` (start state on S) and ``r_next``, ``vy_next``,
+        ``vx_next`` (end state), ``duration`` [s].
     """
 
     E: float
@@ -141,8 +144,8 @@ class Trajectory:
                                      ("step", self.step), ("foot_x", self.foot_x),
                                      ("force_x", self.force_x), ("force_y", self.force_y),
                                      ("grf_y", self.grf_y))}
-        for name in ("alpha", "code", "r", "vy", "vx", "r_next", "vy_next", "vx_next",
-                     "duration"):
+        for name in ("alpha", "landing_alpha", "code", "r", "vy", "vx", "r_next", "vy_next",
+                     "vx_next", "duration"):
             data[f"step_{name}"] = ("step_index", self.steps[name].to_numpy(),
                                     _attributes(f"step_{name}"))
         kinds = [EventKind[kind.upper()].value for kind in self.events["kind"]]
@@ -192,7 +195,10 @@ COLUMNS = {
     "force_x": ("N", "horizontal leg force on the body"),
     "force_y": ("N", "vertical leg force on the body"),
     "grf_y": ("1", "vertical ground reaction force / (m g)"),
-    "alpha": ("deg", "angle of attack of the step"), "outcome": ("1", "gait or failure"),
+    "alpha": ("deg", "angle of attack of the step, chosen on S"),
+    "landing_alpha": ("deg", "angle of the new leg at touchdown: alpha + retraction rate × "
+                             "time from S (nan if it never touched down)"),
+    "outcome": ("1", "gait or failure"),
     "code": ("1", "Outcome code of the step"), "r": ("m", "leg length on S at the step's start"),
     "r_next": ("m", "leg length on S after the step"),
     "vy_next": ("m/s", "vertical speed on S after the step"),
@@ -224,6 +230,18 @@ def _attributes(name: str) -> dict:
     units, text = COLUMNS[stem]
     attrs = {"units": units, "long_name": f"{table}: {text}" if table else text}
     return attrs | (enum_flags(FLAGS[stem]) if stem in FLAGS else {})
+
+
+LANDINGS = (EventKind.TOUCHDOWN, EventKind.FLIGHT_TOUCHDOWN)
+"""The events at which a step's new leg touches down."""
+
+
+def landing_angle(alpha: float, events: np.ndarray, params: SLIPParams) -> float:
+    """The angle [deg] at which a step's new leg touched down, from the step's kernel event
+    rows (time from S first, kind second): ``alpha`` + ω·t at its touchdown, nan without
+    one."""
+    landed = [row[0] for row in events if int(row[1]) in LANDINGS]
+    return alpha + params.retraction_rate * landed[0] if landed else float("nan")
 
 
 def assemble_trajectory(E: float, records: list[tuple], params: SLIPParams) -> Trajectory:
@@ -260,7 +278,9 @@ def assemble_trajectory(E: float, records: list[tuple], params: SLIPParams) -> T
                                "kind": EventKind(int(row[1])).name.lower(),
                                "x": row[2] + x_offset, "y": row[3], "vx": row[4], "vy": row[5]})
         code, r_next, vy_next, vx_next, duration = result
-        step_rows.append({"step": index, "alpha": alpha, "outcome": Outcome(code).label,
+        step_rows.append({"step": index, "alpha": alpha,
+                          "landing_alpha": landing_angle(alpha, events, params),
+                          "outcome": Outcome(code).label,
                           "code": int(code),
                           "r": start[3], "vy": start[5], "vx": start[4], "r_next": r_next,
                           "vy_next": vy_next, "vx_next": vx_next, "duration": duration})

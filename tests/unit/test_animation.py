@@ -8,8 +8,9 @@ from typer.testing import CliRunner
 
 from slipgait import simulate
 from slipgait.cli import app
-from slipgait.figures.animation import (frame_times, leg_lines, trajectory_animation,
-                                        write_animation)
+from slipgait import SLIPParams
+from slipgait.figures.animation import (frame_times, leg_lines, swing_leg_angles,
+                                        trajectory_animation, write_animation)
 
 
 @pytest.fixture(scope="module")
@@ -40,7 +41,7 @@ def test_the_swing_leg_is_held_at_rest_length_and_the_angle_of_attack(walk):
     single = int(np.flatnonzero(np.isfinite(walk.foot_x).sum(axis=1) == 1)[3])
     from slipgait.figures.animation import _next_contact
 
-    lines = leg_lines(walk, single, _next_contact(walk.foot_x))
+    lines = leg_lines(walk, single, _next_contact(walk.foot_x), swing_leg_angles(walk))
     stance = [line for line in lines if not line[3]]
     swing = [line for line in lines if line[3]]
     assert len(stance) == 1 and len(swing) == 1 and swing[0][0] != stance[0][0]
@@ -48,6 +49,26 @@ def test_the_swing_leg_is_held_at_rest_length_and_the_angle_of_attack(walk):
     dx, dy = foot_x - walk.x[single], walk.y[single] - foot_y
     assert np.hypot(dx, dy) == pytest.approx(walk.params.r0)
     assert np.degrees(np.arctan2(dy, dx)) == pytest.approx(69.0)
+
+
+def test_a_retracting_swing_leg_turns_from_its_angle_on_S_to_its_landing_angle():
+    """With retraction the drawn swing leg is at α + ω·t from the step's start on S and lands
+    at the step's ``landing_alpha``; after the touchdown the next step's leg is drawn."""
+    rate = 120.0
+    walk = simulate(820.0, 0.97, 0.0, [66.0, 64.0], SLIPParams(retraction_rate=rate), dt=0.002)
+    assert walk.steps.outcome.tolist() == ["walk", "walk"]
+    angles = swing_leg_angles(walk)
+    first = (walk.step == 0) & (walk.t < walk.events.t[walk.events.kind == "touchdown"].iloc[0])
+    assert np.allclose(angles[first], 66.0 + rate * walk.t[first])
+    touchdown = walk.events[walk.events.kind == "touchdown"].iloc[0]
+    landing = walk.steps.landing_alpha.iloc[0]
+    assert landing == pytest.approx(66.0 + rate * touchdown.t)
+    assert angles[first][-1] == pytest.approx(landing, abs=rate * 0.002)
+    second = walk.t > walk.steps.duration.iloc[0]
+    start = walk.steps.duration.iloc[0]
+    before_touchdown = second & (walk.step == 1) & (walk.t < walk.events.t[
+        walk.events.kind == "touchdown"].iloc[1])
+    assert np.allclose(angles[before_touchdown], 64.0 + rate * (walk.t[before_touchdown] - start))
 
 
 def test_a_gif_is_written_frame_by_frame(walk, tmp_path):

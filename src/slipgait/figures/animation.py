@@ -1,6 +1,6 @@
-"""Animation of one simulated trajectory: the body, its legs on the ground and the swing leg held
-at the angle of attack, frame by frame (matplotlib's ``FuncAnimation``; GIF through pillow, MP4
-through ffmpeg)."""
+"""Animation of one simulated trajectory: the body, its legs on the ground and the swing leg at
+its angle (held at the angle of attack, or retracting), frame by frame (matplotlib's
+``FuncAnimation``; GIF through pillow, MP4 through ffmpeg)."""
 
 from __future__ import annotations
 
@@ -13,7 +13,7 @@ from matplotlib.figure import Figure
 
 from ..codes import Phase
 from ..outputs import write_atomically
-from ..trajectory import LEGS, Trajectory
+from ..trajectory import LANDINGS, LEGS, Trajectory
 from .style import LEG_COLOURS, PHASE_COLOURS
 
 ANIMATION_SUFFIXES = (".gif", ".mp4")
@@ -49,19 +49,36 @@ def _next_contact(foot_x: np.ndarray) -> np.ndarray:
     return following
 
 
-def leg_lines(traj: Trajectory, i: int, next_contact: np.ndarray) -> list[tuple]:
+def swing_leg_angles(traj: Trajectory) -> np.ndarray:
+    """The angle from the horizontal [deg] of the swing leg that lands next, at each sample:
+    the angle of attack of the step it lands in plus the retraction rate times the time since
+    that step started on S (negative before it: the leg is still turning towards its angle at
+    S). Until a step's touchdown its own new leg lands next, after it the next step's (after
+    the last step's, that step's angle again)."""
+    steps = traj.steps
+    starts = np.r_[0.0, np.cumsum(steps.duration.to_numpy())]
+    kinds = [kind.name.lower() for kind in LANDINGS]
+    landings = traj.events[traj.events.kind.isin(kinds)].groupby("step").t.first()
+    landed = landings.reindex(range(len(steps))).to_numpy(float)
+    index = np.minimum(traj.step, len(steps) - 1)
+    lands_in = index + (traj.t > landed[index])  # nan: the step never landed, its leg is next
+    alpha = np.r_[steps.alpha.to_numpy(float), steps.alpha.to_numpy(float)[-1:]]
+    return alpha[lands_in] + traj.params.retraction_rate * (traj.t - starts[lands_in])
+
+
+def leg_lines(traj: Trajectory, i: int, next_contact: np.ndarray,
+              swing_angles: np.ndarray) -> list[tuple]:
     """The legs drawn at sample ``i``: (leg, foot x, foot y, in swing) for each leg on the
-    ground, and for the swing leg that lands next, at rest length and the step's angle of
-    attack (the model's swing leg: it lands at that angle when the body comes down to
-    r0·sin α)."""
+    ground, and for the swing leg that lands next, at rest length and its angle
+    ``swing_angles[i]`` [deg] (``swing_leg_angles``: the model's swing leg lands at that angle
+    when its foot reaches the ground)."""
     x, y = traj.x[i], traj.y[i]
     lines = [(leg, traj.foot_x[i, leg], 0.0, False) for leg in LEGS
              if np.isfinite(traj.foot_x[i, leg])]
     swinging = [leg for leg in LEGS if not np.isfinite(traj.foot_x[i, leg])]
     if swinging:
         leg = min(swinging, key=lambda g: next_contact[i, g])
-        alpha = np.radians(float(traj.steps.alpha.iloc[min(int(traj.step[i]),
-                                                          len(traj.steps) - 1)]))
+        alpha = np.radians(swing_angles[i])
         r0 = traj.params.r0
         lines.append((leg, x + r0 * np.cos(alpha), y - r0 * np.sin(alpha), True))
     return lines
@@ -89,7 +106,7 @@ def trajectory_animation(traj: Trajectory, fps: float = 25.0,
     """
     times = frame_times(traj, fps, speed)
     samples = np.clip(np.searchsorted(traj.t, times), 0, len(traj.t) - 1)
-    next_contact = _next_contact(traj.foot_x)
+    next_contact, swing_angles = _next_contact(traj.foot_x), swing_leg_angles(traj)
     fig = Figure(figsize=(8, 3.2), layout="constrained")
     FigureCanvasAgg(fig)
     ax = fig.subplots()
@@ -112,7 +129,7 @@ def trajectory_animation(traj: Trajectory, fps: float = 25.0,
         body.set_data([traj.x[i]], [traj.y[i]])
         for line in legs.values():
             line.set_data([], [])
-        for leg, foot_x, foot_y, swing in leg_lines(traj, i, next_contact):
+        for leg, foot_x, foot_y, swing in leg_lines(traj, i, next_contact, swing_angles):
             legs[leg, swing].set_data([foot_x, traj.x[i]], [foot_y, traj.y[i]])
         phase = Phase(int(traj.phase[i]))
         backdrop.set_color(PHASE_COLOURS.get(phase, "none"))

@@ -10,24 +10,21 @@ from collections.abc import Sequence
 
 import numpy as np
 import xarray as xr
-from matplotlib import colormaps
 from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from ..codes import Gait
-from .style import axis_label
+from .style import axis_label, copper_colours
 
 GAIT_STYLES = {Gait.WALK: "-", Gait.RUN: "--", Gait.GROUNDED_RUN: "-."}
 """Line style per gait, as the paper's caption: running dashed, walking solid, grounded running
 dash-dotted."""
-DELTA_COLOURS = "copper"
 
 
 def delta_colours(deltas: Sequence[float]) -> list:
-    """Colour of each Δα: evenly spaced along the paper's copper scale by rank (dark = small Δα), so
-    that neighbouring values such as 0.25° and 0.5° can be told apart."""
-    cmap = colormaps[DELTA_COLOURS]
-    return [cmap(x) for x in np.linspace(0.1, 1.0, len(deltas))]
+    """Colour of each Δα, in the order given: the paper's copper scale by rank (dark = small
+    Δα for increasing ``deltas``)."""
+    return copper_colours(len(deltas))
 
 
 def robust_areas_figure(regions: xr.Dataset) -> Figure:

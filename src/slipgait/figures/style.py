@@ -22,6 +22,19 @@ LABEL_BOX = {"boxstyle": "round,pad=0.15", "fc": "white", "ec": "none", "alpha":
 """Background of a text label placed among markers and hatching, so that it stays legible."""
 
 
+COPPER = "copper"
+"""The paper's colour scale for an ordered parameter (Δα, the retraction rate)."""
+
+
+def copper_colours(count: int) -> list:
+    """``count`` colours evenly spaced by rank along the copper scale (dark = first), so that
+    neighbouring values such as 0.25° and 0.5° can be told apart."""
+    from matplotlib import colormaps
+
+    cmap = colormaps[COPPER]
+    return [cmap(x) for x in np.linspace(0.1, 1.0, count)]
+
+
 def shade_phases(ax: Axes, time: np.ndarray, phase: np.ndarray) -> None:
     """Shade the flight and double-stance intervals of ``phase`` over ``time`` on ``ax``."""
     phase = np.asarray(phase)

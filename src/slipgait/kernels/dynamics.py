@@ -273,7 +273,7 @@ def guard(kind, s, t, feet, model, touchdown):
     speed guard, whose extrema are not tracked. Only the touchdown guards depend on ``t``
     (through a retracting swing leg) and on ``touchdown`` (a ``Touchdown``).
     """
-    if kind == GUARD_TOUCHDOWN or kind == GUARD_FLIGHT_TOUCHDOWN:
+    if kind == GUARD_TOUCHDOWN:
         return touchdown_guard(s[1], s[3], t, touchdown, model.r0)
     if kind == GUARD_GROUND:
         return s[1], s[3]
@@ -281,6 +281,8 @@ def guard(kind, s, t, feet, model, touchdown):
         return midstance_guard(s[0], feet[0]), s[2]
     if kind == GUARD_FORWARD:
         return s[2], math.nan
+    if kind == GUARD_FLIGHT_TOUCHDOWN:  # last: watched only in a retracting leg's flight
+        return touchdown_guard(s[1], s[3], t, touchdown, model.r0)
     dx = s[0] - guard_foot(kind, feet)  # a lift-off guard: leg length − r0 and its rate
     length = math.sqrt(dx * dx + s[1] * s[1])
     return length - model.r0, (dx * s[2] + s[1] * s[3]) / length

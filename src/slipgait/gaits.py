@@ -32,7 +32,9 @@ JACOBIAN_STEP = 1e-6
 COLUMNS = {
     "gait": ("text", "walk, grounded_run or run"),
     "r": ("m", "leg length on S (v_y = 0) of the fixed point"),
-    "alpha": ("deg", "angle of attack from the horizontal"),
+    "alpha": ("deg", "angle of attack from the horizontal, chosen on S"),
+    "landing_alpha": ("deg", "angle the new leg touches down at (alpha + retraction rate × "
+                             "time from S; alpha without retraction)"),
     "vx": ("m/s", "forward speed on S"),
     "froude": ("1", "Froude number ω² r0 / g with ω = v_x / r on S (the paper's)"),
     "froude_mean_speed": ("1", "Froude number of the mean forward speed, v̄² / (g r0)"),
@@ -134,7 +136,8 @@ def _gait_row(E, name, r, alpha, params, options, robust):
     traj = simulate(E, r, 0.0, [alpha, alpha], params, options)
     vx = float(vx_from_energy(E, r, 0.0, params))
     multipliers, on_boundary = stability_multipliers(E, r, alpha, params, options)
-    return {"gait": name, "r": r, "alpha": alpha, "vx": vx,
+    return {"gait": name, "r": r, "alpha": alpha,
+            "landing_alpha": float(traj.steps["landing_alpha"].iloc[0]), "vx": vx,
             "froude": float(froude_at_section(vx, r, params)),
             "froude_mean_speed": froude_mean_speed(traj), "hip_amplitude": hip_amplitude(traj),
             "hip_excursion_pp": hip_excursion_pp(traj),
@@ -210,7 +213,9 @@ def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = Non
     Returns
     -------
     pandas.DataFrame
-        One row per gait: ``gait``, ``r`` [m], ``alpha`` [deg], ``vx`` [m/s] on S,
+        One row per gait: ``gait``, ``r`` [m], ``alpha`` [deg] (chosen on S),
+        ``landing_alpha`` [deg] (at touchdown: ``alpha`` + ω·t with swing-leg retraction),
+        ``vx`` [m/s] on S,
         ``froude`` (ω²·r0/g, ω = v_x/r), ``froude_mean_speed`` (v̄²/(g·r0)),
         ``hip_amplitude`` [m] (the paper's hip excursion: half the peak-to-peak height of the
         body over a stride), ``hip_excursion_pp`` [m] (peak to peak), ``duty_factor`` (per

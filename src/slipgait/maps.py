@@ -543,9 +543,10 @@ ENTRY_PATTERN = "map-*.zarr"
 def cache_entries(folder: str | Path | None = None) -> pd.DataFrame:
     """The maps in the cache ``folder`` (default: ``default_cache_dir()``), one row each:
     ``path``, ``energy`` [J], ``grid`` (n_r × n_vy, α range and step), ``k`` [N/m], ``m``
-    [kg], ``r0`` [m], ``touchdown_rule``, ``retraction_rate`` [deg/s], ``version`` (of slipgait that wrote it), ``current``
-    (whether this slipgait can use it: same version and kernel code), ``megabytes`` and
-    ``modified`` (UTC). An entry that cannot be read is listed with ``current`` False."""
+    [kg], ``r0`` [m], ``touchdown_rule``, ``retraction_rate`` [deg/s], ``version`` (of
+    slipgait that wrote it), ``current`` (whether this slipgait can use it: same version and
+    kernel code), ``megabytes`` and ``modified`` (UTC). An entry that cannot be read is
+    listed with ``current`` False."""
     folder = default_cache_dir() if folder is None else Path(folder)
     rows = []
     for path in sorted(folder.glob(ENTRY_PATTERN)) if folder.is_dir() else ():
@@ -570,8 +571,8 @@ def cache_entries(folder: str | Path | None = None) -> pd.DataFrame:
             "megabytes": size / 1e6,
             "modified": time.strftime("%Y-%m-%d %H:%M", time.gmtime(path.stat().st_mtime))})
     return pd.DataFrame(rows, columns=["path", "energy", "grid", "k", "m", "r0",
-                                       "touchdown_rule", "retraction_rate", "version", "current", "megabytes",
-                                       "modified"])
+                                       "touchdown_rule", "retraction_rate", "version",
+                                       "current", "megabytes", "modified"])
 
 
 def clear_cache(folder: str | Path | None = None, stale_only: bool = False,

@@ -15,6 +15,7 @@ from .figures.grf_transitions import grf_transitions_figure
 from .figures.hopping import hopping_figure
 from .figures.phase_difference import phase_difference_figure
 from .figures.region_plane import region_plane_figure
+from .figures.retraction import retracted_step_figure, retraction_figure
 from .figures.robust_areas import robust_areas_figure
 from .figures.section_s import section_s_figure
 from .figures.survival import survival_figure, survival_map_figure
@@ -27,7 +28,8 @@ from .figures.viability import viability_figure
 __all__ = [
     "angle_sequence_figure", "calibration_figure", "dfe_figure", "froude_hip_figure",
     "froude_range_figure", "grf_transitions_figure", "hopping_figure",
-    "phase_difference_figure", "region_plane_figure", "robust_areas_figure",
+    "phase_difference_figure", "region_plane_figure", "retracted_step_figure",
+    "retraction_figure", "robust_areas_figure",
     "section_s_figure", "survival_figure", "survival_map_figure", "sweep_figure",
     "trajectory_animation", "trajectory_figure", "transition_point_figure",
     "transition_regions_figure", "viability_figure", "write_animation",

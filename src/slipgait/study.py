@@ -56,7 +56,7 @@ class PaperSettings:
         (2003) show running with 50 deg/s.
     retraction_step : tuple of float
         The state on S and angle of attack of the retracted step drawn on the model page:
-        (E [J], r [m], v_y [m/s], α [deg]), a running step.
+        (E [J], r [m], v_y [m/s], α [deg]): a running step of the held leg.
     """
 
     energies: str = "780:900:10"
@@ -67,7 +67,7 @@ class PaperSettings:
     monte_carlo: tuple[tuple[Gait, float], ...] = ((Gait.WALK, 820.0), (Gait.RUN, 860.0))
     monte_carlo_walkers: int = 600
     retraction_rates: tuple[float, ...] = (0.0, 25.0, 50.0, 100.0, 200.0)
-    retraction_step: tuple[float, float, float, float] = (860.0, 0.95, 0.0, 68.0)
+    retraction_step: tuple[float, float, float, float] = (860.0, 0.90, 0.0, 78.0)
 
 
 PAPER = PaperSettings()

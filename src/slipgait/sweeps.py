@@ -338,8 +338,9 @@ def _stable_range_text(one: xr.Dataset, rate: float) -> str:
     found = np.isfinite(low)
     if not found.any():
         return f"ω = {rate:g}: none"
+    widest = np.nanmax(_stable_widths(one))
     return (f"ω = {rate:g}: {np.nanmin(low):.1f}–{np.nanmax(high):.1f}° at {int(found.sum())} "
-            f"of {found.size} energies (widest at one energy {np.nanmax(_stable_widths(one)):.1f}°)")
+            f"of {found.size} energies (widest at one energy {widest:.1f}°)")
 
 
 def _seyfarth_verdict(result: xr.Dataset) -> str:

@@ -297,7 +297,8 @@ def calibration_table(result: xr.Dataset) -> TextTable:
 def cache_table(entries, folder) -> TextTable:
     """The maps in a cache folder (``maps.cache_entries``), one row each, with the total."""
     rows = tuple((f"{row.energy:g}", row.grid, f"{row.k:g}", f"{row.m:g}", f"{row.r0:g}",
-                  str(row.touchdown_rule), f"{row.retraction_rate:g}", str(row.version), "yes" if row.current else "no",
+                  str(row.touchdown_rule), f"{row.retraction_rate:g}",
+                  str(row.version), "yes" if row.current else "no",
                   f"{row.megabytes:.1f}", str(row.modified))
                  for row in entries.itertuples())
     total = float(entries.megabytes.sum()) if len(entries) else 0.0

@@ -49,6 +49,10 @@ def test_simulate_prints_steps_and_writes_files(tmp_path):
     (["--alpha", "69", "--k", "-5"], "`k` must be a finite number"),
     (["--alpha", "69", "--touchdown-rule", "maybe"],
      "'maybe' is not one of loading, first-crossing, falling"),
+    (["--alpha", "69", "--retraction-rate", "-10"],
+     "`retraction_rate` must be a finite number in [0, 2000] deg/s, got -10.0"),
+    (["--alpha", "69", "--retraction-rate", "nan"], "`retraction_rate` must be a finite"),
+    (["--alpha", "69", "--retraction-rate", "5000"], "got 5000.0"),
     (["--alpha", "69", "--out", "t.xlsx"], "`--out` must end in .csv, .nc"),
     (["--alpha", "69", "--dt", "0"], "`dt` must be a sampling interval"),
 ])
@@ -450,7 +454,7 @@ def test_tables_are_never_cut_in_a_narrow_terminal():
                                      "montecarlo"])
 def test_every_computing_command_takes_the_model_options(command):
     help_text = runner.invoke(app, [command, "--help"]).output
-    for option in ("--m ", "--k ", "--r0 ", "--g ", "--touchdown-rule"):
+    for option in ("--m ", "--k ", "--r0 ", "--g ", "--touchdown-rule", "--retraction-rate"):
         assert option in help_text, (command, option)
     required = {"simulate": ["-E", "820", "--r", "0.97", "--alpha", "69"],
                 "gaits": ["-E", "820"], "sweep": ["--param", "m", "--values", "70,80"]}
@@ -581,21 +585,22 @@ def test_montecarlo_never_replaces_a_per_energy_file_it_did_not_write(tmp_path, 
 def test_cache_commands_list_summarise_and_clear(tmp_path):
     import json
 
-    from slipgait import __version__
+    from slipgait import SLIPParams, __version__
     from slipgait.maps import Grid, compute_maps
 
     compute_maps([840.0], Grid(n_r=9, n_vy=9, alpha_min=60.0, alpha_max=90.0, alpha_step=2.0),
-                 cache_dir=tmp_path)
+                 SLIPParams(retraction_rate=40.0), cache_dir=tmp_path)
     listed = runner.invoke(app, ["cache", "list", "--cache-dir", str(tmp_path), "--format",
                                  "csv"])
     assert listed.exit_code == 0 and listed.output.count("\n") == 3  # title, header, one map
-    assert "\n840," in listed.output and ",yes," in listed.output
+    assert "\n840," in listed.output and f",loading,40,{__version__},yes," in listed.output
     info = runner.invoke(app, ["cache", "info", "--cache-dir", str(tmp_path), "--format",
                                "json"])
     summary = json.loads(info.stdout)
     assert info.exit_code == 0 and len(summary["rows"]) == 1
     assert summary["rows"][0]["maps"] == 1.0 and summary["rows"][0]["usable"] == "yes"
     assert summary["rows"][0]["version"] == __version__
+    assert summary["rows"][0]["model"].endswith("loading, ω 40 deg/s")
     other = runner.invoke(app, ["cache", "clear", "--yes", "--version", "0.0.1",
                                 "--cache-dir", str(tmp_path)])
     assert other.exit_code == 0 and "removed 0 map(s)" in other.output
@@ -612,7 +617,8 @@ def test_cache_commands_list_summarise_and_clear(tmp_path):
 @pytest.mark.parametrize("args, k, rule", [
     ([], 20_000.0, "loading"), (["--preset", "paper-calibrated"], 18_000.0, "loading"),
     (["--preset", "paper_calibrated", "--k", "30000", "--touchdown-rule", "first_crossing"],
-     30_000.0, "first-crossing")])
+     30_000.0, "first-crossing"),
+    (["--retraction-rate", "75"], 20_000.0, "loading")])
 def test_every_model_command_takes_a_preset_and_changes_to_it(args, k, rule, monkeypatch):
     import importlib
 
@@ -627,6 +633,7 @@ def test_every_model_command_takes_a_preset_and_changes_to_it(args, k, rule, mon
     result = runner.invoke(app, ["simulate", "-E", "820", "--r", "0.97", "--alpha", "69", *args])
     assert result.exit_code == 2 and "stop here" in result.output, result.output
     assert (seen["params"].k, seen["params"].touchdown_rule) == (k, rule)
+    assert seen["params"].retraction_rate == (75.0 if "--retraction-rate" in args else 0.0)
     assert (seen["options"].rtol, seen["options"].atol) == (1e-10, 1e-12)
 
 
@@ -688,3 +695,10 @@ def test_simulate_says_where_and_why_a_walker_stops():
                                  "--steps", "3"])
     assert steady.exit_code == 0 and "the walker failed" not in steady.output
 
+
+
+def test_a_sweep_takes_the_retraction_rate_and_names_its_choices():
+    bad = runner.invoke(app, ["sweep", "--param", "omega", "--values", "0,50"])
+    assert bad.exit_code == 2 and "retraction_rate" in bad.output, bad.output
+    help_text = runner.invoke(app, ["sweep", "--help"]).output
+    assert "[k|m|r0|retraction_rate|energy]" in help_text

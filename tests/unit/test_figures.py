@@ -24,7 +24,7 @@ def regions(tmp_path_factory):
 
 
 DIMENSIONLESS = ("step number", "steps", "duty factor", "Froude number", "vertical GRF / (m g)",
-                 "fraction still in the gait")
+                 "fraction still in the gait", "number of")
 """Axis labels of dimensionless quantities: no unit, and never "[1]"."""
 
 
@@ -406,3 +406,76 @@ def test_calibration_figure_marks_subsets_the_agreement_band_and_the_best_value(
 
     assert any(float(np.asarray(line.get_xdata())[0]) == 25_000.0 for line in claims_ax.lines
                if same_color(line.get_color(), "#1b6e20"))  # the best value
+
+
+def _retraction_sweep():
+    """A retraction sweep by hand (the figure computes nothing): 3 rates × 2 energies, stable
+    running at 50 deg/s only."""
+    from slipgait.codes import Gait
+
+    rates, energies = np.array([0.0, 50.0, 100.0]), np.array([[820.0, 860.0]] * 3)
+    dims = ("value", "energy_index")
+    data = {f"fraction_robust_{gait}": (dims, np.array([[0.2, 0.3], [0.25, 0.35], [0.1, 0.0]])
+                                        + 0.01 * i) for i, gait in enumerate(Gait)}
+    nan = np.nan
+    for gait in Gait:
+        low = [[nan, nan], [62.0, 64.0], [nan, nan]] if gait is Gait.RUN else [[nan] * 2] * 3
+        high = [[nan, nan], [65.0, 66.5], [nan, nan]] if gait is Gait.RUN else [[nan] * 2] * 3
+        data[f"stable_alpha_min_{gait}"] = (dims, np.array(low))
+        data[f"stable_alpha_max_{gait}"] = (dims, np.array(high))
+        data[f"stable_count_{gait}"] = (dims, np.isfinite(np.array(low)).astype(int) * 3)
+    data["transition_energy"] = ("value", np.array([840.0, 830.0, np.nan]), {"units": "J"})
+    return xr.Dataset(data, coords={
+        "value": ("value", rates, {"units": "deg/s", "long_name": "swing-leg retraction rate ω"}),
+        "energy": (dims, energies, {"units": "J", "long_name": "total energy"})}).assign_attrs(
+        parameter="retraction_rate")
+
+
+def test_retraction_figure_draws_each_rate_the_transition_and_the_stable_angles(tmp_path):
+    from slipgait.figures.retraction import ENERGY_SPREAD, retraction_figure
+
+    sweep = _retraction_sweep()
+    fig = retraction_figure(sweep)
+    walk, grounded, run, transition, stable, counts = fig.axes[:6]
+    for ax, gait in ((walk, "walk"), (grounded, "grounded_run"), (run, "run")):
+        curves = [line.get_ydata() for line in ax.get_lines()]
+        assert len(curves) == 3  # one per rate
+        for curve, expected in zip(curves, 100 * sweep[f"fraction_robust_{gait}"].values):
+            np.testing.assert_allclose(curve, expected)
+    np.testing.assert_array_equal(transition.get_lines()[0].get_ydata(), [840.0, 830.0, np.nan])
+    assert [t.get_text() for t in transition.texts] == ["none"]  # no transition at 100 deg/s
+    bars = [line for line in stable.get_lines() if len(line.get_xdata()) == 2]
+    assert sorted(tuple(line.get_ydata()) for line in bars) == [(62.0, 65.0), (64.0, 66.5)]
+    spread = 0.5 * ENERGY_SPREAD * 50.0  # the bars of one rate sit side by side around it
+    assert all(abs(line.get_xdata()[0] - 50.0) <= spread for line in bars)
+    assert len({line.get_xdata()[0] for line in bars}) == 2
+    assert [t.get_text() for t in stable.texts] == ["none", "none"]  # at 0 and 100 deg/s
+    run_counts = [line for line in counts.get_lines()
+                  if line.get_label() == "running"][0].get_ydata()
+    np.testing.assert_array_equal(run_counts, [0, 6, 0])
+    assert len(fig.legends) == 1 and len(fig.legends[0].get_texts()) == 3
+    _check(fig, tmp_path, 6)
+
+
+def test_retracted_step_figure_lands_each_leg_at_its_retracted_angle(tmp_path):
+    from slipgait.figures.retraction import retracted_step_figure
+
+    steps = {rate: sg.simulate(860.0, 0.90, 0.0, [78.0], sg.SLIPParams(retraction_rate=rate))
+             for rate in (0.0, 60.0)}
+    fig = retracted_step_figure(steps)
+    path, angle = fig.axes[:2]
+    for rate, traj in steps.items():
+        touchdown = traj.events[traj.events.kind == "flight_touchdown"].iloc[0]
+        landing = float(traj.steps.landing_alpha.iloc[0])
+        assert landing == pytest.approx(78.0 + rate * touchdown.t)
+        dots = [line for line in angle.get_lines() if line.get_marker() == "o"
+                and line.get_xdata()[0] == pytest.approx(touchdown.t)]
+        assert dots and dots[0].get_ydata()[0] == pytest.approx(landing)
+        legs = [line for line in path.get_lines() if len(line.get_xdata()) == 2
+                and line.get_xdata()[0] == pytest.approx(touchdown.x)]
+        (x0, x1), (y0, y1) = legs[0].get_xdata(), legs[0].get_ydata()
+        assert np.degrees(np.arctan2(y0 - y1, x1 - x0)) == pytest.approx(landing)
+        assert np.hypot(x1 - x0, y1 - y0) == pytest.approx(traj.params.r0)
+    assert float(steps[60.0].steps.landing_alpha.iloc[0]) > 78.0 == float(
+        steps[0.0].steps.landing_alpha.iloc[0])
+    _check(fig, tmp_path, 2)

@@ -10,15 +10,17 @@ import pytest
 from typer.testing import CliRunner
 
 from slipgait.cli import app
-from slipgait.study import Stage
+from slipgait.study import PAPER, Stage
 
 FIGURES = ["fig_VxVblStbl_abc", "fig_VxVblStbl_d", "fig_VxVblStbl_efg", "fig_Viability3",
            "fig_Viability4", "fig_TrnstionRegion_a", "fig_TrnstionRegion_b",
            "fig_GRFTransition", "fig_DFE", "fig_angleW2R", "fig_angleR2W", "fig_TransPoint",
-           "fig_PhaseDiff", "fig_beyond_montecarlo_survival"]
+           "fig_PhaseDiff", "fig_beyond_montecarlo_survival", "fig_beyond_retraction",
+           "fig_beyond_retraction_step"]
 TABLES = ["table_region_areas", "table_symmetric_gaits_840J", "table_StrategiesComp",
           "table_SummPhaseDiff", "table_touchdown_rule_sensitivity", "table_claims",
-          "table_montecarlo_survival", "table_transition_lengths"]
+          "table_montecarlo_survival", "table_transition_lengths", "table_retraction",
+          "table_retraction_answers"]
 
 
 class Images(HTMLParser):
@@ -53,9 +55,10 @@ def test_every_figure_and_table_is_written(output):
 
 
 def test_every_stage_caches_its_maps_in_the_cache_dir_asked_for(output):
-    # one map per energy of 780:900:10 for each of the three touchdown rules (sensitivity);
-    # the other stages reuse the loading rule's
-    assert int((output / "cached-maps.txt").read_text()) == 3 * 13
+    # one map per energy of 780:900:10 for each of the three touchdown rules (sensitivity) and
+    # each retraction rate but 0; the other stages reuse the loading rule's without retraction
+    rates = len(PAPER.retraction_rates) - 1
+    assert int((output / "cached-maps.txt").read_text()) == (3 + rates) * 13
 
 
 def test_report_parses_and_embeds_figures(output):
@@ -104,6 +107,25 @@ def test_the_report_counts_the_verdicts_shows_the_claims_whole_and_links_its_fil
         link for link in links if not (output / link).exists())
     assert 'href="#fig_DFE"' in text  # a permalink per figure
     assert '<h3 id="input-parameters">parameters</h3>' in text and "<td class=\"input\">k" in text
+
+
+def test_the_retraction_section_answers_with_the_sweeps_numbers_and_links_its_netcdf(output):
+    import xarray as xr
+
+    from slipgait.sweeps import retraction_answers
+
+    text = (output / "report.html").read_text(encoding="utf-8")
+    assert 'id="retraction"' in text and "Beyond the paper: swing-leg retraction" in text
+    sweep = xr.open_dataset(output / "table_retraction.nc")
+    assert sweep["value"].values.tolist() == list(PAPER.retraction_rates)
+    assert sweep["value"].attrs["units"] == "deg/s" and sweep["energy"].attrs["units"] == "J"
+    assert sweep.attrs["Conventions"].startswith("CF")
+    answers = pd.read_csv(output / "table_retraction_answers.csv")
+    assert answers.answer.tolist() == retraction_answers(sweep).answer.tolist()
+    assert '<a href="table_retraction.nc">netCDF</a>' in text
+    table = pd.read_csv(output / "table_retraction.csv")
+    assert len(table) == len(PAPER.retraction_rates) * 13
+    assert "swing-leg retraction" in text and "ω = 0 deg/s (held at α, the paper's)" in text
 
 
 def test_claims_have_a_verdict_each(output):

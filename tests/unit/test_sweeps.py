@@ -5,7 +5,8 @@ from slipgait import Grid, SLIPParams
 from slipgait.gaits import symmetric_gaits, transition_energy
 from slipgait.maps import compute_maps
 from slipgait.regions import compute_regions
-from slipgait.sweeps import sweep, sweep_energies
+from slipgait.sweeps import (SWEEP_COLUMNS, retraction_answers, sweep, sweep_energies,
+                             sweep_frame)
 
 GRID = Grid.quick()
 ENERGIES = "800:880:40"
@@ -66,7 +67,60 @@ def test_energy_sweep_finds_one_crossing_over_all_energies(cache):
                                   np.full(4, expected))
 
 
+@pytest.fixture(scope="module")
+def retraction(cache):
+    return sweep("retraction-rate", [0.0, 50.0], "840:880:40", grid=GRID, cache_dir=cache)
+
+
+def test_a_retraction_sweep_is_the_pipeline_run_with_each_rate(retraction, cache):
+    """Each rate's robust areas and self-stable angles are those of the maps, regions and
+    symmetric gaits of that model, computed by hand."""
+    assert retraction.attrs["parameter"] == "retraction_rate"
+    assert retraction["value"].attrs["units"] == "deg/s"
+    assert retraction.attrs["delta_alpha"] == 1.0
+    params = SLIPParams(retraction_rate=50.0)
+    regions = compute_regions(compute_maps("840:880:40", GRID, params, cache_dir=cache), 1.0)
+    np.testing.assert_array_equal(retraction["fraction_robust_run"].values[1],
+                                  regions["fraction_robust_run"].values[:, 0])
+    table = symmetric_gaits(880.0, "run", params, n_r=GRID.n_r, grid=GRID,
+                            regions=regions.sel(energy=[880.0]), delta_alpha=1.0)
+    stable = table.alpha[table.max_multiplier < 1.0]
+    assert int(retraction["stable_count_run"].values[1, 1]) == len(stable)
+    if len(stable):
+        assert float(retraction["stable_alpha_min_run"].values[1, 1]) == stable.min()
+        assert float(retraction["stable_alpha_max_run"].values[1, 1]) == stable.max()
+    assert retraction["stable_alpha_min_run"].attrs["units"] == "degree"
+    assert not np.array_equal(retraction["fraction_robust_walk"].values[0],
+                              retraction["fraction_robust_walk"].values[1])
+
+
+def test_the_retraction_answers_quote_the_sweeps_numbers(retraction):
+    answers = retraction_answers(retraction)
+    assert len(answers) == 6  # three gaits, the transition, the stable angles, Seyfarth
+    held, fast = (100 * retraction["fraction_robust_walk"].values[i] for i in (0, 1))
+    change = fast - held
+    walking = answers.answer[answers.question.str.contains("robust walking")].iloc[0]
+    assert (f"larger at {int((change > 0).sum())}, smaller at {int((change < 0).sum())} of 2 "
+            f"energies ({change.min():+.1f} to {change.max():+.1f} points)") in walking
+    transition = answers.answer[answers.question.str.contains("transition")].iloc[0]
+    assert "at ω = 0" in transition and "at ω = 50" in transition
+    with pytest.raises(ValueError, match="includes 0 deg/s"):
+        retraction_answers(retraction.isel(value=[1]))
+
+
+def test_a_sweep_as_a_table_has_a_row_per_value_and_energy(retraction):
+    frame = sweep_frame(retraction)
+    assert list(frame.columns) == list(SWEEP_COLUMNS) and len(frame) == 4
+    assert frame.robust_run.iloc[3] == pytest.approx(
+        100 * float(retraction["fraction_robust_run"].values[1, 1]))
+    assert frame.transition_energy.iloc[0] == frame.transition_energy.iloc[1] or np.isnan(
+        frame.transition_energy.iloc[0])
+
+
 @pytest.mark.parametrize("kwargs, match", [
+    ({"parameter": "omega", "values": [50.0]}, "`parameter` must be one of"),
+    ({"parameter": "retraction_rate", "values": [-5.0]}, "`retraction_rate` must be"),
+    ({"parameter": "retraction_rate", "values": [2500.0]}, r"\[0, 2000\] deg/s"),
     ({"parameter": "g", "values": [9.81]}, "`parameter` must be one of"),
     ({"parameter": "k", "values": "1:x"}, "`values` must be"),
     ({"parameter": "k", "values": [-5.0]}, "k"),

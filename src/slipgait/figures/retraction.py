@@ -102,14 +102,18 @@ def retraction_figure(sweep: xr.Dataset) -> Figure:
         ax.set(xlabel=axis_label(sweep["energy"]), ylabel="robust area [% of S]",
                title=f"({'abc'[list(Gait).index(gait)]}) robust {gait.noun}")
     transition, stable, counts = axes[1]
-    transition.plot(rates, sweep["transition_energy"].values, "o-", color="k")
+    crossings = sweep["transition_energy"].values
+    transition.plot(rates, crossings, "o-", color="k")
+    for rate in rates[~np.isfinite(crossings)]:
+        _mark_none(transition, rate)
+    transition.set_xlim(*_rate_limits(rates))
     transition.set(xlabel=axis_label(sweep["value"]), ylabel="transition energy [J]",
                    title="(d) transition energy (Froude ranges)")
     _stable_angles(stable, sweep)
     for gait in Gait:
         counts.plot(rates, sweep[f"stable_count_{gait}"].sum("energy_index").values, "o",
-                    ls=GAIT_STYLES[gait], color=GAIT_COLOURS[gait], label=gait.label)
-    counts.set(xlabel=axis_label(sweep["value"]), ylabel="self-stable symmetric gaits found",
+                    ls=GAIT_STYLES[gait], color=GAIT_COLOURS[gait], label=gait.noun)
+    counts.set(xlabel=axis_label(sweep["value"]), ylabel="number of self-stable symmetric gaits",
                title="(f) self-stable symmetric gaits, all energies")
     counts.legend(fontsize="small")
     for ax in axes.ravel():
@@ -125,7 +129,7 @@ def _stable_angles(ax, sweep: xr.Dataset) -> None:
     """Panel (e): the α range of self-stable symmetric running at each energy (bars side by
     side within each ω, light = high energy), "none" where there is none."""
     rates = sweep["value"].values
-    spacing = np.min(np.diff(rates)) if rates.size > 1 else 1.0
+    spacing = _spacing(rates)
     n_energies = sweep.sizes["energy_index"]
     offsets = (np.linspace(-0.5, 0.5, n_energies) * ENERGY_SPREAD * spacing
                if n_energies > 1 else np.zeros(1))
@@ -138,9 +142,25 @@ def _stable_angles(ax, sweep: xr.Dataset) -> None:
                 ax.plot([rate + offsets[j]] * 2, [low[j], high[j]], color=shades[j], lw=2.0,
                         marker="_")
         if not np.isfinite(low).any():
-            ax.annotate("none", (rate, 0.02), xycoords=("data", "axes fraction"),
-                        ha="center", fontsize="small", color="0.4")
+            _mark_none(ax, rate)
     energies = sweep["energy"].values[0]
+    ax.set_xlim(*_rate_limits(rates))
     ax.set(xlabel=axis_label(sweep["value"]), ylabel="angle of attack on S α_S [deg]",
-           title=f"(e) self-stable symmetric running, {energies.min():g}–{energies.max():g} J "
-                 "(light: high E)")
+           title=f"(e) self-stable symmetric running, {energies.min():g}–{energies.max():g} J")
+
+
+def _spacing(rates: np.ndarray) -> float:
+    """Smallest gap between neighbouring rates [deg/s] (1 for a single rate)."""
+    return float(np.min(np.diff(rates))) if rates.size > 1 else 1.0
+
+
+def _rate_limits(rates: np.ndarray) -> tuple[float, float]:
+    """x limits of a panel against ω: every rate, half a gap beyond the ends."""
+    margin = 0.5 * _spacing(rates)
+    return float(rates.min()) - margin, float(rates.max()) + margin
+
+
+def _mark_none(ax, rate: float) -> None:
+    """Write "none" at the foot of a panel at ``rate``: nothing was found there."""
+    ax.annotate("none", (rate, 0.02), xycoords=("data", "axes fraction"), ha="center",
+                fontsize="small", color="0.4")

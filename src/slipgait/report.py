@@ -626,7 +626,7 @@ def write_report(pipeline: Pipeline, setting: Setting, quick: bool, seconds: flo
                         f"({'custom' if label == 'custom' else f'preset {label!r}'})"),
               ("touchdown rule", params.touchdown_rule),
               ("swing-leg retraction", f"ω = {params.retraction_rate:g} deg/s"
-                                       + (" (held at α, the paper's)"
+                                       + (": the leg held at α, as in the paper"
                                           if params.retraction_rate == 0 else "")),
               ("energies, Δα", f"{PAPER.energies} J; Δα ∈ "
                                f"{{{', '.join(f'{d:g}' for d in PAPER.deltas)}}}°"),

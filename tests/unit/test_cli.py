@@ -200,7 +200,7 @@ def test_sweep_command(tmp_path):
     assert "Sweep of leg stiffness k" in result.output and "25000" in result.output
     assert xr.open_dataset(out).sizes["value"] == 2 and png.stat().st_size > 10_000
     bad = runner.invoke(app, ["sweep", "--param", "g", "--values", "9,10"])
-    assert bad.exit_code == 2 and "`parameter` must be one of" in bad.output
+    assert bad.exit_code == 2 and "'g' is not one of k, m, r0, retraction_rate" in bad.output
 
 
 @pytest.mark.parametrize("command", [["sweep", "--param", "k", "--values", "20000"],
@@ -697,8 +697,8 @@ def test_simulate_says_where_and_why_a_walker_stops():
 
 
 
-def test_a_sweep_takes_the_retraction_rate_and_names_its_choices():
-    bad = runner.invoke(app, ["sweep", "--param", "omega", "--values", "0,50"])
-    assert bad.exit_code == 2 and "retraction_rate" in bad.output, bad.output
+def test_a_sweep_takes_the_retraction_rate_spelt_either_way():
     help_text = runner.invoke(app, ["sweep", "--help"]).output
     assert "[k|m|r0|retraction_rate|energy]" in help_text
+    bad = runner.invoke(app, ["sweep", "--param", "retraction-rate", "--values", "-5"])
+    assert bad.exit_code == 2 and "`retraction_rate` must be" in bad.output, bad.output

@@ -360,7 +360,13 @@ def _seyfarth_verdict(result: xr.Dataset) -> str:
     if not wider:
         return ("no: at no moderate ω does self-stable symmetric running cover more energies "
                 "or a wider range of angles than at ω = 0")
+    others = [rate for rate in moderate if rate not in wider]
+    but = f", not at ω = {_rates_text(others)}" if others else ""
     if held[0] == 0:
-        return (f"yes, more than widens: none at ω = 0, found at ω = "
-                f"{', '.join(f'{rate:g}' for rate in wider)} deg/s")
-    return f"yes: more energies or a wider range at ω = {', '.join(f'{r:g}' for r in wider)} deg/s"
+        return f"yes, and more: none at ω = 0; found at ω = {_rates_text(wider)}{but}"
+    return f"yes: more energies or a wider range at ω = {_rates_text(wider)}{but}"
+
+
+def _rates_text(rates) -> str:
+    """'25, 100 deg/s'."""
+    return f"{', '.join(f'{rate:g}' for rate in rates)} deg/s"

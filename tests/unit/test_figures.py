@@ -449,7 +449,7 @@ def test_retraction_figure_draws_each_rate_the_transition_and_the_stable_angles(
     spread = 0.5 * ENERGY_SPREAD * 50.0  # the bars of one rate sit side by side around it
     assert all(abs(line.get_xdata()[0] - 50.0) <= spread for line in bars)
     assert len({line.get_xdata()[0] for line in bars}) == 2
-    assert [t.get_text() for t in stable.texts] == ["none", "none"]  # at 0 and 100 deg/s
+    assert [t.get_text() for t in stable.texts] == ["none", "820 J", "860 J", "none"]
     run_counts = [line for line in counts.get_lines()
                   if line.get_label() == "running"][0].get_ydata()
     np.testing.assert_array_equal(run_counts, [0, 6, 0])

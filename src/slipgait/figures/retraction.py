@@ -16,7 +16,7 @@ from ..trajectory import LANDINGS, Trajectory
 from .robust_areas import GAIT_STYLES
 from .style import GAIT_COLOURS, axis_label, copper_colours
 
-ENERGY_SPREAD = 0.3
+ENERGY_SPREAD = 0.8
 """Width of the group of one ω's per-energy bars in panel (e), as a fraction of the spacing of
 the rates on the axis."""
 
@@ -35,25 +35,26 @@ def retracted_step_figure(steps: Mapping[float, Trajectory]) -> Figure:
         (a) the body's path from S to the next S and the new leg at its touchdown; (b) the
         swing leg's angle from the horizontal from S until it lands, α + ω·t.
     """
-    fig = Figure(figsize=(12.0, 4.2), layout="constrained")
-    path, angle = fig.subplots(1, 2, width_ratios=(1.6, 1.0))
+    fig = Figure(figsize=(11.0, 4.6), layout="constrained")
+    path, angle = fig.subplots(1, 2, width_ratios=(1.0, 1.2))
     rates = sorted(steps)
     for rate, colour in zip(rates, copper_colours(len(rates))):
         traj = steps[rate]
-        label = f"ω = {rate:g} deg/s"
-        path.plot(traj.x, traj.y, color=colour, label=label)
         alpha = float(traj.steps.alpha.iloc[0])
         landing = _landing(traj)
+        label = f"ω = {rate:g} deg/s" + (": never lands" if landing is None else "")
+        path.plot(traj.x, traj.y, color=colour)
+        angle.plot([], [], color=colour, label=label)
         if landing is None:
             continue
         t, x, y, landed = landing
         r0 = traj.params.r0
         path.plot([x, x + r0 * np.cos(np.radians(landed))], [y, 0.0], color=colour, lw=2.2)
         time = np.linspace(0.0, t, 50)
-        angle.plot(time, alpha + rate * time, color=colour, label=label)
+        angle.plot(time, alpha + rate * time, color=colour)
         angle.plot([t], [landed], "o", color=colour)
         angle.annotate(f"{landed:.1f}°", (t, landed), textcoords="offset points",
-                       xytext=(4, -10), fontsize="small", color=colour)
+                       xytext=(-6, 4), ha="right", fontsize="small", color=colour)
     path.axhline(0.0, color="0.3", lw=1.0)
     path.plot([0.0, 0.0], [0.0, float(steps[rates[0]].y[0])], color="0.3", lw=2.2)
     path.set(xlabel="horizontal position x [m]", ylabel="height y [m]", aspect="equal",
@@ -62,7 +63,7 @@ def retracted_step_figure(steps: Mapping[float, Trajectory]) -> Figure:
               title="(b) the swing leg turns until it lands (dot)")
     for ax in (path, angle):
         ax.grid(alpha=0.3)
-    path.legend(fontsize="small", loc="lower right")
+    angle.legend(fontsize="small", loc="upper left")
     return fig
 
 
@@ -127,23 +128,28 @@ def retraction_figure(sweep: xr.Dataset) -> Figure:
 
 def _stable_angles(ax, sweep: xr.Dataset) -> None:
     """Panel (e): the α range of self-stable symmetric running at each energy (bars side by
-    side within each ω, light = high energy), "none" where there is none."""
+    side within each ω, light = high energy, the energies of the first and last written
+    below), "none" where there is none."""
     rates = sweep["value"].values
     spacing = _spacing(rates)
     n_energies = sweep.sizes["energy_index"]
     offsets = (np.linspace(-0.5, 0.5, n_energies) * ENERGY_SPREAD * spacing
                if n_energies > 1 else np.zeros(1))
     shades = [str(0.75 * i / max(n_energies - 1, 1)) for i in range(n_energies)]
+    energies = sweep["energy"].values[0]
     for index, rate in enumerate(rates):
         low = sweep["stable_alpha_min_run"].values[index]
         high = sweep["stable_alpha_max_run"].values[index]
-        for j in range(n_energies):
-            if np.isfinite(low[j]):
-                ax.plot([rate + offsets[j]] * 2, [low[j], high[j]], color=shades[j], lw=2.0,
-                        marker="_")
-        if not np.isfinite(low).any():
+        found = np.flatnonzero(np.isfinite(low))
+        for j in found:
+            ax.plot([rate + offsets[j]] * 2, [low[j], high[j]], color=shades[j], lw=2.0,
+                    marker="_")
+        for j in found[[0, -1]] if found.size else ():  # the energies at the group's ends
+            ax.annotate(f"{energies[j]:g} J", (rate + offsets[j], low[j]),
+                        textcoords="offset points", xytext=(0, -10), ha="center",
+                        fontsize="x-small", color="0.3")
+        if not found.size:
             _mark_none(ax, rate)
-    energies = sweep["energy"].values[0]
     ax.set_xlim(*_rate_limits(rates))
     ax.set(xlabel=axis_label(sweep["value"]), ylabel="angle of attack on S α_S [deg]",
            title=f"(e) self-stable symmetric running, {energies.min():g}–{energies.max():g} J")

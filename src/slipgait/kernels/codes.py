@@ -24,7 +24,8 @@ class Outcome(IntEnum):
     BACKWARDS = 11
     """The forward speed reached zero (or was zero on S: the leg vertical for ever)."""
     NO_LOAD_TOUCHDOWN = 12
-    """``first-crossing`` rule only: the swing leg reached the ground while it could not load."""
+    """The swing leg reached the ground while it could not load: under the ``first-crossing``
+    rule, and under ``falling`` with a swing leg retracted past the vertical."""
     FRONT_LIFTOFF = 13
     """In double stance the front leg reached its rest length first."""
     DOUBLE_TO_FLIGHT = 14

@@ -57,7 +57,7 @@ from .params import TOUCHDOWN_RULES, SLIPParams, SolverOptions, check_instance
 from .regions import REFINEMENT_COLUMNS, REFINEMENTS, compute_regions, refine_max_interval
 from .report_page import OUTPUTS, render_report
 from .step import simulate
-from .sweeps import ANSWER_COLUMNS, SWEEP_COLUMNS, retraction_answers, sweep, sweep_frame
+from .sweeps import ANSWER_COLUMNS, retraction_answers, sweep, sweep_columns, sweep_frame
 from .study import PAPER, Resources, Stage, StudyResults, TransitionStudy, study_results
 from .transitions import NoTransition, find_hopping
 
@@ -415,7 +415,7 @@ def _retraction(pipeline, setting):
                    progress=True)
     pipeline.figure("fig_beyond_retraction", retraction_figure(result))
     pipeline.table("table_retraction_answers", retraction_answers(result), ANSWER_COLUMNS)
-    pipeline.table("table_retraction", sweep_frame(result), SWEEP_COLUMNS)
+    pipeline.table("table_retraction", sweep_frame(result), sweep_columns("retraction_rate"))
     pipeline.dataset("table_retraction", result)
     E, r, vy, alpha = PAPER.retraction_step
     pipeline.figure("fig_beyond_retraction_step", retracted_step_figure({

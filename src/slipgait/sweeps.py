@@ -233,7 +233,6 @@ def _sweep_dataset(parameter: str, values: np.ndarray, rows: list[dict]) -> xr.D
 
 
 SWEEP_COLUMNS = {
-    "value": ("the swept parameter's unit", "value of the swept parameter"),
     "energy": ("J", "total energy"),
     **{f"robust_{gait}": ("%", f"robust {gait.noun}, of the feasible area of S")
        for gait in Gait},
@@ -245,16 +244,26 @@ SWEEP_COLUMNS = {
     "transition_energy": ("J", "transition energy of this value (symmetric robust running "
                                "covers walking's Froude range)"),
 }
-"""Units and meaning of the columns of ``sweep_frame``."""
+"""Units and meaning of the columns of ``sweep_frame`` after the first, the swept parameter's
+(``sweep_columns``)."""
+
+
+def sweep_columns(parameter: str) -> dict:
+    """Units and meaning of the columns of ``sweep_frame`` for a sweep of ``parameter``: the
+    parameter itself (named as ``SWEEP_PARAMETERS``), then ``SWEEP_COLUMNS``."""
+    description, unit = SWEEP_PARAMETERS[parameter]
+    return {parameter: (unit, description)} | SWEEP_COLUMNS
 
 
 def sweep_frame(result: xr.Dataset) -> pd.DataFrame:
-    """A sweep (``sweep``) as one row per (value, energy), areas in % (``SWEEP_COLUMNS``)."""
+    """A sweep (``sweep``) as one row per (value, energy), areas in %: the swept parameter's
+    column (named after it, e.g. ``retraction_rate``), then ``SWEEP_COLUMNS``."""
+    parameter = result.attrs["parameter"]
     rows = []
     for index, value in enumerate(result["value"].values):
         one = result.isel(value=index)
         for j, energy in enumerate(one["energy"].values):
-            row = {"value": float(value), "energy": float(energy)}
+            row = {parameter: float(value), "energy": float(energy)}
             for gait in Gait:
                 row[f"robust_{gait}"] = 100 * float(one[f"fraction_robust_{gait}"][j])
             for gait in Gait:
@@ -265,7 +274,7 @@ def sweep_frame(result: xr.Dataset) -> pd.DataFrame:
                 row[f"stable_count_{gait}"] = int(one[f"stable_count_{gait}"][j])
             row["transition_energy"] = float(one["transition_energy"])
             rows.append(row)
-    return pd.DataFrame(rows, columns=list(SWEEP_COLUMNS))
+    return pd.DataFrame(rows, columns=list(sweep_columns(parameter)))
 
 
 MODERATE_RETRACTION_RATE = 100.0

@@ -125,6 +125,8 @@ def test_the_retraction_section_answers_with_the_sweeps_numbers_and_links_its_ne
     assert '<a href="table_retraction.nc">netCDF</a>' in text
     table = pd.read_csv(output / "table_retraction.csv")
     assert len(table) == len(PAPER.retraction_rates) * 13
+    assert table.columns[0] == "retraction_rate" and set(table.retraction_rate) == set(
+        PAPER.retraction_rates)
     assert "ω = 0 deg/s: the leg held at α, as in the paper" in text  # the banner
 
 

@@ -5,8 +5,8 @@ from slipgait import Grid, SLIPParams
 from slipgait.gaits import symmetric_gaits, transition_energy
 from slipgait.maps import compute_maps
 from slipgait.regions import compute_regions
-from slipgait.sweeps import (SWEEP_COLUMNS, retraction_answers, sweep, sweep_energies,
-                             sweep_frame)
+from slipgait.sweeps import (SWEEP_COLUMNS, retraction_answers, sweep, sweep_columns,
+                             sweep_energies, sweep_frame)
 
 GRID = Grid.quick()
 ENERGIES = "800:880:40"
@@ -110,7 +110,10 @@ def test_the_retraction_answers_quote_the_sweeps_numbers(retraction):
 
 def test_a_sweep_as_a_table_has_a_row_per_value_and_energy(retraction):
     frame = sweep_frame(retraction)
-    assert list(frame.columns) == list(SWEEP_COLUMNS) and len(frame) == 4
+    assert list(frame.columns) == ["retraction_rate", *SWEEP_COLUMNS] and len(frame) == 4
+    assert frame.retraction_rate.tolist() == [0.0, 0.0, 50.0, 50.0]
+    assert sweep_columns("retraction_rate")["retraction_rate"] == (
+        "deg/s", "swing-leg retraction rate ω")
     assert frame.robust_run.iloc[3] == pytest.approx(
         100 * float(retraction["fraction_robust_run"].values[1, 1]))
     assert frame.transition_energy.iloc[0] == frame.transition_energy.iloc[1] or np.isnan(

@@ -99,6 +99,14 @@ class Trajectory:
         """Whether every step ended on S (no failure)."""
         return bool(all(Outcome(int(code)).is_gait for code in self.steps["code"]))
 
+    def landings(self) -> pd.DataFrame:
+        """The touchdown of each step's new leg (after double stance or flight), one row per
+        step indexed by ``step``: ``t`` [s], ``x``, ``y`` [m], ``vx``, ``vy`` [m/s] of the
+        event; nan for a step that failed before its touchdown."""
+        kinds = [kind.name.lower() for kind in LANDINGS]
+        landed = self.events[self.events.kind.isin(kinds)].groupby("step").first()
+        return landed[["t", "x", "y", "vx", "vy"]].reindex(range(len(self.steps)))
+
     def energy(self) -> np.ndarray:
         """Total mechanical energy at each sample [J]: kinetic, gravity and both springs."""
         p = self.params

@@ -181,3 +181,12 @@ def test_a_trajectory_prints_in_one_line():
     text = repr(traj)
     assert text.startswith("Trajectory(E=820 J, 3 steps (walk)") and "\n" not in text
     assert len(text) < 200 and f"{traj.t.size} samples" in text
+
+
+def test_landings_give_each_steps_touchdown_and_nan_where_it_never_landed():
+    traj = sg.simulate(860.0, 0.90, 0.0, [78.0], sg.SLIPParams(retraction_rate=200.0))
+    assert traj.steps.outcome.tolist() == ["fall"] and traj.landings().t.isna().all()
+    walk = sg.simulate(820.0, 0.97, 0.0, [69.0, 69.0])
+    touchdowns = walk.events[walk.events.kind == "touchdown"]
+    assert walk.landings().t.tolist() == touchdowns.t.tolist()
+    assert walk.landings().index.tolist() == [0, 1]

@@ -13,7 +13,7 @@ from matplotlib.figure import Figure
 
 from ..codes import Phase
 from ..outputs import write_atomically
-from ..trajectory import LANDINGS, LEGS, Trajectory
+from ..trajectory import LEGS, Trajectory
 from .style import LEG_COLOURS, PHASE_COLOURS
 
 ANIMATION_SUFFIXES = (".gif", ".mp4")
@@ -57,9 +57,7 @@ def swing_leg_angles(traj: Trajectory) -> np.ndarray:
     the last step's, that step's angle again)."""
     steps = traj.steps
     starts = np.r_[0.0, np.cumsum(steps.duration.to_numpy())]
-    kinds = [kind.name.lower() for kind in LANDINGS]
-    landings = traj.events[traj.events.kind.isin(kinds)].groupby("step").t.first()
-    landed = landings.reindex(range(len(steps))).to_numpy(float)
+    landed = traj.landings().t.to_numpy(float)
     index = np.minimum(traj.step, len(steps) - 1)
     lands_in = index + (traj.t > landed[index])  # nan: the step never landed, its leg is next
     alpha = np.r_[steps.alpha.to_numpy(float), steps.alpha.to_numpy(float)[-1:]]

@@ -12,7 +12,7 @@ from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from ..codes import Gait
-from ..trajectory import LANDINGS, Trajectory
+from ..trajectory import Trajectory
 from .robust_areas import GAIT_STYLES
 from .style import GAIT_COLOURS, axis_label, copper_colours
 
@@ -70,11 +70,9 @@ def retracted_step_figure(steps: Mapping[float, Trajectory]) -> Figure:
 def _landing(traj: Trajectory):
     """(time since S [s], x [m], y [m], landing angle [deg]) of the first step's touchdown, or
     None when it never touched down."""
-    kinds = [kind.name.lower() for kind in LANDINGS]
-    events = traj.events[(traj.events.step == 0) & traj.events.kind.isin(kinds)]
-    if not len(events):
+    first = traj.landings().iloc[0]
+    if np.isnan(first.t):
         return None
-    first = events.iloc[0]
     return float(first.t), float(first.x), float(first.y), float(traj.steps.landing_alpha.iloc[0])
 
 

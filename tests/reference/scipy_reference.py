@@ -26,6 +26,21 @@ FLIGHT_MAX_STEP_S = 0.01
 between steps, and a flight's steps would otherwise grow to the whole flight."""
 
 
+MAX_TURN_PER_STEP_DEG = 1.0
+"""Largest turn of a retracting swing leg within one step [deg] while its touchdown is
+watched: near the vertical the foot's height can dip below the ground and come back within a
+few degrees (at 2000 deg/s in 8 ms), which a longer step would pass over unseen."""
+
+
+def _touchdown_solver(solver, p: SLIPParams):
+    """``solver`` with its steps kept short enough (``MAX_TURN_PER_STEP_DEG``) for a
+    retracting leg's touchdown to be seen."""
+    if p.retraction_rate == 0.0:
+        return solver
+    turn_step = MAX_TURN_PER_STEP_DEG / p.retraction_rate
+    return {**solver, "max_step": min(solver.get("max_step", math.inf), turn_step)}
+
+
 def _stance_rhs(feet, p: SLIPParams):
     def rhs(_t, s):
         x, y, vx, vy = s
@@ -71,6 +86,21 @@ def _swing_angle(alpha, p: SLIPParams):
     return lambda t: alpha + omega * t
 
 
+def _past_vertical(angle):
+    """Whether a swing leg at ``angle`` from the horizontal is turned past the vertical: it
+    fails the step at such a crossing, whatever the touchdown rule."""
+    return angle > math.pi / 2
+
+
+def _landing_failure(s, angle):
+    """The failure of a touchdown with the leg at ``angle`` (None when it lands)."""
+    if _past_vertical(angle):
+        return Outcome.LANDING_PAST_VERTICAL
+    if not _loads(s, angle):
+        return Outcome.NO_LOAD_TOUCHDOWN
+    return None
+
+
 def _loads(s, angle):
     """Whether a leg touching down at ``angle`` is compressed by the motion."""
     return s[3] * math.sin(angle) - s[2] * math.cos(angle) < 0
@@ -82,13 +112,15 @@ def _until_touchdown(s, t, feet, others, angle, direction, p, solver):
 
     Returns (index: 0 the touchdown, 1 + i event i of ``others``, None the time bound; t; s).
     """
+    solver = _touchdown_solver(solver, p)
     while True:
         touchdown = _event(lambda t, z: z[1] - p.r0 * math.sin(angle(t)), direction)
         index, t, s = _integrate(s, feet, [touchdown, *others], p, t, solver)
         if index != 0:
             return index, t, s
-        passed_over = ((p.touchdown_rule == "loading" and not _loads(s, angle(t)))
-                       or (p.touchdown_rule == "falling" and s[3] > 0))
+        passed_over = not _past_vertical(angle(t)) and (
+            (p.touchdown_rule == "loading" and not _loads(s, angle(t)))
+            or (p.touchdown_rule == "falling" and s[3] > 0))
         if not passed_over:
             return index, t, s
         sol = solve_ivp(_stance_rhs(feet, p), (t, t + RESTART_S), s, **solver)
@@ -135,8 +167,9 @@ def reference_step(E: float, r: float, vy: float, alpha_deg: float, p: SLIPParam
     if index >= 2:
         return (Outcome.FALL if index == 2 else Outcome.BACKWARDS), math.nan, math.nan
     if index == 0:
-        if not _loads(s, angle(t)):
-            return Outcome.NO_LOAD_TOUCHDOWN, math.nan, math.nan
+        failure = _landing_failure(s, angle(t))
+        if failure is not None:
+            return failure, math.nan, math.nan
         gait = Outcome.WALK if s[3] < 0 else Outcome.GROUNDED_RUN
         front = s[0] + p.r0 * math.cos(angle(t))
         rear_off = _event(lambda t, z: math.hypot(z[0], z[1]) - p.r0, 1)
@@ -152,8 +185,9 @@ def reference_step(E: float, r: float, vy: float, alpha_deg: float, p: SLIPParam
         fell, t, s = _flight(s, t, alpha, angle, p, solver)
         if fell:
             return Outcome.FALL, math.nan, math.nan
-        if not _loads(s, angle(t)):
-            return Outcome.NO_LOAD_TOUCHDOWN, math.nan, math.nan
+        failure = _landing_failure(s, angle(t))
+        if failure is not None:
+            return failure, math.nan, math.nan
         front = s[0] + p.r0 * math.cos(angle(t))
     midstance = _event(lambda t, z: z[0] - front, 1)
     liftoff = _event(lambda t, z: math.hypot(z[0] - front, z[1]) - p.r0, 1)

@@ -112,6 +112,24 @@ def test_a_retracting_swing_leg_agrees(rule, retraction_rate):
         assert compared[Outcome.RUN] >= 3, compared
 
 
+@pytest.mark.parametrize("rule", ["loading", "first-crossing", "falling"])
+@pytest.mark.parametrize("retraction_rate", [1000.0, 2000.0])
+def test_a_leg_turned_past_the_vertical_never_lands(rule, retraction_rate):
+    """At rates that turn the swing leg past the vertical before it reaches the ground, the
+    kernel and the reference (which states the bound apart) both fail those steps as
+    LANDING_PAST_VERTICAL under every rule (a leg at 1000 deg/s completed a 'run' landing at
+    449.9°, after a full turn, before the bound), and agree on the rest."""
+    params = SLIPParams(touchdown_rule=rule, retraction_rate=retraction_rate)
+    states = random_states(60, seed=23)
+    E, r, vy, alpha = map(np.array, zip(*states))
+    codes = sg.step_batch(E, r, vy, alpha, params)[0]
+    reference = [reference_step(*state, params)[0] for state in states]
+    past = [Outcome(int(c)) == Outcome.LANDING_PAST_VERTICAL for c in codes]
+    assert sum(past) >= 10, Counter(Outcome(int(c)) for c in codes)
+    assert sum(ours != ref for ours, ref in zip(codes, reference)) \
+        <= MAX_BOUNDARY_FRACTION * len(states)
+
+
 PAPER_ENERGIES = np.arange(780.0, 901.0, 10.0)
 """The energies of the paper's analyses [J] (``slipgait reproduce``)."""
 REST_LENGTH_ANGLES = np.arange(50.0, 89.0, 5.0)

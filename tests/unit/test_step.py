@@ -244,3 +244,20 @@ def test_a_capacity_beyond_memory_is_refused():
     """``capacity=10**12`` was a SystemError from inside numba's allocation."""
     with pytest.raises(ValueError, match="`capacity` must be an integer in"):
         sg.step_angles(820.0, [0.97], [0.0], [70.0], capacity=10**12)
+
+
+@pytest.mark.parametrize("rule", ["loading", "first-crossing", "falling"])
+def test_no_step_lands_with_its_leg_past_the_vertical(rule):
+    """Every completed step of a fast-retracting leg lands at or before 90°; the state of the
+    report (840 J, r = 0.8976 m, 1000 deg/s) ran a step landing at 449.9° before the bound."""
+    params = SLIPParams(touchdown_rule=rule, retraction_rate=1000.0)
+    landed = []
+    for alpha in np.arange(45.0, 90.01, 1.5):
+        step = sg.simulate(840.0, 0.8976, 0.0, [alpha], params).steps.iloc[0]
+        if Outcome(int(step.code)).is_gait:
+            landed.append(step.landing_alpha)
+        else:
+            assert np.isnan(step.landing_alpha) or step.landing_alpha <= 90.0
+    assert all(0.0 < angle <= 90.0 for angle in landed), landed
+    codes = sg.step_batch(840.0, 0.8976, 0.0, np.arange(45.0, 90.01, 1.5), params)[0]
+    assert Outcome.LANDING_PAST_VERTICAL in set(Outcome(int(c)) for c in codes)

@@ -24,8 +24,8 @@ class Outcome(IntEnum):
     BACKWARDS = 11
     """The forward speed reached zero (or was zero on S: the leg vertical for ever)."""
     NO_LOAD_TOUCHDOWN = 12
-    """The swing leg reached the ground while it could not load: under the ``first-crossing``
-    rule, and under ``falling`` with a swing leg retracted past the vertical."""
+    """The swing leg reached the ground while it could not load (the ``first-crossing``
+    rule)."""
     FRONT_LIFTOFF = 13
     """In double stance the front leg reached its rest length first."""
     DOUBLE_TO_FLIGHT = 14
@@ -36,6 +36,10 @@ class Outcome(IntEnum):
     """The step did not finish within ``SolverOptions.max_time_s``."""
     INFEASIBLE = 17
     """The start state is outside the feasible region of S at this energy (not computed)."""
+    LANDING_PAST_VERTICAL = 18
+    """The swing leg reached the ground turned past the vertical (a landing angle above 90°
+    from the horizontal, the foot behind the body): a leg never lands there, whatever the
+    touchdown rule (docs/model.md, 'Swing-leg retraction')."""
 
     @property
     def is_gait(self) -> bool:

@@ -26,6 +26,9 @@ from numba import njit
 from .codes import TouchdownRule
 
 STATE_SIZE = 4
+VERTICAL = 0.5 * math.pi
+"""The largest landing angle of a swing leg [rad]: a leg turned past the vertical would land
+behind the body, so it never lands (``lands_past_vertical``)."""
 LOADING = int(TouchdownRule.LOADING)
 FALLING = int(TouchdownRule.FALLING)
 
@@ -78,6 +81,15 @@ def landing_angle(touchdown, t):
     """Angle of the swing leg from the horizontal [rad] at time ``t`` [s] of the step:
     ``α + ω·t`` (exactly ``α`` for ω = 0)."""
     return touchdown.alpha + touchdown.retraction_rate * t
+
+
+@njit(cache=True, inline="always")
+def lands_past_vertical(angle):
+    """Whether a swing leg at ``angle`` [rad] from the horizontal is turned past the vertical
+    (``VERTICAL``): its foot would be behind the body, so it fails the step instead of
+    landing. A held leg never is (α ≤ 90°); a retracting one is once α + ω·t > 90°, and the
+    bound keeps it from landing after a full turn, where sin α(t) comes round again."""
+    return angle > VERTICAL
 
 
 @njit(cache=True, inline="always")
@@ -312,14 +324,19 @@ def guard_accepts(kind, s, t, feet, touchdown):
     A touchdown needs the body ahead of the stance foot; under the ``loading`` rule a crossing
     at which the new leg (at its angle then, ``landing_angle``) would not load leaves the leg
     in swing and is passed over, and under the ``falling`` rule so does one while the body
-    rises (a retracting leg can reach the ground then; a fixed one cannot).
+    rises (a retracting leg can reach the ground then; a fixed one cannot). A crossing with
+    the leg turned past the vertical (``lands_past_vertical``) is taken under every rule: the
+    step ends there and fails (``stepmap.after_first_stance``).
     """
     if kind != GUARD_TOUCHDOWN and kind != GUARD_FLIGHT_TOUCHDOWN:
         return True
     if s[0] <= feet[0]:
         return False
+    angle = landing_angle(touchdown, t)
+    if lands_past_vertical(angle):
+        return True
     if touchdown.rule == LOADING:
-        return touchdown_loads(s[2], s[3], landing_angle(touchdown, t))
+        return touchdown_loads(s[2], s[3], angle)
     if touchdown.rule == FALLING:
         return s[3] <= 0.0
     return True

@@ -40,6 +40,7 @@ from .dynamics import (
     STATE_SIZE,
     flight_touchdown_time,
     landing_angle,
+    lands_past_vertical,
     touchdown_at,
     touchdown_loads,
     touchdown_reset,
@@ -76,6 +77,7 @@ RUN = int(Outcome.RUN)
 FALL = int(Outcome.FALL)
 BACKWARDS = int(Outcome.BACKWARDS)
 NO_LOAD_TOUCHDOWN = int(Outcome.NO_LOAD_TOUCHDOWN)
+LANDING_PAST_VERTICAL = int(Outcome.LANDING_PAST_VERTICAL)
 FRONT_LIFTOFF = int(Outcome.FRONT_LIFTOFF)
 DOUBLE_TO_FLIGHT = int(Outcome.DOUBLE_TO_FLIGHT)
 LIFTOFF_BEFORE_MIDSTANCE = int(Outcome.LIFTOFF_BEFORE_MIDSTANCE)
@@ -261,8 +263,9 @@ def after_first_stance(index, s, t, h, feet, model, touchdown, tol, recorder, wo
     record, events, counts = recorder.record, recorder.events, recorder.counts
     if index == 0:
         alpha = landing_angle(touchdown, t)
-        if not touchdown_loads(s[2], s[3], alpha):
-            return finish(NO_LOAD_TOUCHDOWN, s, t, recorder)
+        failure = landing_failure(s, alpha)
+        if failure != 0:
+            return finish(failure, s, t, recorder)
         gait = WALK if s[3] < 0.0 else GROUNDED_RUN
         feet[1] = touchdown_reset(s[0], alpha, r0)
         if record:
@@ -278,8 +281,9 @@ def after_first_stance(index, s, t, h, feet, model, touchdown, tol, recorder, wo
         if failure != 0:
             return finish(failure, s, t, recorder)
         alpha = landing_angle(touchdown, t)
-        if not touchdown_loads(s[2], s[3], alpha):  # a leg retracted past the vertical
-            return finish(NO_LOAD_TOUCHDOWN, s, t, recorder)
+        failure = landing_failure(s, alpha)
+        if failure != 0:
+            return finish(failure, s, t, recorder)
         feet[1] = touchdown_reset(s[0], alpha, r0)
         if record:
             record_event(events, counts, t, EVENT_FLIGHT_TOUCHDOWN, s)
@@ -287,6 +291,19 @@ def after_first_stance(index, s, t, h, feet, model, touchdown, tol, recorder, wo
         return finish(common_failure(index), s, t, recorder)
     feet[0], feet[1] = feet[1], math.nan
     return to_midstance(s, t, h, feet, gait, model, touchdown, tol, recorder, work)
+
+
+@njit(cache=True, inline="always")
+def landing_failure(s, alpha):
+    """How a touchdown at state ``s`` with the swing leg at ``alpha`` [rad] fails, or 0 when
+    the leg lands: LANDING_PAST_VERTICAL for a leg turned past the vertical (under every
+    rule), NO_LOAD_TOUCHDOWN for one the motion would not compress (a crossing the touchdown
+    rule takes although the leg cannot load: ``first-crossing``)."""
+    if lands_past_vertical(alpha):
+        return LANDING_PAST_VERTICAL
+    if not touchdown_loads(s[2], s[3], alpha):
+        return NO_LOAD_TOUCHDOWN
+    return 0
 
 
 @njit(cache=True)

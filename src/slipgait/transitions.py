@@ -99,7 +99,8 @@ class TransitionResult:
         """One line: strategy, gaits with their Froude numbers, length and mechanism."""
         return (f"TransitionResult({self.strategy}: {self.start.gait} (Froude "
                 f"{float(self.start.froude):.3f}) → {self.target.gait} (Froude "
-                f"{float(self.target.froude):.3f}) in {len(self.transition)} steps, mechanism "
+                f"{float(self.target.froude):.3f}) in {len(self.transition)} transition steps "
+                f"({len(self.steps)} with the steady steps before and after), mechanism "
                 f"{self.mechanism})")
 
     def _repr_html_(self) -> str:
@@ -358,9 +359,13 @@ def plan_transition(E: float, delta_alpha: float = 1.0, start: str = Gait.WALK,
         of the robust walking range). Should no admissible path leave it, the next start gait
         in that order is tried.
     n_steps : int, optional
-        Make exactly this many transition steps (before the target gait is held), in
-        [1, ``MAX_STEPS``]; by default as few as the plan allows. Each step then goes to a
-        grid cell from which the target is exactly the remaining number of moves away.
+        Make exactly this many transition steps, in [1, ``MAX_STEPS``]; by default as few as
+        the plan allows. Transition steps are those of ``TransitionResult.transition``
+        (phases ``before``, ``bridge``, ``after``): from the symmetric start gait until the
+        target gait is reached. ``TransitionResult.steps`` holds ``LEAD_STEPS`` steady steps
+        of the start gait before them and ``HOLD_STEPS`` of the target after them, so it has
+        ``LEAD_STEPS + n_steps + HOLD_STEPS`` rows. Each step goes to a grid cell from which
+        the target is exactly the remaining number of moves away.
     cache_dir : path, optional
         As for ``compute_maps``: the maps' cache folder.
     threads : int, optional
@@ -371,7 +376,9 @@ def plan_transition(E: float, delta_alpha: float = 1.0, start: str = Gait.WALK,
     Returns
     -------
     TransitionResult
-        Its steps begin with ``LEAD_STEPS`` steps of the steady start gait (phase ``lead``).
+        Its steps begin with ``LEAD_STEPS`` steps of the steady start gait (phase ``lead``)
+        and end with ``HOLD_STEPS`` on the target (phase ``hold``), around the transition
+        proper (``TransitionResult.transition``).
 
     Raises
     ------
@@ -400,6 +407,7 @@ def transition_lengths(E: float, delta_alpha: float = 1.0, start: str = Gait.WAL
     Arguments as for ``plan_transition``; ``lengths`` are numbers of transition steps. Backs
     the paper's "the number of steps … can be select[ed] in a wide range, at least from 3 to 8".
     """
+    lengths = list(lengths)  # checked, then planned: a generator is read once
     for n in lengths:
         start, strategy = _check_request(start, strategy, ratio, None, n)
     prepared = _prepare(E, delta_alpha, start, params, options, grid, maps,

@@ -167,11 +167,15 @@ def test_transitions_of_a_chosen_length_are_made_exactly(maps):
     symmetric target gait; lengths the move graph cannot make are None."""
     from slipgait.transitions import transition_lengths
 
-    made = transition_lengths(E, 1.0, "walk", "froude", lengths=[1, 3, 8], grid=GRID, maps=maps)
+    made = transition_lengths(E, 1.0, "walk", "froude", lengths=(n for n in (1, 3, 8)),
+                              grid=GRID, maps=maps)  # a generator: read once (it gave {})
+    assert sorted(made) == [1, 3, 8]
     assert made[1] is None  # no single step joins robust walking to robust running here
     for n in (3, 8):
         result = made[n]
         assert result is not None and len(result.transition) == n
+        assert len(result.steps) == LEAD_STEPS + n + HOLD_STEPS
+        assert f"in {n} transition steps ({LEAD_STEPS + n + HOLD_STEPS} with" in repr(result)
         assert np.all(result.transition.interval_high - result.transition.interval_low >= 1.0
                       - 1e-9)
         assert (result.steps.phase == "hold").sum() == HOLD_STEPS
@@ -184,7 +188,7 @@ def test_a_transition_prints_in_one_line(maps):
     result = plan_transition(E, 1.0, "walk", "froude", grid=GRID, maps=maps)
     text = repr(result)
     assert text.startswith("TransitionResult(froude: walk (Froude ") and "\n" not in text
-    assert f"in {len(result.transition)} steps" in text and len(text) < 200
+    assert f"in {len(result.transition)} transition steps" in text and len(text) < 200
 
 
 def test_exact_reach_extended_equals_reach_computed_at_once(maps):

@@ -20,8 +20,8 @@ from rich.text import Text
 from . import tables
 from ._version import __version__
 from .outputs import (NETCDF_SUFFIXES, TABLE_SUFFIXES, check_companion_file, check_output_file,
-                      columns_path, figure_suffixes, table_csv_text, table_json_text, write_figure,
-                      write_netcdf, write_table_csv)
+                      columns_path, figure_suffixes, table_csv_text, table_json_text, units_line,
+                      write_figure, write_netcdf, write_table_csv)
 from .codes import POLICIES, STRATEGIES, SWEEP_PARAMETERS, Gait, same_spelling
 from .params import PRESETS, TOUCHDOWN_RULES, SLIPParams, SolverOptions, parse_numbers
 
@@ -125,13 +125,18 @@ def with_table_format(command):
     return wrapper
 
 
-def show(table: tables.TextTable, data=None) -> None:
+def show(table: tables.TextTable, data=None, main: bool = True) -> None:
     """Print ``table`` in the command's ``--format``: whole, never cut. ``data``, a (frame,
     columns) pair, is the table the command writes with ``--out``: csv and json then print it,
     the same numbers in the same units as the file (``outputs.table_csv_text``), while
-    ``table`` is what the terminal shows."""
+    ``table`` is what the terminal shows. In csv, stdout holds the command's ``main`` table
+    alone, so that one ``pandas.read_csv`` reads it: its title and units go to stderr as
+    ``#`` lines, and a second table (``main=False``) goes there whole."""
     if _FORMAT["value"] == "csv":
-        sys.stdout.write(table.to_csv() if data is None else table_csv_text(*data, table.title))
+        text = table.to_csv() if data is None else table_csv_text(*data)
+        units = "" if data is None else f"# units: {units_line(*data)}\n"
+        sys.stderr.write(f"# {table.title}\n{units}")
+        (sys.stdout if main else sys.stderr).write(text)
         sys.stdout.flush()
         return
     if _FORMAT["value"] == "json":
@@ -724,7 +729,7 @@ def strategies(
     table = strategy_table(pairs, the_grid.alpha_max)
     phases = phase_table(table)
     show(tables.strategies_table(table, energy), (table, STRATEGY_COLUMNS))
-    show(tables.phase_changes_table(phases), (phases, PHASE_COLUMNS))
+    show(tables.phase_changes_table(phases), (phases, PHASE_COLUMNS), main=False)
     if out is not None:
         _write_table(table, out, STRATEGY_COLUMNS)
 

@@ -243,12 +243,20 @@ def table_json_text(frame: pd.DataFrame, columns: Columns, title: str) -> str:  
                        "rows": rows}, ensure_ascii=False)
 
 
-def table_csv_text(frame: pd.DataFrame, columns: Columns, title: str) -> str:  # noqa: F821
-    """The two tables ``write_table_csv`` writes, as CSV text for stdout: ``# <title>``, the
-    table, then ``# columns of <title>`` and its column descriptions."""
+def table_csv_text(frame: pd.DataFrame, columns: Columns) -> str:  # noqa: F821
+    """The table ``write_table_csv`` writes, as CSV text: its header and rows, nothing else, so
+    that one ``pandas.read_csv`` reads what a command prints (``units_line`` says the
+    units)."""
+    column_descriptions(frame, columns)  # an undescribed column is refused here too
+    return real_columns(frame).to_csv(index=False)
+
+
+def units_line(frame: pd.DataFrame, columns: Columns) -> str:  # noqa: F821
+    """The units of the columns ``table_csv_text`` prints, as one line: ``alpha [deg], r [m],
+    gait``."""
     described = column_descriptions(frame, columns)
-    return (f"# {title}\n" + real_columns(frame).to_csv(index=False)
-            + f"# columns of {title}\n" + described.to_csv(index=False))
+    return ", ".join(name if unit in ("1", "text") else f"{name} [{unit}]"
+                     for name, unit in zip(described.column, described.units))
 
 
 def cf_flags(codes: dict[str, int]) -> dict:

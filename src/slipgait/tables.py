@@ -63,11 +63,10 @@ class TextTable:
         return [dict(zip(self.columns, map(_json_value, row))) for row in self.rows]
 
     def to_csv(self) -> str:
-        """The table as CSV text: a ``# title`` line (one quoted field, so that a title with
-        commas is not split into columns), the header, the rows."""
+        """The table as CSV text: the header and the rows, nothing else (one
+        ``pandas.read_csv`` reads it; the title is ``title``)."""
         text = io.StringIO()
         writer = csv.writer(text, lineterminator="\n")
-        writer.writerow([f"# {self.title}"])
         writer.writerow(self.columns)
         writer.writerows(self.rows)
         return text.getvalue()
@@ -78,8 +77,13 @@ class TextTable:
                            "rows": self.records()}, ensure_ascii=False)
 
 
-def _json_value(text: str) -> float | str:
-    """A cell as a number where it reads as a finite one, else as text."""
+def _json_value(text: str) -> int | float | str:
+    """A cell as a number where it reads as a finite one (an integer where it is written as
+    one: a count stays ``3``, not ``3.0``), else as text."""
+    try:
+        return int(text)
+    except ValueError:
+        pass
     try:
         value = float(text)
     except ValueError:

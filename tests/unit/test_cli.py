@@ -1,4 +1,5 @@
 import os
+import io
 import re
 from pathlib import Path
 
@@ -422,24 +423,41 @@ def test_reproduce_refuses_a_wrong_or_contradicting_grid(args, message, tmp_path
 
 
 def test_tables_as_csv_and_json_hold_only_data_on_stdout(tmp_path):
-    import io
     import json
 
     args = ["simulate", "-E", "820", "--r", "0.97", "--alpha", "69", "--steps", "3",
             "--out", str(tmp_path / "t.nc")]
     csv = runner.invoke(app, args + ["--format", "csv"])
     assert csv.exit_code == 0, csv.output
-    lines = csv.stdout.splitlines()
-    assert lines[0] == "# Steps at E = 820 J"
-    table = pd.read_csv(io.StringIO("\n".join(lines[1:])))
+    table = pd.read_csv(io.StringIO(csv.stdout))
     assert len(table) == 3 and list(table["gait / failure"]) == ["walk"] * 3
+    assert "# Steps at E = 820 J" in csv.stderr  # the title beside, not in, the table
     assert "written" in csv.stderr and "written" not in csv.stdout
     lines = runner.invoke(app, args + ["--format", "json"]).stdout.splitlines()
     document = json.loads(lines[0])
     assert len(lines) == 1 and document["title"] == "Steps at E = 820 J"
-    assert len(document["rows"]) == 3 and isinstance(document["rows"][0]["alpha [deg]"], float)
+    assert len(document["rows"]) == 3 and document["rows"][0]["alpha [deg]"] == 69
+    assert isinstance(document["rows"][0]["r' [m]"], float)  # numbers, not text
     bad = runner.invoke(app, args + ["--format", "xml"])
     assert bad.exit_code == 2 and "'xml' is not one of table, csv, json" in bad.output
+
+
+@pytest.mark.parametrize("args", [
+    ["maps", "-E", "800"], ["regions", "-E", "800"], ["gaits", "-E", "840", "--gait", "walk"],
+    ["montecarlo", "-E", "820", "--walkers", "5", "--steps", "3"], ["cache", "list"],
+    ["cache", "info"]])
+def test_csv_stdout_is_one_table_for_one_read_csv(args, tmp_path_factory):
+    """``maps``, ``montecarlo``, ``cache list`` and ``gaits`` printed a ``# title`` line (and
+    ``gaits`` a second table) first, so that ``pd.read_csv`` read one column or 42 x 1."""
+    cache = str(tmp_path_factory.getbasetemp() / "csv-cache")
+    runner.invoke(app, ["maps", "-E", "800", "--grid", "quick", "--cache-dir", cache])
+    grid = [] if args[0] == "cache" else ["--grid", "quick"]
+    result = runner.invoke(app, args + grid + ["--cache-dir", cache, "--format", "csv"])
+    assert result.exit_code == 0, result.output
+    table = pd.read_csv(io.StringIO(result.stdout))
+    assert table.shape[1] > 1 and len(table) >= 1
+    assert not any(str(column).startswith("#") for column in table.columns)
+    assert "\n# " in "\n" + result.stderr  # the title, on stderr
 
 
 def test_tables_are_never_cut_in_a_narrow_terminal():
@@ -592,13 +610,13 @@ def test_cache_commands_list_summarise_and_clear(tmp_path):
                  SLIPParams(retraction_rate=40.0), cache_dir=tmp_path)
     listed = runner.invoke(app, ["cache", "list", "--cache-dir", str(tmp_path), "--format",
                                  "csv"])
-    assert listed.exit_code == 0 and listed.output.count("\n") == 3  # title, header, one map
-    assert "\n840," in listed.output and f",loading,40,{__version__},yes," in listed.output
+    assert listed.exit_code == 0 and listed.stdout.count("\n") == 2  # header, one map
+    assert "\n840," in listed.stdout and f",loading,40,{__version__},yes," in listed.stdout
     info = runner.invoke(app, ["cache", "info", "--cache-dir", str(tmp_path), "--format",
                                "json"])
     summary = json.loads(info.stdout)
     assert info.exit_code == 0 and len(summary["rows"]) == 1
-    assert summary["rows"][0]["maps"] == 1.0 and summary["rows"][0]["usable"] == "yes"
+    assert summary["rows"][0]["maps"] == 1 and summary["rows"][0]["usable"] == "yes"
     assert summary["rows"][0]["version"] == __version__
     assert summary["rows"][0]["model"].endswith("loading, ω 40 deg/s")
     other = runner.invoke(app, ["cache", "clear", "--yes", "--version", "0.0.1",
@@ -675,12 +693,10 @@ def test_hop_writes_its_table_and_prints_it_in_every_format(tmp_path, monkeypatc
     assert out.read_text().splitlines()[0] == "gait,r,vy,alpha,interval_low,interval_high"
     units = (tmp_path / "hop_columns.csv").read_text().splitlines()
     assert units[0] == "column,units,meaning" and units[2].startswith("r,m,")
-    printed = runner.invoke(app, ["hop", "--grid", "quick", "--format", "csv"]).stdout
-    title, *rest = printed.splitlines(keepends=True)
-    assert title.startswith("# Hopping cycle at E = 840 J")
-    table, _, described = "".join(rest).partition("# columns of ")
-    assert table == out.read_text()  # --out and --format csv: the same table
-    assert described.split("\n", 1)[1] == (tmp_path / "hop_columns.csv").read_text()
+    printed = runner.invoke(app, ["hop", "--grid", "quick", "--format", "csv"])
+    assert printed.stdout == out.read_text()  # --out and --format csv: the same table, alone
+    assert printed.stderr.startswith("# Hopping cycle at E = 840 J")
+    assert "# units: gait, r [m], vy [m/s], alpha [deg]" in printed.stderr
 
 
 def test_simulate_says_where_and_why_a_walker_stops():

@@ -23,22 +23,22 @@ def test_csv_and_json_hold_the_same_cells():
     table = TextTable("Steps at E = 820 J", ("step", "r' [m]", "gait"),
                       (("0", "0.970000", "walk"), ("1", DASH, "fall, ground")))
     text = table.to_csv()
-    assert text.splitlines()[0] == "# Steps at E = 820 J"
-    assert list(csv.reader(io.StringIO(text.split("\n", 1)[1]))) == [
+    assert list(csv.reader(io.StringIO(text))) == [
         ["step", "r' [m]", "gait"], ["0", "0.970000", "walk"], ["1", DASH, "fall, ground"]]
     document = json.loads(table.to_json())
     assert document["title"] == table.title and document["columns"] == list(table.columns)
-    assert document["rows"] == [{"step": 0.0, "r' [m]": 0.97, "gait": "walk"},
-                                {"step": 1.0, "r' [m]": DASH, "gait": "fall, ground"}]
+    assert document["rows"] == [{"step": 0, "r' [m]": 0.97, "gait": "walk"},
+                                {"step": 1, "r' [m]": DASH, "gait": "fall, ground"}]
+    assert isinstance(document["rows"][0]["step"], int)  # a count, not 0.0
 
 
-def test_a_title_with_commas_stays_one_field():
-    """``maps --format csv`` printed 'Outcome … (state, angle) …' split into two columns."""
+def test_csv_is_the_table_alone():
+    """``maps --format csv`` printed a '# title' line first, so one ``pandas.read_csv`` gave
+    a single column."""
     table = TextTable("Outcome over (state, angle) points [%]", ("E [J]", "walk"),
                       (("840", "3.4"),))
-    rows = list(csv.reader(io.StringIO(table.to_csv())))
-    assert rows[0] == ["# Outcome over (state, angle) points [%]"]
-    assert rows[1:] == [["E [J]", "walk"], ["840", "3.4"]]
+    frame = pd.read_csv(io.StringIO(table.to_csv()))
+    assert list(frame.columns) == ["E [J]", "walk"] and frame.shape == (1, 2)
 
 
 def test_a_nan_or_inf_cell_stays_text_in_records():

@@ -1016,8 +1016,9 @@ def cache_clear(
     yes: bool = typer.Option(False, "--yes", "-y", help="Do not ask before removing."),
     cache_dir: Path = CACHE_DIR,
 ) -> None:
-    """Remove maps from the cache (all, or --stale / --older-than DAYS / --version V); nothing
-    but cache entries is touched."""
+    """Remove maps from the cache (all, or --stale / --older-than DAYS / --version V). Only
+    entries the cache wrote are removed; every other folder is left and named (exit 1 when
+    nothing could be removed)."""
     from .maps import cache_entries, clear_cache, default_cache_dir
 
     folder = default_cache_dir() if cache_dir is None else cache_dir
@@ -1027,10 +1028,14 @@ def cache_clear(
                       f"{f', older than {older_than:g} days' if older_than is not None else ''}"
                       f"{f', of version {version}' if version is not None else ''})?",
                       abort=True)
-    removed = clear_cache(folder, stale_only=stale, older_than_days=older_than,
+    cleared = clear_cache(folder, stale_only=stale, older_than_days=older_than,
                           version=version)
-    freed = float(entries[entries.path.isin([str(p) for p in removed])].megabytes.sum())
-    _say_written(f"removed {len(removed)} map(s) from {folder}, {freed:.1f} MB")
+    _say_written(f"removed {len(cleared.removed)} map(s) from {folder}, "
+                 f"{cleared.megabytes:.1f} MB")
+    for path, reason in cleared.left.items():
+        _say_written(f"left {path}: {reason}")
+    if cleared.left and not cleared.removed:
+        raise typer.Exit(1)
 
 
 def _grid_for(name: str, delta_alpha):

@@ -538,50 +538,151 @@ def _is_stale(tmp: Path) -> bool:
 
 ENTRY_PATTERN = "map-*.zarr"
 """Names of the cache entries, one energy's map each (``_Cache``)."""
+ENTRY_NAME = re.compile(r"map-(?P<key>[0-9a-f]{24})\.zarr")
+"""The exact name the cache gives an entry: ``map-<map_key>.zarr``."""
+_ZARR_CHUNK = re.compile(r"\d+(\.\d+)*")
+REMOVING_MARK = "removing"
+"""Last part (eight letters, as ``TEMPORARY_NAME`` wants) of the name an entry takes while ``clear_cache`` deletes it (a temporary name, so
+that a removal cut short is finished as stale by the next run, and the entry is never read
+half-deleted)."""
+
+
+def _holds_only_zarr(path: Path, variables: tuple[str, ...] | None = None) -> bool:
+    """Whether the folder ``path`` holds a zarr (format 2) group and nothing else: its
+    metadata files and arrays (named in ``variables``, when given) of metadata and chunks."""
+    for entry in path.iterdir():
+        if entry.name in (".zattrs", ".zgroup", ".zmetadata") and entry.is_file():
+            continue
+        if entry.is_symlink() or not entry.is_dir() or (variables is not None
+                                                        and entry.name not in variables):
+            return False
+        if not all(part.is_file() and not part.is_symlink()
+                   and (part.name in (".zarray", ".zattrs") or _ZARR_CHUNK.fullmatch(part.name))
+                   for part in entry.iterdir()):
+            return False
+    return True
+
+
+def entry_problem(path: Path) -> str | None:
+    """Why the cache cannot confirm that it wrote the folder ``path`` (None when it did): an
+    entry is named ``map-<key>.zarr``, holds a zarr group and nothing else, and its stored
+    inputs (``_map_inputs``) hash to that key. Only such entries are ever removed by
+    ``clear_cache``; a user's folder named alike, a store written there with ``maps --out``
+    or an entry edited by hand are left."""
+    match = ENTRY_NAME.fullmatch(path.name)
+    if match is None:
+        return "not named as the cache names its maps"
+    if path.is_symlink() or not path.is_dir():
+        return "not a folder"
+    try:
+        inputs = json.loads((path / ".zattrs").read_text()).get("inputs")
+        if not isinstance(inputs, str):
+            return "no stored inputs (not written by this cache, or by a release before 0.2)"
+        if hashlib.sha256(inputs.encode()).hexdigest()[:24] != match["key"]:
+            return "its stored inputs do not match its name"
+        if not _holds_only_zarr(path):
+            return "holds files other than the map's"
+    except (OSError, ValueError, AttributeError) as err:
+        return f"unreadable ({type(err).__name__})"
+    return None
+
+
+def _grid_text(grid: dict) -> str:
+    """One entry's grid as the listing shows it."""
+    return (f"{grid['n_r']} × {grid['n_vy']}, α {grid['alpha_min']:g}–{grid['alpha_max']:g}° "
+            f"every {grid['alpha_step']:g}°, scanned by {grid.get('angle_stride', 1)}")
+
+
+ENTRY_COLUMNS = ["path", "energy", "grid", "k", "m", "r0", "touchdown_rule", "retraction_rate",
+                 "version", "current", "cache_entry", "note", "megabytes", "modified"]
+
+
+def _entry_row(path: Path) -> dict:
+    """One row of ``cache_entries``: what the folder ``path`` holds, as far as it can be read
+    (``"?"`` and nan for what cannot)."""
+    problem = entry_problem(path)
+    row = {"path": str(path), "energy": np.nan, "grid": "?", "k": np.nan, "m": np.nan,
+           "r0": np.nan, "touchdown_rule": "?", "retraction_rate": np.nan, "version": "?",
+           "current": False, "cache_entry": problem is None, "note": problem or "",
+           "megabytes": sum(f.stat().st_size for f in path.rglob("*") if f.is_file()) / 1e6,
+           "modified": time.strftime("%Y-%m-%d %H:%M", time.gmtime(path.stat().st_mtime))}
+    try:
+        inputs = json.loads(zarr.open_group(str(path), mode="r").attrs["inputs"])
+        grid, params = inputs.get("grid", {}), inputs.get("params", {})
+        row.update(energy=float(inputs["E"]), version=str(inputs.get("version", "?")),
+                   **{name: float(params[name]) for name in ("k", "m", "r0")},
+                   touchdown_rule=str(params.get("touchdown_rule", "?")),
+                   retraction_rate=float(params.get("retraction_rate", 0.0)))
+        row["grid"] = _grid_text(grid)
+        row["current"] = (problem is None and inputs.get("version") == __version__
+                          and inputs.get("code") == CODE_DIGEST)
+    except Exception as err:  # noqa: BLE001 — whatever an entry holds, it is listed, never a crash
+        row["note"] = row["note"] or f"attributes unreadable ({type(err).__name__})"
+    return row
 
 
 def cache_entries(folder: str | Path | None = None) -> pd.DataFrame:
-    """The maps in the cache ``folder`` (default: ``default_cache_dir()``), one row each:
-    ``path``, ``energy`` [J], ``grid`` (n_r × n_vy, α range and step), ``k`` [N/m], ``m``
-    [kg], ``r0`` [m], ``touchdown_rule``, ``retraction_rate`` [deg/s], ``version`` (of
-    slipgait that wrote it), ``current`` (whether this slipgait can use it: same version and
-    kernel code), ``megabytes`` and ``modified`` (UTC). An entry that cannot be read is
-    listed with ``current`` False."""
+    """The maps in the cache ``folder`` (default: ``default_cache_dir()``), one row for each
+    folder named ``map-*.zarr``: ``path``, ``energy`` [J], ``grid`` (n_r × n_vy, α range and
+    step), ``k`` [N/m], ``m`` [kg], ``r0`` [m], ``touchdown_rule``, ``retraction_rate``
+    [deg/s], ``version`` (of slipgait that wrote it), ``current`` (whether this slipgait can
+    use it: same version and kernel code), ``cache_entry`` (whether the cache wrote it,
+    ``entry_problem``), ``note`` (why not, or what could not be read), ``megabytes`` and
+    ``modified`` (UTC). What cannot be read is listed with ``"?"`` and nan, never an error."""
     folder = default_cache_dir() if folder is None else Path(folder)
     rows = []
     for path in sorted(folder.glob(ENTRY_PATTERN)) if folder.is_dir() else ():
-        if TEMPORARY_MARK in path.name or not path.is_dir():
+        if TEMPORARY_MARK in path.name or path.is_symlink() or not path.is_dir():
             continue
-        try:
-            inputs = json.loads(zarr.open_group(str(path), mode="r").attrs["inputs"])
-        except Exception:  # noqa: BLE001 — an unreadable entry is listed as such
-            inputs = {}
-        grid, params = inputs.get("grid", {}), inputs.get("params", {})
-        size = sum(f.stat().st_size for f in path.rglob("*") if f.is_file())
-        rows.append({
-            "path": str(path), "energy": inputs.get("E", np.nan),
-            "grid": (f"{grid['n_r']} × {grid['n_vy']}, α {grid['alpha_min']:g}–"
-                     f"{grid['alpha_max']:g}° every {grid['alpha_step']:g}°, scanned by "
-                     f"{grid.get('angle_stride', 1)}") if grid else "?",
-            **{name: params.get(name, np.nan) for name in ("k", "m", "r0")},
-            "touchdown_rule": params.get("touchdown_rule", "?"),
-            "retraction_rate": params.get("retraction_rate", 0.0),  # maps before it held α
-            "version": inputs.get("version", "?"),
-            "current": inputs.get("version") == __version__ and inputs.get("code") == CODE_DIGEST,
-            "megabytes": size / 1e6,
-            "modified": time.strftime("%Y-%m-%d %H:%M", time.gmtime(path.stat().st_mtime))})
-    return pd.DataFrame(rows, columns=["path", "energy", "grid", "k", "m", "r0",
-                                       "touchdown_rule", "retraction_rate", "version",
-                                       "current", "megabytes", "modified"])
+        with contextlib.suppress(OSError):  # removed meanwhile by another process
+            rows.append(_entry_row(path))
+    return pd.DataFrame(rows, columns=ENTRY_COLUMNS)
+
+
+@dataclass(frozen=True)
+class CacheClearing:
+    """What ``clear_cache`` did: the entries it ``removed``, the ``megabytes`` they held, and
+    what it ``left`` of what was asked (path → why: a folder the cache did not write, or one
+    that could not be removed)."""
+
+    removed: list[Path]
+    megabytes: float
+    left: dict[Path, str]
+
+    def __repr__(self) -> str:
+        return (f"CacheClearing(removed {len(self.removed)} map(s), {self.megabytes:.1f} MB; "
+                f"left {len(self.left)})")
+
+
+def _remove_entry(path: Path) -> None:
+    """Delete one cache entry: renamed first to a temporary name (a read-only folder refuses
+    that, and nothing is touched), then deleted.
+
+    Raises
+    ------
+    OSError
+        If it cannot be renamed or deleted; the reason is the error's.
+    """
+    doomed = path.with_name(f"{path.name}{TEMPORARY_MARK}{socket.gethostname()}-{os.getpid()}-"
+                            f"{REMOVING_MARK}")
+    (path / TEMPORARY_MARKER).write_text("a map being removed by slipgait\n")
+    try:
+        os.rename(path, doomed)
+    except OSError:
+        (path / TEMPORARY_MARKER).unlink(missing_ok=True)
+        raise
+    shutil.rmtree(doomed)
 
 
 def clear_cache(folder: str | Path | None = None, stale_only: bool = False,
-                older_than_days: float | None = None, version: str | None = None) -> list[Path]:
+                older_than_days: float | None = None,
+                version: str | None = None) -> CacheClearing:
     """Remove maps from the cache ``folder`` (default: ``default_cache_dir()``): all of them,
-    or only those this slipgait cannot use (``stale_only``: another version or kernel code,
-    or unreadable), and/or only those not modified for ``older_than_days`` days, and/or only
-    those written by slipgait ``version``. Returns the removed paths; nothing but cache
-    entries (``map-*.zarr``) is ever touched.
+    or only those this slipgait cannot use (``stale_only``: another version or kernel code),
+    and/or only those not modified for ``older_than_days`` days, and/or only those written by
+    slipgait ``version``. Only entries the cache wrote (``entry_problem``) are removed; every
+    other folder asked for is left and said in ``CacheClearing.left``, as is an entry that
+    could not be removed (a read-only folder).
 
     Raises
     ------
@@ -600,11 +701,20 @@ def clear_cache(folder: str | Path | None = None, stale_only: bool = False,
         entries = entries[[Path(path).stat().st_mtime < cutoff for path in entries.path]]
     if version is not None:
         entries = entries[entries.version == version]
-    removed = []
-    for path in map(Path, entries.path):
-        shutil.rmtree(path, ignore_errors=True)
+    removed, megabytes, left = [], 0.0, {}
+    for row in entries.itertuples():
+        path = Path(row.path)
+        if not row.cache_entry:
+            left[path] = f"not written by the cache: {row.note}"
+            continue
+        try:
+            _remove_entry(path)
+        except OSError as err:
+            left[path] = f"could not be removed: {err.strerror or err}"
+            continue
         removed.append(path)
-    return removed
+        megabytes += row.megabytes
+    return CacheClearing(removed, megabytes, left)
 
 
 def remove_stale_temporaries(folder: Path) -> list[Path]:
@@ -889,27 +999,14 @@ def check_maps_target(path: str | Path, name: str = "out") -> Path:
     return path
 
 
-_ZARR_CHUNK = re.compile(r"\d+(\.\d+)*")
-
-
 def _is_map_store(path: Path) -> bool:
     """Whether ``path`` is a zarr store of maps written by slipgait and holds nothing else."""
     try:
         attrs = json.loads((path / ".zattrs").read_text())
-        if "slipgait_version" not in attrs or "grid_n_r" not in attrs:
-            return False
-        for entry in path.iterdir():
-            if entry.name in (".zattrs", ".zgroup", ".zmetadata") and entry.is_file():
-                continue
-            if entry.name not in MAP_VARIABLES + MAP_COORDINATES or not entry.is_dir():
-                return False
-            if not all(part.is_file() and (part.name in (".zarray", ".zattrs")
-                                           or _ZARR_CHUNK.fullmatch(part.name))
-                       for part in entry.iterdir()):
-                return False
+        return ("slipgait_version" in attrs and "grid_n_r" in attrs
+                and _holds_only_zarr(path, MAP_VARIABLES + MAP_COORDINATES))
     except (OSError, ValueError):
         return False
-    return True
 
 
 def select(ds: xr.Dataset, name: str, **indexers) -> xr.Dataset:

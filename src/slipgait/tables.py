@@ -302,7 +302,7 @@ def cache_table(entries, folder) -> TextTable:
     """The maps in a cache folder (``maps.cache_entries``), one row each, with the total."""
     rows = tuple((f"{row.energy:g}", row.grid, f"{row.k:g}", f"{row.m:g}", f"{row.r0:g}",
                   str(row.touchdown_rule), f"{row.retraction_rate:g}",
-                  str(row.version), "yes" if row.current else "no",
+                  str(row.version), _usable(row),
                   f"{row.megabytes:.1f}", str(row.modified))
                  for row in entries.itertuples())
     total = float(entries.megabytes.sum()) if len(entries) else 0.0
@@ -311,6 +311,14 @@ def cache_table(entries, folder) -> TextTable:
                   f"{total:.1f} MB",
                   ("E [J]", "grid", "k [N/m]", "m [kg]", "r0 [m]", "touchdown rule",
                    "retraction [deg/s]", "version", "usable", "size [MB]", "modified [UTC]"), rows)
+
+
+def _usable(entry) -> str:
+    """Whether this slipgait can use one cache entry (a row of ``maps.cache_entries``), or why
+    the cache does not count it as its own."""
+    if not entry.cache_entry:
+        return f"no: {entry.note}"
+    return "yes" if entry.current else "no"
 
 
 def cache_summary_table(entries, folder) -> TextTable:

@@ -336,36 +336,104 @@ def test_a_bad_thread_count_is_refused_when_every_map_is_cached(tmp_path):
             compute_maps([800.0], TINY, cache_dir=tmp_path, threads=threads)
 
 
-def test_the_cache_lists_its_maps_and_clears_only_what_is_asked(tmp_path):
+def _older_release_entry(entry: str, folder, version: str):
+    """A copy of the cache entry ``entry`` as slipgait ``version`` would have written it: its
+    inputs say that version, and its name is their key."""
+    import hashlib
     import json
-    import shutil
 
     import zarr
 
+    inputs = json.dumps({**json.loads(zarr.open_group(entry, mode="r").attrs["inputs"]),
+                         "version": version}, sort_keys=True)
+    old = folder / f"map-{hashlib.sha256(inputs.encode()).hexdigest()[:24]}.zarr"
+    shutil.copytree(entry, old)
+    zarr.open_group(str(old), mode="r+").attrs["inputs"] = inputs
+    zarr.consolidate_metadata(str(old))
+    return old
+
+
+def test_the_cache_lists_its_maps_and_clears_only_what_is_asked(tmp_path):
     from slipgait.maps import cache_entries, clear_cache
 
     compute_maps([840.0, 850.0], TINY, cache_dir=tmp_path)
     entries = cache_entries(tmp_path)
     assert sorted(entries.energy) == [840.0, 850.0] and entries.current.all()
+    assert entries.cache_entry.all() and (entries.note == "").all()
     assert (entries.megabytes > 0).all() and set(entries.grid) == {
         f"{TINY.n_r} × {TINY.n_vy}, α {TINY.alpha_min:g}–{TINY.alpha_max:g}° every "
         f"{TINY.alpha_step:g}°, scanned by {TINY.angle_stride}"}
-    old = tmp_path / "map-000000000000000000000000.zarr"  # as an older release wrote it
-    shutil.copytree(entries.path[0], old)
-    group = zarr.open_group(str(old), mode="r+")
-    group.attrs["inputs"] = json.dumps({**json.loads(group.attrs["inputs"]), "version": "0.0.1"})
+    old = _older_release_entry(entries.path[0], tmp_path, "0.0.1")
     (tmp_path / "notes.txt").write_text("mine")
     (tmp_path / "map-notes").mkdir()  # not an entry's name
     listed = cache_entries(tmp_path)
     assert len(listed) == 3 and listed.set_index("path").current[str(old)] == False  # noqa: E712
-    assert clear_cache(tmp_path, version="0.0.2") == [] and old.exists()
-    assert clear_cache(tmp_path, version="0.0.1") == [old] and not old.exists()
-    shutil.copytree(entries.path[0], old)
-    zarr.open_group(str(old), mode="r+").attrs["inputs"] = group.attrs["inputs"]
-    assert clear_cache(tmp_path, stale_only=True) == [old] and not old.exists()
-    assert clear_cache(tmp_path, older_than_days=1.0) == []  # all written just now
-    assert len(clear_cache(tmp_path)) == 2 and cache_entries(tmp_path).empty
+    assert clear_cache(tmp_path, version="0.0.2").removed == [] and old.exists()
+    assert clear_cache(tmp_path, version="0.0.1").removed == [old] and not old.exists()
+    old = _older_release_entry(entries.path[0], tmp_path, "0.0.1")
+    assert clear_cache(tmp_path, stale_only=True).removed == [old] and not old.exists()
+    assert clear_cache(tmp_path, older_than_days=1.0).removed == []  # all written just now
+    cleared = clear_cache(tmp_path)
+    assert len(cleared.removed) == 2 and cleared.left == {} and cache_entries(tmp_path).empty
+    assert cleared.megabytes == pytest.approx(entries.megabytes.sum())
     assert (tmp_path / "notes.txt").read_text() == "mine" and (tmp_path / "map-notes").is_dir()
     with pytest.raises(ValueError, match="older_than_days"):
         clear_cache(tmp_path, older_than_days=-1.0)
     assert compute_maps([840.0], TINY, cache_dir=tmp_path).sizes["energy"] == 1  # recomputed
+
+
+def test_cache_clear_removes_only_what_the_cache_wrote(tmp_path):
+    """``cache clear`` deleted a user's ``map-notes.zarr`` and a store written into the cache
+    folder with ``maps --out``; an entry whose attributes were edited crashed the listing."""
+    import json
+
+    from slipgait.maps import cache_entries, clear_cache, write_maps
+
+    ds = compute_maps([840.0], TINY, cache_dir=tmp_path)
+    entry = Path(cache_entries(tmp_path).path[0])
+    notes = tmp_path / "map-notes.zarr"
+    notes.mkdir()
+    (notes / "mine.txt").write_text("mine")
+    write_maps(ds, tmp_path / "map-mine.zarr")  # a user's store beside the entries
+    copied = tmp_path / ("map-" + "0" * 24 + ".zarr")  # an entry under another key
+    shutil.copytree(entry, copied)
+    edited = tmp_path / ("map-" + "1" * 24 + ".zarr")  # attributes a hand edited
+    shutil.copytree(entry, edited)
+    attrs = json.loads((edited / ".zattrs").read_text())
+    (edited / ".zattrs").write_text(json.dumps({**attrs, "inputs": ["a", "list"]}))
+    listed = cache_entries(tmp_path).set_index("path")
+    assert len(listed) == 5 and listed.cache_entry.sum() == 1  # listed, never a crash
+    assert "do not match its name" in listed.note[str(copied)]
+    assert "no stored inputs" in listed.note[str(edited)]
+    cleared = clear_cache(tmp_path)
+    assert cleared.removed == [entry] and not entry.exists()
+    assert set(cleared.left) == {notes, tmp_path / "map-mine.zarr", copied, edited}
+    assert (notes / "mine.txt").read_text() == "mine" and copied.is_dir() and edited.is_dir()
+    assert xr.open_zarr(tmp_path / "map-mine.zarr").sizes["energy"] == 1
+
+
+def test_cache_clear_in_a_read_only_folder_removes_nothing_and_says_so(tmp_path, monkeypatch):
+    """``cache clear --yes`` on a read-only cache folder said 'removed 1 map(s)', exit 0 (and
+    emptied the entry, whose own folder was writable). Root writes into a read-only folder, so
+    there the kernel's refusal to rename is stood in for."""
+    from typer.testing import CliRunner
+
+    from slipgait.cli import app
+    from slipgait.maps import cache_entries
+
+    compute_maps([840.0], TINY, cache_dir=tmp_path)
+    entry = Path(cache_entries(tmp_path).path[0])
+    files = sorted(p.relative_to(entry) for p in entry.rglob("*"))
+    if os.geteuid() == 0:
+        def refuse(source, target):
+            raise PermissionError(errno.EACCES, "Permission denied", str(source))
+        monkeypatch.setattr(maps_module.os, "rename", refuse)
+    tmp_path.chmod(0o555)
+    try:
+        result = CliRunner().invoke(app, ["cache", "clear", "--yes", "--cache-dir", str(tmp_path)])
+    finally:
+        tmp_path.chmod(0o755)
+    assert result.exit_code == 1, result.output
+    assert "removed 0 map(s)" in result.output and "could not be removed" in result.output
+    assert sorted(p.relative_to(entry) for p in entry.rglob("*")) == files  # untouched
+    assert "Traceback" not in result.output

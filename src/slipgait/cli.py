@@ -927,7 +927,8 @@ def save_trajectory_figure(traj, path: Path) -> None:
 @fail_cleanly
 @with_model_changes
 def reproduce(
-    out: Path = typer.Option(Path("reproduction"), "--out", "-o", help="Output folder."),
+    out: str = typer.Option("reproduction", "--out", "-o", metavar="FOLDER",
+                            help="Output folder."),
     quick: bool = typer.Option(False, "--quick",
                                help="Coarse grid everywhere: a preview in 1-4 minutes "
                                     "(the same as --grid quick)."),

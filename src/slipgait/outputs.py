@@ -5,6 +5,8 @@ computation), and tables written as CSV that any reader parses as numbers.
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 import os
 from collections.abc import Mapping
 from enum import IntEnum
@@ -102,9 +104,9 @@ def check_output_folder(path: str | Path, name: str) -> Path:
     ValueError
         If ``path`` is empty or a file, or cannot be created or written.
     """
-    path = Path(path)
-    if not str(path).strip():
+    if not str(path).strip():  # before Path(), which reads '' as '.'
         raise ValueError(f"`{name}` needs a folder name, got {str(path)!r}.")
+    path = Path(path)
     existing = path
     while not existing.exists() and existing != existing.parent:
         existing = existing.parent
@@ -115,10 +117,29 @@ def check_output_folder(path: str | Path, name: str) -> Path:
     return path
 
 
+_BEFORE_REPLACE: contextvars.ContextVar = contextvars.ContextVar("before_replace", default=None)
+"""What ``write_atomically`` calls, as ``hook(temporary, path)``, once a file is complete and
+just before it is renamed into place (``recording_writes``)."""
+
+
+@contextlib.contextmanager
+def recording_writes(hook):
+    """Within this block, every ``write_atomically`` calls ``hook(temporary, path)`` with the
+    finished temporary file before renaming it to ``path``: ``reproduce`` enters each output's
+    digest in its manifest there, so that a run killed at any moment leaves no output of its
+    own that the next run could not recognise."""
+    token = _BEFORE_REPLACE.set(hook)
+    try:
+        yield
+    finally:
+        _BEFORE_REPLACE.reset(token)
+
+
 def write_atomically(path: str | Path, write) -> Path:
     """Call ``write(temporary)`` for a temporary file beside ``path`` (same folder, same
     suffix), then rename it to ``path``: a write that fails (a full disk, an interrupt) leaves
-    no partial file and an existing ``path`` as it was.
+    no partial file and an existing ``path`` as it was (``recording_writes`` hooks in before
+    the rename).
 
     Raises
     ------
@@ -135,6 +156,9 @@ def write_atomically(path: str | Path, write) -> Path:
     temporary.chmod(0o666 & ~_umask())  # mkstemp makes it private; a file is as open() makes it
     try:
         write(temporary)
+        hook = _BEFORE_REPLACE.get()
+        if hook is not None:
+            hook(temporary, path)
         os.replace(temporary, path)
     except (OSError, RuntimeError) as err:
         raise OSError(f"could not write {path} ({type(err).__name__}: {err}); nothing was "

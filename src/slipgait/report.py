@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import contextlib
 import dataclasses
+import hashlib
 import json
 import signal
 import subprocess
@@ -51,8 +52,8 @@ from .gaits import robust_froude_range, symmetric_gaits_by_energy, transition_en
 from .maps import Grid, compute_maps
 from .montecarlo import monte_carlo
 from .outputs import (Columns, check_output_folder, column_descriptions, columns_path,
-                      real_columns, write_atomically, write_figure, write_netcdf,
-                      write_table_csv)
+                      real_columns, recording_writes, write_atomically, write_figure,
+                      write_netcdf, write_table_csv)
 from .params import TOUCHDOWN_RULES, SLIPParams, SolverOptions, check_instance
 from .regions import REFINEMENT_COLUMNS, REFINEMENTS, compute_regions, refine_max_interval
 from .report_page import OUTPUTS, render_report
@@ -78,8 +79,30 @@ class Pipeline:
         self.results: dict[Stage, object] = {}
         self.stages: list[dict] = []
         self.files: list[Path] = []
+        self.digests: dict[str, list[str]] = {}  # name → SHA-256 of what this run wrote there
         self.interrupted = False
         self.log = out / "stages.log"
+
+    def entered(self, temporary: Path, path: Path) -> None:
+        """Enter a finished output file in the folder's manifest with the digest of its
+        content, just before it is renamed to ``path`` (``outputs.recording_writes``): a rerun
+        after a kill at any moment then removes it, and only it, as long as it is unchanged."""
+        if path.parent == self.out and path.name != MANIFEST:
+            # until the rename is done, what this run wrote there before is still there
+            before = self.digests.get(path.name, [])[:1]
+            self.digests[path.name] = [file_digest(temporary), *before]
+            write_manifest(self.out, self.digests)
+
+    def wrote(self, *paths: Path) -> None:
+        """List files this run has written, for the report page."""
+        self.files += [path for path in paths if path not in self.files]
+
+    def _log_failure(self, name: str) -> None:
+        """Add the traceback of the failed stage ``name`` to ``stages.log`` (rewritten whole,
+        atomically, so that the manifest always holds the digest of what is there)."""
+        earlier = self.log.read_text(encoding="utf-8") if self.log.exists() else ""
+        text = f"{earlier}--- stage {name}\n{traceback.format_exc()}\n"
+        write_atomically(self.log, lambda target: target.write_text(text, encoding="utf-8"))
 
     @property
     def failed(self) -> list[str]:
@@ -110,8 +133,7 @@ class Pipeline:
             status = f"no result: {err}"
         except Exception as err:  # a failed stage is reported; the others go on
             status = f"failed: {type(err).__name__}: {err}"
-            with self.log.open("a", encoding="utf-8") as log:
-                log.write(f"--- stage {name}\n{traceback.format_exc()}\n")
+            self._log_failure(name)
         seconds = time.perf_counter() - start
         if self.interrupted:  # what an interrupted stage returned may be partial
             result, status = None, "interrupted"
@@ -132,7 +154,7 @@ class Pipeline:
         for suffix in (".png", ".pdf"):
             path = self._target(f"{name}{suffix}")
             write_figure(fig, path, dpi=130)
-            self.files.append(path)
+            self.wrote(path)
 
     def table(self, name: str, frame: pd.DataFrame, columns: Columns) -> None:
         """Write a table (its name one of ``report_page.OUTPUTS``) as CSV with the units and
@@ -147,7 +169,7 @@ class Pipeline:
                    for column, unit in zip(real_columns(frame).columns, units)]
         text = real_columns(frame).to_markdown(index=False, headers=headers)
         write_atomically(md, lambda target: target.write_text(text, encoding="utf-8"))
-        self.files += [csv, described, md]
+        self.wrote(csv, described, md)
 
     def dataset(self, name: str, dataset) -> None:
         """Write the netCDF file of a registered table (``<name>.nc``, CF attributes and
@@ -155,15 +177,17 @@ class Pipeline:
         _check_registered(name)
         path = self._target(f"{name}.nc")
         write_netcdf(dataset, path, f"slipgait reproduce: {OUTPUTS[name].label}")
-        self.files.append(path)
+        self.wrote(path)
 
     def _target(self, name: str) -> Path:
         """Where this run writes ``name``: refused (the stage fails) if a file of that name is
-        there that no run wrote (``clear_previous_run`` removed the earlier run's)."""
+        there that this run did not write (``clear_previous_run`` removed an earlier run's
+        files, unless they were changed since)."""
         path = self.out / name
-        if path.exists() and path not in self.files:
-            raise ValueError(f"{str(path)!r} was not written by slipgait reproduce; it is left "
-                             "untouched")
+        if (path.exists() or path.is_symlink()) and path not in self.files:
+            raise ValueError(f"{str(path)!r} is there and this run did not write it: a file of "
+                             "yours, or an earlier run's changed since it was written (the "
+                             "folder's manifest holds its digest); it is left untouched")
         return path
 
 
@@ -191,22 +215,43 @@ class Reproduction:
     failed: list
 
 
+INTERRUPTS = (signal.SIGINT, signal.SIGTERM)
+"""Signals that stop a reproduction at the next moment it can keep what is finished."""
+
+
 @contextlib.contextmanager
-def _remember_interrupts(pipeline: Pipeline):
-    """Set ``pipeline.interrupted`` on SIGINT (then raise ``KeyboardInterrupt`` as usual)."""
+def _handling(handler):
+    """Handle ``INTERRUPTS`` with ``handler`` within the block (in the main thread only: the
+    others cannot set handlers), and restore the handlers before."""
     if threading.current_thread() is not threading.main_thread():
         yield
         return
-
-    def handler(signum, frame):
-        pipeline.interrupted = True
-        signal.default_int_handler(signum, frame)
-
-    previous = signal.signal(signal.SIGINT, handler)
+    previous = {number: signal.signal(number, handler) for number in INTERRUPTS}
     try:
         yield
     finally:
-        signal.signal(signal.SIGINT, previous)
+        for number, handler in previous.items():
+            signal.signal(number, handler)
+
+
+def _remember_interrupts(pipeline: Pipeline):
+    """Set ``pipeline.interrupted`` on SIGINT or SIGTERM, then raise ``KeyboardInterrupt`` as
+    SIGINT does."""
+    def handler(signum, frame):
+        pipeline.interrupted = True
+        raise KeyboardInterrupt
+
+    return _handling(handler)
+
+
+def _interrupts_deferred(console):
+    """Say, and otherwise ignore, an interrupt while the report of the finished stages is
+    written (a few seconds): a second Ctrl-C cut the report short."""
+    def handler(signum, frame):
+        console.print("interrupted: writing the report of the finished stages first (a few "
+                      "seconds)", style="yellow")
+
+    return _handling(handler)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -274,16 +319,19 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
     pipeline = Pipeline(out, console or Console())
     clear_previous_run(out)
     started = time.perf_counter()
-    with _remember_interrupts(pipeline):
-        try:
-            stages(pipeline, setting)
-            if params != SLIPParams():
-                pipeline.run(Stage.CLAIMS_BY_PRESET, _claims_by_preset, pipeline, setting, label,
-                             needs=(Stage.CLAIMS,))
-        except KeyboardInterrupt:
-            pipeline.interrupted = True
-    report = write_report(pipeline, setting, quick, time.perf_counter() - started, label)
-    _write_manifest(out, [*pipeline.files, report, pipeline.log])
+    with recording_writes(pipeline.entered):
+        with _remember_interrupts(pipeline):
+            try:
+                stages(pipeline, setting)
+                if params != SLIPParams():
+                    pipeline.run(Stage.CLAIMS_BY_PRESET, _claims_by_preset, pipeline, setting,
+                                 label, needs=(Stage.CLAIMS,))
+            except KeyboardInterrupt:
+                pipeline.interrupted = True
+        with _interrupts_deferred(pipeline.console):
+            report = write_report(pipeline, setting, quick, time.perf_counter() - started,
+                                  label)
+            pipeline.wrote(report)
     pipeline.console.print(f"report written to {report}", markup=False, soft_wrap=True)
     if pipeline.interrupted:
         raise KeyboardInterrupt
@@ -291,49 +339,101 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
 
 
 MANIFEST = ".slipgait-reproduction.json"
-"""File in a report folder listing what the last ``reproduce`` into it wrote."""
+"""File in a report folder listing what the last ``reproduce`` into it wrote, each file with
+the SHA-256 digests of the contents the run may have left there (``MANIFEST_FORMAT``)."""
+MANIFEST_FORMAT = 2
+"""Layout of the manifest: 2 maps each file name to a list of digests (the last content
+written, and the one before while a rewrite is renamed into place); 1 (before 2026-12-20)
+listed names only, so a file of the user's could not be told from the run's."""
+RUN_FILES = ("stages.log", "report.html")
+"""Files every run may write whatever its stages do: never replaced unless a run wrote them."""
+
+
+def file_digest(path: Path) -> str:
+    """SHA-256 of the content of the file ``path`` (hex)."""
+    digest = hashlib.sha256()
+    with path.open("rb") as stream:
+        for block in iter(lambda: stream.read(2**20), b""):
+            digest.update(block)
+    return digest.hexdigest()
 
 
 def clear_previous_run(out: Path) -> list[Path]:
-    """Remove from the report folder ``out`` what an earlier ``reproduce`` wrote there (as its
-    manifest lists it), so that the folder holds exactly one run; returns the removed paths.
-    Anything else in the folder is the user's and stays untouched.
+    """Remove from the report folder ``out`` what an earlier ``reproduce`` wrote there, so that
+    the folder holds exactly one run; returns the removed paths. Only a file its manifest
+    names that is still as that run wrote it (same digest) is removed: anything else in the
+    folder, a file the manifest names but changed since included, stays untouched.
 
     Raises
     ------
     ValueError
-        If a file this run writes whatever happens (``stages.log``, ``report.html``) is
-        there and was not written by a run: it is never replaced.
+        If a file this run writes whatever happens (``RUN_FILES``) is there and is not an
+        earlier run's unchanged output, or the manifest cannot be trusted (unreadable, or of
+        an earlier layout): nothing is removed.
     """
     listed = _manifest(out)
-    for name in ("stages.log", "report.html"):
-        if (out / name).exists() and name not in listed:
-            raise ValueError(f"`out`: {str(out / name)!r} was not written by slipgait reproduce "
-                             "(it is not in the folder's manifest); it is left untouched: "
-                             "choose another folder or move it.")
+    for name in RUN_FILES:
+        path = out / name
+        if (path.exists() or path.is_symlink()) and not _unchanged(path, listed):
+            why = ("changed since the run that wrote it" if name in listed
+                   else "not in the folder's manifest")
+            raise ValueError(f"`out`: {str(path)!r} was not written by slipgait reproduce as "
+                             f"it is now ({why}); it is left untouched: choose another folder "
+                             "or move it.")
     removed = []
     for name in listed:
         path = out / name
-        if path.parent == out and path.is_file():
+        if _unchanged(path, listed):
             path.unlink()
             removed.append(path)
     (out / MANIFEST).unlink(missing_ok=True)
     return removed
 
 
-def _manifest(out: Path) -> list[str]:
-    """Names of the files the manifest of ``out`` lists (none without one)."""
+def _unchanged(path: Path, listed: dict[str, list[str]]) -> bool:
+    """Whether ``path`` is a regular file of the manifest ``listed`` with one of its digests
+    there."""
+    return (path.name in listed and path.is_file() and not path.is_symlink()
+            and file_digest(path) in listed[path.name])
+
+
+def _manifest(out: Path) -> dict[str, list[str]]:
+    """The files the manifest of ``out`` lists, name → digests (none without a manifest).
+
+    Raises
+    ------
+    ValueError
+        If it cannot be read, or is of an earlier layout (names without digests).
+    """
+    path = out / MANIFEST
+    if not path.exists():
+        return {}
     try:
-        names = json.loads((out / MANIFEST).read_text(encoding="utf-8"))["files"]
-    except (OSError, ValueError, KeyError, TypeError):
-        return []
-    return [name for name in names if isinstance(name, str) and Path(name).name == name]
+        manifest = json.loads(path.read_text(encoding="utf-8"))
+        files = manifest["files"]
+        if manifest.get("format") != MANIFEST_FORMAT or not isinstance(files, dict):
+            raise ValueError(
+                f"`out`: {str(out)!r} holds a run of an earlier slipgait, whose manifest "
+                f"{MANIFEST} lists file names without their contents, so its outputs cannot be "
+                "told from files of yours; nothing was removed: move its outputs (the files "
+                "the manifest lists) or choose another folder.")
+    except (OSError, UnicodeError, json.JSONDecodeError, KeyError, TypeError, AttributeError):
+        raise ValueError(f"`out`: the manifest {str(path)!r} of an earlier run cannot be read, "
+                         "so its outputs cannot be told from files of yours; nothing was "
+                         "removed: delete the manifest with those outputs, or choose another "
+                         "folder.") from None
+    return {name: [digest for digest in digests if isinstance(digest, str)]
+            for name, digests in files.items()
+            if isinstance(name, str) and isinstance(digests, list) and Path(name).name == name
+            and name not in (MANIFEST, "", ".", "..")}
 
 
-def _write_manifest(out: Path, files: list[Path]) -> None:
-    """List the files this run wrote into ``out`` (the next run removes exactly those)."""
-    names = sorted({path.name for path in files if path.parent == out and path.exists()})
-    (out / MANIFEST).write_text(json.dumps({"files": names}, indent=1), encoding="utf-8")
+def write_manifest(out: Path, digests: dict[str, list[str]]) -> None:
+    """List the files a run wrote into ``out`` with their digests (the next run removes
+    exactly those still unchanged), replacing the manifest atomically."""
+    text = json.dumps({"format": MANIFEST_FORMAT, "files": dict(sorted(digests.items()))},
+                      indent=1)
+    write_atomically(out / MANIFEST, lambda target: target.write_text(text, encoding="utf-8"))
 
 
 def stages(pipeline: Pipeline, setting: Setting) -> None:

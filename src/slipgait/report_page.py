@@ -31,6 +31,7 @@ from .figures.survival import survival_figure
 from .figures.transition_point import transition_point_figure
 from .figures.transition_regions import transition_regions_figure
 from .figures.viability import viability_figure
+from .outputs import write_atomically
 
 
 @dataclass(frozen=True)
@@ -304,5 +305,4 @@ def render_report(path: Path, claims: pd.DataFrame, files: list[Path], stages: l
         verdicts=list(verdicts), sections=_sections(files),
         stages=Markup(table_html(pd.DataFrame(stages))), banner=banner, warnings=warnings,
         inputs=tables, log=log)
-    path.write_text(page, encoding="utf-8")
-    return path
+    return write_atomically(path, lambda target: target.write_text(page, encoding="utf-8"))

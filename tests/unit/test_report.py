@@ -380,3 +380,131 @@ def test_table_cells_are_read_as_numbers_not_exponents():
     assert format_value(20000.0) == "20000" and format_value(0.000123456) == "0.0001235"
     assert format_value(840.0) == "840" and format_value(2.5e9) == "2.5e+09"
     assert format_value(float("nan")) == "—" and format_value("loading") == "loading"
+
+
+def test_a_planted_manifest_deletes_nothing_of_the_users(tmp_path, monkeypatch):
+    """``reproduce`` deleted any file its folder's manifest named: a manifest edited to name a
+    user's file got that file deleted. Only a file still as the run wrote it (its digest) is."""
+    import json
+
+    from slipgait.report import MANIFEST, MANIFEST_FORMAT, file_digest
+
+    def first(pipeline):
+        pipeline.run(Stage.REGION_FIGURES,
+                     lambda: pipeline.table("table_region_areas", pd.DataFrame({"a": [1]}), A))
+
+    assert _reproduce_with(first, tmp_path, monkeypatch).exit_code == 0
+    manifest = json.loads((tmp_path / MANIFEST).read_text())
+    assert manifest["format"] == MANIFEST_FORMAT
+    assert manifest["files"]["table_region_areas.csv"] == [file_digest(
+        tmp_path / "table_region_areas.csv")]
+    (tmp_path / "notes.txt").write_text("mine")
+    outside = tmp_path.parent / f"{tmp_path.name}-outside.txt"
+    outside.write_text("mine too")
+    (tmp_path / "table_region_areas.md").write_text("edited by me")  # changed since the run
+    manifest["files"].update({"notes.txt": ["0" * 64], f"../{outside.name}": ["0" * 64],
+                              str(outside): [file_digest(outside)]})
+    (tmp_path / MANIFEST).write_text(json.dumps(manifest))
+    result = _reproduce_with(lambda pipeline: None, tmp_path, monkeypatch)
+    assert result.exit_code == 0, result.output
+    assert (tmp_path / "notes.txt").read_text() == "mine" and outside.read_text() == "mine too"
+    assert (tmp_path / "table_region_areas.md").read_text() == "edited by me"
+    assert not (tmp_path / "table_region_areas.csv").exists()  # the run's own, unchanged
+
+
+@pytest.mark.parametrize("manifest", ['{"files": ["notes.txt"]}', "{not json"])
+def test_a_manifest_that_cannot_be_trusted_is_refused_with_the_true_reason(tmp_path, monkeypatch,
+                                                                           manifest):
+    """A folder an earlier version wrote was refused as 'not written by slipgait reproduce'."""
+    from slipgait.report import MANIFEST
+
+    (tmp_path / MANIFEST).write_text(manifest)
+    (tmp_path / "notes.txt").write_text("mine")
+    (tmp_path / "report.html").write_text("an earlier run's")
+    result = _reproduce_with(lambda pipeline: None, tmp_path, monkeypatch)
+    assert result.exit_code == 2 and "Traceback" not in result.output
+    reason = "earlier slipgait" if manifest.startswith('{"') else "cannot be read"
+    assert reason in result.output and "nothing was removed" in result.output
+    assert "was not written by slipgait reproduce" not in result.output
+    assert (tmp_path / "notes.txt").read_text() == "mine"
+    assert (tmp_path / "report.html").read_text() == "an earlier run's"
+
+
+def test_reproduce_refuses_an_empty_output_folder(tmp_path, monkeypatch):
+    """``reproduce --out ''`` started the whole reproduction (into the current folder)."""
+    monkeypatch.chdir(tmp_path)
+    result = CliRunner().invoke(app, ["reproduce", "--quick", "--out", ""])
+    assert result.exit_code == 2 and "`out` needs a folder name, got ''" in result.output
+    assert list(tmp_path.iterdir()) == []
+
+
+KILLED_RUN = """
+import sys, time
+import pandas as pd
+import slipgait.report as report
+from slipgait.study import Stage
+
+def stages(pipeline, setting):
+    for index in range(200):
+        pipeline.run(Stage.REGION_FIGURES, lambda: pipeline.table(
+            "table_region_areas", pd.DataFrame({"a": range(index * 50)}),
+            {"a": ("1", "a number")}))
+        pipeline.run(Stage.REGIONS, lambda: 1 / 0)  # a traceback in stages.log each time
+        print("wrote", index, flush=True)
+
+report.stages = stages
+report.reproduce(sys.argv[1], quick=True)
+"""
+
+
+@pytest.mark.parametrize("signum", [signal.SIGTERM, signal.SIGKILL])
+def test_a_rerun_after_a_killed_run_finds_only_its_own_files(tmp_path, monkeypatch, signum):
+    """A rerun after SIGTERM failed its stages on the killed run's own files (the manifest was
+    written only at the end). Killed at many moments, the next run always clears them."""
+    import subprocess
+    import sys
+
+    script = tmp_path / "killed.py"
+    script.write_text(KILLED_RUN)
+    out = tmp_path / "out"
+    for delay in (0.0, 0.05, 0.1, 0.2, 0.3, 0.5):
+        process = subprocess.Popen([sys.executable, str(script), str(out)],
+                                   stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
+        while not process.stdout.readline().startswith("wrote"):  # mid-run from here on
+            assert process.poll() is None
+        time.sleep(delay)
+        process.send_signal(signum)
+        process.wait(timeout=60)
+        process.stdout.close()
+        result = _reproduce_with(lambda pipeline: pipeline.table(
+            "table_region_areas", pd.DataFrame({"a": [1]}), A), out, monkeypatch)
+        assert result.exit_code == 0, (delay, result.output)
+        assert pd.read_csv(out / "table_region_areas.csv").a.tolist() == [1]
+        assert not (out / "stages.log").exists()  # the killed run's, removed
+        hidden = [path.name for path in out.iterdir() if path.name.startswith("..")]
+        assert hidden == [], hidden
+
+
+def test_a_second_interrupt_while_the_report_is_written_is_said_and_ignored(tmp_path,
+                                                                           monkeypatch):
+    """Ctrl-C twice during ``reproduce``: the second cut the report short (2 of 4 runs)."""
+    import slipgait.report as report
+
+    written = report.render_report
+
+    def interrupted_twice(*args, **kwargs):
+        for _ in range(2):
+            os.kill(os.getpid(), signal.SIGINT)
+            time.sleep(0.05)
+        return written(*args, **kwargs)
+
+    monkeypatch.setattr(report, "render_report", interrupted_twice)
+
+    def stages(pipeline):
+        pipeline.run(Stage.MAPS, lambda: os.kill(os.getpid(), signal.SIGINT) or time.sleep(1))
+
+    for _ in range(4):
+        result = _reproduce_with(stages, tmp_path, monkeypatch)
+        assert result.exit_code == 130, result.output
+        assert "writing the report of the finished stages first" in result.output
+        assert "Interrupted" in (tmp_path / "report.html").read_text(encoding="utf-8")

@@ -5,10 +5,13 @@ No computation here. Bad input ends with a one-line message on stderr and exit c
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import functools
 import inspect
+import signal
 import sys
+import threading
 from pathlib import Path
 
 import typer
@@ -20,8 +23,10 @@ from rich.text import Text
 from . import tables
 from ._version import __version__
 from .outputs import (NETCDF_SUFFIXES, TABLE_SUFFIXES, check_companion_file, check_output_file,
-                      columns_path, figure_suffixes, table_csv_text, table_json_text, units_line,
-                      write_figure, write_netcdf, write_table_csv)
+                      check_table_file, columns_path, figure_suffixes, is_slipgait_figure,
+                      figure_writer, phase_figure_path, table_csv_text, table_json_text,
+                      units_line, write_figure, write_files_atomically, write_netcdf,
+                      write_table_csv)
 from .codes import POLICIES, STRATEGIES, SWEEP_PARAMETERS, Gait, same_spelling
 from .params import PRESETS, TOUCHDOWN_RULES, SLIPParams, SolverOptions, parse_numbers
 
@@ -77,12 +82,20 @@ RETRACTION_HELP = ("Swing-leg retraction rate ω [deg/s], 0 to 2000: the swing l
 
 def fail_cleanly(command):
     """Turn a ValueError/TypeError from the API, or an OSError from writing a file, into a
-    one-line message (user text printed literally, never read as markup) and exit code 2."""
+    one-line message (user text printed literally, never read as markup) and exit code 2; an
+    interrupt (Ctrl-C, SIGTERM) into one line and exit code 130 (every file is written whole
+    or not at all: ``outputs.write_files_atomically``)."""
 
     @functools.wraps(command)
     def wrapper(*args, **kwargs):
         try:
-            return command(*args, **kwargs)
+            with _interrupts_raised():
+                return command(*args, **kwargs)
+        except KeyboardInterrupt:
+            error_console.print(Text("interrupted: ", style="bold red")
+                                + Text("stopped; the files written before it are whole, none is "
+                                       "half-written"), highlight=False, soft_wrap=True)
+            raise typer.Exit(code=130) from None
         except (ValueError, TypeError, OSError) as err:
             message = str(err) if not isinstance(err, OSError) or err.strerror is None else (
                 f"{err.filename}: {err.strerror}" if err.filename else err.strerror)
@@ -91,6 +104,20 @@ def fail_cleanly(command):
             raise typer.Exit(code=2) from err
 
     return wrapper
+
+
+@contextlib.contextmanager
+def _interrupts_raised():
+    """Within the block, SIGTERM interrupts as Ctrl-C does (``KeyboardInterrupt``), so that a
+    command stopped by a batch system ends as cleanly (in the main thread only)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = signal.signal(signal.SIGTERM, signal.default_int_handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 TABLE_FORMATS = ("table", "csv", "json")
@@ -551,7 +578,7 @@ def gaits(
     from .gaits import COLUMNS as GAIT_COLUMNS
     from .gaits import symmetric_gaits
 
-    out = _file(out, "--out", TABLE_SUFFIXES)
+    out = None if out is None else check_table_file(out, "--out")
     figure = _file(figure, "--figure")
     the_grid = _grid(grid) if delta_alpha is None else _grid_for(grid, delta_alpha)
     table = symmetric_gaits(energy, gait, params, options, grid=the_grid, delta_alpha=delta_alpha,
@@ -595,6 +622,8 @@ def analyze(
         raise ValueError("Give a recording (a CSV file) or --sample, not both or neither.")
     recording = sample_recording() if sample else recording
     figure = _file(figure, "--figure")
+    second = None if figure is None else check_companion_file(
+        phase_figure_path(figure), "--figure", figure, is_slipgait_figure)
     rec = load_recording(recording, time_column, hip_column, angle_column)
     if rec.hip_height is not None:
         result = analyze_phase(rec, guard_s=guard)
@@ -608,9 +637,9 @@ def analyze(
             from .figures.phase_difference import phase_difference_figure
             from .figures.transition_point import transition_point_figure
 
-            write_figure(transition_point_figure(result), figure)
-            second = figure.with_name(figure.stem + "_phase" + figure.suffix)
-            write_figure(phase_difference_figure(result), second)
+            write_files_atomically({
+                figure: figure_writer(transition_point_figure(result), figure),
+                second: figure_writer(phase_difference_figure(result), second)})
             _say_written(f"figures written to {figure} and {second}")
     if rec.limb_angle is not None:
         show(tables.touchdowns_table(detect_touchdowns(rec)))
@@ -646,7 +675,7 @@ def transition(
     """Plan and execute a walk-run transition between symmetric robust gaits."""
     from .transitions import STEP_COLUMNS, plan_transition
 
-    out = _file(out, "--out", TABLE_SUFFIXES)
+    out = None if out is None else check_table_file(out, "--out")
     figure = _file(figure, "--figure")
     result = plan_transition(energy, delta_alpha, start, strategy, ratio, params=params,
                              options=options,
@@ -687,7 +716,7 @@ def hop(
     """Find a robust hopping cycle: a walking step then a running step back to the start."""
     from .transitions import HOP_COLUMNS, find_hopping
 
-    out = _file(out, "--out", TABLE_SUFFIXES)
+    out = None if out is None else check_table_file(out, "--out")
     figure = _file(figure, "--figure")
     cycle = find_hopping(energy, delta_alpha, params, options, grid=_grid_for(grid, delta_alpha),
                          cache_dir=cache_dir, threads=threads, progress=True)
@@ -720,7 +749,7 @@ def strategies(
                              strategy_table)
     from .maps import compute_maps
 
-    out = _file(out, "--out", TABLE_SUFFIXES)
+    out = None if out is None else check_table_file(out, "--out")
     the_grid = _grid_for(grid, delta_alpha)
     maps = compute_maps([energy], the_grid, params, options, cache_dir=cache_dir, threads=threads,
                         progress=True)

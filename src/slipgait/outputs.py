@@ -8,7 +8,8 @@ from __future__ import annotations
 import contextlib
 import contextvars
 import os
-from collections.abc import Mapping
+import signal
+from collections.abc import Callable, Mapping
 from enum import IntEnum
 from pathlib import Path
 
@@ -58,7 +59,8 @@ def check_output_file(path: str | Path, name: str, suffixes: tuple[str, ...]) ->
     ------
     ValueError
         If the name is empty, the suffix is not allowed, ``path`` is a folder or another
-        non-regular file (a FIFO), or its folder is missing or not writable.
+        non-regular file (a FIFO), or its folder is missing or not writable (for a symbolic
+        link, the folder of the file it points to: ``write_atomically`` writes through it).
     """
     path = Path(path)
     if not str(path).strip() or not path.name or path.name.startswith("."):
@@ -70,7 +72,7 @@ def check_output_file(path: str | Path, name: str, suffixes: tuple[str, ...]) ->
     if path.exists() and not path.is_file():  # a FIFO would block the writer for ever
         raise ValueError(f"`{name}`: {str(path)!r} is not a regular file (a pipe, device or "
                          "socket); give a file or a new name.")
-    _writable_folder(path.parent, name)
+    _writable_folder((path.resolve() if path.is_symlink() else path).parent, name)
     if path.exists() and not os.access(path, os.W_OK):
         raise ValueError(f"`{name}`: {str(path)!r} is not writable.")
     return path
@@ -117,6 +119,8 @@ def check_output_folder(path: str | Path, name: str) -> Path:
     return path
 
 
+INTERRUPTS = (signal.SIGINT, signal.SIGTERM)
+"""Signals that interrupt a command: held off while finished files are renamed into place."""
 _BEFORE_REPLACE: contextvars.ContextVar = contextvars.ContextVar("before_replace", default=None)
 """What ``write_atomically`` calls, as ``hook(temporary, path)``, once a file is complete and
 just before it is renamed into place (``recording_writes``)."""
@@ -138,34 +142,54 @@ def recording_writes(hook):
 def write_atomically(path: str | Path, write) -> Path:
     """Call ``write(temporary)`` for a temporary file beside ``path`` (same folder, same
     suffix), then rename it to ``path``: a write that fails (a full disk, an interrupt) leaves
-    no partial file and an existing ``path`` as it was (``recording_writes`` hooks in before
-    the rename).
+    no partial file and an existing ``path`` as it was (``write_files_atomically`` for one
+    file)."""
+    return write_files_atomically({Path(path): write})[0]
+
+
+def write_files_atomically(writes: Mapping[Path, Callable[[Path], object]]) -> list[Path]:
+    """Write several files as one: ``write(temporary)`` for each, into a temporary file beside
+    its path (same folder, same suffix), and only once all are complete rename them into
+    place, with interrupts held off for the renames. A write that fails or is interrupted
+    leaves none of the files changed and no temporary behind. ``recording_writes`` hooks in
+    before each rename; a path that is a symbolic link is written through (the file it points
+    to is replaced, the link stays). Returns the paths, in order.
 
     Raises
     ------
     OSError
-        If the write fails, in one line naming ``path`` (netCDF's ``RuntimeError: NetCDF: HDF
+        If a write fails, in one line naming its path (netCDF's ``RuntimeError: NetCDF: HDF
         error`` on a full disk included).
     """
     import tempfile
 
-    path = Path(path)
-    handle, name = tempfile.mkstemp(dir=path.parent, prefix=f".{path.stem}.", suffix=path.suffix)
-    os.close(handle)
-    temporary = Path(name)
-    temporary.chmod(0o666 & ~_umask())  # mkstemp makes it private; a file is as open() makes it
+    targets = [path.resolve() if path.is_symlink() else path for path in map(Path, writes)]
+    temporaries: list[Path] = []
     try:
-        write(temporary)
+        for target, write in zip(targets, writes.values()):
+            handle, name = tempfile.mkstemp(dir=target.parent, prefix=f".{target.stem}.",
+                                            suffix=target.suffix)
+            temporaries.append(Path(name))
+            os.close(handle)
+            temporaries[-1].chmod(0o666 & ~_umask())  # mkstemp makes it private; as open() would
+            try:
+                write(temporaries[-1])
+            except (OSError, RuntimeError) as err:
+                raise OSError(f"could not write {target} ({type(err).__name__}: {err}); nothing "
+                              "was written there") from err
         hook = _BEFORE_REPLACE.get()
-        if hook is not None:
-            hook(temporary, path)
-        os.replace(temporary, path)
-    except (OSError, RuntimeError) as err:
-        raise OSError(f"could not write {path} ({type(err).__name__}: {err}); nothing was "
-                      "written there") from err
+        held = signal.pthread_sigmask(signal.SIG_BLOCK, INTERRUPTS)
+        try:
+            for temporary, target in zip(temporaries, targets):
+                if hook is not None:
+                    hook(temporary, target)
+                os.replace(temporary, target)
+        finally:
+            signal.pthread_sigmask(signal.SIG_SETMASK, held)
     finally:
-        temporary.unlink(missing_ok=True)
-    return path
+        for temporary in temporaries:
+            temporary.unlink(missing_ok=True)
+    return list(map(Path, writes))
 
 
 def _umask() -> int:
@@ -175,9 +199,51 @@ def _umask() -> int:
     return mask
 
 
+FIGURE_SIGNATURE = "slipgait"
+"""Written into every figure's metadata (PNG ``Software``, the ``Creator`` of the other
+formats), so that a figure file can be told as ours (``is_slipgait_figure``)."""
+FIGURE_METADATA_KEY = {".png": "Software", ".pdf": "Creator", ".svg": "Creator",
+                       ".svgz": "Creator", ".eps": "Creator", ".ps": "Creator"}
+"""The metadata field of each figure format that holds ``FIGURE_SIGNATURE`` (matplotlib
+writes no metadata into the others, JPEG, TIFF, …: a file of theirs is never taken for
+ours)."""
+
+
+def figure_writer(figure, path: str | Path, dpi: int = 150) -> Callable[[Path], None]:
+    """What writes a matplotlib figure meant for ``path`` to a (temporary) file: in the format
+    of ``path``'s suffix, signed in its metadata (``FIGURE_SIGNATURE``)."""
+    key = FIGURE_METADATA_KEY.get(Path(path).suffix.lower())
+    signed = {} if key is None else {"metadata": {key: FIGURE_SIGNATURE}}
+    return lambda target: figure.savefig(target, dpi=dpi, **signed)
+
+
 def write_figure(figure, path: str | Path, dpi: int = 150) -> Path:
-    """Save a matplotlib figure (the format from the suffix), atomically."""
-    return write_atomically(path, lambda target: figure.savefig(target, dpi=dpi))
+    """Save a matplotlib figure (the format from the suffix), atomically, signed in its
+    metadata (``figure_writer``)."""
+    return write_atomically(path, figure_writer(figure, path, dpi))
+
+
+def phase_figure_path(path: str | Path) -> Path:
+    """Where ``slipgait analyze --figure path`` draws its second figure, the phase fits:
+    ``<stem>_phase<suffix>`` beside it."""
+    path = Path(path)
+    return path.with_name(f"{path.stem}_phase{path.suffix}")
+
+
+def is_slipgait_figure(path: str | Path) -> bool:
+    """Whether the figure file ``path`` was written by slipgait (its signature in the
+    metadata); a file that cannot be read is not."""
+    import gzip
+
+    path = Path(path)
+    try:
+        content = path.read_bytes()
+        if path.suffix.lower() == ".svgz":
+            content = gzip.decompress(content)
+    except (OSError, EOFError):  # gzip.BadGzipFile is an OSError
+        return False
+    return (path.suffix.lower() in FIGURE_METADATA_KEY
+            and FIGURE_SIGNATURE.encode() in content)
 
 
 def real_columns(frame: pd.DataFrame) -> pd.DataFrame:  # noqa: F821 (pandas loads lazily)
@@ -196,11 +262,16 @@ def real_columns(frame: pd.DataFrame) -> pd.DataFrame:  # noqa: F821 (pandas loa
     return pd.DataFrame(columns, index=frame.index)
 
 
+def frame_writer(frame: pd.DataFrame) -> Callable[[Path], None]:  # noqa: F821
+    """What writes a table as CSV to a (temporary) file, with numbers only in its numeric
+    columns (``real_columns``)."""
+    return lambda target: real_columns(frame).to_csv(target, index=False)
+
+
 def write_frame_csv(frame: pd.DataFrame, path: str | Path) -> Path:  # noqa: F821
-    """Write a table as CSV with numbers only in its numeric columns (``real_columns``),
-    atomically (``write_atomically``); no description beside it (``write_table_csv`` adds
-    one)."""
-    return write_atomically(path, lambda target: real_columns(frame).to_csv(target, index=False))
+    """Write a table as CSV (``frame_writer``), atomically; no description beside it
+    (``write_table_csv`` adds one)."""
+    return write_atomically(path, frame_writer(frame))
 
 
 Columns = Mapping[str, tuple[str, str]]
@@ -234,6 +305,35 @@ def column_descriptions(frame: pd.DataFrame, columns: Columns) -> pd.DataFrame: 
     return pd.DataFrame(rows, columns=["column", "units", "meaning"])
 
 
+COLUMNS_HEADER = "column,units,meaning"
+"""The header of every columns table ``write_table_csv`` writes."""
+
+
+def is_columns_table(path: str | Path) -> bool:
+    """Whether the CSV file ``path`` is a columns table ``write_table_csv`` wrote (its header
+    line); a file that cannot be read is not."""
+    try:
+        with open(path, encoding="utf-8") as file:
+            return file.readline(1 << 10).rstrip("\r\n") == COLUMNS_HEADER
+    except (OSError, UnicodeDecodeError):
+        return False
+
+
+def check_table_file(path: str | Path, name: str) -> Path:
+    """A table file ``write_table_csv`` may write, checked before the work: ``path`` as an
+    output file (``check_output_file``) and its columns table beside it, which may be
+    replaced only if slipgait wrote it (``check_companion_file``).
+
+    Raises
+    ------
+    ValueError
+        As ``check_output_file``, or if ``<stem>_columns.csv`` exists and is not ours.
+    """
+    path = check_output_file(path, name, TABLE_SUFFIXES)
+    check_companion_file(columns_path(path), name, path, is_columns_table)
+    return path
+
+
 def columns_path(path: str | Path) -> Path:
     """Where ``write_table_csv`` describes the columns of the table at ``path``:
     ``<stem>_columns.csv`` beside it."""
@@ -245,11 +345,18 @@ def write_table_csv(frame: pd.DataFrame, path: str | Path,  # noqa: F821
                     columns: Columns) -> Path:
     """Write a table as CSV (numbers only in its numeric columns) and beside it
     ``<stem>_columns.csv`` with the units and meaning of each column, both atomically; the
-    description is checked before anything is written. Returns the table's path."""
+    description, and that a columns file already there is ours (``is_columns_table``), are
+    checked before anything is written. Returns the table's path.
+
+    Raises
+    ------
+    ValueError
+        For a column without a description, or a ``<stem>_columns.csv`` of someone else's.
+    """
     described = column_descriptions(frame, columns)
-    write_frame_csv(frame, path)
-    write_frame_csv(described, columns_path(path))
-    return Path(path)
+    check_companion_file(columns_path(path), "path", Path(path), is_columns_table)
+    return write_files_atomically({Path(path): frame_writer(frame),
+                                   columns_path(path): frame_writer(described)})[0]
 
 
 def table_json_text(frame: pd.DataFrame, columns: Columns, title: str) -> str:  # noqa: F821

@@ -51,9 +51,9 @@ from .gaits import COLUMNS as GAIT_COLUMNS
 from .gaits import robust_froude_range, symmetric_gaits_by_energy, transition_energy
 from .maps import Grid, compute_maps
 from .montecarlo import monte_carlo
-from .outputs import (Columns, check_output_folder, column_descriptions, columns_path,
-                      real_columns, recording_writes, write_atomically, write_figure,
-                      write_netcdf, write_table_csv)
+from .outputs import (INTERRUPTS, Columns, check_output_folder, column_descriptions,
+                      columns_path, real_columns, recording_writes, write_atomically,
+                      write_figure, write_netcdf, write_table_csv)
 from .params import TOUCHDOWN_RULES, SLIPParams, SolverOptions, check_instance
 from .regions import REFINEMENT_COLUMNS, REFINEMENTS, compute_regions, refine_max_interval
 from .report_page import OUTPUTS, render_report
@@ -213,10 +213,6 @@ class Reproduction:
 
     report: Path
     failed: list
-
-
-INTERRUPTS = (signal.SIGINT, signal.SIGTERM)
-"""Signals that stop a reproduction at the next moment it can keep what is finished."""
 
 
 @contextlib.contextmanager

@@ -14,11 +14,23 @@ import pandas as pd
 import xarray as xr
 
 from .codes import EventKind, Outcome, Phase
-from .outputs import enum_flags, notebook_html, write_frame_csv, write_netcdf
+from .outputs import (check_companion_file, enum_flags, frame_writer, notebook_html,
+                      write_files_atomically, write_netcdf)
 from .params import SLIPParams
 
 LEGS = (0, 1)
 """Leg 0 is the stance leg of the first step; the legs alternate from step to step."""
+SAMPLE_FIELDS = ("t", "step", "x", "y", "vx", "vy", "phase",
+                 *(f"{name}_{leg}" for leg in LEGS
+                   for name in ("foot_x", "force_x", "force_y", "grf_y")))
+"""Columns of ``Trajectory.to_dataframe``, in order."""
+STEP_FIELDS = ("step", "alpha", "landing_alpha", "outcome", "code", "r", "vy", "vx", "r_next",
+               "vy_next", "vx_next", "duration")
+"""Columns of ``Trajectory.steps``, in order."""
+EVENT_FIELDS = ("step", "t", "kind", "x", "y", "vx", "vy")
+"""Columns of ``Trajectory.events``, in order."""
+DESCRIPTION_FIELDS = ("file", "column", "units", "meaning")
+"""Columns of the ``<stem>_columns.csv`` that ``Trajectory.to_csv`` writes."""
 
 
 @dataclass(frozen=True)
@@ -130,14 +142,24 @@ class Trajectory:
     def to_csv(self, path) -> list[Path]:
         """Write the samples (``to_dataframe``) to ``path`` and, beside it, the steps
         (``<stem>_steps.csv``), the events (``<stem>_events.csv``) and the units and meaning of
-        every column of the three (``<stem>_columns.csv``). Returns the four paths."""
+        every column of the three (``<stem>_columns.csv``). Returns the four paths.
+
+        Raises
+        ------
+        ValueError
+            If one of the three files beside ``path`` exists and was not written by slipgait
+            (``is_trajectory_csv``): nothing is written, and it is never replaced.
+        """
         samples, steps, events, columns = csv_paths(path)
+        for companion in (steps, events, columns):
+            check_companion_file(companion, "path", Path(path), is_trajectory_csv)
         tables = {samples: self.to_dataframe(), steps: self.steps, events: self.events}
         tables[columns] = pd.DataFrame([
             {"file": target.name, "column": name, "units": unit, "meaning": text}
             for target, frame in tables.items() for name in frame.columns
             for unit, text in [_column_description(name)]])
-        return [write_frame_csv(frame, target) for target, frame in tables.items()]
+        return write_files_atomically({target: frame_writer(frame)
+                                       for target, frame in tables.items()})
 
     def to_xarray(self) -> xr.Dataset:
         """Samples on a unique, increasing ``time`` (at an event the state after it is kept;
@@ -184,15 +206,15 @@ def csv_paths(path: str | Path) -> list[Path]:
 
 
 def is_trajectory_csv(path: str | Path) -> bool:
-    """Whether the CSV file ``path`` is one of those ``Trajectory.to_csv`` writes: every name
-    of its header is a trajectory column (or of the columns table)."""
+    """Whether the CSV file ``path`` is one of those ``Trajectory.to_csv`` writes: its header
+    is exactly that of the samples, steps, events or columns table (a table of yours with
+    some of those names is not)."""
     try:
         with open(path, encoding="utf-8") as file:
-            header = file.readline(1 << 16).strip().split(",")
+            header = tuple(file.readline(1 << 16).rstrip("\r\n").split(","))
     except (OSError, UnicodeDecodeError):
         return False
-    known = set(COLUMNS) | {"file", "column", "units", "meaning"}
-    return all(_column_stem(name) in known for name in header)
+    return header in (SAMPLE_FIELDS, STEP_FIELDS, EVENT_FIELDS, DESCRIPTION_FIELDS)
 
 
 COLUMNS = {
@@ -299,5 +321,6 @@ def assemble_trajectory(E: float, records: list[tuple], params: SLIPParams) -> T
         E=E, params=params, t=data[:, 0], x=data[:, 1], y=data[:, 2], vx=data[:, 3],
         vy=data[:, 4], phase=data[:, 5].astype(np.int8), step=data[:, 6].astype(int),
         foot_x=data[:, 7:9], force_x=data[:, [9, 11]], force_y=data[:, [10, 12]],
-        events=pd.DataFrame(event_rows), steps=pd.DataFrame(step_rows),
+        events=pd.DataFrame(event_rows, columns=list(EVENT_FIELDS)),
+        steps=pd.DataFrame(step_rows, columns=list(STEP_FIELDS)),
     )

@@ -1,6 +1,8 @@
 import os
 import io
 import re
+import signal
+import time
 from pathlib import Path
 
 import numpy as np
@@ -565,6 +567,28 @@ def test_a_failed_netcdf_write_leaves_no_partial_file(tmp_path, monkeypatch):
     assert result.exit_code == 2 and out.read_text() == "before"
 
 
+@pytest.mark.parametrize("args, out, companion", [
+    (["gaits", "-E", "840", "--gait", "walk", "--grid", "quick"], "g.csv", "g_columns.csv"),
+    (["transition", "--grid", "quick"], "t.csv", "t_columns.csv"),
+    (["strategies", "--grid", "quick"], "s.csv", "s_columns.csv"),
+    (["analyze", "--sample"], "f.png", "f_phase.png")])
+def test_a_companion_file_is_replaced_only_if_slipgait_wrote_it(args, out, companion, tmp_path):
+    """The ``_columns.csv`` beside ``gaits``/``transition``/``strategies``/``hop --out`` and
+    ``analyze``'s ``_phase`` figure overwrote a user's file of that name with exit 0."""
+    option = "--figure" if out.endswith(".png") else "--out"
+    mine = tmp_path / companion
+    mine.write_bytes(b"mine")
+    result = runner.invoke(app, args + [option, str(tmp_path / out)])
+    assert result.exit_code == 2 and "was not written by slipgait" in result.output
+    assert companion in result.output and "Traceback" not in result.output
+    assert mine.read_bytes() == b"mine" and not (tmp_path / out).exists()  # before any work
+    mine.unlink()
+    first = runner.invoke(app, args + [option, str(tmp_path / out)])
+    assert first.exit_code == 0, first.output
+    again = runner.invoke(app, args + [option, str(tmp_path / out)])  # its own: replaced
+    assert again.exit_code == 0, again.output
+
+
 def test_python_dash_m_runs_the_command_line():
     import subprocess
     import sys
@@ -718,3 +742,33 @@ def test_a_sweep_takes_the_retraction_rate_spelt_either_way():
     assert "[k|m|r0|retraction_rate|energy]" in help_text
     bad = runner.invoke(app, ["sweep", "--param", "retraction-rate", "--values", "-5"])
     assert bad.exit_code == 2 and "`retraction_rate` must be" in bad.output, bad.output
+
+
+def test_an_interrupt_ends_in_one_line_and_leaves_every_file_whole_or_absent(tmp_path):
+    """SIGINT while an output file was written left a traceback or partial files (3 of 9 runs):
+    interrupted at many moments, the command says one line, exits 130, and each group of files
+    it writes together (a trajectory's four CSV files) is all there or not at all."""
+    import subprocess
+    import sys
+
+    group = {"walk.csv", "walk_steps.csv", "walk_events.csv", "walk_columns.csv"}
+    args = [sys.executable, "-m", "slipgait", "simulate", "-E", "820", "--r", "0.97",
+            "--alpha", "69", "--steps", "40", "--dt", "1e-4", "--out", "walk.csv",
+            "--figure", "walk.png"]
+    for delay, signum in zip(np.linspace(0.8, 3.0, 8), [signal.SIGINT, signal.SIGTERM] * 4):
+        folder = tmp_path / f"run-{delay:.1f}"
+        folder.mkdir()
+        process = subprocess.Popen(args, cwd=folder, stdout=subprocess.DEVNULL,
+                                   stderr=subprocess.PIPE, text=True)
+        time.sleep(delay)
+        process.send_signal(signum)
+        _, stderr = process.communicate(timeout=120)
+        names = {path.name for path in folder.iterdir()}
+        assert "Traceback" not in stderr, (delay, stderr)
+        # 130, or killed by the signal (a shell shows 128 + n) when it came after the command
+        # had finished, during the interpreter's exit
+        assert process.returncode in (0, 130, -signum), (delay, process.returncode, stderr)
+        if stderr.strip():
+            assert stderr.strip().splitlines()[-1].startswith("interrupted: "), stderr
+        assert names - {"walk.png"} in (set(), group), (delay, names)  # never a part
+        assert not any(name.startswith(".") for name in names), names  # no temporary left

@@ -461,7 +461,7 @@ def test_retracted_step_figure_lands_each_leg_at_its_retracted_angle(tmp_path):
     from slipgait.figures.retraction import retracted_step_figure
 
     steps = {rate: sg.simulate(860.0, 0.90, 0.0, [78.0], sg.SLIPParams(retraction_rate=rate))
-             for rate in (0.0, 60.0)}
+             for rate in (0.0, 40.0)}  # 40 deg/s lands at 88.3°, short of the vertical
     fig = retracted_step_figure(steps)
     path, angle = fig.axes[:2]
     for rate, traj in steps.items():
@@ -476,6 +476,6 @@ def test_retracted_step_figure_lands_each_leg_at_its_retracted_angle(tmp_path):
         (x0, x1), (y0, y1) = legs[0].get_xdata(), legs[0].get_ydata()
         assert np.degrees(np.arctan2(y0 - y1, x1 - x0)) == pytest.approx(landing)
         assert np.hypot(x1 - x0, y1 - y0) == pytest.approx(traj.params.r0)
-    assert float(steps[60.0].steps.landing_alpha.iloc[0]) > 78.0 == float(
+    assert float(steps[40.0].steps.landing_alpha.iloc[0]) > 78.0 == float(
         steps[0.0].steps.landing_alpha.iloc[0])
     _check(fig, tmp_path, 2)

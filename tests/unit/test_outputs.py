@@ -4,7 +4,8 @@ import os
 
 import pytest
 
-from slipgait.outputs import check_output_file, check_output_folder, figure_suffixes
+from slipgait.outputs import (check_output_file, check_output_folder, figure_suffixes,
+                              write_atomically)
 
 
 def test_figure_suffixes_are_matplotlibs():
@@ -149,3 +150,26 @@ def test_a_written_file_has_the_mode_open_would_give_it(tmp_path):
     finally:
         os.umask(mask)
     assert path.stat().st_mode & 0o777 == 0o644
+
+
+def test_an_output_that_is_a_link_is_written_through(tmp_path):
+    """An output path that was a symbolic link was replaced by a file: the link's target kept
+    its old content, and the link was gone."""
+    from typer.testing import CliRunner
+
+    from slipgait.cli import app
+
+    target = tmp_path / "real" / "steps.csv"
+    target.parent.mkdir()
+    target.write_text("old")
+    link = tmp_path / "steps.csv"
+    link.symlink_to(target)
+    write_atomically(link, lambda temporary: temporary.write_text("new"))
+    assert link.is_symlink() and target.read_text() == "new"
+    figure = tmp_path / "walk.png"
+    figure.symlink_to(tmp_path / "real" / "walk.png")  # dangling: the target is created
+    result = CliRunner().invoke(app, ["simulate", "-E", "820", "--r", "0.97", "--alpha", "69",
+                                      "--steps", "2", "--figure", str(figure)])
+    assert result.exit_code == 0, result.output
+    assert figure.is_symlink() and (tmp_path / "real" / "walk.png").stat().st_size > 10_000
+    assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []

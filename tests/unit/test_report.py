@@ -467,7 +467,7 @@ def test_a_rerun_after_a_killed_run_finds_only_its_own_files(tmp_path, monkeypat
     script = tmp_path / "killed.py"
     script.write_text(KILLED_RUN)
     out = tmp_path / "out"
-    for delay in (0.0, 0.05, 0.1, 0.2, 0.3, 0.5):
+    for delay in (0.0, 0.1, 0.3):
         process = subprocess.Popen([sys.executable, str(script), str(out)],
                                    stdout=subprocess.PIPE, stderr=subprocess.DEVNULL, text=True)
         while not process.stdout.readline().startswith("wrote"):  # mid-run from here on

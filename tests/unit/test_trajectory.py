@@ -185,8 +185,27 @@ def test_a_trajectory_prints_in_one_line():
 
 def test_landings_give_each_steps_touchdown_and_nan_where_it_never_landed():
     traj = sg.simulate(860.0, 0.90, 0.0, [78.0], sg.SLIPParams(retraction_rate=200.0))
-    assert traj.steps.outcome.tolist() == ["fall"] and traj.landings().t.isna().all()
+    assert traj.steps.outcome.tolist() == ["landing past vertical"]  # turned before it landed
+    assert traj.landings().t.isna().all()
     walk = sg.simulate(820.0, 0.97, 0.0, [69.0, 69.0])
     touchdowns = walk.events[walk.events.kind == "touchdown"]
     assert walk.landings().t.tolist() == touchdowns.t.tolist()
     assert walk.landings().index.tolist() == [0, 1]
+
+
+@pytest.mark.parametrize("companion", ["walk_steps.csv", "walk_events.csv", "walk_columns.csv"])
+def test_to_csv_never_replaces_a_companion_file_it_did_not_write(tmp_path, companion):
+    """``Trajectory.to_csv("walk.csv")`` overwrote the user's ``walk_steps.csv`` without a word
+    (the CLI refused): one rule for both. A table of the user's with trajectory column names
+    is not taken for ours either."""
+    traj = sg.simulate(820.0, 0.97, 0.0, [69.0] * 2)
+    mine = tmp_path / companion
+    for text in ("my notes\n", "t,x,y\n0,1,2\n"):
+        mine.write_text(text)
+        with pytest.raises(ValueError, match=f"{companion}.*was not written by slipgait"):
+            traj.to_csv(tmp_path / "walk.csv")
+        assert mine.read_text() == text and not (tmp_path / "walk.csv").exists()
+    mine.unlink()
+    paths = traj.to_csv(tmp_path / "walk.csv")
+    assert traj.to_csv(tmp_path / "walk.csv") == paths  # its own files: replaced
+    assert pd.read_csv(paths[1]).columns.tolist() == list(traj.steps.columns)

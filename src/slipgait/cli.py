@@ -398,11 +398,13 @@ def animate(
 ) -> None:
     """Animate steps from a state on S, or a symmetric gait: the body, the legs on the ground
     and the swing leg at its angle of attack."""
-    from .figures.animation import check_animation_writer, trajectory_animation, write_animation
+    from .figures.animation import (check_animation_writer, check_film, trajectory_animation,
+                                    write_animation)
     from .step import simulate as run
 
     out = _file(out, "--out", (".gif", ".mp4"))
     check_animation_writer(out)
+    check_film(fps, speed)
     if gait is not None:
         if r is not None or alpha is not None:
             raise ValueError("give either `--gait` or `--r` and `--alpha`, not both.")
@@ -793,6 +795,8 @@ def sweep(
     out: Path = typer.Option(None, "--out", "-o", help="Write the sweep to a .nc file."),
     figure: Path = typer.Option(None, "--figure", "-f",
                                 help="Write the sweep figure (suffix picks the format)."),
+    yes: bool = typer.Option(False, "--yes", "-y",
+                             help="Start a sweep of more than 300 maps without asking."),
     threads: int = THREADS,
     cache_dir: Path = CACHE_DIR,
     params: SLIPParams = MODEL,
@@ -800,11 +804,20 @@ def sweep(
 ) -> None:
     """Sweep stiffness, mass, leg length, swing-leg retraction or energy: transition energy,
     robust areas, Froude range, self-stable angles at each value."""
+    from .maps import duration_span
+    from .sweeps import MAPS_WITHOUT_ASKING, sweep_cost
     from .sweeps import sweep as run
 
     out = _file(out, "--out", NETCDF_SUFFIXES)
     figure = _file(figure, "--figure")
-    result = run(param, values, energies, delta_alpha, _grid_for(grid, delta_alpha), params,
+    the_grid = _grid_for(grid, delta_alpha)
+    maps, low, high = sweep_cost(param, values, energies, the_grid, params, scale_energies,
+                                 threads)
+    if maps > MAPS_WITHOUT_ASKING and not yes:
+        raise ValueError(f"This sweep computes {maps:,} return maps on {grid} grid: about "
+                         f"{duration_span(low, high)} here where none is cached. Give --yes "
+                         "to start it, or fewer values or energies.")
+    result = run(param, values, energies, delta_alpha, the_grid, params,
                  options, scale_energies=scale_energies,
                  executor="dask" if dask else None, scheduler=scheduler,
                  cache_dir=cache_dir, threads=threads, progress=True)

@@ -21,7 +21,8 @@ from .observables import (duty_factor, froude_at_section, froude_mean_speed, hip
                           hip_excursion_pp, step_lengths)
 from .params import SLIPParams, SolverOptions, check_instance
 from .section import check_energy, r_range, vx_from_energy
-from .step import simulate, step, step_angles, step_batch
+from .step import (BATCH_BYTES_PER_STEP, check_fits_in_memory, simulate, step, step_angles,
+                   step_batch)
 
 VY_TOLERANCE = 1e-10
 """|v_y'| [m/s] to which the angle of a symmetric gait is refined."""
@@ -232,6 +233,9 @@ def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = Non
     if not isinstance(n_r, int) or n_r < 2:
         raise ValueError(f"`n_r` must be an integer of at least 2, got {n_r!r}.")
     grid = check_instance(grid, Grid, "grid")
+    check_fits_in_memory(n_r * grid.alpha.size * BATCH_BYTES_PER_STEP,
+                         f"A scan of {n_r:,} leg lengths × {grid.alpha.size:,} angles",
+                         "give a smaller `n_r`")  # before any map is computed
     if delta_alpha is not None:
         from .regions import check_delta_alpha
 

@@ -36,15 +36,14 @@ from .outputs import enum_flags
 from .params import (
     SLIPParams,
     SolverOptions,
-    as_real_array,
     check_instance,
     check_number,
-    parse_numbers,
+    parse_distinct,
 )
 from .progress import map_progress, say, wanted
 from .section import check_energy, r_range, vy_limit
-from .step import (ALPHA_MIN_DEG, MAX_STRIDE, check_stride, check_threads,
-                   physical_memory_bytes, step_angles)
+from .step import (ALPHA_MIN_DEG, MAX_STRIDE, check_fits_in_memory, check_stride,
+                   check_threads, step_angles)
 
 CACHE_ENV = "SLIPGAIT_CACHE_DIR"
 """Environment variable that overrides the cache folder."""
@@ -734,25 +733,14 @@ def remove_stale_temporaries(folder: Path) -> list[Path]:
 
 def parse_energies(energies: ArrayLike | str) -> np.ndarray:
     """Distinct energies [J] from numbers or a string ``"780:900:10"`` (inclusive) or
-    ``"780,800"``.
+    ``"780,800"`` (``params.parse_distinct``: each energy is one row of the maps).
 
     Raises
     ------
     ValueError
-        If the text is malformed (``params.parse_numbers``), no energy is given, or an energy
-        is given twice (each energy is one row of the maps).
+        If the text is malformed, no energy is given, or an energy is given twice.
     """
-    if isinstance(energies, str):
-        values = parse_numbers(energies, "energies", "J")
-    else:
-        values = np.atleast_1d(as_real_array("energies", energies, "J"))
-    if values.size == 0:
-        raise ValueError("`energies` needs at least one energy [J].")
-    unique, counts = np.unique(values, return_counts=True)
-    if np.any(counts > 1):
-        raise ValueError(f"`energies` lists {unique[counts > 1][0]:g} J more than once; give "
-                         "each energy once.")
-    return values
+    return parse_distinct(energies, "energies", "J")
 
 
 STEP_COST_S = (7e-6, 15e-6)
@@ -765,10 +753,11 @@ at 840 J and about 0.73 at 780 J on the paper grid (``compare_map_kernel.py --fu
 side, 2026-12-18)."""
 
 
-def work_estimate(energies, grid: Grid, params: SLIPParams, threads: int | None) -> str:
-    """One line saying how much a map computation is and about how long it takes here: the
-    feasible (state, angle) steps of ``energies`` [J] on ``grid`` times ``STEP_COST_S`` over
-    ``threads`` (all cores when None; with Dask pass None and read it per worker)."""
+def work_seconds(energies, grid: Grid, params: SLIPParams,
+                 threads: int | None) -> tuple[int, float, float]:
+    """How much a map computation is: the feasible (state, angle) steps of ``energies`` [J]
+    on ``grid``, and the least and most time [s] they take here (``STEP_COST_S`` over
+    ``threads``, all cores when None)."""
     import numba
 
     steps = 0
@@ -779,16 +768,26 @@ def work_estimate(energies, grid: Grid, params: SLIPParams, threads: int | None)
     cores = threads or numba.config.NUMBA_NUM_THREADS
     share = STRIDED_SHARE if grid.angle_stride > 1 else (1.0, 1.0)
     low, high = (steps * cost * part / cores for cost, part in zip(STEP_COST_S, share))
+    return steps, low, high
+
+
+def work_estimate(energies, grid: Grid, params: SLIPParams, threads: int | None) -> str:
+    """One line saying how much a map computation is and about how long it takes here
+    (``work_seconds``; with Dask pass None for ``threads`` and read it per worker)."""
+    import numba
+
+    steps, low, high = work_seconds(energies, grid, params, threads)
+    cores = threads or numba.config.NUMBA_NUM_THREADS
     name = ("Grid.paper()" if grid == Grid.paper() else "Grid.quick()" if grid == Grid.quick()
             else "this grid")
     count = len(energies)
     return (f"{count} return map{'s' if count > 1 else ''} to compute on {name} "
             f"({grid.n_r} × {grid.n_vy} states × {grid.alpha.size} angles, {steps:,} feasible "
-            f"steps): about {_span(low, high)} on {cores} "
+            f"steps): about {duration_span(low, high)} on {cores} "
             f"thread{'s' if cores > 1 else ''} here; each is cached for next time.")
 
 
-def _span(low: float, high: float) -> str:
+def duration_span(low: float, high: float) -> str:
     """A range of durations [s]: ``20–40 s``, ``4–9 min``, ``40 s–2 min`` (one value when both
     read alike)."""
     (a, unit_a), (b, unit_b) = _duration(low), _duration(high)
@@ -945,14 +944,11 @@ class _Cache:
 
 
 def _check_memory(shape: tuple[int, ...]) -> None:
-    """Refuse an output that cannot fit in this machine's memory (17 bytes a grid point)."""
-    needed = 17 * math.prod(shape)
-    total = physical_memory_bytes()
-    if needed > total:
-        raise ValueError(f"The maps would need {needed / 1e9:.1f} GB ({shape[0]} energies × "
-                         f"{math.prod(shape[1:]):,} grid points), more than this machine's "
-                         f"{total / 1e9:.1f} GB of memory; give fewer energies or a coarser "
-                         "grid.")
+    """Refuse an output that cannot fit in half this machine's memory (17 bytes a grid
+    point)."""
+    check_fits_in_memory(17 * math.prod(shape), f"The maps ({shape[0]} energies × "
+                         f"{math.prod(shape[1:]):,} grid points)",
+                         "give fewer energies or a coarser grid")
 
 
 def _fill(arrays: dict, index: int, ds: xr.Dataset) -> None:

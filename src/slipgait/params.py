@@ -90,18 +90,55 @@ def parse_numbers(text: str, name: str, unit: str) -> np.ndarray:
     try:
         if ":" in text:
             start, stop, step = (float(part) for part in text.split(":"))
-            count = math.floor((stop - start) / step + 1e-9) + 1 if step > 0 else -1
         else:
             values = [float(part) for part in text.split(",")]
-            count = len(values)
     except ValueError as err:  # a non-number or an empty item
         raise ValueError(f"{form}, got {text!r}.") from err
+    if ":" in text:
+        if not all(map(math.isfinite, (start, stop, step))):  # inf: no count to take
+            raise ValueError(f"{form} (finite), got {text!r}.")
+        span = (stop - start) / step if step > 0 else -1.0
+        count = math.floor(span + 1e-9) + 1 if span < 1e15 else math.inf  # 1:1e308:1e-308
+    else:
+        count = len(values)
     if not 1 <= count <= MAX_LIST_ITEMS:
         raise ValueError(f"{form} giving 1 to {MAX_LIST_ITEMS} values, got {text!r}"
-                         + (f" ({count} values)." if count > 0 else "."))
+                         + ("." if count <= 0 else " (more than 1e15 values)." if count == math.inf
+                            else f" ({count} values)."))
     numbers = start + step * np.arange(count) if ":" in text else np.array(values)
     if not np.all(np.isfinite(numbers)):
         raise ValueError(f"{form} (finite), got {text!r}.")
+    return numbers
+
+
+def parse_distinct(values: ArrayLike | str, name: str, unit: str) -> np.ndarray:
+    """Distinct numbers from a sequence, or from text as ``parse_numbers`` reads it.
+
+    Parameters
+    ----------
+    values : array_like or str
+        What the user gave.
+    name : str
+        The argument's name, for messages.
+    unit : str
+        Its unit, for messages.
+
+    Raises
+    ------
+    ValueError
+        If the text is malformed (``parse_numbers``), nothing is given, a number is not
+        finite, or a number is given twice (each is one row of what is computed).
+    """
+    if isinstance(values, str):
+        numbers = parse_numbers(values, name, unit)
+    else:
+        numbers = np.atleast_1d(as_real_array(name, values, unit))
+    if numbers.size == 0:
+        raise ValueError(f"`{name}` needs at least one value [{unit}].")
+    unique, counts = np.unique(numbers, return_counts=True)
+    if np.any(counts > 1):
+        raise ValueError(f"`{name}` lists {unique[counts > 1][0]:g} {unit} more than once; give "
+                         "each value once.")
     return numbers
 
 

@@ -261,9 +261,11 @@ def step_batch(E: ArrayLike, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
     Raises
     ------
     ValueError
-        For non-finite input, energies out of range, or angles outside [0.01, 90] deg.
+        For non-finite input, energies out of range, angles outside [0.01, 90] deg, or more
+        steps than fit in half this machine's memory (``check_fits_in_memory``).
     """
     params = check_instance(params, SLIPParams, "params")
+    _check_batch_memory(*map(np.shape, (E, r, vy, alpha)))
     E = check_energy(E, params)
     r = _check_finite("r", r, "m")
     vy = _check_finite("vy", vy, "m/s")
@@ -279,6 +281,17 @@ def step_batch(E: ArrayLike, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
         step_map_batch(flat[1], flat[2], vx, flat[3], model, rule, tol, outcome, values)
     return (outcome.reshape(shape), values[R_NEXT].reshape(shape),
             values[VY_NEXT].reshape(shape))
+
+
+def _check_batch_memory(*shapes: tuple[int, ...]) -> None:
+    """Refuse a batch whose broadcast shape (of ``shapes``) needs more than half the memory,
+    before even its checks allocate (``np.isfinite`` of a broadcast view is a full array)."""
+    try:
+        size = math.prod(np.broadcast_shapes(*shapes))
+    except ValueError as err:
+        raise ValueError(f"The states and angles do not broadcast together: {err}.") from None
+    check_fits_in_memory(size * BATCH_BYTES_PER_STEP, f"{size:,} steps at once",
+                         "give fewer states or angles per call")
 
 
 def step_angles(E: float, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
@@ -329,6 +342,7 @@ def step_angles(E: float, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
         Next vertical speed on S [m/s], likewise.
     """
     params = check_instance(params, SLIPParams, "params")
+    _check_batch_memory(np.shape(r) + (1,), np.shape(vy) + (1,), (np.size(alpha),))
     E = float(check_energy(E, params))
     r, vy = np.broadcast_arrays(_check_finite("r", r, "m"), _check_finite("vy", vy, "m/s"))
     alpha_rad = np.ascontiguousarray(np.atleast_1d(alpha_to_radians(alpha)), dtype=float)
@@ -423,16 +437,42 @@ def physical_memory_bytes() -> int:
     return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")
 
 
+def check_fits_in_memory(needed_bytes: float, what: str, advice: str) -> None:
+    """Refuse, before anything is allocated, work whose arrays would need more than half this
+    machine's physical memory (numpy's ``ArrayMemoryError`` otherwise, or swapping).
+
+    Parameters
+    ----------
+    needed_bytes : float
+        What the arrays would take [bytes].
+    what : str
+        What would need it, for the message ("The trajectory (40 steps ...)").
+    advice : str
+        How to ask for less.
+
+    Raises
+    ------
+    ValueError
+        Saying how much it would need and how much there is.
+    """
+    available = physical_memory_bytes() // 2
+    if needed_bytes > available:
+        raise ValueError(f"{what} would need about {needed_bytes / 1e9:.1f} GB, more than half "
+                         f"of this machine's {2 * available / 1e9:.1f} GB of memory; {advice}.")
+
+
+BATCH_BYTES_PER_STEP = 8 * 9 + 1
+"""Memory of one step of ``step_batch`` / ``step_angles`` [bytes]: its inputs made contiguous,
+the forward speed, four results and the outcome code."""
+
+
 def _check_trajectory_memory(first_step_samples: int, n_steps: int) -> None:
     """Refuse, after the first step, a simulation whose trajectory would not fit in half this
     machine's memory if every step took as many samples as the first."""
-    needed = first_step_samples * n_steps * TRAJECTORY_BYTES_PER_SAMPLE
-    available = physical_memory_bytes() // 2
-    if needed > available:
-        raise ValueError(f"The trajectory would need about {needed / 1e9:.1f} GB ({n_steps} steps "
-                         f"of {first_step_samples:,} samples like the first), more than half of "
-                         f"this machine's {2 * available / 1e9:.1f} GB; sample less often "
-                         "(a larger `dt`) or simulate fewer steps.")
+    check_fits_in_memory(first_step_samples * n_steps * TRAJECTORY_BYTES_PER_SAMPLE,
+                         f"The trajectory ({n_steps} steps of {first_step_samples:,} samples "
+                         "like the first)", "sample less often (a larger `dt`) or simulate "
+                         "fewer steps")
 
 
 def _check_sample_interval(dt) -> float:

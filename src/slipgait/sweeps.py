@@ -22,8 +22,8 @@ from numpy.typing import ArrayLike
 from .codes import SWEEP_PARAMETERS, Gait, same_spelling
 from .study import PAPER
 from .gaits import robust_froude_range, symmetric_gaits, transition_energy
-from .maps import Grid, check_executor, compute_maps, dask_client, parse_energies
-from .params import SLIPParams, SolverOptions, check_instance
+from .maps import Grid, check_executor, compute_maps, dask_client, parse_energies, work_seconds
+from .params import SLIPParams, SolverOptions, check_instance, parse_distinct
 from .regions import check_delta_alpha, compute_regions
 from .section import check_energy
 
@@ -43,15 +43,6 @@ def sweep_energies(energies: ArrayLike | str, params: SLIPParams, scale: bool) -
     paper = SLIPParams()
     factor = (params.m * params.g * params.r0) / (paper.m * paper.g * paper.r0)
     return np.round(values * factor, ENERGY_DECIMALS)
-
-
-def parse_values(text: str) -> np.ndarray:
-    """Sweep values from ``"10000:40000:5000"`` (inclusive) or ``"1e4,2e4"``."""
-    try:
-        return parse_energies(text)
-    except ValueError as err:
-        raise ValueError(f"`values` must be 'start:stop:step' or comma-separated numbers, got "
-                         f"{text!r}.") from err
 
 
 def sweep(parameter: str, values: ArrayLike | str,
@@ -108,20 +99,11 @@ def sweep(parameter: str, values: ArrayLike | str,
         sweep, the one crossing over all values, repeated. Attributes: ``parameter``,
         ``delta_alpha`` [deg] and the base model (``param_<field>``; the swept field varies).
     """
-    known = same_spelling(parameter, SWEEP_PARAMETERS)
-    if known is None:
-        raise ValueError(f"`parameter` must be one of {', '.join(SWEEP_PARAMETERS)}, got "
-                         f"{parameter!r}.")
-    parameter = known
     executor = check_executor(executor, scheduler)
-    values = parse_values(values) if isinstance(values, str) else np.atleast_1d(
-        np.asarray(values, dtype=float))
-    if values.size == 0:
-        raise ValueError("`values` needs at least one value.")
     grid = check_instance(grid, Grid, "grid", Grid.quick)
     check_delta_alpha([delta_alpha], grid.alpha_span, grid.delta_alpha_floor)
     base = check_instance(params, SLIPParams, "params")
-    cases = _cases(parameter, values, energies, base, scale_energies)
+    parameter, values, cases = _sweep_cases(parameter, values, energies, base, scale_energies)
     client = (dask_client(scheduler, progress) if executor == "dask" else
               contextlib.nullcontext())
     with client:
@@ -132,15 +114,48 @@ def sweep(parameter: str, values: ArrayLike | str,
         delta_alpha=float(delta_alpha), **base.as_attrs())
 
 
-def _cases(parameter, values, energies, base: SLIPParams, scale: bool):
-    """(parameters, energies) of each value; invalid values fail here, before any work."""
-    if parameter == "energy":
-        return [(base, check_energy(np.array([value]), base)) for value in values]
+def _sweep_cases(parameter: str, values, energies, base: SLIPParams, scale: bool):
+    """The swept ``parameter`` as spelled in ``SWEEP_PARAMETERS``, its ``values`` and the
+    (parameters, energies) of each value; invalid input fails here, before any work."""
+    known = same_spelling(parameter, SWEEP_PARAMETERS)
+    if known is None:
+        raise ValueError(f"`parameter` must be one of {', '.join(SWEEP_PARAMETERS)}, got "
+                         f"{parameter!r}.")
+    values = parse_distinct(values, "values", SWEEP_PARAMETERS[known][1])
+    if known == "energy":
+        return known, values, [(base, check_energy(np.array([value]), base)) for value in values]
     cases = []
     for value in values:
-        case = dataclasses.replace(base, **{parameter: float(value)})
+        case = dataclasses.replace(base, **{known: float(value)})
         cases.append((case, check_energy(sweep_energies(energies, case, scale), case)))
-    return cases
+    return known, values, cases
+
+
+MAPS_WITHOUT_ASKING = 300
+"""Return maps a sweep computes before ``slipgait sweep`` asks for ``--yes`` (the paper's
+energies at 23 values)."""
+
+
+def sweep_cost(parameter: str, values: ArrayLike | str,
+               energies: ArrayLike | str = PAPER.energies, grid: Grid | None = None,
+               params: SLIPParams | None = None, scale_energies: bool = True,
+               threads: int | None = None) -> tuple[int, float, float]:
+    """What ``sweep`` with these arguments computes: the number of return maps, and the least
+    and most time [s] they take on ``threads`` here when none is cached (``maps.work_seconds``
+    of the first value's maps, times the number of values).
+
+    Raises
+    ------
+    ValueError
+        For input ``sweep`` refuses.
+    """
+    grid = check_instance(grid, Grid, "grid", Grid.quick)
+    base = check_instance(params, SLIPParams, "params")
+    _, _, cases = _sweep_cases(parameter, values, energies, base, scale_energies)
+    first_params, first_energies = cases[0]
+    _, low, high = work_seconds(first_energies[:1], grid, first_params, threads)
+    maps = sum(len(case_energies) for _, case_energies in cases)
+    return maps, low * maps, high * maps
 
 
 def _one_value(params, energies, delta_alpha, grid, options, executor, cache_dir, threads,

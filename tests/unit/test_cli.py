@@ -320,8 +320,19 @@ def test_user_text_is_printed_literally(value):
     (["sweep", "--param", "k", "--values", "2e4,,3e4"], "comma-separated"),
     (["analyze", ""], "is not a regular file"),
     (["analyze", "/dev/zero"], "is not a regular file"),
+    # an OverflowError traceback before
+    (["maps", "--grid", "quick", "-E", "780:inf:10"], "(finite), got '780:inf:10'"),
+    (["regions", "--grid", "quick", "--delta-alphas", "1:inf:1"], "(finite), got '1:inf:1'"),
+    (["sweep", "--param", "m", "--values", "70:inf:1"], "(finite), got '70:inf:1'"),
+    (["maps", "--grid", "quick", "-E", "1:1e308:1e-308"], "more than 1e15 values"),
+    # a ZeroDivisionError, an IndexError before
+    (["animate", "-E", "820", "--r", "0.97", "--alpha", "69", "--fps", "0", "--out", "a.gif"],
+     "`fps` must be in [1, 60]"),
+    (["animate", "-E", "820", "--r", "0.8896278862959915", "--alpha", "69", "--out", "a.gif"],
+     "nothing to film: the walker does not move"),
 ])
-def test_bad_values_are_one_clear_line(args, message, tmp_path):
+def test_bad_values_are_one_clear_line(args, message, tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
     result = runner.invoke(app, args + (["--cache-dir", str(tmp_path)]
                                         if args[0] in ("maps", "montecarlo", "sweep") else []))
     assert result.exit_code == 2, result.output
@@ -772,3 +783,14 @@ def test_an_interrupt_ends_in_one_line_and_leaves_every_file_whole_or_absent(tmp
             assert stderr.strip().splitlines()[-1].startswith("interrupted: "), stderr
         assert names - {"walk.png"} in (set(), group), (delay, names)  # never a part
         assert not any(name.startswith(".") for name in names), names  # no temporary left
+
+
+def test_a_sweep_of_thousands_of_maps_says_its_cost_and_needs_yes(tmp_path):
+    """``sweep --param retraction_rate`` with 2001 values started silently."""
+    args = ["sweep", "--param", "retraction_rate", "--values", "0:2000:1", "--cache-dir",
+            str(tmp_path)]
+    result = runner.invoke(app, args)
+    assert result.exit_code == 2 and "Traceback" not in result.output
+    assert "This sweep computes 26,013 return maps on quick grid: about" in result.output
+    assert "Give --yes to start it" in result.output
+    assert list(tmp_path.iterdir()) == []  # nothing computed

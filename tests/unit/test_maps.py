@@ -192,7 +192,7 @@ def test_ranges_too_long_or_with_empty_items_are_refused():
 
 def test_an_output_larger_than_memory_is_refused_before_allocating():
     huge = Grid(n_r=2001, n_vy=2001, alpha_step=0.01)
-    with pytest.raises(ValueError, match="more than this machine's .* memory"):
+    with pytest.raises(ValueError, match="more than half of this machine's .* memory"):
         compute_maps([800.0], huge)
 
 

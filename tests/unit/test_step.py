@@ -261,3 +261,18 @@ def test_no_step_lands_with_its_leg_past_the_vertical(rule):
     assert all(0.0 < angle <= 90.0 for angle in landed), landed
     codes = sg.step_batch(840.0, 0.8976, 0.0, np.arange(45.0, 90.01, 1.5), params)[0]
     assert Outcome.LANDING_PAST_VERTICAL in set(Outcome(int(c)) for c in codes)
+
+
+def test_work_beyond_memory_is_refused_before_anything_is_allocated():
+    """``step_batch``/``step_angles``/``symmetric_gaits`` raised numpy's ArrayMemoryError
+    (2–93 GiB) instead of one line; broadcast views cost nothing, so the refusal is cheap."""
+    from slipgait.step import step_angles
+
+    huge = np.broadcast_to(0.97, (10**6, 10**5))
+    with pytest.raises(ValueError, match=r"100,000,000,000 steps at once would need about "
+                                         r"7300\.0 GB, more than half of this machine"):
+        sg.step_batch(820.0, huge, 0.0, 69.0)
+    with pytest.raises(ValueError, match=r"10,000,000,000 steps at once would need"):
+        step_angles(820.0, np.broadcast_to(0.97, (10**7,)), 0.0, np.linspace(10.0, 80.0, 1000))
+    with pytest.raises(ValueError, match=r"A scan of 100,000,000 leg lengths × 451 angles"):
+        sg.symmetric_gaits(840.0, n_r=10**8)

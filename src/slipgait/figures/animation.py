@@ -22,13 +22,36 @@ MAX_FRAMES = 3000
 """Most frames of one animation (two minutes at 25 frames/s): a longer one is refused."""
 
 
-def frame_times(traj: Trajectory, fps: float, speed: float) -> np.ndarray:
-    """Trajectory times [s] of the frames: ``fps`` frames per second of the film, the motion
-    slowed down (``speed`` < 1) or sped up."""
+def check_film(fps: float, speed: float) -> None:
+    """Refuse a film rate ``fps`` [frames/s] outside [1, 60] or a ``speed`` (film time over
+    model time) outside [0.05, 5], before anything is simulated.
+
+    Raises
+    ------
+    ValueError
+        Naming the value.
+    """
     if not (np.isfinite(fps) and 1.0 <= fps <= 60.0):
         raise ValueError(f"`fps` must be in [1, 60] frames per second, got {fps!r}.")
     if not (np.isfinite(speed) and 0.05 <= speed <= 5.0):
         raise ValueError(f"`speed` must be in [0.05, 5] (1: real time), got {speed!r}.")
+
+
+def frame_times(traj: Trajectory, fps: float, speed: float) -> np.ndarray:
+    """Trajectory times [s] of the frames: ``fps`` frames per second of the film, the motion
+    slowed down (``speed`` < 1) or sped up.
+
+    Raises
+    ------
+    ValueError
+        For a film rate or speed out of range (``check_film``), a trajectory without motion
+        (its first step failed at once) or more than ``MAX_FRAMES`` frames.
+    """
+    check_film(fps, speed)
+    if traj.t.size < 2 or not traj.t[-1] > traj.t[0]:
+        failure = traj.steps.outcome.iloc[0] if len(traj.steps) else "no step"
+        raise ValueError(f"nothing to film: the walker does not move (its first step ends at "
+                         f"once: {failure}).")
     times = np.arange(traj.t[0], traj.t[-1], speed / fps)
     if times.size > MAX_FRAMES:
         raise ValueError(f"{times.size} frames: at most {MAX_FRAMES} (fewer steps, a lower "

@@ -118,10 +118,8 @@ def parse_distinct(values: ArrayLike | str, name: str, unit: str) -> np.ndarray:
     ----------
     values : array_like or str
         What the user gave.
-    name : str
-        The argument's name, for messages.
-    unit : str
-        Its unit, for messages.
+    name, unit : str
+        As for ``parse_numbers``: the argument's name and unit, for messages.
 
     Raises
     ------

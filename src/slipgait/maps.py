@@ -7,12 +7,14 @@ energy, written atomically and checksummed). Calls ``step.step_angles``; knows n
 from __future__ import annotations
 
 import contextlib
+import glob
 import hashlib
 import json
 import math
 import os
 import re
 import shutil
+import signal
 import socket
 import tempfile
 import time
@@ -32,7 +34,7 @@ from . import section
 from ._version import __version__
 from .kernels import SOURCES_DIGEST
 from .kernels.codes import Outcome
-from .outputs import enum_flags
+from .outputs import INTERRUPTS, enum_flags
 from .params import (
     SLIPParams,
     SolverOptions,
@@ -58,14 +60,20 @@ SCHEDULER_TIMEOUT_S = 10
 CACHE_FORMAT = 3
 """Layout of a stored energy map (part of the cache key): bump it when the layout changes.
 3: the checksum covers coordinates and attributes, and each entry stores its inputs."""
+ENTRY_PATTERN = "map-*.zarr"
+"""Names of the cache entries, one energy's map each (``_Cache``)."""
+ENTRY_NAME = re.compile(r"map-(?P<key>[0-9a-f]{24})\.zarr")
+"""The exact name the cache gives an entry: ``map-<map_key>.zarr``."""
 TEMPORARY_MARK = ".tmp-"
 """Infix of a store being written: ``map-<key>.zarr.tmp-<host>-<pid>-<random>``."""
 TEMPORARY_MARKER = "slipgait-temporary"
 """File inside every temporary store of the cache: only folders with the exact name pattern
 (``TEMPORARY_NAME``) and this file are ever removed as stale, never a user's folder named
 alike."""
-TEMPORARY_NAME = re.compile(r"map-[0-9a-f]{24}\.zarr" + re.escape(TEMPORARY_MARK)
+TEMPORARY_NAME = re.compile(r"(?P<store>.+\.zarr)" + re.escape(TEMPORARY_MARK)
                             + r"(?P<host>.+)-(?P<pid>\d+)-[a-z0-9_]{8}")
+"""Name of a store being written (a cache entry, or a ``write_maps`` store): the store's name,
+the writer's host and process id, eight random characters."""
 STALE_TEMPORARY_S = 3600.0
 """Age [s] after which a temporary store whose writer cannot be seen alive (written on another
 host) is removed."""
@@ -497,10 +505,8 @@ def _store(ds: xr.Dataset, path: Path, inputs: str) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     ds = ds.assign_attrs(inputs=inputs)
     ds = ds.assign_attrs(checksum=_checksum(ds))
-    tmp = Path(tempfile.mkdtemp(dir=path.parent, prefix=(
-        f"{path.name}{TEMPORARY_MARK}{socket.gethostname()}-{os.getpid()}-")))
+    tmp = _temporary_folder(path, "a map being written")
     try:
-        (tmp / TEMPORARY_MARKER).write_text("a map being written by slipgait\n")
         ds.to_zarr(tmp / "store.zarr", mode="w", zarr_format=2, consolidated=True)
         try:
             os.replace(tmp / "store.zarr", path)
@@ -522,28 +528,34 @@ def _process_running(pid: int) -> bool:
     return True
 
 
-def _is_stale(tmp: Path) -> bool:
-    """Whether ``tmp`` is a temporary store of this package left by a writer that is gone: one
-    on this host that no longer runs, or, from another host, one older than
-    ``STALE_TEMPORARY_S``. A folder without the exact name pattern and marker file is never
-    stale."""
+def _temporary_folder(path: Path, what: str) -> Path:
+    """A new temporary folder beside the store ``path``, named and marked so that, if its
+    writer is killed, the next run can tell it was left (``_is_stale``)."""
+    tmp = Path(tempfile.mkdtemp(dir=path.parent, prefix=(
+        f"{path.name}{TEMPORARY_MARK}{socket.gethostname()}-{os.getpid()}-")))
+    (tmp / TEMPORARY_MARKER).write_text(f"{what} by slipgait\n")
+    return tmp
+
+
+def _is_stale(tmp: Path, store: re.Pattern = ENTRY_NAME) -> bool:
+    """Whether ``tmp`` is a temporary folder of this package, of a store named as ``store``
+    matches, left by a writer that is gone: one on this host that no longer runs, or, from
+    another host, one older than ``STALE_TEMPORARY_S``. A folder without the exact name
+    pattern and marker file is never stale."""
     match = TEMPORARY_NAME.fullmatch(tmp.name)
-    if match is None or not (tmp / TEMPORARY_MARKER).is_file():
+    if (match is None or store.fullmatch(match["store"]) is None
+            or not (tmp / TEMPORARY_MARKER).is_file()):
         return False
     if match["host"] == socket.gethostname():
         return not _process_running(int(match["pid"]))
     return time.time() - tmp.stat().st_mtime > STALE_TEMPORARY_S
 
 
-ENTRY_PATTERN = "map-*.zarr"
-"""Names of the cache entries, one energy's map each (``_Cache``)."""
-ENTRY_NAME = re.compile(r"map-(?P<key>[0-9a-f]{24})\.zarr")
-"""The exact name the cache gives an entry: ``map-<map_key>.zarr``."""
 _ZARR_CHUNK = re.compile(r"\d+(\.\d+)*")
 REMOVING_MARK = "removing"
-"""Last part (eight letters, as ``TEMPORARY_NAME`` wants) of the name an entry takes while ``clear_cache`` deletes it (a temporary name, so
-that a removal cut short is finished as stale by the next run, and the entry is never read
-half-deleted)."""
+"""Last part (eight letters, as ``TEMPORARY_NAME`` wants) of the name an entry takes while
+``clear_cache`` deletes it: a temporary name, so that a removal cut short is finished as stale
+by the next run, and the entry is never read half-deleted."""
 
 
 def _holds_only_zarr(path: Path, variables: tuple[str, ...] | None = None) -> bool:
@@ -615,7 +627,7 @@ def _entry_row(path: Path) -> dict:
         row["grid"] = _grid_text(grid)
         row["current"] = (problem is None and inputs.get("version") == __version__
                           and inputs.get("code") == CODE_DIGEST)
-    except Exception as err:  # noqa: BLE001 — whatever an entry holds, it is listed, never a crash
+    except Exception as err:  # noqa: BLE001 — whatever an entry holds is listed, never a crash
         row["note"] = row["note"] or f"attributes unreadable ({type(err).__name__})"
     return row
 
@@ -961,7 +973,8 @@ def write_maps(ds: xr.Dataset, path: str | Path) -> Path:
     """Write maps to the zarr store ``path``, replacing only a map store written before.
 
     The new store is written beside ``path`` and renamed into place, so an interrupted write
-    leaves the previous store whole.
+    leaves the previous store whole; a write killed outright is finished by the next one
+    (``recover_store``).
 
     Raises
     ------
@@ -971,15 +984,39 @@ def write_maps(ds: xr.Dataset, path: str | Path) -> Path:
     """
     path = check_maps_target(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    tmp = Path(tempfile.mkdtemp(dir=path.parent, prefix=f"{path.name}{TEMPORARY_MARK}"))
+    recover_store(path)
+    tmp = _temporary_folder(path, "maps being written")
     try:
         ds.to_zarr(tmp / "new.zarr", mode="w", zarr_format=2, consolidated=True)
-        if path.exists():
-            os.replace(path, tmp / "old.zarr")
-        os.replace(tmp / "new.zarr", path)
+        held = signal.pthread_sigmask(signal.SIG_BLOCK, INTERRUPTS)
+        try:  # the old store moves aside and the new one in, neither cut short by Ctrl-C
+            if path.exists():
+                os.replace(path, tmp / "old.zarr")
+            os.replace(tmp / "new.zarr", path)
+        finally:
+            signal.pthread_sigmask(signal.SIG_SETMASK, held)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     return path
+
+
+def recover_store(path: Path) -> Path | None:
+    """Finish what a ``write_maps`` to ``path`` killed outright (SIGKILL, a power cut) left
+    beside it: if it was killed between moving the old store aside and the new one in, the old
+    store is put back; the temporary folder is removed. Returns the restored store, if any."""
+    restored = None
+    name = re.compile(re.escape(path.name))
+    for tmp in sorted(path.parent.glob(f"{glob.escape(path.name)}{TEMPORARY_MARK}*")):
+        try:
+            if not _is_stale(tmp, name):
+                continue
+            if not path.exists() and _is_map_store(tmp / "old.zarr"):
+                os.replace(tmp / "old.zarr", path)
+                restored = path
+        except OSError:  # removed meanwhile by its writer
+            continue
+        shutil.rmtree(tmp, ignore_errors=True)
+    return restored
 
 
 def check_maps_target(path: str | Path, name: str = "out") -> Path:

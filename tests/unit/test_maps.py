@@ -1,6 +1,7 @@
 import errno
 import os
 import shutil
+import signal
 import socket
 import warnings
 from pathlib import Path
@@ -320,6 +321,49 @@ def test_write_maps_never_deletes_what_it_did_not_write(tmp_path):
         maps_module.write_maps(ds, ours)
     assert sorted(p.name for p in tmp_path.iterdir()) == ["cache", "cache.zarr", "maps.zarr",
                                                           "mine.zarr"]
+
+
+KILLED_BETWEEN_RENAMES = """
+import os, signal, sys
+import xarray as xr
+import slipgait.maps as maps
+
+real = os.replace
+
+def replace(source, target):
+    if str(source).endswith("new.zarr"):  # the old store is aside, the new one not yet in
+        os.kill(os.getpid(), signal.SIGKILL)
+    real(source, target)
+
+maps.os.replace = replace
+maps.write_maps(xr.open_zarr(sys.argv[1]).load(), sys.argv[1])
+"""
+
+
+def test_a_store_write_killed_between_its_renames_is_recovered(tmp_path):
+    """SIGKILL during ``maps --out`` over an earlier store lost that store (1 of 3 runs): the
+    next write puts it back from the killed writer's folder, then writes; a user's folder named
+    like a temporary is never touched."""
+    import subprocess
+    import sys
+
+    ds = compute_maps([800.0], TINY, cache_dir=tmp_path / "cache")
+    store = maps_module.write_maps(ds, tmp_path / "maps.zarr")
+    script = tmp_path / "killed.py"
+    script.write_text(KILLED_BETWEEN_RENAMES)
+    mine = tmp_path / "maps.zarr.tmp-mine"
+    mine.mkdir()
+    for _ in range(3):
+        killed = subprocess.run([sys.executable, str(script), str(store)], timeout=120)
+        assert killed.returncode == -signal.SIGKILL and not store.exists()
+        assert maps_module.recover_store(store) == store
+        xr.testing.assert_identical(xr.open_zarr(store).load(), ds)
+    assert sorted(p.name for p in tmp_path.iterdir()) == [
+        "cache", "killed.py", "maps.zarr", "maps.zarr.tmp-mine"]
+    subprocess.run([sys.executable, str(script), str(store)], timeout=120)
+    maps_module.write_maps(ds, store)  # recovers first, then replaces
+    xr.testing.assert_identical(xr.open_zarr(store).load(), ds)
+    assert mine.is_dir() and len(list(tmp_path.glob("maps.zarr.tmp-*"))) == 1
 
 
 def test_the_progress_of_a_map_counts_every_row(tmp_path, capsys):

@@ -445,13 +445,20 @@ def test_cache_clear_removes_only_what_the_cache_wrote(tmp_path):
     shutil.copytree(entry, edited)
     attrs = json.loads((edited / ".zattrs").read_text())
     (edited / ".zattrs").write_text(json.dumps({**attrs, "inputs": ["a", "list"]}))
+    other_format = tmp_path / ("map-" + "2" * 24 + ".zarr")  # zarr format 3: no .zattrs
+    stored = xr.open_zarr(entry).load()
+    for variable in stored.variables.values():
+        variable.encoding = {}  # format 2's compressors do not go into format 3
+    stored.to_zarr(other_format, zarr_format=3, consolidated=False)
     listed = cache_entries(tmp_path).set_index("path")
-    assert len(listed) == 5 and listed.cache_entry.sum() == 1  # listed, never a crash
+    assert len(listed) == 6 and listed.cache_entry.sum() == 1  # listed, never a crash
+    assert "unreadable" in listed.note[str(other_format)]
     assert "do not match its name" in listed.note[str(copied)]
     assert "no stored inputs" in listed.note[str(edited)]
     cleared = clear_cache(tmp_path)
     assert cleared.removed == [entry] and not entry.exists()
-    assert set(cleared.left) == {notes, tmp_path / "map-mine.zarr", copied, edited}
+    assert set(cleared.left) == {notes, tmp_path / "map-mine.zarr", copied, edited,
+                                 other_format}
     assert (notes / "mine.txt").read_text() == "mine" and copied.is_dir() and edited.is_dir()
     assert xr.open_zarr(tmp_path / "map-mine.zarr").sizes["energy"] == 1
 

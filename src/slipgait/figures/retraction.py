@@ -42,10 +42,14 @@ def retracted_step_figure(steps: Mapping[float, Trajectory]) -> Figure:
         traj = steps[rate]
         alpha = float(traj.steps.alpha.iloc[0])
         landing = _landing(traj)
-        label = f"ω = {rate:g} deg/s" + (": never lands" if landing is None else "")
+        label = f"ω = {rate:g} deg/s" + (f": never lands ({traj.steps.outcome.iloc[0]})"
+                                         if landing is None else "")
         path.plot(traj.x, traj.y, color=colour)
         angle.plot([], [], color=colour, label=label)
-        if landing is None:
+        if landing is None:  # the angle until the step failed, dashed, a cross where it did
+            time = np.linspace(0.0, float(traj.t[-1]), 50)
+            angle.plot(time, alpha + rate * time, color=colour, ls="--")
+            angle.plot([time[-1]], [alpha + rate * time[-1]], "x", color=colour)
             continue
         t, x, y, landed = landing
         r0 = traj.params.r0

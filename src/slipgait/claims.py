@@ -19,7 +19,7 @@ import pandas as pd
 
 from .analysis.phase import wrap_degrees
 from .codes import Gait
-from .comparison import PHASE_BAND_LIMIT_DEG, PaperStrategy
+from .comparison import FEWEST, PHASE_BAND_LIMIT_DEG, PaperStrategy
 from .gaits import transition_energy
 from .params import SLIPParams
 from .section import apex, r_range
@@ -382,29 +382,43 @@ def _transition_claims(transitions: TransitionStudy | None, values):
 
 
 def _length_row(lengths: pd.DataFrame | None, counts: list[int]) -> dict:
-    """The transition-length claim: every length from 3 to 8 must be made by some transition
-    (``comparison.paper_transition_lengths``); without that study, the shortest plans'
-    lengths ``counts`` alone, which cannot show a span."""
-    why = ("'the number of steps to execute them can be select in a wide range, at least from "
-           "3 to 8 steps': transition steps before the target is held")
+    """The transition-length claim, read from "the variety of transitions": every length from
+    3 to 8 must be the fewest steps of some transition between symmetric robust gaits
+    (the ``FEWEST`` rows of ``comparison.paper_transition_lengths``). A plan of a requested
+    length reaches any length by idling on the start gait, so those rows are shown, never
+    judged. Without that study, the shortest plans' lengths ``counts`` alone."""
+    why = ("'Due to the variety of transitions that can be generated with the model, the "
+           "number of steps to execute them can be select in a wide range, at least from 3 to "
+           "8 steps': the fewest transition steps of every pair of symmetric robust gaits (a "
+           "transition padded with steps of the steady start gait is the same transition)")
     wanted = set(range(3, 9))
+    claim = "the number of transition steps can be selected from at least 3 to 8"
     if lengths is None:
-        return _row("the number of transition steps can be selected from at least 3 to 8",
-                    "3–8", f"{min(counts)}–{max(counts)}",
-                    "span: every length from 3 to 8 made by some transition",
-                    wanted <= set(counts), why + ", of the shortest plans only",
+        return _row(claim, "3–8", f"{min(counts)}–{max(counts)}",
+                    "span: every length from 3 to 8 the fewest steps of some transition",
+                    wanted <= set(counts), why + "; of the shortest plans only",
                     "not measured: only the shortest transitions were planned")
-    made = set().union(*lengths.made)
+    fewest, planned = lengths[lengths.strategy == FEWEST], lengths[lengths.strategy != FEWEST]
+    made = set().union(*fewest.made)
     missing = sorted(wanted - made)
-    shown = "; ".join(f"{row.strategy} {row.direction} "
-                      + (f"{row.shortest:g}–{row.longest:g}" if row.made else "none")
-                      for row in lengths.itertuples())
-    return _row("the number of transition steps can be selected from at least 3 to 8", "3–8",
-                f"{min(made, default=0)}–{max(made, default=0)} ({shown})",
-                "span: every length from 3 to 8 made by some transition", not missing,
-                why + f"; each strategy and direction planned for exactly n steps, n = "
-                f"{lengths.tried.iloc[0]} (`transitions.transition_lengths`)",
-                f"measured: no transition of {missing} steps" if missing else "")
+    shown = "; ".join(f"{row.direction} {_span_of(row)} ({row.tried})"
+                      for row in fewest.itertuples())
+    padded = "; ".join(f"{row.strategy} {row.direction} {_span_of(row)}"
+                       for row in planned.itertuples())
+    exact = (f"; planned for exactly n = {planned.tried.iloc[0]} steps the strategies make "
+             f"{padded}, the longer ones by idling on the start gait" if len(planned) else "")
+    return _row(claim, "3–8", f"{min(made, default=0)}–{max(made, default=0)} ({shown})",
+                "span: every length from 3 to 8 the fewest steps of some transition",
+                not missing, why + " (`transitions.fewest_transition_steps`)" + exact,
+                f"measured: no transition needs {', '.join(map(str, missing))} steps at the "
+                "least (every pair by its fewest, executed); longer ones exist only padded "
+                "with steady steps of the start gait" if missing else "")
+
+
+def _span_of(lengths_row) -> str:
+    """``3–5``, or ``none``: the lengths one row of ``paper_transition_lengths`` made."""
+    return (f"{lengths_row.shortest:g}–{lengths_row.longest:g}" if lengths_row.made
+            else "none")
 
 
 def _duty_row(pairs: dict) -> dict:

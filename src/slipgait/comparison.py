@@ -252,10 +252,17 @@ TRANSITION_LENGTHS = tuple(range(1, 11))
 3 to 8 steps")."""
 
 
+FEWEST = "every pair, fewest steps"
+"""The ``strategy`` of the rows of ``paper_transition_lengths`` that count, for every pair of
+symmetric robust gaits, its fewest transition steps (``transitions.fewest_transition_steps``)."""
+
+
 LENGTH_COLUMNS = {
-    "strategy": ("text", "transition strategy"),
+    "strategy": ("text", f"transition strategy, planned for exactly each length tried; "
+                         f"'{FEWEST}': every start/target pair by its shortest transition"),
     "direction": ("text", "W→R (walk to run) or R→W"),
-    "made": ("text", "lengths (transition steps) the planner made, comma-separated"),
+    "made": ("text", "lengths (transition steps) the planner made, comma-separated (for "
+                     f"'{FEWEST}': each executed in exactly that many steps)"),
     "shortest": ("1", "fewest transition steps made"),
     "longest": ("1", "most transition steps made"),
     "tried": ("text", "lengths asked for, lowest–highest"),
@@ -265,12 +272,26 @@ LENGTH_COLUMNS = {
 
 def paper_transition_lengths(E: float = 840.0, delta_alpha: float = 1.0,
                              lengths=TRANSITION_LENGTHS, **kwargs) -> pd.DataFrame:
-    """Which lengths of transition the planner makes for each of the paper's strategies and
-    directions (``transitions.transition_lengths``): one row each, with ``made`` (the lengths,
-    a list), ``shortest`` and ``longest``. ``kwargs`` as for ``paper_transitions``."""
-    from .transitions import transition_lengths
+    """Which lengths of transition the model makes: for each direction, the fewest steps of
+    every pair of symmetric robust gaits (``transitions.fewest_transition_steps``, strategy
+    ``FEWEST``: the variety of transitions, none padded), then for each of the paper's
+    strategies the lengths it can be planned for exactly (``transitions.transition_lengths``,
+    which reaches long lengths by idling on the start gait). One row each, with ``made`` (the
+    lengths, a list), ``shortest``, ``longest`` and ``tried``. ``kwargs`` as for
+    ``paper_transitions``."""
+    from .transitions import fewest_transition_steps, transition_lengths
 
     rows = []
+    for start, direction in ((Gait.WALK, "W→R"), (Gait.RUN, "R→W")):
+        pairs = fewest_transition_steps(E, delta_alpha, start, **kwargs)
+        planned = sorted({int(n) for n in pairs.steps.dropna()})
+        steps = sorted({int(n) for n in pairs.executed_steps.dropna()})
+        rows.append({"strategy": FEWEST, "direction": direction, "made": steps,
+                     "shortest": min(steps, default=np.nan),
+                     "longest": max(steps, default=np.nan),
+                     "tried": f"{len(pairs)} pairs, {int(pairs.steps.notna().sum())} joined in "
+                              f"{', '.join(map(str, planned)) or 'none'} steps on the move "
+                              "graph"})
     for paper in PaperStrategy:
         for start, direction in ((Gait.WALK, "W→R"), (Gait.RUN, "R→W")):
             made = transition_lengths(E, delta_alpha, start, paper.strategy,

@@ -421,6 +421,86 @@ def transition_lengths(E: float, delta_alpha: float = 1.0, start: str = Gait.WAL
     return made
 
 
+FEWEST_COLUMNS = {
+    "start_r": ("m", "leg length on S of the symmetric robust start gait"),
+    "start_alpha": ("deg", "its angle of attack"),
+    "start_froude": ("1", "its Froude number"),
+    "target_r": ("m", "leg length on S of the symmetric robust target gait"),
+    "target_alpha": ("deg", "its angle of attack"),
+    "target_froude": ("1", "its Froude number"),
+    "steps": ("1", "fewest transition steps from the start gait to the target gait on the "
+                   "planner's move graph (nan: no admissible path)"),
+    "executed_steps": ("1", "transition steps of the pair's transition executed on the "
+                            "continuous state in exactly that many steps: the first pair of "
+                            "each length that executes (nan for the others)"),
+}
+"""Units and meaning of the columns of ``fewest_transition_steps``."""
+
+
+def fewest_transition_steps(E: float, delta_alpha: float = 1.0, start: str = Gait.WALK,
+                            params: SLIPParams | None = None,
+                            options: SolverOptions | None = None, grid: Grid | None = None,
+                            maps: xr.Dataset | None = None, *,
+                            cache_dir: str | Path | None = None, threads: int | None = None,
+                            progress: bool | None = None) -> pd.DataFrame:
+    """The fewest transition steps between every symmetric robust gait of kind ``start`` and
+    every one of the other kind at E: the variety of transitions the model can generate, each
+    as short as it can be (a shortest path never idles on the start gait, as a plan of a
+    requested length may: ``transition_lengths``).
+
+    Counted as ``plan_transition`` counts ``n_steps``: the moves of the before, bridge and
+    after phases on the planner's graph of admissible steps between grid points (Δα, the
+    robust regions, mechanism 1's bridge), one row per pair (``FEWEST_COLUMNS``). Arguments
+    as for ``plan_transition``.
+
+    Raises
+    ------
+    NoTransition
+        If there is no symmetric robust gait of one of the two kinds.
+    """
+    start, _ = _check_request(start, "froude", None, None)
+    prepared = _prepare(E, delta_alpha, start, params, options, grid, maps,
+                        {"cache_dir": cache_dir, "threads": threads, "progress": progress})
+    setting = prepared.setting
+    robust = prepared.gaits[prepared.gaits["robust"] == True]  # noqa: E712
+    first, second = robust[robust.gait == setting.start], robust[robust.gait == setting.target]
+    if first.empty or second.empty:
+        missing = setting.start if first.empty else setting.target
+        raise NoTransition(f"There is no symmetric robust {missing} gait at {E:g} J and Δα = "
+                           f"{delta_alpha:g}°.")
+    rows, pairs = [], []
+    for b in second.itertuples(index=False):
+        distance = prepared.distance(_nearest_point(setting, b.r, 0.0))
+        for a in first.itertuples(index=False):
+            steps = distance[(BEFORE, *_nearest_point(setting, a.r, 0.0))]
+            rows.append({"start_r": a.r, "start_alpha": a.alpha, "start_froude": a.froude,
+                         "target_r": b.r, "target_alpha": b.alpha, "target_froude": b.froude,
+                         "steps": float(steps) if np.isfinite(steps) else np.nan,
+                         "executed_steps": np.nan})
+            pairs.append((a, b))
+    table = pd.DataFrame(rows, columns=list(FEWEST_COLUMNS))
+    for length in sorted(table.steps.dropna().unique()):  # each length shown executed once
+        for index in table.index[table.steps == length][:PAIRS_TRIED]:
+            executed = _executed_in(prepared, *pairs[index], int(length))
+            if executed is not None:
+                table.loc[index, "executed_steps"] = executed
+                break
+    return table
+
+
+def _executed_in(prepared: _Prepared, first, second, n_steps: int) -> int | None:
+    """Transition steps of the transition from the gait ``first`` to ``second`` executed in
+    exactly ``n_steps`` (``_execute``), or None if the continuous state leaves that plan."""
+    setting = prepared.setting
+    goal = _nearest_point(setting, second.r, 0.0)
+    try:
+        result = _execute(setting, prepared.distance(goal), pd.Series(first._asdict()),
+                          pd.Series(second._asdict()), "froude", prepared.reach(goal, n_steps))
+    except NoTransition:
+        return None
+    return len(result.transition)
+
+
 @dataclass(frozen=True)
 class _Prepared:
     """What every plan at one energy, Δα and start gait shares, with the searches of the move

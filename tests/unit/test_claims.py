@@ -168,21 +168,31 @@ def test_milestones_of_symmetric_walking_are_measured_on_the_papers_grid_energie
     assert [row["verdict"] for row in rows[:2]] == ["differs", "differs"]
 
 
-def _lengths(*made):
-    return pd.DataFrame([{"strategy": "s", "direction": d, "made": m,
-                          "shortest": min(m, default=np.nan), "longest": max(m, default=np.nan),
-                          "tried": "1–10"} for d, m in zip(("W→R", "R→W"), made)])
+def _lengths(*made, planned=(1, 10)):
+    """A lengths study: the fewest steps of the pairs of each direction ``made``, and a
+    strategy planned for exactly each length of ``planned`` (it makes them all, by idling)."""
+    from slipgait.comparison import FEWEST
+
+    exact = list(range(planned[0], planned[1] + 1))
+    return pd.DataFrame(
+        [{"strategy": FEWEST, "direction": d, "made": m, "shortest": min(m, default=np.nan),
+          "longest": max(m, default=np.nan), "tried": "30 pairs, 30 joined"}
+         for d, m in zip(("W→R", "R→W"), made)]
+        + [{"strategy": "s", "direction": d, "made": exact, "shortest": exact[0],
+            "longest": exact[-1], "tried": f"{planned[0]}–{planned[1]}"}
+           for d in ("W→R", "R→W")])
 
 
 @pytest.mark.parametrize("lengths, verdict", [
-    (_lengths([3, 4, 5], [3, 4]), "differs"),            # the paper's 6–8 missing
-    (_lengths([3, 4, 5, 6, 7, 8], [4, 5]), "agrees"),     # every length made by some transition
+    (_lengths([3, 4, 5], [3, 4, 5, 6]), "differs"),      # the paper's 7–8 missing
+    (_lengths([3, 4, 5, 6, 7, 8], [4, 5]), "agrees"),     # every length some pair's fewest
     (_lengths([4, 5, 6, 7, 8, 9], [4, 5]), "differs"),    # no transition of 3 steps
     (None, "differs"),                                    # only the shortest plans: 3–5
 ])
 def test_transition_lengths_must_span_the_papers_three_to_eight(lengths, verdict):
     """'can be selected in a wide range, at least from 3 to 8 steps' is a span to be shown; it
-    agreed with 3–5 because every count lay inside 3–8."""
+    agreed with 3–5 because every count lay inside 3–8, then with 3–10 because a plan of any
+    length idles on the start gait: the planned rows (1–10 here) never decide it."""
     from slipgait.claims import _length_row
 
     row = _length_row(lengths, [3, 4, 5, 3, 4, 4])

@@ -204,3 +204,21 @@ def test_exact_reach_extended_equals_reach_computed_at_once(maps):
     np.testing.assert_array_equal(prepared.reach(goal, 2), short)
     np.testing.assert_array_equal(prepared.reach(goal, 6), whole)  # extended in place
     assert whole[0].sum() == 1 and whole[3:].any()  # the goal, then the nodes that reach it
+
+
+def test_every_pair_has_its_fewest_steps_and_each_length_is_executed_once():
+    """'the variety of transitions': each pair of symmetric robust gaits by its shortest
+    transition on the move graph; a length is shown executed on the continuous state in
+    exactly that many steps by the first pair of that length that holds to it."""
+    from slipgait.transitions import fewest_transition_steps
+
+    table = fewest_transition_steps(840.0, 1.0, "walk", grid=Grid.quick())
+    assert len(table) > 1 and table.steps.min() >= 1
+    executed = table.dropna(subset=["executed_steps"])
+    assert (executed.executed_steps == executed.steps).all()  # exactly its planned length
+    assert executed.steps.is_unique and set(executed.steps) <= set(table.steps.dropna())
+    shortest = plan_transition(840.0, 1.0, "walk", grid=Grid.quick())
+    pair = table[np.isclose(table.start_r, shortest.start.r)
+                 & np.isclose(table.target_r, shortest.target.r)]
+    assert len(shortest.transition) >= table.steps.min()  # never shorter than every pair
+    assert not pair.empty

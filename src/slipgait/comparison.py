@@ -93,11 +93,18 @@ def phase_change_band(result: TransitionResult) -> dict:
 
 
 def start_gait_contacts(result: TransitionResult) -> pd.DataFrame:
-    """GRF peaks (``observables.grf_peaks``) of the contacts that begin in the last steady
-    step of the start gait or in a later step of that gait, in time order."""
+    """GRF peaks (``observables.grf_peaks``) of the contacts made in the last steady step of
+    the start gait or in a later step of that gait, in time order: each contact belongs to the
+    step whose touchdown made it (``Trajectory.landings``; the first stance leg to step 0)."""
     peaks = grf_peaks(result.trajectory)
     starts = np.cumsum([0.0, *result.trajectory.steps["duration"]])
     step = np.searchsorted(starts, peaks.t_start.to_numpy() + 1e-9) - 1
+    # a contact belongs to the step whose new leg made it: a leg landing at α = 90° touches
+    # down on the step's end boundary, which the search gives to the next step
+    landed = result.trajectory.landings().t.to_numpy()
+    for index, t_start in enumerate(peaks.t_start.to_numpy()):
+        match = np.flatnonzero(np.abs(landed - t_start) <= 1e-9)
+        step[index] = match[0] if match.size else step[index]
     steps = result.steps.set_index("index")
     gait = steps.gait.reindex(step).to_numpy()
     last_lead = int(steps.index[steps.phase == "lead"].max())
@@ -105,22 +112,29 @@ def start_gait_contacts(result: TransitionResult) -> pd.DataFrame:
     return peaks[(step >= last_lead) & (gait == start)]
 
 
-def grf_progression(result: TransitionResult) -> tuple[bool, list[float]]:
-    """Whether the vertical GRF changes progressively over the transition, and the values.
+def grf_progression(result: TransitionResult,
+                    reduction_steps: int = 1) -> tuple[bool, list[float]]:
+    """Whether the vertical GRF of a transition shows what the caption of Fig. GRFTransition
+    describes, and the values it is read from (the contacts of the start gait from its last
+    steady one on, ``start_gait_contacts``).
 
-    Paper §3.3: walk→run, "a progressive change in the vertical component of the reaction
-    forces, i.e. the relation between the first and the second peak of the force during the
-    transition": the first/second peak ratio of the walking contacts, from the last steady
-    one on, rises at each contact; run→walk, "a progressive reduction of the force peak in
-    more than one step": the peak of the running contacts, from the last steady one on, falls
-    at each of at least two contacts.
+    Walk→run, panels (a), (c), (e): "the earlier peak becomes bigger than the later one,
+    exactly before the transition": the first/second peak ratio of the last walking contact is
+    above 1 (values: the ratios). Run→walk, panels (b), (d), (f): "vertical ground reaction
+    forces that decrease considerably in the last running step due to the support of the
+    second foot": the last running contact's peak is below the one before (values: the peaks;
+    the paper puts no size on "considerably", so any decrease counts and the values show it).
+    With ``reduction_steps = 2``, for the fitting strategy alone ("a progressive reduction of
+    the force peak in more than one step (f)"), the peak falls at each of the last two
+    running contacts.
     """
     contacts = start_gait_contacts(result)
     if result.steps.gait.iloc[0] == Gait.WALK:
         values = contacts.peak_ratio.dropna().to_numpy()
-        return bool(values.size >= 2 and np.all(np.diff(values) > 0)), values.tolist()
+        return bool(values.size >= 1 and values[-1] > 1.0), values.tolist()
     values = contacts.first_peak.to_numpy()
-    return bool(values.size >= 3 and np.all(np.diff(values) < 0)), values.tolist()
+    falls = np.diff(values)[-reduction_steps:]
+    return bool(values.size > reduction_steps and np.all(falls < 0)), values.tolist()
 
 
 HIP_RATIO_TOLERANCE = 0.2
@@ -174,7 +188,8 @@ def strategy_row(name: str, walk_to_run: TransitionResult, run_to_walk: Transiti
     expected = [EXPERIMENT_HIP_RATIO, 1 / EXPERIMENT_HIP_RATIO]
     hips_match = all(abs(ratio / want - 1) < HIP_RATIO_TOLERANCE
                      for ratio, want in zip(ratios, expected))
-    forces = [grf_progression(r) for r in (walk_to_run, run_to_walk)]
+    fitting = name == str(PaperStrategy.FITTING_EXPERIMENT)  # its panel (f): in two steps
+    forces = [grf_progression(walk_to_run), grf_progression(run_to_walk, 2 if fitting else 1)]
     progressive = [is_progressive(r) for r in (walk_to_run, run_to_walk)]
     alpha_steps = [np.round(angle_steps(r), 1).tolist() for r in (walk_to_run, run_to_walk)]
     bands = {Gait.WALK: phase_change_band(walk_to_run),
@@ -190,7 +205,8 @@ def strategy_row(name: str, walk_to_run: TransitionResult, run_to_walk: Transiti
         "Δr": f"{'✓' if hips_match else '✗'} (target/start hip W→R {ratios[0]:.2f} vs "
               f"{expected[0]:.2f}, R→W {ratios[1]:.2f} vs {expected[1]:.2f})",
         "F_y": f"{'✓' if all(ok for ok, _ in forces) else '✗'} (W→R walking 1st/2nd peak "
-               f"{_arrow(forces[0][1])}, R→W running peak {_arrow(forces[1][1])} m g)",
+               f"{_arrow(forces[0][1])}, R→W running peak {_arrow(forces[1][1])} m g"
+               f"{', falling in each of the last two' if fitting else ''})",
         "Δα": f"{'✓' if all(progressive) else '✗'} (α steps from gait to gait: W→R "
               f"{alpha_steps[0]}, R→W {alpha_steps[1]}"
               f"{axis_end_note((walk_to_run, run_to_walk), alpha_max)})",

@@ -91,31 +91,57 @@ def test_steps_at_the_end_of_the_angle_axis_are_named():
     assert axis_end_note((inside, inside), 90.0) == ""
 
 
-def test_the_force_mark_needs_a_progressive_change_in_both_directions(pair):
-    """Walk→run: the first/second peak ratio of the walking contacts rises at each contact;
-    run→walk: the running peak falls over more than one step (it was judged on the last
-    walking contact of walk→run alone)."""
+def test_the_force_mark_reads_the_captions_criteria_in_both_directions(pair):
+    """Walk→run: the earlier peak bigger than the later one exactly before the transition;
+    run→walk: the force lower in the last running step. It once asked every strategy for a
+    reduction over more than one step, which the paper attributes to the fitting strategy
+    alone."""
     from slipgait.comparison import grf_progression, start_gait_contacts
 
     walk_to_run, run_to_walk = pair
     ok, ratios = grf_progression(walk_to_run)
-    assert ok == (len(ratios) >= 2 and all(b > a for a, b in zip(ratios, ratios[1:])))
+    assert ok == (len(ratios) >= 1 and ratios[-1] > 1.0)
     ok, peaks = grf_progression(run_to_walk)
-    assert ok == (len(peaks) >= 3 and all(b < a for a, b in zip(peaks, peaks[1:])))
+    assert ok == (len(peaks) >= 2 and peaks[-1] < peaks[-2])
     assert len(peaks) == len(start_gait_contacts(run_to_walk))
     row = strategy_table({"const. Froude": pair}).iloc[0]
     assert "W→R walking 1st/2nd peak" in row["F_y"] and "R→W running peak" in row["F_y"]
 
 
-@pytest.mark.parametrize("start, column, values, progressive", [
-    ("walk", "peak_ratio", [1.0, 1.5, 1.8], True),     # the second peak shrinks at each contact
-    ("walk", "peak_ratio", [1.5, 1.4], False),
-    ("walk", "peak_ratio", [1.5], False),              # one contact is no progression
-    ("run", "first_peak", [2.0, 1.9, 1.7], True),      # reduced over more than one step
-    ("run", "first_peak", [2.0, 2.2, 1.7], False),     # rises first
-    ("run", "first_peak", [2.0, 1.8], False),          # reduced in one step only
+def test_a_contact_landing_on_a_step_boundary_belongs_to_the_step_that_made_it(pair):
+    """A running step that lands at α = 90° touches down on the step's end: its contact (the
+    last running one, 1.85 m g on the paper grid) was given to the next, walking, step and
+    left out of the running peaks."""
+    from slipgait.comparison import start_gait_contacts
+
+    for result in pair:
+        contacts = start_gait_contacts(result)
+        landed = result.trajectory.landings().t.to_numpy()
+        steps = result.steps.set_index("index")
+        made = [np.flatnonzero(np.abs(landed - t) <= 1e-9) for t in contacts.t_start]
+        assert all(steps.gait[m[0]] == result.steps.gait.iloc[0] for m in made if m.size)
+        boundary = np.cumsum(result.trajectory.steps["duration"])
+        at_boundary = [t for t in landed if np.any(np.abs(boundary - t) <= 1e-9)]
+        for t in at_boundary:  # a landing on a boundary, by a step of the start gait, is kept
+            step = int(np.flatnonzero(np.abs(landed - t) <= 1e-9)[0])
+            if steps.gait[step] == result.steps.gait.iloc[0] and step >= int(
+                    steps.index[steps.phase == "lead"].max()):
+                assert np.any(np.abs(contacts.t_start.to_numpy() - t) <= 1e-9)
+
+
+@pytest.mark.parametrize("start, column, values, steps, progressive", [
+    ("walk", "peak_ratio", [1.0, 1.5, 1.8], 1, True),   # the earlier peak bigger at the end
+    ("walk", "peak_ratio", [1.5, 1.4], 1, True),        # bigger, if less so than before
+    ("walk", "peak_ratio", [1.2, 0.9], 1, False),       # the later peak bigger before the change
+    ("walk", "peak_ratio", [], 1, False),               # no walking contact
+    ("run", "first_peak", [2.0, 2.2, 1.8], 1, True),    # lower in the last running step
+    ("run", "first_peak", [2.0, 1.8, 1.9], 1, False),   # higher in the last running step
+    ("run", "first_peak", [2.0], 1, False),             # one contact: nothing to compare
+    ("run", "first_peak", [2.0, 1.9, 1.7], 2, True),    # fitting: reduced in more than one step
+    ("run", "first_peak", [2.0, 2.2, 1.7], 2, False),   # fitting: rises first
 ])
-def test_the_force_criterion_on_known_contacts(monkeypatch, start, column, values, progressive):
+def test_the_force_criterion_on_known_contacts(monkeypatch, start, column, values, steps,
+                                               progressive):
     import pandas as pd
     from types import SimpleNamespace
 
@@ -124,4 +150,4 @@ def test_the_force_criterion_on_known_contacts(monkeypatch, start, column, value
     peaks = pd.DataFrame({"peak_ratio": values, "first_peak": values})
     monkeypatch.setattr(comparison, "start_gait_contacts", lambda result: peaks)
     result = SimpleNamespace(steps=pd.DataFrame({"gait": [start]}))
-    assert comparison.grf_progression(result) == (progressive, values)
+    assert comparison.grf_progression(result, steps) == (progressive, values)

@@ -118,8 +118,10 @@ def parse_distinct(values: ArrayLike | str, name: str, unit: str) -> np.ndarray:
     ----------
     values : array_like or str
         What the user gave.
-    name, unit : str
-        As for ``parse_numbers``: the argument's name and unit, for messages.
+    name : str
+        What the argument is called in messages, as in ``parse_numbers``.
+    unit : str
+        Its unit there.
 
     Raises
     ------

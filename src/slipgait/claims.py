@@ -268,16 +268,21 @@ def _gait_claims(gaits, values):
         return []
     energy_tolerance = f"±{ENERGY_TOLERANCE:g} J (one step of the energy grid)"
     froude, vx = values["transition_energy"], transition_energy(gaits, "vx")
+    said = ("'At 840 J, symmetric robust running and walking share all the possible "
+            "velocities, facilitating gait transitions'")
     rows = [_row("robust running shares all speeds of robust walking (transition energy, "
                  "Froude number as in Fig. VxVblStbl d)", "≈ 840 J", f"{froude:g} J",
                  energy_tolerance, _agrees(values, "transition_energy"),
+                 f"{said}, read where the paper reads it, in Fig. VxVblStbl d (Froude number): "
                  "first energy where the Froude range of symmetric robust walking lies inside "
-                 "that of running (the paper: they 'share all the possible velocities')"),
-            _row("the same in forward speed v_x (not the paper's measure)", "≈ 840 J",
-                 f"{vx:g} J", energy_tolerance, _within(vx, 840.0, ENERGY_TOLERANCE),
-                 "first energy where the fastest symmetric robust running is as fast in v_x as "
-                 "walking; v_x and Froude rank the gaits differently (running has smaller r)",
-                 "definition: v_x instead of the paper's Froude number")]
+                 "that of running"),
+            _row("the same sentence read in forward speed v_x", "≈ 840 J", f"{vx:g} J",
+                 energy_tolerance, _within(vx, 840.0, ENERGY_TOLERANCE),
+                 f"{said}, 'velocities' read as v_x on S: first energy where the fastest "
+                 "symmetric robust running is as fast in v_x as the fastest walking (the "
+                 "figure the paper reads it from plots the Froude number, the row above)",
+                 f"measured: v_x and Froude rank the gaits differently (running has the "
+                 f"smaller leg length on S), so in v_x running catches up at {vx:g} J")]
     if 830.0 in gaits:
         n = _segments(gaits[830.0], Gait.WALK)
         rows.append(_row("symmetric robust walking splits into two segments near 830 J",
@@ -417,8 +422,10 @@ def _length_row(lengths: pd.DataFrame | None, counts: list[int]) -> dict:
 
 def _span_of(lengths_row) -> str:
     """``3–5``, or ``none``: the lengths one row of ``paper_transition_lengths`` made."""
-    return (f"{lengths_row.shortest:g}–{lengths_row.longest:g}" if lengths_row.made
-            else "none")
+    if not lengths_row.made:
+        return "none"
+    low, high = lengths_row.shortest, lengths_row.longest
+    return f"{low:g}" if low == high else f"{low:g}–{high:g}"
 
 
 def _duty_row(pairs: dict) -> dict:

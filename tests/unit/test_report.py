@@ -137,9 +137,9 @@ def test_claims_have_a_verdict_each(output):
     assert claims.why.notna().all() and claims.tolerance.notna().all()
     assert claims[claims.verdict != "agrees"].cause.notna().all()
     assert claims.claim.str.contains("Froude number as in Fig. VxVblStbl d").any()
-    # every verdict follows from the paper's own words, quoted in the row (the v_x reading,
-    # not the paper's measure, says so instead)
-    quoted = claims.why.str.contains("'") | claims.claim.str.contains("not the paper's measure")
+    # every verdict follows from the paper's own words, quoted in the row (the v_x reading
+    # of the transition energy too: it had none)
+    quoted = claims.why.str.contains("'")
     assert quoted.all(), claims.claim[~quoted].tolist()
     sensitivity = pd.read_csv(output / "table_touchdown_rule_sensitivity.csv")
     assert set(sensitivity.touchdown_rule) == {"loading", "first-crossing", "falling"}

@@ -206,7 +206,7 @@ def strategy_row(name: str, walk_to_run: TransitionResult, run_to_walk: Transiti
               f"{expected[0]:.2f}, R→W {ratios[1]:.2f} vs {expected[1]:.2f})",
         "F_y": f"{'✓' if all(ok for ok, _ in forces) else '✗'} (W→R walking 1st/2nd peak "
                f"{_arrow(forces[0][1])}, R→W running peak {_arrow(forces[1][1])} m g"
-               f"{', falling in each of the last two' if fitting else ''})",
+               f"{'; asked to fall at each of the last two (panel f)' if fitting else ''})",
         "Δα": f"{'✓' if all(progressive) else '✗'} (α steps from gait to gait: W→R "
               f"{alpha_steps[0]}, R→W {alpha_steps[1]}"
               f"{axis_end_note((walk_to_run, run_to_walk), alpha_max)})",

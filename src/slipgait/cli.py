@@ -629,7 +629,9 @@ def analyze(
     rec = load_recording(recording, time_column, hip_column, angle_column)
     if rec.hip_height is not None:
         result = analyze_phase(rec, guard_s=guard)
-        if result.finding == "transition":
+        if _FORMAT["value"] != "table":  # the command's main result, as data on stdout
+            show(tables.phase_result_table(result))
+        elif result.finding == "transition":
             console.print(f"transition at t = {result.transition_time:.3f} s; phase change "
                           f"{result.phase_change_deg:+.1f} deg (in (-180, 180]): "
                           f"{escape(result.reason)}")
@@ -644,7 +646,7 @@ def analyze(
                 second: figure_writer(phase_difference_figure(result), second)})
             _say_written(f"figures written to {figure} and {second}")
     if rec.limb_angle is not None:
-        show(tables.touchdowns_table(detect_touchdowns(rec)))
+        show(tables.touchdowns_table(detect_touchdowns(rec)), main=rec.hip_height is None)
 
 
 @app.command()

@@ -168,6 +168,17 @@ def gaits_table(gaits: pd.DataFrame, energy: float) -> TextTable:
                   (header for _, header, _ in GAIT_COLUMNS), rows)
 
 
+def phase_result_table(result) -> TextTable:
+    """The phase change a recording's hip oscillation makes across its transition
+    (``analysis.analyze_phase``): the finding, its time, the change and why, in one row."""
+    found = result.finding == "transition"
+    return _table("Phase change of the hip oscillation",
+                  ("finding", "transition t [s]", "phase change [deg]", "reason"),
+                  ((result.finding, f"{result.transition_time:.3f}" if found else DASH,
+                    f"{result.phase_change_deg:+.1f}" if found else DASH, result.reason),),
+                  align_left=True)
+
+
 def touchdowns_table(touchdowns: TouchdownAnalysis) -> TextTable:
     """Touchdowns detected in a recording (``analysis.detect_touchdowns``)."""
     rows = [tuple(f"{value:.3f}" for value in row)

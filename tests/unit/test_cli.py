@@ -785,6 +785,22 @@ def test_an_interrupt_ends_in_one_line_and_leaves_every_file_whole_or_absent(tmp
         assert not any(name.startswith(".") for name in names), names  # no temporary left
 
 
+def test_analyze_prints_its_phase_change_as_data():
+    """``analyze --format json|csv`` left out the phase change, the command's main result."""
+    import json
+
+    printed = runner.invoke(app, ["analyze", "--sample", "--format", "csv"])
+    assert printed.exit_code == 0, printed.output
+    table = pd.read_csv(io.StringIO(printed.stdout))
+    assert table.finding.tolist() == ["transition"]
+    assert -180.0 < float(table["phase change [deg]"].iloc[0]) <= 180.0
+    lines = runner.invoke(app, ["analyze", "--sample", "--format", "json"]).stdout.splitlines()
+    first = json.loads(lines[0])
+    assert first["title"].startswith("Phase change")
+    assert isinstance(first["rows"][0]["phase change [deg]"], float)
+    assert json.loads(lines[1])["title"] == "Touchdowns"
+
+
 def test_a_sweep_of_thousands_of_maps_says_its_cost_and_needs_yes(tmp_path):
     """``sweep --param retraction_rate`` with 2001 values started silently."""
     args = ["sweep", "--param", "retraction_rate", "--values", "0:2000:1", "--cache-dir",

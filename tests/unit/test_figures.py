@@ -479,3 +479,26 @@ def test_retracted_step_figure_lands_each_leg_at_its_retracted_angle(tmp_path):
     assert float(steps[40.0].steps.landing_alpha.iloc[0]) > 78.0 == float(
         steps[0.0].steps.landing_alpha.iloc[0])
     _check(fig, tmp_path, 2)
+
+
+def test_figures_and_animations_show_themselves_in_a_notebook():
+    """``sg.plot.trajectory_figure(traj)`` as a notebook cell's last expression showed
+    ``<Figure size 900x600 with 2 Axes>``: made without pyplot, no inline backend registered
+    it. ``trajectory_animation(traj)`` showed nothing, and ``.to_jshtml()`` printed HTML."""
+    from IPython.core.interactiveshell import InteractiveShell
+
+    from slipgait.figures import show_inline_in_notebooks
+    from slipgait.figures.animation import trajectory_animation
+    from slipgait.figures.trajectory import trajectory_figure
+
+    shell = InteractiveShell.instance()
+    try:
+        traj = sg.simulate(820.0, 0.97, 0.0, [69.0])
+        before, _ = shell.display_formatter.format(trajectory_figure(traj))
+        assert show_inline_in_notebooks(shell)
+        shown, _ = shell.display_formatter.format(trajectory_figure(traj))
+        assert "image/png" not in before and shown["image/png"].startswith("iVBOR")  # PNG
+        html = shell.display_formatter.format(trajectory_animation(traj, fps=5.0))[0]
+        assert "<script" in html["text/html"] and "Animation" in html["text/html"]
+    finally:
+        InteractiveShell.clear_instance()

@@ -105,6 +105,15 @@ def leg_lines(traj: Trajectory, i: int, next_contact: np.ndarray,
     return lines
 
 
+class NotebookAnimation(animation.FuncAnimation):
+    """A ``FuncAnimation`` that plays in a notebook as a cell's last expression (its JavaScript
+    player, ``to_jshtml``): matplotlib's own shows nothing unless ``rcParams["animation.html"]``
+    is set, and ``to_jshtml()`` typed in a cell printed 586 044 characters of HTML."""
+
+    def _repr_html_(self) -> str:
+        return self.to_jshtml()
+
+
 def trajectory_animation(traj: Trajectory, fps: float = 25.0,
                          speed: float = 0.5) -> animation.FuncAnimation:
     """An animation of a trajectory: the body (a disc), each leg on the ground (solid, its
@@ -122,8 +131,9 @@ def trajectory_animation(traj: Trajectory, fps: float = 25.0,
 
     Returns
     -------
-    matplotlib.animation.FuncAnimation
-        Write it with ``write_animation``; ``.to_jshtml()`` shows it in a notebook.
+    NotebookAnimation
+        A ``matplotlib.animation.FuncAnimation``: write it with ``write_animation``; as a
+        notebook cell's last expression it plays there.
     """
     times = frame_times(traj, fps, speed)
     samples = np.clip(np.searchsorted(traj.t, times), 0, len(traj.t) - 1)
@@ -162,7 +172,7 @@ def trajectory_animation(traj: Trajectory, fps: float = 25.0,
                        f"{phase.name.lower().replace('_', ' ')}")
         return [path, body, label, backdrop, *legs.values()]
 
-    return animation.FuncAnimation(fig, draw, frames=len(samples), interval=1000.0 / fps,
+    return NotebookAnimation(fig, draw, frames=len(samples), interval=1000.0 / fps,
                                    blit=False)
 
 

@@ -13,6 +13,7 @@ import contextlib
 import dataclasses
 import hashlib
 import json
+import re
 import signal
 import subprocess
 import threading
@@ -382,8 +383,29 @@ def clear_previous_run(out: Path) -> list[Path]:
         if _unchanged(path, listed):
             path.unlink()
             removed.append(path)
+    for path in _killed_writes(out):
+        path.unlink(missing_ok=True)
+        removed.append(path)
     (out / MANIFEST).unlink(missing_ok=True)
     return removed
+
+
+TEMPORARY_FILE = re.compile(r"\.(?P<stem>.+)\.[a-z0-9_]{8}(?P<suffix>\.[a-z]+)")
+"""Name of a file ``outputs.write_atomically`` is writing: ``.<stem>.<8 random><suffix>``."""
+
+
+def _killed_writes(out: Path) -> list[Path]:
+    """The temporary files a run killed outright (SIGKILL) left in ``out`` while writing one
+    of the files a reproduction writes (the manifest, ``RUN_FILES`` or a registered output):
+    named exactly as ``write_atomically`` names them, so that no file of the user's is taken
+    for one."""
+    ours = {MANIFEST, *RUN_FILES}
+    for name in OUTPUTS:
+        ours |= {f"{name}{suffix}" for suffix in (".png", ".pdf", ".csv", ".md", ".nc")}
+        ours.add(columns_path(out / f"{name}.csv").name)
+    return [path for path in out.iterdir()
+            if (match := TEMPORARY_FILE.fullmatch(path.name)) is not None and path.is_file()
+            and not path.is_symlink() and f"{match['stem']}{match['suffix']}" in ours]
 
 
 def _unchanged(path: Path, listed: dict[str, list[str]]) -> bool:

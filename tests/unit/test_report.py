@@ -508,3 +508,17 @@ def test_a_second_interrupt_while_the_report_is_written_is_said_and_ignored(tmp_
         assert result.exit_code == 130, result.output
         assert "writing the report of the finished stages first" in result.output
         assert "Interrupted" in (tmp_path / "report.html").read_text(encoding="utf-8")
+
+
+def test_the_temporaries_of_a_killed_run_are_removed_and_nothing_else(tmp_path, monkeypatch):
+    """A run killed while writing its manifest left ``..slipgait-reproduction.<random>.json``
+    (1 of 6 kills): the next run removes the temporaries named as the run's own writes
+    name them, never a hidden file of the user's."""
+    ours = ["..slipgait-reproduction.1jt4f4db.json", ".fig_VxVblStbl_d.k2m9x0ab.png", ".table_region_areas_columns.a1b2c3d4.csv",
+            ".stages.zz9_8y7x.log"]
+    mine = [".notes.abcdefgh.txt", ".fig_VxVblStbl_d.png", ".vacation.k2m9x0ab.png"]
+    for name in ours + mine:
+        (tmp_path / name).write_text("x")
+    assert _reproduce_with(lambda pipeline: None, tmp_path, monkeypatch).exit_code == 0
+    left = {path.name for path in tmp_path.iterdir()}
+    assert not left & set(ours) and set(mine) <= left

@@ -29,6 +29,7 @@ nav:
       - Reproducing the paper: guide/reproduction.md
       - Dask: guide/dask.md
   - "Tutorial: robust walking at 840 J": tutorial.ipynb
+  - "Claims of the paper beside ours": claims.md
   - Numerics and performance: numerics.md
   - Development: development.md
   - API reference:

@@ -11,6 +11,7 @@ import math
 import os
 from collections.abc import Iterator
 from dataclasses import dataclass
+from pathlib import Path
 
 import numba
 import numpy as np
@@ -23,6 +24,7 @@ from .kernels.recording import EVENT_COLUMNS, SAMPLE_COLUMNS, Recorder, no_recor
 from .kernels.stepmap import (R_NEXT, VY_NEXT, AngleScan, step_map, step_map_angles_batch,
                               step_map_batch)
 from .params import SLIPParams, SolverOptions, as_real_array, check_instance
+from .progress import say
 from .section import check_energy, is_feasible, vx_from_energy
 from .trajectory import Trajectory, assemble_trajectory
 
@@ -215,8 +217,32 @@ def _validate_state(E, r, vy, params: SLIPParams):
     return E, r, vy
 
 
+COMPILE_NOTE = ("compiling the step kernels once (about a minute on this machine); later runs "
+                "start at once")
+"""What the first call of a kernel entry point says when numba has no compiled copy on disk:
+the first ``simulate`` and the first map each took about a minute, in silence."""
+_COMPILE_SAID: list[bool] = []
+
+
+def announce_compile(kernel) -> None:
+    """Say ``COMPILE_NOTE`` (once a process, on stderr) before the first call of the numba
+    ``kernel`` when its on-disk cache holds no index for it, so that it is about to compile.
+    Reads numba's cache index path (``_cache._cache_file._index_path``); a numba without it
+    says nothing, which costs no result."""
+    if _COMPILE_SAID or kernel.signatures:
+        return
+    try:
+        index = Path(kernel._cache._cache_file._index_path)
+    except AttributeError:  # another numba: stay silent rather than guess
+        return
+    if not index.exists():
+        _COMPILE_SAID.append(True)
+        say(COMPILE_NOTE)
+
+
 def _run_kernel(r, vy, vx, alpha_rad, params, options, recorder):
     """Call the scalar kernel; with a ``Recorder`` it records (``None``: it does not)."""
+    announce_compile(step_map)
     model, rule, tol = _kernel_arguments(params, options)
     recorder = no_recorder() if recorder is None else recorder
     return step_map(r, vy, vx, alpha_rad, model, rule, tol, recorder), recorder
@@ -277,6 +303,7 @@ def step_batch(E: ArrayLike, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
     model, rule, tol = _kernel_arguments(params, options)
     n = flat[1].size
     outcome, values = np.empty(n, dtype=np.int8), np.empty((4, n))
+    announce_compile(step_map_batch)
     with numba_threads(threads):
         step_map_batch(flat[1], flat[2], vx, flat[3], model, rule, tol, outcome, values)
     return (outcome.reshape(shape), values[R_NEXT].reshape(shape),
@@ -362,6 +389,7 @@ def step_angles(E: float, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
     outcome, values = np.empty(n, dtype=np.int8), np.empty((n[0], 4, n[1]))
     # One state at a time to whichever thread is free: the states of a block cost from nothing
     # (infeasible) to tens of ms, so equal static halves leave a thread idle (measured ~4 %).
+    announce_compile(step_map_angles_batch)
     with numba_threads(threads), numba.parallel_chunksize(1):
         step_map_angles_batch(r_flat, vy_flat, vx, alpha_rad, model, rule, tol,
                               AngleScan(capacity, stride), outcome, values)

@@ -276,3 +276,26 @@ def test_work_beyond_memory_is_refused_before_anything_is_allocated():
         step_angles(820.0, np.broadcast_to(0.97, (10**7,)), 0.0, np.linspace(10.0, 80.0, 1000))
     with pytest.raises(ValueError, match=r"A scan of 100,000,000 leg lengths × 451 angles"):
         sg.symmetric_gaits(840.0, n_r=10**8)
+
+
+def test_the_first_call_of_an_uncompiled_kernel_says_it_compiles(monkeypatch, tmp_path, capsys):
+    """On a fresh install the first ``simulate`` and the first map each compiled for about a
+    minute and printed nothing."""
+    import importlib
+    from types import SimpleNamespace
+
+    step_module = importlib.import_module("slipgait.step")  # sg.step is the function
+
+    def kernel(index):
+        return SimpleNamespace(signatures=[], _cache=SimpleNamespace(
+            _cache_file=SimpleNamespace(_index_path=str(index))))
+
+    monkeypatch.setattr(step_module, "_COMPILE_SAID", [])
+    cached = tmp_path / "kernel.nbi"
+    cached.write_text("")
+    step_module.announce_compile(kernel(cached))  # on disk: loads at once, nothing to say
+    assert capsys.readouterr().err == ""
+    step_module.announce_compile(kernel(tmp_path / "missing.nbi"))
+    step_module.announce_compile(kernel(tmp_path / "missing-too.nbi"))  # said once a process
+    assert capsys.readouterr().err.count("compiling the step kernels once") == 1
+    step_module.announce_compile(SimpleNamespace(signatures=[]))  # another numba: silent

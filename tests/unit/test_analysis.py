@@ -214,3 +214,20 @@ def test_the_shipped_sample_recording_is_what_its_script_makes_and_analyzes(tmp_
     assert len(touch.touchdown_times) == len(simulated)
     for (t, alpha), found_t, found_alpha in zip(simulated, touch.touchdown_times, touch.alpha):
         assert abs(found_t - t) < 0.025 and abs(found_alpha - alpha) < 0.6
+
+
+def test_the_analysis_results_read_in_one_line_and_a_small_table():
+    """In a notebook ``PhaseAnalysis`` printed 78 605 characters, ``TouchdownAnalysis`` 26 935
+    and ``Recording`` 23 687: every array in full."""
+    import slipgait as sg
+    from slipgait.analysis import analyze_phase, detect_touchdowns, load_recording
+
+    rec = load_recording(sg.sample_recording())
+    phase, touchdowns = analyze_phase(rec), detect_touchdowns(rec)
+    assert repr(rec).startswith("Recording(851 samples over 4.25 s at 200 Hz")
+    assert repr(phase).startswith("PhaseAnalysis(transition at t = ")
+    assert f"{phase.phase_change_deg:+.1f}°" in repr(phase)
+    assert repr(touchdowns).startswith(f"TouchdownAnalysis({touchdowns.touchdown_times.size} ")
+    for result in (rec, phase, touchdowns):
+        assert len(repr(result)) < 120 and len(result._repr_html_()) < 3000
+        assert "<table" in result._repr_html_()

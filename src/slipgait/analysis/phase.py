@@ -103,6 +103,25 @@ class PhaseAnalysis:
     finding: str
     reason: str
 
+    def __repr__(self) -> str:
+        """One line: the finding, and for a transition its time and phase change."""
+        found = (f"transition at t = {self.transition_time:.3f} s, phase change "
+                 f"{self.phase_change_deg:+.1f}°" if self.finding == "transition"
+                 else self.finding)
+        return f"PhaseAnalysis({found}; {self.t.size} samples, {self.t[-1] - self.t[0]:.2f} s)"
+
+    def _repr_html_(self) -> str:
+        """In a notebook: the summary above the numbers that decided it."""
+        import pandas as pd
+
+        from ..outputs import notebook_html
+
+        return notebook_html(repr(self), pd.DataFrame([{
+            "finding": self.finding, "transition t [s]": self.transition_time,
+            "phase change [deg]": self.phase_change_deg,
+            "scatter before [rad]": self.scatter_before, "scatter after [rad]": self.scatter_after,
+            "reason": self.reason}]))
+
     def fit_masks(self) -> tuple[np.ndarray, np.ndarray]:
         """Samples used by the fits before and after the transition."""
         return fit_masks(self.t, self.transition_time, self.guard_s, self.edge_s)

@@ -45,6 +45,22 @@ class Recording:
         """Sampling interval [s]."""
         return float(self.t[1] - self.t[0])
 
+    def __repr__(self) -> str:
+        """One line: the samples, their span and rate, and which signals are there."""
+        signals = [name for name in ("hip_height", "limb_angle") if getattr(self, name) is not None]
+        return (f"Recording({self.t.size} samples over {self.t[-1] - self.t[0]:.2f} s at "
+                f"{1.0 / self.dt:.4g} Hz: {', '.join(signals) or 'no signal'})")
+
+    def _repr_html_(self) -> str:
+        """In a notebook: the summary above the first samples."""
+        from ..outputs import notebook_html
+
+        columns = {"time [s]": self.t[:5]}
+        for name, unit in (("hip_height", "m"), ("limb_angle", "deg")):
+            if getattr(self, name) is not None:
+                columns[f"{name} [{unit}]"] = getattr(self, name)[:5]
+        return notebook_html(repr(self), pd.DataFrame(columns))
+
 
 def _check_signal(name: str, values, n: int) -> np.ndarray:
     values = np.asarray(values, dtype=float)

@@ -59,6 +59,23 @@ class TouchdownAnalysis:
     alpha: np.ndarray
     alpha_change: np.ndarray
 
+    def __repr__(self) -> str:
+        """One line: how many touchdowns, and the range of the angle of attack."""
+        span = (f", alpha {np.min(self.alpha):.1f}–{np.max(self.alpha):.1f}°"
+                if self.alpha.size else "")
+        return (f"TouchdownAnalysis({self.touchdown_times.size} touchdowns over "
+                f"{self.t[-1] - self.t[0]:.2f} s{span})")
+
+    def _repr_html_(self) -> str:
+        """In a notebook: the summary above one row per touchdown."""
+        import pandas as pd
+
+        from ..outputs import notebook_html
+
+        return notebook_html(repr(self), pd.DataFrame({
+            "t [s]": self.touchdown_times, "limb angle from vertical [deg]": self.touchdown_angles,
+            "alpha [deg]": self.alpha, "change vs steady walking [deg]": self.alpha_change}))
+
 
 def _refined_angle(t, angle, i):
     """Angle at the kink near sample i: where the lines through the last swing samples and

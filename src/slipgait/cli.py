@@ -890,7 +890,8 @@ def montecarlo(
                                                                "10 000 000)."),
     steps: int = typer.Option(100, "--steps", min=1, help="Steps each walker is asked to take "
                                                           "(at most 100 000)."),
-    seed: int = typer.Option(1, "--seed", min=0, help="Seed: the same seed, the same result."),
+    seed: int = typer.Option(1, "--seed", min=0,  # montecarlo.DEFAULT_SEED (no import at start)
+                             help="Seed: the same seed, the same result."),
     starts: str = choice("stratified", "--starts", choices=STARTS,
                                help="'stratified' (a third of the walkers inside rho, in V "
                                     "minus rho, outside V) or 'uniform' over S."),

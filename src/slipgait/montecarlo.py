@@ -226,9 +226,14 @@ def _quotas(n_walkers: int, starts: str) -> np.ndarray | None:
     raise ValueError(f"`starts` must be 'stratified' or 'uniform', got {starts!r}.")
 
 
+DEFAULT_SEED = 1
+"""Seed of ``monte_carlo`` unless given, on the command line (``--seed``) and in the report
+alike (the API's was 0 while the others used 1)."""
+
+
 def monte_carlo(E: float, gait: str = Gait.WALK, delta_alpha: float = 1.0,
                 policy: str = "interval", n_walkers: int = 1000, n_steps: int = 100,
-                seed: int = 0, grid: Grid | None = None, params: SLIPParams | None = None,
+                seed: int = DEFAULT_SEED, grid: Grid | None = None, params: SLIPParams | None = None,
                 options: SolverOptions | None = None, starts: str = "stratified",
                 rule: str = "cell", cache_dir: str | Path | None = None,
                 threads: int | None = None,

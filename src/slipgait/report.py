@@ -51,7 +51,7 @@ from .figures.viability import viability_figure
 from .gaits import COLUMNS as GAIT_COLUMNS
 from .gaits import robust_froude_range, symmetric_gaits_by_energy, transition_energy
 from .maps import Grid, compute_maps
-from .montecarlo import monte_carlo
+from .montecarlo import DEFAULT_SEED, monte_carlo
 from .outputs import (INTERRUPTS, Columns, check_output_folder, column_descriptions,
                       columns_path, real_columns, recording_writes, write_atomically,
                       write_figure, write_netcdf, write_table_csv)
@@ -511,7 +511,7 @@ def _monte_carlo(pipeline, setting):
     """Beyond the paper: walkers with noisy angles keep robust walking (820 J) and running
     (860 J) for 100 steps? Survival per start class, interval policy, Δα = 1°."""
     results = [monte_carlo(E, gait, PAPER.transition_delta, "interval", PAPER.monte_carlo_walkers,
-                           100, seed=1, grid=setting.grid, params=setting.params,
+                           100, seed=DEFAULT_SEED, grid=setting.grid, params=setting.params,
                            progress=True, cache_dir=setting.resources.cache_dir,
                            threads=setting.threads)
                for gait, E in PAPER.monte_carlo]

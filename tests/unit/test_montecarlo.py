@@ -188,3 +188,19 @@ def test_by_energy_refuses_bad_input_before_any_map(monkeypatch, energies, kwarg
     monkeypatch.setattr("slipgait.montecarlo.compute_maps", no_maps)
     with pytest.raises(ValueError, match=match):
         monte_carlo_by_energy(energies, **kwargs)
+
+
+def test_the_seed_defaults_alike_on_the_command_line_and_in_python():
+    """``--seed`` defaulted to 1 and ``monte_carlo(seed=...)`` to 0: the same call gave
+    different walkers from the shell and from Python."""
+    import inspect
+
+    import typer
+
+    from slipgait.cli import app
+    from slipgait.montecarlo import DEFAULT_SEED, monte_carlo
+
+    assert inspect.signature(monte_carlo).parameters["seed"].default == DEFAULT_SEED
+    command = typer.main.get_command(app).commands["montecarlo"]
+    seed = next(p for p in command.params if "--seed" in p.opts)
+    assert seed.default == DEFAULT_SEED

@@ -9,6 +9,7 @@ import contextlib
 import dataclasses
 import functools
 import inspect
+import re
 import signal
 import sys
 import threading
@@ -99,11 +100,35 @@ def fail_cleanly(command):
         except (ValueError, TypeError, OSError) as err:
             message = str(err) if not isinstance(err, OSError) or err.strerror is None else (
                 f"{err.filename}: {err.strerror}" if err.filename else err.strerror)
+            message = typed_names(message, command)
             error_console.print(Text("error: ", style="bold red") + Text(message),
                                 highlight=False, soft_wrap=True)
             raise typer.Exit(code=2) from err
 
     return wrapper
+
+
+API_NAMES = {"E": "energy", "n_walkers": "walkers", "n_steps": "steps",
+             "older_than_days": "older_than", "parameter": "param", "delta_alpha": "delta_alpha"}
+"""Arguments of the Python API whose option has another name (``E`` is ``--energy``)."""
+
+
+def typed_names(message: str, command) -> str:
+    """``message`` with each backticked argument name of the Python API (`` `E` ``) replaced by
+    the option of ``command`` (a command function of this module) that sets it
+    (`` `--energy` ``), so that an error names what was typed; other names stay."""
+    options = {}
+    for name, parameter in inspect.signature(command).parameters.items():
+        declared = [d for d in getattr(parameter.default, "param_decls", None) or ()
+                    if d.startswith("--")]
+        if hasattr(parameter.default, "param_decls"):  # a typer option: its long name
+            options[name] = max(declared, key=len) if declared else f"--{name.replace('_', '-')}"
+
+    def option(match: re.Match) -> str:
+        name = API_NAMES.get(match[1], match[1])
+        return f"`{options[name]}`" if name in options else match[0]
+
+    return re.sub(r"`([A-Za-z_][A-Za-z_0-9]*)`", option, message)
 
 
 @contextlib.contextmanager

@@ -84,7 +84,7 @@ def test_a_gif_is_written_frame_by_frame(walk, tmp_path):
     (["--out", "w.png", "--r", "0.97", "--alpha", "69"], "must end in .gif, .mp4"),
     (["--out", "w.gif"], "give `--r` and `--alpha`"),
     (["--out", "w.gif", "--gait", "walk", "--r", "0.97"], "either `--gait`"),
-    (["--out", "w.gif", "--r", "0.97", "--alpha", "69", "--fps", "500"], "`fps` must be"),
+    (["--out", "w.gif", "--r", "0.97", "--alpha", "69", "--fps", "500"], "`--fps` must be"),
 ])
 def test_animate_refuses_bad_input_in_one_line(args, message, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)

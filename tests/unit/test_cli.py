@@ -44,20 +44,20 @@ def test_simulate_prints_steps_and_writes_files(tmp_path):
 
 
 @pytest.mark.parametrize("args, message", [
-    (["--alpha", "95"], "`alpha` must lie in [0.01, 90] deg"),
+    (["--alpha", "95"], "`--alpha` must lie in [0.01, 90] deg"),
     (["--alpha", "abc"], "`--alpha` must be 'start:stop:step' or comma-separated"),
     (["--alpha", "69,70", "--steps", "3"], "`--steps` is 3"),
-    (["--alpha", "69", "--energy", "100"], "`E` must be a finite energy"),
+    (["--alpha", "69", "--energy", "100"], "`--energy` must be a finite energy"),
     (["--alpha", "69", "--r", "0.5"], "outside the feasible region"),
-    (["--alpha", "69", "--k", "-5"], "`k` must be a finite number"),
+    (["--alpha", "69", "--k", "-5"], "`--k` must be a finite number"),
     (["--alpha", "69", "--touchdown-rule", "maybe"],
      "'maybe' is not one of loading, first-crossing, falling"),
     (["--alpha", "69", "--retraction-rate", "-10"],
-     "`retraction_rate` must be a finite number in [0, 2000] deg/s, got -10.0"),
-    (["--alpha", "69", "--retraction-rate", "nan"], "`retraction_rate` must be a finite"),
+     "`--retraction-rate` must be a finite number in [0, 2000] deg/s, got -10.0"),
+    (["--alpha", "69", "--retraction-rate", "nan"], "`--retraction-rate` must be a finite"),
     (["--alpha", "69", "--retraction-rate", "5000"], "got 5000.0"),
     (["--alpha", "69", "--out", "t.xlsx"], "`--out` must end in .csv, .nc"),
-    (["--alpha", "69", "--dt", "0"], "`dt` must be a sampling interval"),
+    (["--alpha", "69", "--dt", "0"], "`--dt` must be a sampling interval"),
 ])
 def test_bad_input_gives_one_line_and_exit_code_2(args, message):
     base = {"--energy": "820", "--r": "0.97"}
@@ -92,7 +92,7 @@ def test_maps_and_regions_commands(tmp_path):
 
 @pytest.mark.parametrize("args, message", [
     (["maps", "--grid", "huge"], "Invalid value for '--grid': 'huge' is not one of paper, quick"),
-    (["maps", "--energies", "7x"], "`energies` must be"),
+    (["maps", "--energies", "7x"], "`--energies` must be"),
     (["regions", "--delta-alphas", "a"], "`--delta-alphas` must be 'start:stop:step' or comma"),
     (["regions", "--energies", "800", "--grid", "quick", "--rule", "square"],
      "'square' is not one of cell, nearest"),
@@ -315,8 +315,8 @@ def test_user_text_is_printed_literally(value):
       "99999999999999999999"], "`--steps` must be at most 10000"),
     (["maps", "--grid", "quick", "-E", "840,840"], "840 J more than once"),
     (["maps", "--grid", "quick", "-E", "780:900:1e-3"], "120001 values"),
-    (["montecarlo", "--walkers", str(10**12)], "`n_walkers` must be an integer in"),
-    (["montecarlo", "--steps", str(10**12)], "`n_steps` must be an integer in"),
+    (["montecarlo", "--walkers", str(10**12)], "`--walkers` must be an integer in"),
+    (["montecarlo", "--steps", str(10**12)], "`--steps` must be an integer in"),
     (["sweep", "--param", "k", "--values", "2e4,,3e4"], "comma-separated"),
     (["analyze", ""], "is not a regular file"),
     (["analyze", "/dev/zero"], "is not a regular file"),
@@ -327,7 +327,7 @@ def test_user_text_is_printed_literally(value):
     (["maps", "--grid", "quick", "-E", "1:1e308:1e-308"], "more than 1e15 values"),
     # a ZeroDivisionError, an IndexError before
     (["animate", "-E", "820", "--r", "0.97", "--alpha", "69", "--fps", "0", "--out", "a.gif"],
-     "`fps` must be in [1, 60]"),
+     "`--fps` must be in [1, 60]"),
     (["animate", "-E", "820", "--r", "0.8896278862959915", "--alpha", "69", "--out", "a.gif"],
      "nothing to film: the walker does not move"),
 ])
@@ -490,7 +490,7 @@ def test_every_computing_command_takes_the_model_options(command):
     required = {"simulate": ["-E", "820", "--r", "0.97", "--alpha", "69"],
                 "gaits": ["-E", "820"], "sweep": ["--param", "m", "--values", "70,80"]}
     bad = runner.invoke(app, [command, *required.get(command, []), "--k", "-5"])
-    assert bad.exit_code == 2 and "`k` must be a finite number" in bad.output, bad.output
+    assert bad.exit_code == 2 and "`--k` must be a finite number" in bad.output, bad.output
 
 
 @pytest.mark.parametrize("command", ["maps", "regions", "plane", "gaits", "transition", "hop",
@@ -664,7 +664,7 @@ def test_cache_commands_list_summarise_and_clear(tmp_path):
     assert not list(tmp_path.glob("map-*.zarr"))
     bad = runner.invoke(app, ["cache", "clear", "--yes", "--older-than", "-2", "--cache-dir",
                               str(tmp_path)])
-    assert bad.exit_code == 2 and "older_than_days" in bad.output
+    assert bad.exit_code == 2 and "`--older-than` must be" in bad.output
 
 
 @pytest.mark.parametrize("args, k, rule", [
@@ -752,7 +752,7 @@ def test_a_sweep_takes_the_retraction_rate_spelt_either_way():
     help_text = runner.invoke(app, ["sweep", "--help"]).output
     assert "[k|m|r0|retraction_rate|energy]" in help_text
     bad = runner.invoke(app, ["sweep", "--param", "retraction-rate", "--values", "-5"])
-    assert bad.exit_code == 2 and "`retraction_rate` must be" in bad.output, bad.output
+    assert bad.exit_code == 2 and "`--retraction-rate` must be" in bad.output, bad.output
 
 
 def test_an_interrupt_ends_in_one_line_and_leaves_every_file_whole_or_absent(tmp_path):

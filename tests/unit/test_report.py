@@ -434,7 +434,7 @@ def test_reproduce_refuses_an_empty_output_folder(tmp_path, monkeypatch):
     """``reproduce --out ''`` started the whole reproduction (into the current folder)."""
     monkeypatch.chdir(tmp_path)
     result = CliRunner().invoke(app, ["reproduce", "--quick", "--out", ""])
-    assert result.exit_code == 2 and "`out` needs a folder name, got ''" in result.output
+    assert result.exit_code == 2 and "`--out` needs a folder name, got ''" in result.output
     assert list(tmp_path.iterdir()) == []
 
 

@@ -452,28 +452,34 @@ def _duty_row(pairs: dict) -> dict:
 
 def _phase_row(row, paper: tuple[float, float], bands: list[tuple[float, float]]) -> dict:
     """A phase-change claim judged by the band of our value over the analysis choices the paper
-    leaves open (appendix C fixes the origin at the highest frequency peak): not comparable
-    when a band is wider than ``PHASE_BAND_LIMIT_DEG`` (or a choice found no transition), else
-    agrees when each paper value lies in its band (angles compared modulo 360°)."""
+    leaves open (appendix C fixes the origin at the highest frequency peak), angles compared
+    modulo 360°: differs when a paper value lies outside its band, whatever the band's width
+    (every choice then disagrees: a width rule hid that); agrees when each lies inside a band
+    at most ``PHASE_BAND_LIMIT_DEG`` wide; not comparable when one lies inside only because a
+    band is wider (the choices, not the transition, decide) or a choice found no transition."""
     widths = [high - low for low, high in bands]
     gaps = [min(_angular_gap(value, low, high, turn) for turn in (-360.0, 0.0, 360.0))
             for value, (low, high) in zip(paper, bands)]
-    comparable = bool(np.all(np.isfinite(widths))) and max(widths) <= PHASE_BAND_LIMIT_DEG
+    found = bool(np.all(np.isfinite(widths)))
+    outside = found and any(gap > 0 for gap in gaps)
+    comparable = found and (outside or max(widths) <= PHASE_BAND_LIMIT_DEG)
     shown = [f"{central:+.1f}° [{wrap_degrees(low):+.0f}, {wrap_degrees(high):+.0f}]"
              for central, (low, high) in zip((row.phase_walk_to_run, row.phase_run_to_walk),
                                              bands)]
     if not comparable:
-        cause = (f"the band is {max(widths):.0f}° wide: the value is fixed by analysis choices "
-                 "the paper does not state" if np.all(np.isfinite(widths)) else
-                 "for some analysis choice the phase analysis finds no transition")
+        cause = (f"the band is {max(widths):.0f}° wide: the paper's values lie inside it only "
+                 "because the value is fixed by analysis choices the paper does not state"
+                 if found else "for some analysis choice the phase analysis finds no transition")
     else:
         cause = ("measured: the paper's values lie " + ", ".join(
             f"{gap:.0f}° outside our band" if gap > 0 else "inside" for gap in gaps)
-            + " (W→R, R→W); every analysis choice the paper leaves open is in the band")
+            + " (W→R, R→W); every analysis choice the paper leaves open is in the band"
+            + (f", {max(widths):.0f}° wide at most" if outside else ""))
     return _row(f"phase change, {row.strategy} (W→R, R→W)",
                 f"{paper[0]:.1f}°, {paper[1]:.1f}°", ", ".join(shown),
-                f"band over the analysis choices (must be ≤ {PHASE_BAND_LIMIT_DEG:g}° wide)",
-                all(gap == 0 for gap in gaps) if comparable else None,
+                f"band over the analysis choices (inside one at most {PHASE_BAND_LIMIT_DEG:g}° "
+                "wide agrees; outside any band differs)",
+                not outside if comparable else None,
                 "appendix C: 'Taking this point [the highest peak in the frequency signal] as "
                 "the origin of time … the change of phase is calculated as the difference of "
                 "these initial phases normalized to (−π, π]'; central choice [band over 2–4 "

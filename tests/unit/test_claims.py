@@ -83,10 +83,14 @@ def test_not_comparable_carries_its_reason():
 @pytest.mark.parametrize("bands, verdict", [
     ([(20.0, 50.0), (30.0, 60.0)], "agrees"),
     ([(60.0, 90.0), (30.0, 60.0)], "differs"),
-    ([(-60.0, 120.0), (30.0, 60.0)], "not comparable"),
+    ([(-60.0, 120.0), (30.0, 60.0)], "not comparable"),  # inside only a 180° band
+    ([(-172.0, -60.0), (-112.0, 30.0)], "differs"),  # wide, but every choice is far off
     ([(380.0, 400.0), (30.0, 60.0)], "agrees"),  # 36.3° is 396.3° modulo 360°
+    ([(20.0, 50.0), (np.nan, np.nan)], "not comparable"),  # a choice found no transition
 ])
 def test_phase_claims_follow_their_bands(bands, verdict):
+    """A band wider than 90° made the fitting strategy 'not comparable' although its 9
+    analysis choices all lie 73–79° from the paper's values: outside a band differs."""
     from types import SimpleNamespace
 
     from slipgait.claims import _phase_row

@@ -162,10 +162,15 @@ def test_milestones_of_symmetric_walking_are_measured_on_the_papers_grid_energie
     gaits = {800.0: _walking_scan(r, r), 810.0: _walking_scan(r[5:30], r),
              820.0: _walking_scan(r[15:35], r), 830.0: _walking_scan(r[31:], r),
              840.0: _walking_scan(r[38:], r)}
-    gaits[840.0]["froude"] = 0.05  # the top speed rises up to 830 J, then drops: a kink
+    gaits[830.0]["froude"], gaits[840.0]["froude"] = 0.05, 0.06  # slowed down at 830 J
     rows = _milestone_claims(gaits, xr.Dataset(attrs=attrs))
     assert [row["ours"] for row in rows] == ["810 J", "830 J", "830 J"]
     assert [row["verdict"] for row in rows] == ["agrees"] * 3
+    # the paper grid's case: the top speed still rises at 830 J and drops at 840 J, where the
+    # slope-vertex reading (830 J, 'agrees') named the last energy before the slowdown
+    gaits[830.0]["froude"] = gaits[820.0]["froude"].max() + 0.03
+    gaits[840.0]["froude"] = 0.05
+    assert _milestone_claims(gaits, xr.Dataset(attrs=attrs))[2]["ours"] == "840 J"
     gaits[830.0] = _walking_scan(r[8:], r)  # still at the apex at 830 J: both move
     rows = _milestone_claims(gaits, xr.Dataset(attrs=attrs))
     assert [row["ours"] for row in rows[:2]] == ["830 J", "840 J"]

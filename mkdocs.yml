@@ -3,6 +3,10 @@ site_description: The bipedal SLIP model of Martinez Salazar, Carbajal & Ivanenk
 repo_name: slipgait
 docs_dir: docs
 site_dir: build/site
+exclude_docs: |
+  hooks/
+hooks:
+  - docs/hooks/example_notes.py
 theme:
   name: material
   features:

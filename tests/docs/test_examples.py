@@ -172,3 +172,26 @@ def test_the_shell_examples_of_a_page_run_as_written(page, tmp_path):
                               env=env, capture_output=True, text=True, timeout=SHELL_TIMEOUT_S)
         assert done.returncode == 0, (f"{name(page)}, the shell example at line {line} exits "
                                       f"{done.returncode}:\n{done.stderr[-3000:]}")
+
+
+def test_every_example_note_is_shown_on_the_site():
+    """The notes of examples that are not run were HTML comments, invisible to readers: the
+    site's hook (``docs/hooks/example_notes.py``, in mkdocs.yml) shows each in a note box."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("example_notes",
+                                                  ROOT / "docs" / "hooks" / "example_notes.py")
+    hook = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(hook)
+    assert "docs/hooks/example_notes.py" in (ROOT / "mkdocs.yml").read_text()
+    shown = 0
+    for page in PAGES:
+        markdown = page.read_text(encoding="utf-8")
+        notes = [m for m in (*NOT_RUN.finditer(markdown), *PARSED_ONLY.finditer(markdown))
+                 if m.start() == 0 or markdown[m.start() - 1] == "\n"]
+        built = hook.on_page_markdown(markdown, None, None, None)
+        assert built.count('\n!!! note "Not run when the docs are built') == len(notes), page
+        for note in notes:
+            assert " ".join(note[1].split()) in built.split(note[0], 1)[1][:600]
+        shown += len(notes)
+    assert shown >= 8

@@ -1012,6 +1012,11 @@ def reproduce(
                                     "--m, --k, --r0, --g, --touchdown-rule and "
                                     "--retraction-rate change single values of it (the "
                                     "report then says 'custom')."),
+    beyond: bool = typer.Option(False, "--beyond",
+                                help="Also run the studies beyond the paper (robustness by "
+                                     "simulation, swing-leg retraction; most of an hour more "
+                                     "on the paper grid). The quick grid runs them anyway, as "
+                                     "a preview."),
     threads: int = THREADS,
     cache_dir: Path = CACHE_DIR,
     params: dict = MODEL,
@@ -1034,7 +1039,7 @@ def reproduce(
         quick = grid == "quick"
     try:
         result = run(out, quick=quick, console=console, preset=preset, params=model,
-                     cache_dir=cache_dir, threads=threads)
+                     cache_dir=cache_dir, threads=threads, beyond=True if beyond else None)
     except KeyboardInterrupt:
         error_console.print(Text("interrupted: the report holds the finished stages",
                                  style="bold red"))

@@ -115,6 +115,13 @@ class Pipeline:
         if self.interrupted:
             raise KeyboardInterrupt
 
+    def skip(self, stage: Stage, reason: str) -> None:
+        """Record ``stage`` as skipped for ``reason``, without running it."""
+        self.results[stage] = None
+        self.stages.append({"stage": stage.label, "status": f"skipped: {reason}",
+                            "seconds": 0.0})
+        self.console.print(Text(f"  {stage.label}: skipped: {reason}"))
+
     def run(self, stage: Stage, function, *args, needs: tuple[Stage, ...] = ()):
         """Run ``stage`` as ``function(*args)``, unless a stage in ``needs`` gave nothing."""
         name = stage.label
@@ -253,12 +260,13 @@ def _interrupts_deferred(console):
 
 @dataclasses.dataclass(frozen=True)
 class Setting:
-    """What every stage computes with: the grid, the model, and where and on how many threads
-    the maps are computed."""
+    """What every stage computes with: the grid, the model, where and on how many threads the
+    maps are computed, and whether the studies beyond the paper run (``BEYOND_STAGES``)."""
 
     grid: Grid
     params: SLIPParams
     resources: Resources = Resources()
+    beyond: bool = True
 
     @property
     def threads(self) -> int | None:
@@ -269,7 +277,7 @@ class Setting:
 def reproduce(out: str | Path = "reproduction", quick: bool = False,
               console: Console | None = None, preset: str = "paper", *,
               params: SLIPParams | None = None, cache_dir: str | Path | None = None,
-              threads: int | None = None) -> Reproduction:
+              threads: int | None = None, beyond: bool | None = None) -> Reproduction:
     """Run the pipeline and write every figure, table and ``report.html`` to ``out``.
 
     Parameters
@@ -292,6 +300,10 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
         ``$SLIPGAIT_CACHE_DIR`` or the user cache).
     threads : int, optional
         Numba threads of every stage (default: all cores).
+    beyond : bool, optional
+        Also run the studies beyond the paper (robustness by simulation, swing-leg
+        retraction). Default: on the quick grid, as a preview of each; not on the paper grid,
+        where the retraction alone computes 52 more maps (most of an hour here).
 
     Returns
     -------
@@ -310,7 +322,8 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
     params = preset_params if params is None else check_instance(params, SLIPParams, "params")
     label = preset if params == preset_params else "custom"
     setting = Setting(Grid.quick() if quick else Grid.paper(), params,
-                      Resources(cache_dir, threads, progress=True))
+                      Resources(cache_dir, threads, progress=True),
+                      beyond=quick if beyond is None else bool(beyond))
     out = check_output_folder(out, "out")
     out.mkdir(parents=True, exist_ok=True)
     pipeline = Pipeline(out, console or Console())
@@ -333,6 +346,10 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
     if pipeline.interrupted:
         raise KeyboardInterrupt
     return Reproduction(report, pipeline.failed)
+
+
+BEYOND_SKIPPED = "beyond the paper (`slipgait reproduce --beyond` runs it)"
+"""Status of a study beyond the paper when it was not asked for."""
 
 
 MANIFEST = ".slipgait-reproduction.json"
@@ -475,8 +492,11 @@ def stages(pipeline: Pipeline, setting: Setting) -> None:
     pipeline.run(Stage.PHASE, _phase_figures, pipeline, transitions,
                  needs=(Stage.TRANSITIONS,))
     pipeline.run(Stage.SENSITIVITY, _sensitivity, pipeline, setting)
-    pipeline.run(Stage.MONTE_CARLO, _monte_carlo, pipeline, setting)
-    pipeline.run(Stage.RETRACTION, _retraction, pipeline, setting)
+    for stage, study in ((Stage.MONTE_CARLO, _monte_carlo), (Stage.RETRACTION, _retraction)):
+        if setting.beyond:
+            pipeline.run(stage, study, pipeline, setting)
+        else:
+            pipeline.skip(stage, BEYOND_SKIPPED)
     pipeline.run(Stage.CLAIMS, _claims, pipeline)
 
 
@@ -724,6 +744,10 @@ def _banner(pipeline: Pipeline, quick: bool) -> list[str]:
     if quick:
         lines.append("Preview on the quick grid (Grid.quick()): every verdict below is a "
                      "preview; the paper grid gives the reproduction.")
+    if any(stage["status"] == f"skipped: {BEYOND_SKIPPED}" for stage in pipeline.stages):
+        lines.append("The studies beyond the paper (robustness by simulation, swing-leg "
+                     "retraction) did not run: `slipgait reproduce --beyond` runs them "
+                     "(on the paper grid the retraction alone computes 52 more maps).")
     return lines
 
 

@@ -522,3 +522,25 @@ def test_the_temporaries_of_a_killed_run_are_removed_and_nothing_else(tmp_path, 
     assert _reproduce_with(lambda pipeline: None, tmp_path, monkeypatch).exit_code == 0
     left = {path.name for path in tmp_path.iterdir()}
     assert not left & set(ours) and set(mine) <= left
+
+
+@pytest.mark.parametrize("beyond", [False, True])
+def test_the_studies_beyond_the_paper_run_when_asked(tmp_path, beyond):
+    """The paper-grid reproduction took 77 min, 57 of them in the retraction study it always
+    ran: the studies beyond the paper run with ``--beyond`` (and on the quick grid, as a
+    preview); otherwise each is listed as skipped and the banner says how to get it."""
+    from rich.console import Console
+
+    import slipgait.report as report
+
+    pipeline = report.Pipeline(tmp_path, Console(quiet=True))
+    ran = []
+    pipeline.run = lambda stage, *args, **kwargs: ran.append(stage) or object()
+    setting = report.Setting(report.Grid.paper(), report.SLIPParams(), beyond=beyond)
+    report.stages(pipeline, setting)
+    studies = {Stage.MONTE_CARLO, Stage.RETRACTION}
+    assert (studies <= set(ran)) == beyond and Stage.CLAIMS in ran
+    skipped = [row["stage"] for row in pipeline.stages if row["status"].startswith("skipped")]
+    assert sorted(skipped) == ([] if beyond else sorted(s.label for s in studies))
+    said = " ".join(report._banner(pipeline, quick=False))
+    assert ("`slipgait reproduce --beyond` runs them" in said) == (not beyond)

@@ -14,7 +14,6 @@ import math
 import os
 import re
 import shutil
-import signal
 import socket
 import tempfile
 import time
@@ -34,7 +33,7 @@ from . import section
 from ._version import __version__
 from .kernels import SOURCES_DIGEST
 from .kernels.codes import Outcome
-from .outputs import INTERRUPTS, enum_flags
+from .outputs import enum_flags, interrupts_held
 from .params import (
     SLIPParams,
     SolverOptions,
@@ -988,13 +987,10 @@ def write_maps(ds: xr.Dataset, path: str | Path) -> Path:
     tmp = _temporary_folder(path, "maps being written")
     try:
         ds.to_zarr(tmp / "new.zarr", mode="w", zarr_format=2, consolidated=True)
-        held = signal.pthread_sigmask(signal.SIG_BLOCK, INTERRUPTS)
-        try:  # the old store moves aside and the new one in, neither cut short by Ctrl-C
+        with interrupts_held():  # the old store moves aside and the new one in, both
             if path.exists():
                 os.replace(path, tmp / "old.zarr")
             os.replace(tmp / "new.zarr", path)
-        finally:
-            signal.pthread_sigmask(signal.SIG_SETMASK, held)
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     return path

@@ -9,6 +9,7 @@ import contextlib
 import contextvars
 import os
 import signal
+import threading
 from collections.abc import Callable, Mapping
 from enum import IntEnum
 from pathlib import Path
@@ -139,6 +140,33 @@ def recording_writes(hook):
         _BEFORE_REPLACE.reset(token)
 
 
+@contextlib.contextmanager
+def interrupts_held():
+    """Within the block, an interrupt (``INTERRUPTS``) is noted, not acted on; when the block
+    ends, the handler it would have run runs (the default of SIGTERM ends the process then), so
+    that renames of finished files are never cut between. Python runs signal handlers in the
+    main thread only, so in another thread the block holds nothing (a signal mask would not
+    do: the kernel hands the signal to any thread that does not block it, numba's workers
+    included)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    noted = []
+    previous = {number: signal.signal(number, lambda n, frame: noted.append((n, frame)))
+                for number in INTERRUPTS}
+    try:
+        yield
+    finally:
+        for number, handler in previous.items():
+            signal.signal(number, handler)
+        for number, frame in noted[:1]:  # what the first interrupt would have done, now
+            handler = previous[number]
+            if callable(handler):
+                handler(number, frame)
+            elif handler == signal.SIG_DFL:
+                signal.raise_signal(number)
+
+
 def write_atomically(path: str | Path, write) -> Path:
     """Call ``write(temporary)`` for a temporary file beside ``path`` (same folder, same
     suffix), then rename it to ``path``: a write that fails (a full disk, an interrupt) leaves
@@ -150,10 +178,11 @@ def write_atomically(path: str | Path, write) -> Path:
 def write_files_atomically(writes: Mapping[Path, Callable[[Path], object]]) -> list[Path]:
     """Write several files as one: ``write(temporary)`` for each, into a temporary file beside
     its path (same folder, same suffix), and only once all are complete rename them into
-    place, with interrupts held off for the renames. A write that fails or is interrupted
-    leaves none of the files changed and no temporary behind. ``recording_writes`` hooks in
-    before each rename; a path that is a symbolic link is written through (the file it points
-    to is replaced, the link stays). Returns the paths, in order.
+    place, with interrupts held off for the renames (``interrupts_held``). A write that fails
+    or is interrupted leaves none of the files changed and no temporary behind.
+    ``recording_writes`` hooks in before each rename; a path that is a symbolic link is
+    written through (the file it points to is replaced, the link stays). Returns the paths,
+    in order.
 
     Raises
     ------
@@ -178,14 +207,11 @@ def write_files_atomically(writes: Mapping[Path, Callable[[Path], object]]) -> l
                 raise OSError(f"could not write {target} ({type(err).__name__}: {err}); nothing "
                               "was written there") from err
         hook = _BEFORE_REPLACE.get()
-        held = signal.pthread_sigmask(signal.SIG_BLOCK, INTERRUPTS)
-        try:
+        with interrupts_held():
             for temporary, target in zip(temporaries, targets):
                 if hook is not None:
                     hook(temporary, target)
                 os.replace(temporary, target)
-        finally:
-            signal.pthread_sigmask(signal.SIG_SETMASK, held)
     finally:
         for temporary in temporaries:
             temporary.unlink(missing_ok=True)

@@ -776,9 +776,12 @@ def test_an_interrupt_ends_in_one_line_and_leaves_every_file_whole_or_absent(tmp
         _, stderr = process.communicate(timeout=120)
         names = {path.name for path in folder.iterdir()}
         assert "Traceback" not in stderr, (delay, stderr)
-        # 130, or killed by the signal (a shell shows 128 + n) when it came after the command
-        # had finished, during the interpreter's exit
-        assert process.returncode in (0, 130, -signum), (delay, process.returncode, stderr)
+        # 130, or ended by the signal (a shell shows 128 + n) when it came after the command
+        # had finished, during the interpreter's exit (Python ends by SIGINT after an
+        # interrupt it could not hand to the command)
+        assert process.returncode in (0, 130, -signum, -signal.SIGINT), (delay,
+                                                                        process.returncode,
+                                                                        stderr)
         if stderr.strip():
             assert stderr.strip().splitlines()[-1].startswith("interrupted: "), stderr
         assert names - {"walk.png"} in (set(), group), (delay, names)  # never a part

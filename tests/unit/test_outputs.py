@@ -173,3 +173,23 @@ def test_an_output_that_is_a_link_is_written_through(tmp_path):
     assert result.exit_code == 0, result.output
     assert figure.is_symlink() and (tmp_path / "real" / "walk.png").stat().st_size > 10_000
     assert [p.name for p in tmp_path.iterdir() if p.name.startswith(".")] == []
+
+
+def test_an_interrupt_during_held_renames_acts_after_them():
+    """Interrupts were held off with a signal mask of the main thread only; the kernel hands a
+    signal to any thread that does not block it, so Python ran the handler mid-rename."""
+    import signal
+    import threading
+
+    from slipgait.outputs import interrupts_held
+
+    done = []
+    worker = threading.Thread(target=lambda: done.append(True))
+    with pytest.raises(KeyboardInterrupt):
+        with interrupts_held():
+            os.kill(os.getpid(), signal.SIGINT)  # noted, not acted on
+            worker.start()
+            worker.join()
+            done.append("after the signal")
+    assert done == [True, "after the signal"]  # the block ran to its end, then the interrupt
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler

@@ -17,6 +17,7 @@ import xarray as xr
 from numpy.typing import ArrayLike
 
 from .claims import QUANTITIES, measure_quantities
+from .codes import CALIBRATION_PARAMETERS
 from .comparison import paper_transitions
 from .gaits import symmetric_gaits_by_energy
 from .maps import Grid, compute_maps
@@ -34,9 +35,9 @@ gaits, and the paper's own comparison with the experiment (§3.3) rests on them.
 HELD_OUT = ("transition_energy", "largest_interval", "duty_walk", "duty_run")
 """Claims used only to validate the fit: properties of the regions (transition energy, largest
 interval) and of whole transitions (duty factors) that the fit does not see."""
-PARAMETERS = {"k": ("leg stiffness", "N/m")}
-"""Parameters that can be calibrated: name → (description, unit). m·g·r0 is pinned near 785 J
-by the paper's lowest energy (S must be non-empty at 780 J), so k is the free one."""
+PARAMETERS = CALIBRATION_PARAMETERS
+"""Parameters that can be calibrated (``codes.CALIBRATION_PARAMETERS``, where the command line
+reads them without loading this module)."""
 INTERVAL_MARGIN = 0.5
 """The best interval holds every value whose objective is within this many tolerances (RMS) of
 the best: half a tolerance, finer than any claim can tell apart."""

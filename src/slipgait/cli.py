@@ -28,7 +28,8 @@ from .outputs import (NETCDF_SUFFIXES, TABLE_SUFFIXES, check_companion_file, che
                       figure_writer, phase_figure_path, table_csv_text, table_json_text,
                       units_line, write_figure, write_files_atomically, write_netcdf,
                       write_table_csv)
-from .codes import POLICIES, STRATEGIES, SWEEP_PARAMETERS, Gait, same_spelling
+from .codes import (CALIBRATION_PARAMETERS, POLICIES, STRATEGIES, SWEEP_PARAMETERS, Gait,
+                    same_spelling)
 from .params import PRESETS, TOUCHDOWN_RULES, SLIPParams, SolverOptions, parse_numbers
 
 app = typer.Typer(
@@ -862,7 +863,8 @@ def calibrate(
     values: str = typer.Option("10000:40000:2500", "--values", "-v",
                                help="Values of the parameter: 'start:stop:step' (inclusive) or "
                                     "a comma-separated list [N/m for k]."),
-    param: str = typer.Option("k", "--param", "-p", help="Parameter to calibrate: k [N/m]."),
+    param: str = choice("k", "--param", "-p", choices=CALIBRATION_PARAMETERS,
+                        help="Parameter to calibrate: k [N/m]."),
     grid: str = choice("quick", "--grid", choices=GRIDS,
                        help="Grid of the maps: 'quick' (a screening, "
                                                      "the default) or 'paper'."),

@@ -28,6 +28,10 @@ SWEEP_PARAMETERS = {"k": ("leg stiffness k", "N/m"), "m": ("body mass m", "kg"),
                     "retraction_rate": ("swing-leg retraction rate ω", "deg/s"),
                     "energy": ("energy E", "J")}
 """Parameters a sweep may vary (``sweeps.sweep``): name → (description, unit)."""
+CALIBRATION_PARAMETERS = {"k": ("leg stiffness", "N/m")}
+"""Parameters that can be calibrated (``calibration.calibrate``): name → (description, unit).
+m·g·r0 is pinned near 785 J by the paper's lowest energy (S must be non-empty at 780 J), so k
+is the free one."""
 
 
 def same_spelling(value: object, names: Iterable[str]) -> str | None:

@@ -79,3 +79,15 @@ def test_misfit_and_objective():
 def test_bad_requests_are_clear_errors(kwargs, error, match):
     with pytest.raises(error, match=match):
         calibrate(evaluate=synthetic, **kwargs)
+
+
+def test_calibrate_param_is_a_choice_on_the_command_line():
+    """``calibrate --param`` was free text (an unknown name failed after the setup) while
+    ``sweep --param`` was a choice listed in --help."""
+    from typer.testing import CliRunner
+
+    from slipgait.cli import app
+
+    result = CliRunner().invoke(app, ["calibrate", "--param", "m"])
+    assert result.exit_code == 2 and "'m' is not one of k" in result.output
+    assert "[k]" in CliRunner().invoke(app, ["calibrate", "--help"]).output

@@ -97,6 +97,9 @@ def fail_cleanly(command):
             error_console.print(Text("interrupted: ", style="bold red")
                                 + Text("stopped; the files written before it are whole, none is "
                                        "half-written"), highlight=False, soft_wrap=True)
+            # a compile cut short leaves llvmlite objects whose finalizers fail at exit, each
+            # printing "Exception ignored in … Traceback": the one line above is the message
+            sys.unraisablehook = _quiet
             raise typer.Exit(code=130) from None
         except (ValueError, TypeError, OSError) as err:
             message = str(err) if not isinstance(err, OSError) or err.strerror is None else (
@@ -130,6 +133,10 @@ def typed_names(message: str, command) -> str:
         return f"`{options[name]}`" if name in options else match[0]
 
     return re.sub(r"`([A-Za-z_][A-Za-z_0-9]*)`", option, message)
+
+
+def _quiet(unraisable) -> None:
+    """An ``sys.unraisablehook`` that prints nothing (after an interrupt, see ``fail_cleanly``)."""
 
 
 @contextlib.contextmanager

@@ -804,6 +804,26 @@ def test_analyze_prints_its_phase_change_as_data():
     assert json.loads(lines[1])["title"] == "Touchdowns"
 
 
+def test_an_interrupt_during_the_first_compile_ends_in_one_line(tmp_path):
+    """Interrupted while numba compiled (a fresh clone in CI), the one line was followed by
+    llvmlite's 'Exception ignored in … Traceback' from finalizers at exit."""
+    import subprocess
+    import sys
+
+    for delay, signum in ((1.2, signal.SIGTERM), (2.5, signal.SIGINT)):
+        cache = tmp_path / f"numba-{signum}"  # nothing compiled: the kernels compile now
+        process = subprocess.Popen(
+            [sys.executable, "-m", "slipgait", "simulate", "-E", "820", "--r", "0.97",
+             "--alpha", "69", "--steps", "2"], env={**os.environ, "NUMBA_CACHE_DIR": str(cache)},
+            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+        time.sleep(delay)
+        process.send_signal(signum)
+        _, stderr = process.communicate(timeout=300)
+        assert process.returncode in (130, -signal.SIGINT), (delay, stderr)
+        assert "Traceback" not in stderr and "Exception ignored" not in stderr, stderr
+        assert stderr.strip().splitlines()[-1].startswith("interrupted: "), stderr
+
+
 def test_a_sweep_of_thousands_of_maps_says_its_cost_and_needs_yes(tmp_path):
     """``sweep --param retraction_rate`` with 2001 values started silently."""
     args = ["sweep", "--param", "retraction_rate", "--values", "0:2000:1", "--cache-dir",

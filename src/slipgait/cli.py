@@ -5,14 +5,12 @@ No computation here. Bad input ends with a one-line message on stderr and exit c
 
 from __future__ import annotations
 
-import contextlib
 import dataclasses
 import functools
 import inspect
 import re
 import signal
 import sys
-import threading
 from pathlib import Path
 
 import typer
@@ -24,10 +22,10 @@ from rich.text import Text
 from . import tables
 from ._version import __version__
 from .outputs import (NETCDF_SUFFIXES, TABLE_SUFFIXES, check_companion_file, check_output_file,
-                      check_table_file, columns_path, figure_suffixes, is_slipgait_figure,
-                      figure_writer, phase_figure_path, table_csv_text, table_json_text,
-                      units_line, write_figure, write_files_atomically, write_netcdf,
-                      write_table_csv)
+                      check_table_file, columns_path, figure_suffixes, figure_writer,
+                      interrupts_handled_by, is_slipgait_figure, phase_figure_path,
+                      table_csv_text, table_json_text, units_line, write_figure,
+                      write_files_atomically, write_netcdf, write_table_csv)
 from .codes import (CALIBRATION_PARAMETERS, POLICIES, STRATEGIES, SWEEP_PARAMETERS, Gait,
                     same_spelling)
 from .params import PRESETS, TOUCHDOWN_RULES, SLIPParams, SolverOptions, parse_numbers
@@ -91,7 +89,9 @@ def fail_cleanly(command):
     @functools.wraps(command)
     def wrapper(*args, **kwargs):
         try:
-            with _interrupts_raised():
+            # SIGTERM interrupts as Ctrl-C does, so a command a batch system stops ends as
+            # cleanly
+            with interrupts_handled_by(signal.default_int_handler):
                 return command(*args, **kwargs)
         except KeyboardInterrupt:
             error_console.print(Text("interrupted: ", style="bold red")
@@ -113,7 +113,7 @@ def fail_cleanly(command):
 
 
 API_NAMES = {"E": "energy", "n_walkers": "walkers", "n_steps": "steps",
-             "older_than_days": "older_than", "parameter": "param", "delta_alpha": "delta_alpha"}
+             "older_than_days": "older_than", "parameter": "param"}
 """Arguments of the Python API whose option has another name (``E`` is ``--energy``)."""
 
 
@@ -137,20 +137,6 @@ def typed_names(message: str, command) -> str:
 
 def _quiet(unraisable) -> None:
     """An ``sys.unraisablehook`` that prints nothing (after an interrupt, see ``fail_cleanly``)."""
-
-
-@contextlib.contextmanager
-def _interrupts_raised():
-    """Within the block, SIGTERM interrupts as Ctrl-C does (``KeyboardInterrupt``), so that a
-    command stopped by a batch system ends as cleanly (in the main thread only)."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    previous = signal.signal(signal.SIGTERM, signal.default_int_handler)
-    try:
-        yield
-    finally:
-        signal.signal(signal.SIGTERM, previous)
 
 
 TABLE_FORMATS = ("table", "csv", "json")

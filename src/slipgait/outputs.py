@@ -141,30 +141,37 @@ def recording_writes(hook):
 
 
 @contextlib.contextmanager
+def interrupts_handled_by(handler):
+    """Within the block, ``INTERRUPTS`` (SIGINT, SIGTERM) call ``handler(signum, frame)``;
+    the handlers before are restored when it ends. Yields them (number → handler), or None in
+    a thread other than the main one, which cannot set handlers (Python runs them there only)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield None
+        return
+    previous = {number: signal.signal(number, handler) for number in INTERRUPTS}
+    try:
+        yield previous
+    finally:
+        for number, before in previous.items():
+            signal.signal(number, before)
+
+
+@contextlib.contextmanager
 def interrupts_held():
     """Within the block, an interrupt (``INTERRUPTS``) is noted, not acted on; when the block
     ends, the handler it would have run runs (the default of SIGTERM ends the process then), so
-    that renames of finished files are never cut between. Python runs signal handlers in the
-    main thread only, so in another thread the block holds nothing (a signal mask would not
-    do: the kernel hands the signal to any thread that does not block it, numba's workers
-    included)."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
+    that renames of finished files are never cut between. In a thread other than the main one
+    the block holds nothing (a signal mask would not do either: the kernel hands the signal to
+    any thread that does not block it, numba's workers included)."""
     noted = []
-    previous = {number: signal.signal(number, lambda n, frame: noted.append((n, frame)))
-                for number in INTERRUPTS}
-    try:
+    with interrupts_handled_by(lambda number, frame: noted.append((number, frame))) as previous:
         yield
-    finally:
-        for number, handler in previous.items():
-            signal.signal(number, handler)
-        for number, frame in noted[:1]:  # what the first interrupt would have done, now
-            handler = previous[number]
-            if callable(handler):
-                handler(number, frame)
-            elif handler == signal.SIG_DFL:
-                signal.raise_signal(number)
+    for number, frame in noted[:1]:  # what the first interrupt would have done, now
+        handler = previous[number]
+        if callable(handler):
+            handler(number, frame)
+        elif handler == signal.SIG_DFL:
+            signal.raise_signal(number)
 
 
 def write_atomically(path: str | Path, write) -> Path:

@@ -9,14 +9,11 @@ from the public API and the pictures from the figure modules; this module runs t
 
 from __future__ import annotations
 
-import contextlib
 import dataclasses
 import hashlib
 import json
 import re
-import signal
 import subprocess
-import threading
 import time
 import traceback
 from pathlib import Path
@@ -52,9 +49,9 @@ from .gaits import COLUMNS as GAIT_COLUMNS
 from .gaits import robust_froude_range, symmetric_gaits_by_energy, transition_energy
 from .maps import Grid, compute_maps
 from .montecarlo import DEFAULT_SEED, monte_carlo
-from .outputs import (INTERRUPTS, Columns, check_output_folder, column_descriptions,
-                      columns_path, real_columns, recording_writes, write_atomically,
-                      write_figure, write_netcdf, write_table_csv)
+from .outputs import (Columns, check_output_folder, column_descriptions, columns_path,
+                      interrupts_handled_by, real_columns, recording_writes,
+                      write_atomically, write_figure, write_netcdf, write_table_csv)
 from .params import TOUCHDOWN_RULES, SLIPParams, SolverOptions, check_instance
 from .regions import REFINEMENT_COLUMNS, REFINEMENTS, compute_regions, refine_max_interval
 from .report_page import OUTPUTS, render_report
@@ -223,21 +220,6 @@ class Reproduction:
     failed: list
 
 
-@contextlib.contextmanager
-def _handling(handler):
-    """Handle ``INTERRUPTS`` with ``handler`` within the block (in the main thread only: the
-    others cannot set handlers), and restore the handlers before."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-    previous = {number: signal.signal(number, handler) for number in INTERRUPTS}
-    try:
-        yield
-    finally:
-        for number, handler in previous.items():
-            signal.signal(number, handler)
-
-
 def _remember_interrupts(pipeline: Pipeline):
     """Set ``pipeline.interrupted`` on SIGINT or SIGTERM, then raise ``KeyboardInterrupt`` as
     SIGINT does."""
@@ -245,7 +227,7 @@ def _remember_interrupts(pipeline: Pipeline):
         pipeline.interrupted = True
         raise KeyboardInterrupt
 
-    return _handling(handler)
+    return interrupts_handled_by(handler)
 
 
 def _interrupts_deferred(console):
@@ -255,7 +237,7 @@ def _interrupts_deferred(console):
         console.print("interrupted: writing the report of the finished stages first (a few "
                       "seconds)", style="yellow")
 
-    return _handling(handler)
+    return interrupts_handled_by(handler)
 
 
 @dataclasses.dataclass(frozen=True)

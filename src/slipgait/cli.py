@@ -26,9 +26,9 @@ from .outputs import (NETCDF_SUFFIXES, TABLE_SUFFIXES, check_companion_file, che
                       interrupts_handled_by, is_slipgait_figure, phase_figure_path,
                       table_csv_text, table_json_text, units_line, write_figure,
                       write_files_atomically, write_netcdf, write_table_csv)
-from .codes import (CALIBRATION_PARAMETERS, POLICIES, STRATEGIES, SWEEP_PARAMETERS, Gait,
+from .codes import (CALIBRATION_PARAMETERS, POLICIES, STRATEGIES, Gait,
                     same_spelling)
-from .params import PRESETS, TOUCHDOWN_RULES, SLIPParams, SolverOptions, parse_numbers
+from .params import PRESETS, SWEEP_PARAMETERS, SLIPParams, SolverOptions, parse_numbers
 
 app = typer.Typer(
     name="slipgait",
@@ -70,14 +70,6 @@ def choice(default, *names: str, choices, help: str):
                         autocompletion=lambda incomplete: [c for c in choices
                                                            if c.startswith(incomplete)],
                         help=help)
-
-MASS_HELP = "Body mass m [kg]."
-STIFFNESS_HELP = "Leg stiffness k [N/m]."
-REST_LENGTH_HELP = "Leg rest length r0 [m]."
-GRAVITY_HELP = "Gravity g [m/s^2]."
-RULE_HELP = f"Swing-leg touchdown rule, one of {', '.join(TOUCHDOWN_RULES)}."
-RETRACTION_HELP = ("Swing-leg retraction rate ω [deg/s], 0 to 2000: the swing leg's angle "
-                   "grows as α + ω·t from S until it lands (0: held at α, the paper's).")
 
 
 def fail_cleanly(command):
@@ -265,8 +257,9 @@ SOLVER_OPTIONS = {"rtol": "Relative tolerance of the integrator (maps computed w
 SOLVER = None
 """Marks the ``options`` argument of a command: ``with_model_options`` replaces it by --rtol
 and --atol and passes the ``SolverOptions`` they make."""
-MODEL_OPTIONS = {"m": MASS_HELP, "k": STIFFNESS_HELP, "r0": REST_LENGTH_HELP, "g": GRAVITY_HELP,
-                 "touchdown_rule": RULE_HELP, "retraction_rate": RETRACTION_HELP}
+MODEL_OPTIONS = {spec.name: spec.metadata for spec in dataclasses.fields(SLIPParams)}
+"""The model's options, one per field of ``SLIPParams`` (``--m``, ``--touchdown-rule``,
+``--leg-damping`` ...), with the help and choices its metadata gives (``params.parameter``)."""
 
 
 def with_model_options(command):
@@ -291,14 +284,15 @@ def _model_options(command, changes: bool):
     signature = inspect.signature(command)
     kept = [p for p in signature.parameters.values() if p.name != "params"]
     added = []
-    for name, text in MODEL_OPTIONS.items():
+    for name, meta in MODEL_OPTIONS.items():
         value = getattr(defaults, name)
-        help_text = f"{text} Default: the preset's ({value:g} in 'paper')." if name != \
-            "touchdown_rule" else f"{text} Default: the preset's ({value})."
-        option = (choice(None, "--touchdown-rule", choices=TOUCHDOWN_RULES, help=help_text)
-                  if name == "touchdown_rule" else typer.Option(None, help=help_text))
+        shown = "unset" if value is None else f"{value:g}" if isinstance(value, float) else value
+        help_text = f"{meta['help']} Default: the preset's ({shown} in 'paper')."
+        option = (choice(None, f"--{name.replace('_', '-')}", choices=meta["choices"],
+                         help=help_text)
+                  if meta["choices"] else typer.Option(None, help=help_text))
         added.append(inspect.Parameter(name, inspect.Parameter.KEYWORD_ONLY, default=option,
-                                       annotation=type(value) | None))
+                                       annotation=(str if meta["choices"] else float) | None))
     solver = not changes and "options" in signature.parameters
     if solver:
         kept = [p for p in kept if p.name != "options"]

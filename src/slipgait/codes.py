@@ -1,11 +1,12 @@
-"""Names and integer codes of the API: step outcomes, touchdown rules, gaits, contact phases,
-event kinds.
+"""Names and integer codes of the API: step outcomes, touchdown rules, swing-leg laws, gaits,
+contact phases, event kinds.
 
-``Outcome``, ``TouchdownRule``, ``Phase`` and ``EventKind`` are defined in ``kernels.codes``
-(the kernels compile them in as constants) and imported from here by everything above the
-step/maps/gridsets layer, so that no other module reaches into ``kernels``. Their values are
-stable: they are stored in return maps on disk. ``Gait`` is the one spelling of the gait
-names used in region variables (``robust_grounded_run``), tables, figures and arguments.
+``Outcome``, ``TouchdownRule``, ``SwingLaw``, ``Phase`` and ``EventKind`` are defined in
+``kernels.codes`` (the kernels compile them in as constants) and imported from here by
+everything above the step/maps/gridsets layer, so that no other module reaches into
+``kernels``. Their values are stable: they are stored in return maps on disk. ``Gait`` is the
+one spelling of the gait names used in region variables (``robust_grounded_run``), tables,
+figures and arguments.
 """
 
 from __future__ import annotations
@@ -13,21 +14,17 @@ from __future__ import annotations
 from collections.abc import Iterable
 from enum import StrEnum
 
-from .kernels.codes import EventKind, Outcome, Phase, TouchdownRule
+from .kernels.codes import (SWING_LAW_COEFFICIENTS, EventKind, Outcome, Phase, SwingLaw,
+                            TouchdownRule)
 
-__all__ = ["EventKind", "Gait", "Outcome", "Phase", "TouchdownRule", "POLICIES", "STRATEGIES",
-           "same_spelling"]
+__all__ = ["EventKind", "Gait", "Outcome", "Phase", "SwingLaw", "TouchdownRule", "POLICIES",
+           "STRATEGIES", "SWING_LAW_COEFFICIENTS", "same_spelling"]
 
 STRATEGIES = ("froude", "hip", "hip-ratio")
 """How a planned transition pairs its start and target gaits (``transitions.plan_transition``):
 the same Froude number, the same hip excursion, or a hip excursion ratio."""
 POLICIES = ("interval", "symmetric")
 """How a Monte Carlo walker picks its angles (``montecarlo.monte_carlo``)."""
-SWEEP_PARAMETERS = {"k": ("leg stiffness k", "N/m"), "m": ("body mass m", "kg"),
-                    "r0": ("leg rest length r0", "m"),
-                    "retraction_rate": ("swing-leg retraction rate ω", "deg/s"),
-                    "energy": ("energy E", "J")}
-"""Parameters a sweep may vary (``sweeps.sweep``): name → (description, unit)."""
 CALIBRATION_PARAMETERS = {"k": ("leg stiffness", "N/m")}
 """Parameters that can be calibrated (``calibration.calibrate``): name → (description, unit).
 m·g·r0 is pinned near 785 J by the paper's lowest energy (S must be non-empty at 780 J), so k

@@ -35,6 +35,7 @@ from .kernels import SOURCES_DIGEST
 from .kernels.codes import Outcome
 from .outputs import enum_flags, interrupts_held
 from .params import (
+    MODEL_FIELDS,
     SLIPParams,
     SolverOptions,
     check_instance,
@@ -43,8 +44,8 @@ from .params import (
 )
 from .progress import map_progress, say, wanted
 from .section import check_energy, r_range, vy_limit
-from .step import (ALPHA_MIN_DEG, MAX_STRIDE, check_fits_in_memory, check_stride,
-                   check_threads, step_angles)
+from .step import (ALPHA_MIN_DEG, MAX_STRIDE, check_conserves_energy, check_fits_in_memory,
+                   check_stride, check_threads, step_angles)
 
 CACHE_ENV = "SLIPGAIT_CACHE_DIR"
 """Environment variable that overrides the cache folder."""
@@ -603,26 +604,26 @@ def _grid_text(grid: dict) -> str:
             f"every {grid['alpha_step']:g}°, scanned by {grid.get('angle_stride', 1)}")
 
 
-ENTRY_COLUMNS = ["path", "energy", "grid", "k", "m", "r0", "touchdown_rule", "retraction_rate",
-                 "version", "current", "cache_entry", "note", "megabytes", "modified"]
+UNKNOWN_MODEL = {spec.name: "?" if spec.metadata["choices"] else np.nan
+                 for spec in fields(SLIPParams)}
+"""A model parameter a cache entry does not say: '?' for words, nan for numbers."""
+ENTRY_COLUMNS = ["path", "energy", "grid", *MODEL_FIELDS, "version", "current", "cache_entry",
+                 "note", "megabytes", "modified"]
 
 
 def _entry_row(path: Path) -> dict:
     """One row of ``cache_entries``: what the folder ``path`` holds, as far as it can be read
     (``"?"`` and nan for what cannot)."""
     problem = entry_problem(path)
-    row = {"path": str(path), "energy": np.nan, "grid": "?", "k": np.nan, "m": np.nan,
-           "r0": np.nan, "touchdown_rule": "?", "retraction_rate": np.nan, "version": "?",
-           "current": False, "cache_entry": problem is None, "note": problem or "",
+    row = {"path": str(path), "energy": np.nan, "grid": "?",
+           **UNKNOWN_MODEL, "version": "?", "current": False, "cache_entry": problem is None, "note": problem or "",
            "megabytes": sum(f.stat().st_size for f in path.rglob("*") if f.is_file()) / 1e6,
            "modified": time.strftime("%Y-%m-%d %H:%M", time.gmtime(path.stat().st_mtime))}
     try:
         inputs = json.loads(zarr.open_group(str(path), mode="r").attrs["inputs"])
         grid, params = inputs.get("grid", {}), inputs.get("params", {})
         row.update(energy=float(inputs["E"]), version=str(inputs.get("version", "?")),
-                   **{name: float(params[name]) for name in ("k", "m", "r0")},
-                   touchdown_rule=str(params.get("touchdown_rule", "?")),
-                   retraction_rate=float(params.get("retraction_rate", 0.0)))
+                   **{name: params.get(name, UNKNOWN_MODEL[name]) for name in MODEL_FIELDS})
         row["grid"] = _grid_text(grid)
         row["current"] = (problem is None and inputs.get("version") == __version__
                           and inputs.get("code") == CODE_DIGEST)
@@ -634,8 +635,8 @@ def _entry_row(path: Path) -> dict:
 def cache_entries(folder: str | Path | None = None) -> pd.DataFrame:
     """The maps in the cache ``folder`` (default: ``default_cache_dir()``), one row for each
     folder named ``map-*.zarr``: ``path``, ``energy`` [J], ``grid`` (n_r × n_vy, α range and
-    step), ``k`` [N/m], ``m`` [kg], ``r0`` [m], ``touchdown_rule``, ``retraction_rate``
-    [deg/s], ``version`` (of slipgait that wrote it), ``current`` (whether this slipgait can
+    step), one column per model parameter (``params.MODEL_FIELDS``, in the units of
+    ``SLIPParams``; '?' where the entry does not say), ``version`` (of slipgait that wrote it), ``current`` (whether this slipgait can
     use it: same version and kernel code), ``cache_entry`` (whether the cache wrote it,
     ``entry_problem``), ``note`` (why not, or what could not be read), ``megabytes`` and
     ``modified`` (UTC). What cannot be read is listed with ``"?"`` and nan, never an error."""
@@ -887,6 +888,7 @@ def compute_maps(energies: ArrayLike | str, grid: Grid | None = None,
     check_threads(threads)  # also when every energy comes from the cache
     grid = check_instance(grid, Grid, "grid")
     params = check_instance(params, SLIPParams, "params")
+    check_conserves_energy(params)
     options = check_instance(options, SolverOptions, "options")
     values = check_energy(parse_energies(energies), params)
     shape = (values.size, grid.n_r, grid.n_vy, grid.alpha.size)

@@ -8,16 +8,19 @@ from __future__ import annotations
 
 import math
 import numbers
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, field, fields
 from typing import Any
 
 import numpy as np
 
-from .codes import TouchdownRule, same_spelling
+from .codes import SWING_LAW_COEFFICIENTS, SwingLaw, TouchdownRule, same_spelling
 
 TOUCHDOWN_RULES = tuple(rule.spelling for rule in TouchdownRule)
 """Names of the swing-leg touchdown rules (docs/model.md): ``TouchdownRule`` spelled out
 ("loading", "first-crossing", "falling"), in the order of their codes."""
+SWING_LAWS = tuple(law.spelling for law in SwingLaw)
+"""Names of the swing-leg laws (docs/model.md, 'Swing-leg laws'): ``SwingLaw`` spelled out
+("held", "retract", "retract-from-apex", "feedback"), in the order of their codes."""
 
 
 def check_number(name: str, value: float, unit: str, low: float, high: float,
@@ -57,6 +60,12 @@ def as_real_array(name: str, value: object, unit: str) -> np.ndarray:
 MAX_RETRACTION_RATE = 2000.0
 """Fastest swing-leg retraction a model may have [deg/s]: a leg that turns by more than a
 right angle in under 0.05 s (a short double stance) is no longer a swing leg."""
+MAX_SWING_GAIN = 90.0
+"""Largest gain of the feedback swing-leg law [deg per m/s], either sign: at 90 deg per m/s a
+vertical speed of 1 m/s turns the leg by a right angle."""
+MAX_LEG_DAMPING = 1e5
+"""Largest leg damping [N·s/m]: at 80 kg and 20 kN/m the critical damping of a leg is
+2·sqrt(k·m) = 2.5 kN·s/m, so this bounds only typing errors."""
 PRESETS = {"paper": {}, "paper-calibrated": {"k": 18_000.0}}
 """Named parameter sets: field → value, the rest from the defaults. ``paper-calibrated`` is the
 best leg stiffness of the calibration (``slipgait calibrate``; screening 10–40 kN/m and
@@ -156,12 +165,52 @@ def check_instance(value: object, kind: type, name: str, default: object = None)
     return value
 
 
-@dataclass(frozen=True)
+def parameter(default: Any, words: str, unit: str, help: str, *, high: float = math.inf,
+              low: float = 0.0, low_allowed: bool = False, kernel: str | None = None,
+              choices: tuple[str, ...] | None = None, sweep: bool = False) -> Any:
+    """A field of ``SLIPParams`` with what every user of the parameter list reads from it
+    (``dataclasses.field(metadata=...)``).
+
+    Parameters
+    ----------
+    default : object
+        The preset's value (the paper's).
+    words : str
+        The parameter in words with its symbol, for tables and messages ("leg stiffness k").
+    unit : str
+        Its unit ("N/m"; "" for words).
+    help : str
+        One sentence for ``--help`` and the docs.
+    high : float
+        The largest value allowed.
+    low : float
+        The bound below, which values must exceed (``low < value``), or may equal with
+        ``low_allowed``.
+    low_allowed : bool
+        Whether ``low`` itself is allowed.
+    kernel : str, optional
+        The field of ``kernels.model.Model`` it fills, converted to SI units and radians
+        (``step.kernel_model``); None for a parameter the kernels take otherwise (the rule, the
+        swing-leg law and its coefficient).
+    choices : tuple of str, optional
+        The spellings a word-valued parameter may take.
+    sweep : bool
+        Whether ``sweeps.sweep`` may vary it.
+    """
+    return field(default=default, metadata={
+        "words": words, "unit": unit, "help": help, "high": high, "low": low,
+        "low_allowed": low_allowed, "kernel": kernel, "choices": choices, "sweep": sweep})
+
+
+@dataclass(frozen=True, eq=False)
 class SLIPParams:
     """Physical parameters of the bipedal SLIP model.
 
     The defaults are the paper's preset (``SLIPParams.paper()``). Variants come from
-    ``dataclasses.replace(p, k=25_000.0)``, never from mutation.
+    ``dataclasses.replace(p, k=25_000.0)``, never from mutation. Each field carries its unit,
+    range, help and kernel slot (``parameter``), from which the CLI's options, the cache
+    listing, the report banner and the kernels' model record are made: a new parameter is one
+    field here (docs/development.md, 'A new swing-leg law').
 
     Parameters
     ----------
@@ -178,15 +227,28 @@ class SLIPParams:
         ``"loading"`` (default) at any crossing of the touchdown height at which the new leg
         would be compressed; ``"first-crossing"`` at any crossing, a non-loading one failing as
         ``NO_LOAD_TOUCHDOWN``; ``"falling"`` only while the body descends (no grounded running).
+    swing_law : str, optional
+        How the swing leg moves until it lands (docs/model.md, 'Swing-leg laws'): ``"held"``
+        at α (the paper's), ``"retract"`` as α + ω·t from S, ``"retract-from-apex"`` as
+        α + ω·t from the apex of a flight (Seyfarth, Geyer & Herr 2003), ``"feedback"`` as
+        α + c·v_y. None (default): ``"retract"`` if ``retraction_rate`` > 0, ``"feedback"``
+        if ``swing_gain`` ≠ 0, else ``"held"``. A law whose coefficient is 0 is the held leg
+        (``swing_law_name``).
     retraction_rate : float
-        Swing-leg retraction rate ω [deg/s], in [0, 2000]: the swing leg's angle from the
-        horizontal grows as α + ω·t from the start of the step on S until it touches down
-        (docs/model.md, 'Swing-leg retraction'). 0 (default) is the paper's leg, held at α.
+        Swing-leg retraction rate ω [deg/s], in [0, 2000], of the laws ``"retract"`` and
+        ``"retract-from-apex"``.
+    swing_gain : float
+        Gain c of the ``"feedback"`` law [deg per m/s], in [-90, 90].
+    leg_damping : float
+        Damping c of each leg [N·s/m], in [0, 1e5]: the leg's force is k(r0 − L) − c·L',
+        pushing only. 0 (default) is the paper's lossless leg; a damped leg loses energy in
+        every step, so return maps refuse it (docs/model.md, 'Leg damping').
 
     Raises
     ------
     ValueError
-        If a number is non-finite or out of its range, or the rule is unknown.
+        If a number is non-finite or out of its range, a rule or law is unknown, or a
+        coefficient is given to a law that has another one.
 
     Examples
     --------
@@ -195,35 +257,110 @@ class SLIPParams:
     (80.0, 20000.0, 1.0, 9.81)
     >>> round(p.minimum_energy, 2)
     769.4
+    >>> SLIPParams(retraction_rate=50.0).swing_law_name
+    'retract'
     """
 
-    m: float = 80.0
-    k: float = 20_000.0
-    r0: float = 1.0
-    g: float = 9.81
-    touchdown_rule: str = "loading"
-    retraction_rate: float = 0.0
+    m: float = parameter(80.0, "body mass m", "kg", "Body mass m [kg].", high=1e4, kernel="m",
+                         sweep=True)
+    k: float = parameter(20_000.0, "leg stiffness k", "N/m", "Leg stiffness k [N/m].",
+                         high=1e7, kernel="k", sweep=True)
+    r0: float = parameter(1.0, "leg rest length r0", "m", "Leg rest length r0 [m].",
+                          high=10.0, kernel="r0", sweep=True)
+    g: float = parameter(9.81, "gravity g", "m/s^2", "Gravity g [m/s^2].", high=100.0,
+                         kernel="g")
+    touchdown_rule: str = parameter(
+        "loading", "touchdown rule", "", "Swing-leg touchdown rule, one of "
+        f"{', '.join(TOUCHDOWN_RULES)}.", choices=TOUCHDOWN_RULES)
+    swing_law: str | None = parameter(
+        None, "swing-leg law", "", "Swing-leg law, one of " + ", ".join(SWING_LAWS) + " "
+        "(docs/model.md); by default 'retract' with a retraction rate, 'feedback' with a "
+        "swing gain, else 'held' (the paper's).", choices=SWING_LAWS)
+    retraction_rate: float = parameter(
+        0.0, "swing-leg retraction rate ω", "deg/s", "Swing-leg retraction rate ω [deg/s], "
+        "0 to 2000, of the laws 'retract' (α + ω·t from S) and 'retract-from-apex' (from the "
+        "apex of a flight); 0: held at α, the paper's.", high=MAX_RETRACTION_RATE,
+        low_allowed=True, sweep=True)
+    swing_gain: float = parameter(
+        0.0, "swing gain c", "deg/(m/s)", "Gain c of the 'feedback' swing-leg law, α + c·v_y "
+        "[deg per m/s], -90 to 90.", high=MAX_SWING_GAIN, low=-MAX_SWING_GAIN,
+        low_allowed=True)
+    leg_damping: float = parameter(
+        0.0, "leg damping c", "N s/m", "Leg damping c [N s/m], 0 to 1e5: force k(r0 - L) - "
+        "c·L', pushing only; a damped leg loses energy, so maps refuse it.",
+        high=MAX_LEG_DAMPING, low_allowed=True, kernel="leg_damping")
 
     def __post_init__(self) -> None:
-        for name, unit, high in (("m", "kg", 1e4), ("k", "N/m", 1e7), ("r0", "m", 10.0),
-                                 ("g", "m/s^2", 100.0)):  # stored as floats: one cache key
-            object.__setattr__(self, name, check_number(name, getattr(self, name), unit, 0.0,
-                                                        high))
-        rule = same_spelling(self.touchdown_rule, TOUCHDOWN_RULES)
-        if rule is None:
-            raise ValueError(
-                f"`touchdown_rule` must be one of {TOUCHDOWN_RULES}, got {self.touchdown_rule!r}."
-            )
-        object.__setattr__(self, "touchdown_rule", rule)  # one spelling: '-' and '_' alike
-        object.__setattr__(self, "retraction_rate", check_number(
-            "retraction_rate", self.retraction_rate, "deg/s", 0.0, MAX_RETRACTION_RATE,
-            low_allowed=True))
+        for spec in fields(self):
+            if spec.metadata["choices"] is None:  # stored as floats: one cache key
+                meta = spec.metadata
+                object.__setattr__(self, spec.name, check_number(
+                    spec.name, getattr(self, spec.name), meta["unit"], meta["low"],
+                    meta["high"], meta["low_allowed"]))
+        for name, choices in (("touchdown_rule", TOUCHDOWN_RULES), ("swing_law", SWING_LAWS)):
+            value = getattr(self, name)
+            spelled = same_spelling(value, choices)
+            if spelled is None and not (name == "swing_law" and value is None):
+                raise ValueError(f"`{name}` must be one of {choices}, got {value!r}.")
+            object.__setattr__(self, name, spelled)  # one spelling: '-' and '_' alike
+        self._check_swing_coefficients()
         if self.m * self.g / self.k >= self.r0:
             raise ValueError(
                 f"The legs cannot carry the body: static compression m*g/k = "
                 f"{self.m * self.g / self.k:g} m is not below `r0` = {self.r0!r} m; "
                 "raise `k` or `r0`."
             )
+
+    def _check_swing_coefficients(self) -> None:
+        """Refuse a swing-leg coefficient given to a law that does not take it (a retraction
+        rate with the feedback law, a gain with a held leg...)."""
+        chosen = self.swing_law or self._law_from_coefficients()
+        own = SWING_LAW_COEFFICIENTS[SwingLaw.from_spelling(chosen)]
+        for name in sorted(set(SWING_LAW_COEFFICIENTS.values()) - {None, own}):
+            if getattr(self, name) != 0.0:
+                laws = [law.spelling for law, coefficient in SWING_LAW_COEFFICIENTS.items()
+                        if coefficient == name]
+                raise ValueError(f"`{name}` is the coefficient of the swing-leg law "
+                                 f"{' or '.join(map(repr, laws))}, not of {chosen!r}; set "
+                                 f"`swing_law` to one of them, or `{name}` to 0.")
+
+    def _law_from_coefficients(self) -> str:
+        """The swing-leg law a model without ``swing_law`` has: the one whose coefficient is
+        set (``retract`` for a retraction rate), else ``held``."""
+        if self.swing_gain != 0.0 and self.retraction_rate != 0.0:
+            raise ValueError("`retraction_rate` and `swing_gain` belong to different swing-leg "
+                             "laws; give one of them, with `swing_law`.")
+        if self.swing_gain != 0.0:
+            return SwingLaw.FEEDBACK.spelling
+        return (SwingLaw.RETRACT if self.retraction_rate != 0.0 else SwingLaw.HELD).spelling
+
+    @property
+    def swing_law_name(self) -> str:
+        """The swing-leg law this model has: ``swing_law``, or the one its coefficients imply,
+        and ``"held"`` for a law whose coefficient is 0 (it never moves the leg)."""
+        law = self.swing_law or self._law_from_coefficients()
+        coefficient = SWING_LAW_COEFFICIENTS[SwingLaw.from_spelling(law)]
+        return SwingLaw.HELD.spelling if coefficient is None or getattr(
+            self, coefficient) == 0.0 else law
+
+    @property
+    def swing_coefficient(self) -> float:
+        """The coefficient of the swing-leg law (``swing_law_name``) in its unit (deg/s, deg
+        per m/s), 0 for the held leg."""
+        name = SWING_LAW_COEFFICIENTS[SwingLaw.from_spelling(self.swing_law_name)]
+        return 0.0 if name is None else getattr(self, name)
+
+    @property
+    def conserves_energy(self) -> bool:
+        """Whether a step keeps the model's energy (no leg damping): what return maps, which
+        file each image under the energy it started at, assume."""
+        return self.leg_damping == 0.0
+
+    def __eq__(self, other: object) -> bool:
+        return isinstance(other, SLIPParams) and self.as_dict() == other.as_dict()
+
+    def __hash__(self) -> int:
+        return hash(tuple(self.as_dict().items()))
 
     @classmethod
     def paper(cls) -> SLIPParams:
@@ -257,8 +394,23 @@ class SLIPParams:
         return weight * self.r0 - weight**2 / (2.0 * self.k)
 
     def as_dict(self) -> dict:
-        """Fields as a plain dict (for metadata and cache keys)."""
-        return asdict(self)
+        """Fields as a plain dict (for metadata and cache keys), with the swing-leg law as it
+        is (``swing_law_name``), so that one model has one key however it was spelled."""
+        return asdict(self) | {"swing_law": self.swing_law_name}
+
+    def describe_swing_law(self) -> str:
+        """The swing-leg law in words with its coefficient (``"retract-from-apex,
+        retraction_rate 50 deg/s"``), or ``"held at α, as in the paper"``."""
+        law = self.swing_law_name
+        name = SWING_LAW_COEFFICIENTS[SwingLaw.from_spelling(law)]
+        if name is None:
+            return "held at α, as in the paper"
+        unit = self.__dataclass_fields__[name].metadata["unit"]
+        return f"{law}, {name} {getattr(self, name):g} {unit}"
+
+    def describe(self) -> str:
+        """The model in one line for banners and listings: every field, in its unit."""
+        return describe_model(self.as_dict())
 
     def as_attrs(self) -> dict:
         """Fields as the global attributes of a written dataset: ``param_<field>``."""
@@ -282,6 +434,30 @@ class SLIPParams:
         return cls(**fields)
 
 
+def describe_model(values: dict, changes_only: bool = False) -> str:
+    """Model fields (``SLIPParams.as_dict``, or a stored one with fields missing) in one line,
+    each in its unit: ``m 80 kg, k 20000 N/m, ..., swing_law held``; a missing field reads
+    '?'. With ``changes_only``, only the fields that differ from the paper's preset, or
+    ``"the paper's"`` when none does."""
+    paper = SLIPParams().as_dict()
+    parts = []
+    for spec in fields(SLIPParams):
+        value = values.get(spec.name, "?")
+        if changes_only and value == paper[spec.name]:
+            continue
+        unit = spec.metadata["unit"]
+        number = isinstance(value, (int, float))
+        text = "?" if number and math.isnan(value) else f"{value:g}" if number else str(value)
+        parts.append(f"{spec.name} {text}{' ' + unit if unit else ''}")
+    return ", ".join(parts) or "the paper's"
+
+
+MODEL_FIELDS = tuple(spec.name for spec in fields(SLIPParams))
+"""The model's parameters, in the order of ``SLIPParams``."""
+SWEEP_PARAMETERS = {spec.name: (spec.metadata["words"], spec.metadata["unit"])
+                    for spec in fields(SLIPParams) if spec.metadata["sweep"]} | {
+    "energy": ("energy E", "J")}
+"""Parameters a sweep may vary (``sweeps.sweep``): name → (description, unit)."""
 ATTRS_PREFIX = "param_"
 """Prefix of the model parameters among a dataset's attributes (``SLIPParams.as_attrs``)."""
 

@@ -745,13 +745,10 @@ def write_report(pipeline: Pipeline, setting: Setting, quick: bool, seconds: flo
     banner = [("grid", f"{'Grid.quick() — a preview' if quick else 'Grid.paper()'}: "
                        f"{grid.n_r} × {grid.n_vy} states, α {grid.alpha_min:g}–"
                        f"{grid.alpha_max:g}° every {grid.alpha_step:g}°"),
-              ("model", f"m = {params.m:g} kg, k = {params.k:g} N/m, r0 = {params.r0:g} m, "
-                        f"g = {params.g:g} m/s² "
+              ("model", f"{params.describe()} "
                         f"({'custom' if label == 'custom' else f'preset {label!r}'})"),
               ("touchdown rule", params.touchdown_rule),
-              ("swing-leg retraction", f"ω = {params.retraction_rate:g} deg/s"
-                                       + (": the leg held at α, as in the paper"
-                                          if params.retraction_rate == 0 else "")),
+              ("swing-leg law", params.describe_swing_law()),
               ("energies, Δα", f"{PAPER.energies} J; Δα ∈ "
                                f"{{{', '.join(f'{d:g}' for d in PAPER.deltas)}}}°"),
               ("slipgait", f"{__version__}, commit {source_commit()}"),

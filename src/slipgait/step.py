@@ -10,22 +10,22 @@ import contextlib
 import math
 import os
 from collections.abc import Iterator
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
 from pathlib import Path
 
 import numba
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .kernels.codes import Outcome, TouchdownRule
-from .kernels.dynamics import Model
+from .kernels.codes import Outcome, SwingLaw, TouchdownRule
 from .kernels.integrator import Tolerances
+from .kernels.model import Model
 from .kernels.recording import EVENT_COLUMNS, SAMPLE_COLUMNS, Recorder, no_recorder
 from .kernels.stepmap import (R_NEXT, VY_NEXT, AngleScan, step_map, step_map_angles_batch,
                               step_map_batch)
 from .params import SLIPParams, SolverOptions, as_real_array, check_instance
 from .progress import say
-from .section import check_energy, is_feasible, vx_from_energy
+from .section import check_energy, is_feasible, total_energy, vx_from_energy
 from .trajectory import Trajectory, assemble_trajectory
 
 ALPHA_MIN_DEG = 0.01
@@ -84,6 +84,10 @@ class StepResult:
         Next forward speed on S [m/s]; nan when failed.
     duration : float
         Time from S to the next S [s] (up to the failure when failed).
+    energy_change : float
+        Energy of the next state on S minus the energy the step started at [J]; nan when
+        failed. The lossless model keeps it within the integrator's error (below 1e-9 of E,
+        tested); a damped leg (``SLIPParams.leg_damping``) loses what its dampers dissipate.
     """
 
     outcome: Outcome
@@ -91,6 +95,7 @@ class StepResult:
     vy: float
     vx: float
     duration: float
+    energy_change: float = float("nan")
 
 
 def alpha_to_radians(alpha: ArrayLike) -> np.ndarray:
@@ -121,16 +126,43 @@ def _check_finite(name: str, value, unit: str) -> np.ndarray:
     return array
 
 
+def kernel_model(params: SLIPParams) -> Model:
+    """The model record of the kernels (``kernels.model.Model``) from the parameters: each
+    field with a kernel slot (``params.parameter``) as a float in SI units, the swing-leg law
+    as its code with its coefficient in radians (deg/s → rad/s, deg per m/s → rad per m/s)."""
+    slots = {spec.metadata["kernel"]: float(getattr(params, spec.name))
+             for spec in fields(params) if spec.metadata["kernel"]}
+    return Model(**slots, swing_law=int(SwingLaw.from_spelling(params.swing_law_name)),
+                 swing_coefficient=math.radians(params.swing_coefficient))
+
+
 def _kernel_arguments(params: SLIPParams,
                       options: SolverOptions | None) -> tuple[Model, int, Tolerances]:
     """Parameters and options as the kernels take them: the model record, the touchdown rule's
     code and the tolerance record, all of floats."""
     options = check_instance(options, SolverOptions, "options")
-    model = Model(float(params.m), float(params.k), float(params.r0), float(params.g),
-                  math.radians(params.retraction_rate))
     tol = Tolerances(float(options.rtol), float(options.atol), float(options.max_step_s),
                      float(options.max_time_s))
-    return model, int(TouchdownRule.from_spelling(params.touchdown_rule)), tol
+    return kernel_model(params), int(TouchdownRule.from_spelling(params.touchdown_rule)), tol
+
+
+def check_conserves_energy(params: SLIPParams) -> None:
+    """Refuse a model that does not keep its energy in a step (a damped leg) where the result
+    is filed under the energy the step started at: ``step_batch``, ``step_angles`` and what
+    is built on them (return maps, regions, gaits, transitions, Monte Carlo), which take the
+    next state's forward speed from that energy.
+
+    Raises
+    ------
+    ValueError
+        Saying why, and where such a model can be used.
+    """
+    if not params.conserves_energy:
+        raise ValueError(
+            f"`leg_damping` = {params.leg_damping:g} N s/m loses energy in every step, but "
+            "return maps, step_batch and what is built on them (regions, gaits, transitions, "
+            "Monte Carlo) file each step's image under the energy it started at; a damped leg "
+            "can be stepped and simulated (step, simulate), which carry the energy it keeps.")
 
 
 def check_threads(threads: int | None) -> int | None:
@@ -197,7 +229,8 @@ def step(E: float, r: float, vy: float, alpha: float, params: SLIPParams | None 
     alpha_rad = float(alpha_to_radians(alpha))
     vx = float(vx_from_energy(E, r, vy, params))
     code, r1, vy1, vx1, duration = _run_kernel(r, vy, vx, alpha_rad, params, options, None)[0]
-    return StepResult(Outcome(code), r1, vy1, vx1, duration)
+    return StepResult(Outcome(code), r1, vy1, vx1, duration,
+                      float(total_energy(r1, vy1, vx1, params)) - E)
 
 
 def _validate_state(E, r, vy, params: SLIPParams):
@@ -291,6 +324,7 @@ def step_batch(E: ArrayLike, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
         steps than fit in half this machine's memory (``check_fits_in_memory``).
     """
     params = check_instance(params, SLIPParams, "params")
+    check_conserves_energy(params)
     _check_batch_memory(*map(np.shape, (E, r, vy, alpha)))
     E = check_energy(E, params)
     r = _check_finite("r", r, "m")
@@ -369,6 +403,7 @@ def step_angles(E: float, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
         Next vertical speed on S [m/s], likewise.
     """
     params = check_instance(params, SLIPParams, "params")
+    check_conserves_energy(params)
     _check_batch_memory(np.shape(r) + (1,), np.shape(vy) + (1,), (np.size(alpha),))
     E = float(check_energy(E, params))
     r, vy = np.broadcast_arrays(_check_finite("r", r, "m"), _check_finite("vy", vy, "m/s"))

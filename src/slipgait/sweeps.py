@@ -19,11 +19,11 @@ import pandas as pd
 import xarray as xr
 from numpy.typing import ArrayLike
 
-from .codes import SWEEP_PARAMETERS, Gait, same_spelling
+from .codes import Gait, same_spelling
 from .study import PAPER
 from .gaits import robust_froude_range, symmetric_gaits, transition_energy
 from .maps import Grid, check_executor, compute_maps, dask_client, parse_energies, work_seconds
-from .params import SLIPParams, SolverOptions, check_instance, parse_distinct
+from .params import SWEEP_PARAMETERS, SLIPParams, SolverOptions, check_instance, parse_distinct
 from .regions import check_delta_alpha, compute_regions
 from .section import check_energy
 

@@ -19,6 +19,7 @@ import numpy as np
 from numpy.typing import ArrayLike
 
 from .codes import Gait, Outcome
+from .params import MODEL_FIELDS, describe_model
 
 if TYPE_CHECKING:
     import pandas as pd
@@ -311,17 +312,22 @@ def calibration_table(result: xr.Dataset) -> TextTable:
 
 def cache_table(entries, folder) -> TextTable:
     """The maps in a cache folder (``maps.cache_entries``), one row each, with the total."""
-    rows = tuple((f"{row.energy:g}", row.grid, f"{row.k:g}", f"{row.m:g}", f"{row.r0:g}",
-                  str(row.touchdown_rule), f"{row.retraction_rate:g}",
-                  str(row.version), _usable(row),
+    rows = tuple((f"{row.energy:g}", row.grid, _model_text(row), str(row.version), _usable(row),
                   f"{row.megabytes:.1f}", str(row.modified))
                  for row in entries.itertuples())
     total = float(entries.megabytes.sum()) if len(entries) else 0.0
     usable = int(entries.current.sum()) if len(entries) else 0
     return _table(f"Map cache {folder}: {len(entries)} maps, {usable} usable by this slipgait, "
                   f"{total:.1f} MB",
-                  ("E [J]", "grid", "k [N/m]", "m [kg]", "r0 [m]", "touchdown rule",
-                   "retraction [deg/s]", "version", "usable", "size [MB]", "modified [UTC]"), rows)
+                  ("E [J]", "grid", "model", "version", "usable", "size [MB]",
+                   "modified [UTC]"), rows)
+
+
+def _model_text(entry) -> str:
+    """The model of one cache entry (a row of ``maps.cache_entries``) as the fields that
+    differ from the paper's preset (``params.describe_model``)."""
+    return describe_model({name: getattr(entry, name) for name in MODEL_FIELDS},
+                          changes_only=True)
 
 
 def _usable(entry) -> str:
@@ -336,11 +342,12 @@ def cache_summary_table(entries, folder) -> TextTable:
     """The maps of a cache folder (``maps.cache_entries``) by the slipgait version that wrote
     them, grid and model: how many, their energies, whether this slipgait can use them, their
     size and when the newest was written."""
-    model = ["version", "grid", "k", "m", "r0", "touchdown_rule", "retraction_rate", "current"]
+    model = ["version", "grid", *MODEL_FIELDS, "current"]
     rows = []
     for key, group in entries.groupby(model, sort=True, dropna=False) if len(entries) else ():
-        version, grid, k, m, r0, rule, omega, current = key
-        rows.append((str(version), grid, f"k {k:g}, m {m:g}, r0 {r0:g}, {rule}, ω {omega:g} deg/s",
+        version, grid, *values, current = key
+        rows.append((str(version), grid, describe_model(dict(zip(MODEL_FIELDS, values)),
+                                                        changes_only=True),
                      "yes" if current else "no", str(len(group)), span(group.energy, "g"),
                      f"{group.megabytes.sum():.1f}", str(group.modified.max())))
     total = float(entries.megabytes.sum()) if len(entries) else 0.0

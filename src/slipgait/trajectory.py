@@ -6,6 +6,7 @@ t = 0) into one continuous record with two physical legs that alternate as stanc
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -68,9 +69,9 @@ class Trajectory:
         [m/s].
     steps : pandas.DataFrame
         One row per step: ``step``, ``alpha`` [deg] (the angle of attack chosen on S),
-        ``landing_alpha`` [deg] (the angle the new leg touched down at: ``alpha`` + ω·t with
-        the retraction rate ω of ``params``, ``alpha`` itself without retraction; nan for a
-        step that failed before touchdown), ``outcome`` (label), ``code`` (``Outcome``
+        ``landing_alpha`` [deg] (the angle the new leg touched down at, by the swing-leg law
+        of ``params``: ``alpha`` itself for the held leg; nan for a step that failed before
+        touchdown), ``outcome`` (label), ``code`` (``Outcome``
         value), ``r``, ``vy``, ``vx`` (start state on S) and ``r_next``, ``vy_next``,
         ``vx_next`` (end state), ``duration`` [s].
     """
@@ -266,12 +267,11 @@ LANDINGS = (EventKind.TOUCHDOWN, EventKind.FLIGHT_TOUCHDOWN)
 """The events at which a step's new leg touches down."""
 
 
-def landing_angle(alpha: float, events: np.ndarray, params: SLIPParams) -> float:
-    """The angle [deg] at which a step's new leg touched down, from the step's kernel event
-    rows (time from S first, kind second): ``alpha`` + ω·t at its touchdown, nan without
-    one."""
-    landed = [row[0] for row in events if int(row[1]) in LANDINGS]
-    return alpha + params.retraction_rate * landed[0] if landed else float("nan")
+def landing_angle(events: np.ndarray) -> float:
+    """The angle [deg] at which a step's new leg touched down, as the kernel recorded it in
+    the step's touchdown event (``kernels.recording.EVENT_COLUMNS``), nan without one."""
+    landed = [row[6] for row in events if int(row[1]) in LANDINGS]
+    return math.degrees(landed[0]) if landed else float("nan")
 
 
 def assemble_trajectory(E: float, records: list[tuple], params: SLIPParams) -> Trajectory:
@@ -309,7 +309,7 @@ def assemble_trajectory(E: float, records: list[tuple], params: SLIPParams) -> T
                                "x": row[2] + x_offset, "y": row[3], "vx": row[4], "vy": row[5]})
         code, r_next, vy_next, vx_next, duration = result
         step_rows.append({"step": index, "alpha": alpha,
-                          "landing_alpha": landing_angle(alpha, events, params),
+                          "landing_alpha": landing_angle(events),
                           "outcome": Outcome(code).label,
                           "code": int(code),
                           "r": start[3], "vy": start[5], "vx": start[4], "r_next": r_next,

@@ -10,7 +10,7 @@ import slipgait as sg
 from slipgait import Outcome, SLIPParams
 
 from ..conftest import random_states
-from .scipy_reference import reference_step
+from .scipy_reference import reference_step, reference_step_energy
 
 N_STATES = 400
 STATE_TOLERANCE = 1e-8
@@ -19,6 +19,10 @@ BOUNDARY_PROBE_DEG = 1e-5
 """A disagreement counts as at an outcome boundary when the kernel's outcome changes within
 this many degrees of the angle."""
 MAX_BOUNDARY_FRACTION = 0.02
+BOUNDARY_PROBE_M = 1e-5
+"""A disagreement of a model variant also counts as at an outcome boundary when the kernel's
+outcome changes within this many metres of the state's r (a damped leg's lift-off guard that
+only grazes zero before the touchdown, where no angle matters)."""
 
 
 @pytest.fixture(scope="module")
@@ -81,6 +85,34 @@ def test_other_touchdown_rules_agree(rule):
     assert disagreements <= MAX_BOUNDARY_FRACTION * len(states)
 
 
+def _agreement(params, seed, n_states=120, alphas=(60.0, 90.0)):
+    """Kernel against reference on ``n_states`` random states with angles in ``alphas``
+    [deg]: outcomes away from boundaries, next states to 1e-8 for the gaits; returns the
+    outcomes compared."""
+    states = random_states(n_states, seed=seed, alphas=alphas)
+    E, r, vy, alpha = map(np.array, zip(*states))
+    results = [sg.step(*state, params=params) for state in states]
+    compared, mismatches = Counter(), []
+    for i, state in enumerate(states):
+        outcome, r_ref, vy_ref = reference_step(*state, params)
+        if outcome != results[i].outcome:
+            mismatches.append(i)
+            continue
+        compared[outcome] += 1
+        if outcome.is_gait:
+            assert abs(results[i].r - r_ref) <= STATE_TOLERANCE, (state, results[i])
+            assert abs(results[i].vy - vy_ref) <= STATE_TOLERANCE, (state, results[i])
+    assert len(mismatches) <= MAX_BOUNDARY_FRACTION * len(states), mismatches
+    for i in mismatches:
+        E, r, vy, alpha = states[i]
+        nearby = [sg.step(E, r, vy, alpha + d, params).outcome
+                  for d in (-BOUNDARY_PROBE_DEG, BOUNDARY_PROBE_DEG)]
+        nearby += [sg.step(E, r + d, vy, alpha, params).outcome  # a lift-off that grazes
+                   for d in (-BOUNDARY_PROBE_M, BOUNDARY_PROBE_M)]  # zero: before touchdown,
+        assert any(o != results[i].outcome for o in nearby), states[i]  # α changes nothing
+    return compared
+
+
 @pytest.mark.parametrize("rule, retraction_rate", [("loading", 40.0), ("loading", 150.0),
                                                     ("loading", 600.0), ("first-crossing", 150.0),
                                                     ("falling", 150.0)])
@@ -89,27 +121,58 @@ def test_a_retracting_swing_leg_agrees(rule, retraction_rate):
     the reference agree as without: outcomes away from boundaries, next states to 1e-8, for
     walking, grounded running, running (whose flight is then integrated) and failures."""
     params = SLIPParams(touchdown_rule=rule, retraction_rate=retraction_rate)
-    states = random_states(120, seed=21)
-    E, r, vy, alpha = map(np.array, zip(*states))
-    codes, r1, vy1 = sg.step_batch(E, r, vy, alpha, params)
-    compared, mismatches = Counter(), []
-    for i, state in enumerate(states):
-        outcome, r_ref, vy_ref = reference_step(*state, params)
-        if outcome != codes[i]:
-            mismatches.append(i)
-            continue
-        compared[outcome] += 1
-        if outcome.is_gait:
-            assert abs(r1[i] - r_ref) <= STATE_TOLERANCE
-            assert abs(vy1[i] - vy_ref) <= STATE_TOLERANCE
-    assert len(mismatches) <= MAX_BOUNDARY_FRACTION * len(states)
-    for i in mismatches:
-        nearby = [sg.step(*states[i][:3], states[i][3] + d, params).outcome
-                  for d in (-BOUNDARY_PROBE_DEG, BOUNDARY_PROBE_DEG)]
-        assert any(o != Outcome(int(codes[i])) for o in nearby), states[i]
+    compared = _agreement(params, seed=21)
     assert compared[Outcome.WALK] >= 3 and sum(compared.values()) >= 100, compared
     if retraction_rate <= 150.0 and rule != "first-crossing":
         assert compared[Outcome.RUN] >= 3, compared
+    codes = sg.step_batch(*map(np.array, zip(*random_states(120, seed=21))), params)[0]
+    assert Counter(Outcome(int(c)) for c in codes) == Counter(
+        sg.step(*state, params=params).outcome for state in random_states(120, seed=21))
+
+
+LAW_CASES = [("held", {}), ("retract", {"retraction_rate": 50.0}),
+             ("retract-from-apex", {"retraction_rate": 50.0}),
+             ("retract-from-apex", {"retraction_rate": 300.0}),
+             ("feedback", {"swing_gain": -20.0}), ("feedback", {"swing_gain": 15.0})]
+"""Every swing-leg law with coefficients that move the leg (``test_every_swing_law_is_checked``
+fails for a law added without a case here, and so without its reference counterpart)."""
+
+
+def test_every_swing_law_is_checked():
+    assert {law for law, _ in LAW_CASES} == set(sg.SLIPParams.__dataclass_fields__[
+        "swing_law"].metadata["choices"])
+
+
+@pytest.mark.parametrize("law, coefficients", LAW_CASES)
+def test_each_swing_law_agrees(law, coefficients):
+    """Each swing-leg law against the reference, which restates it apart
+    (``scipy_reference.swing_angle``): outcomes, next states to 1e-8, angles of 55–85°."""
+    params = SLIPParams(swing_law=law, **coefficients)
+    compared = _agreement(params, seed=31, alphas=(55.0, 85.0))
+    assert sum(compared[g] for g in (Outcome.WALK, Outcome.GROUNDED_RUN, Outcome.RUN)) >= 10, \
+        compared
+
+
+@pytest.mark.parametrize("damping", [100.0, 400.0])
+def test_a_damped_leg_agrees_and_loses_what_its_dampers_dissipate(damping):
+    """A damped leg (force k(r0 − L) − c·L', pushing only, lift-off where it reaches zero)
+    against the reference: next states to 1e-8, and the energy a step loses (``energy_change``,
+    from the kernel's next state) is what the reference's fifth state adds up to 1e-6 J: the
+    dampers' integrated power c·L'² and the spring energy ½k(r0 − L)² of each leg that lifts
+    off still compressed (a massless leg's spring empties as it leaves the ground)."""
+    params = SLIPParams(leg_damping=damping)
+    compared = _agreement(params, seed=41, n_states=80)
+    assert sum(compared[g] for g in (Outcome.WALK, Outcome.GROUNDED_RUN, Outcome.RUN)) >= 10, \
+        compared
+    losses = []
+    for state in random_states(80, seed=41):
+        ours = sg.step(*state, params=params)
+        outcome, *_, lost = reference_step_energy(*state, params)
+        if outcome == ours.outcome and outcome.is_gait:
+            assert ours.energy_change < 0.0
+            assert abs(ours.energy_change + lost) <= 1e-6, (state, ours, lost)
+            losses.append(-ours.energy_change)
+    assert len(losses) >= 10 and min(losses) > 1e-3
 
 
 @pytest.mark.parametrize("rule", ["loading", "first-crossing", "falling"])

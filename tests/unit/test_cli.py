@@ -203,7 +203,7 @@ def test_sweep_command(tmp_path):
     assert "Sweep of leg stiffness k" in result.output and "25000" in result.output
     assert xr.open_dataset(out).sizes["value"] == 2 and png.stat().st_size > 10_000
     bad = runner.invoke(app, ["sweep", "--param", "g", "--values", "9,10"])
-    assert bad.exit_code == 2 and "'g' is not one of k, m, r0, retraction_rate" in bad.output
+    assert bad.exit_code == 2 and "'g' is not one of m, k, r0, retraction_rate" in bad.output
 
 
 @pytest.mark.parametrize("command", [["sweep", "--param", "k", "--values", "20000"],
@@ -646,14 +646,15 @@ def test_cache_commands_list_summarise_and_clear(tmp_path):
     listed = runner.invoke(app, ["cache", "list", "--cache-dir", str(tmp_path), "--format",
                                  "csv"])
     assert listed.exit_code == 0 and listed.stdout.count("\n") == 2  # header, one map
-    assert "\n840," in listed.stdout and f",loading,40,{__version__},yes," in listed.stdout
+    assert "\n840," in listed.stdout  # the model by what differs from the paper's
+    assert f',"swing_law retract, retraction_rate 40 deg/s",{__version__},yes,' in listed.stdout
     info = runner.invoke(app, ["cache", "info", "--cache-dir", str(tmp_path), "--format",
                                "json"])
     summary = json.loads(info.stdout)
     assert info.exit_code == 0 and len(summary["rows"]) == 1
     assert summary["rows"][0]["maps"] == 1 and summary["rows"][0]["usable"] == "yes"
     assert summary["rows"][0]["version"] == __version__
-    assert summary["rows"][0]["model"].endswith("loading, ω 40 deg/s")
+    assert summary["rows"][0]["model"] == "swing_law retract, retraction_rate 40 deg/s"
     other = runner.invoke(app, ["cache", "clear", "--yes", "--version", "0.0.1",
                                 "--cache-dir", str(tmp_path)])
     assert other.exit_code == 0 and "removed 0 map(s)" in other.output
@@ -750,7 +751,7 @@ def test_simulate_says_where_and_why_a_walker_stops():
 
 def test_a_sweep_takes_the_retraction_rate_spelt_either_way():
     help_text = runner.invoke(app, ["sweep", "--help"]).output
-    assert "[k|m|r0|retraction_rate|energy]" in help_text
+    assert "[m|k|r0|retraction_rate|energy]" in help_text
     bad = runner.invoke(app, ["sweep", "--param", "retraction-rate", "--values", "-5"])
     assert bad.exit_code == 2 and "`--retraction-rate` must be" in bad.output, bad.output
 

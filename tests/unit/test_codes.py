@@ -66,14 +66,15 @@ def test_touchdown_rule_names_are_the_kernel_codes_spelled_out():
 def test_the_kernels_take_float_records():
     """The model and tolerances reach the kernels as named records of floats, whatever numbers
     the user gave (integers would compile other, integer-arithmetic specialisations)."""
-    from slipgait.kernels.dynamics import Model
     from slipgait.kernels.integrator import Tolerances
+    from slipgait.kernels.model import Model
     from slipgait.step import _kernel_arguments
 
     model, rule, tol = _kernel_arguments(sg.SLIPParams(m=80, k=20000, touchdown_rule="falling"),
                                          sg.SolverOptions(max_time_s=10))
     assert isinstance(model, Model) and isinstance(tol, Tolerances)
-    assert all(type(value) is float for value in (*model, *tol))
+    assert all(type(value) is float for value in (*model[:4], *model[5:], *tol))
+    assert type(model.swing_law) is int  # the law's code, an integer by design
     assert (model.m, model.k, model.r0, tol.max_time_s) == (80.0, 20000.0, 1.0, 10.0)
     assert type(rule) is int and rule == 2
 

@@ -127,7 +127,7 @@ def test_the_retraction_section_answers_with_the_sweeps_numbers_and_links_its_ne
     assert len(table) == len(PAPER.retraction_rates) * 13
     assert table.columns[0] == "retraction_rate" and set(table.retraction_rate) == set(
         PAPER.retraction_rates)
-    assert "ω = 0 deg/s: the leg held at α, as in the paper" in text  # the banner
+    assert "swing-leg law" in text and "held at α, as in the paper" in text  # the banner
 
 
 def test_claims_have_a_verdict_each(output):

@@ -73,18 +73,24 @@ def _next_contact(foot_x: np.ndarray) -> np.ndarray:
 
 
 def swing_leg_angles(traj: Trajectory) -> np.ndarray:
-    """The angle from the horizontal [deg] of the swing leg that lands next, at each sample:
-    the angle of attack of the step it lands in plus the retraction rate times the time since
-    that step started on S (negative before it: the leg is still turning towards its angle at
-    S). Until a step's touchdown its own new leg lands next, after it the next step's (after
-    the last step's, that step's angle again)."""
+    """The angle from the horizontal [deg] of the swing leg that lands next, at each sample,
+    drawn turning evenly from the angle of attack of the step it lands in, at that step's
+    start on S, to the angle at which the kernel landed it (``steps.landing_alpha``): exact
+    for the held and the retracting leg (α + ω·t, and before the step's start the leg still
+    turning towards α), a drawing of the other swing-leg laws' paths between their two true
+    ends. Until a step's touchdown its own new leg lands next, after it the next step's (after
+    the last step's, that step's angle again); a leg that never landed is drawn at α."""
     steps = traj.steps
     starts = np.r_[0.0, np.cumsum(steps.duration.to_numpy())]
     landed = traj.landings().t.to_numpy(float)
     index = np.minimum(traj.step, len(steps) - 1)
     lands_in = index + (traj.t > landed[index])  # nan: the step never landed, its leg is next
     alpha = np.r_[steps.alpha.to_numpy(float), steps.alpha.to_numpy(float)[-1:]]
-    return alpha[lands_in] + traj.params.retraction_rate * (traj.t - starts[lands_in])
+    landing = np.r_[steps.landing_alpha.to_numpy(float), np.nan]
+    to_landing = np.r_[landed, np.nan] - starts  # [s] from each step's start on S
+    with np.errstate(invalid="ignore", divide="ignore"):
+        rate = np.where(np.isfinite(landing), (landing - alpha) / to_landing, 0.0)
+    return alpha[lands_in] + rate[lands_in] * (traj.t - starts[lands_in])
 
 
 def leg_lines(traj: Trajectory, i: int, next_contact: np.ndarray,

@@ -1,9 +1,11 @@
-"""Integer codes shared by the kernels and the Python API: step outcomes, phases, events.
+"""Integer codes shared by the kernels and the Python API: step outcomes, touchdown rules,
+swing-leg laws, phases, events.
 
 Plain ``IntEnum`` classes, usable as constants inside numba code. The integer values are stable:
 they are stored in return maps on disk, so never renumber a member, only add new ones.
 """
 
+import re
 from enum import IntEnum
 
 
@@ -39,7 +41,7 @@ class Outcome(IntEnum):
     LANDING_PAST_VERTICAL = 18
     """The swing leg reached the ground turned past the vertical (a landing angle above 90°
     from the horizontal, the foot behind the body): a leg never lands there, whatever the
-    touchdown rule (docs/model.md, 'Swing-leg retraction')."""
+    touchdown rule (docs/model.md, 'Swing-leg laws')."""
 
     @property
     def is_gait(self) -> bool:
@@ -57,7 +59,26 @@ class Outcome(IntEnum):
         return self.label
 
 
-class TouchdownRule(IntEnum):
+class Spelled(IntEnum):
+    """Codes that users write as words: ``FIRST_CROSSING`` is ``"first-crossing"``."""
+
+    @property
+    def spelling(self) -> str:
+        """The code as users write it (e.g. ``"first-crossing"``)."""
+        return self.name.lower().replace("_", "-")
+
+    @classmethod
+    def from_spelling(cls, spelling: str) -> "Spelled":
+        """The member written as ``spelling`` (``ValueError`` for an unknown one)."""
+        for member in cls:
+            if member.spelling == spelling:
+                return member
+        words = re.sub(r"(?<!^)(?=[A-Z])", " ", cls.__name__).lower()  # "touchdown rule"
+        raise ValueError(f"unknown {words} {spelling!r}; one of "
+                         f"{[member.spelling for member in cls]}.")
+
+
+class TouchdownRule(Spelled):
     """When the swing leg touches down (docs/model.md; ``SLIPParams.touchdown_rule``)."""
 
     LOADING = 0
@@ -69,19 +90,28 @@ class TouchdownRule(IntEnum):
     FALLING = 2
     """At the first crossing of the touchdown height while the body descends."""
 
-    @property
-    def spelling(self) -> str:
-        """The rule as users write it (e.g. ``"first-crossing"``)."""
-        return self.name.lower().replace("_", "-")
 
-    @classmethod
-    def from_spelling(cls, spelling: str) -> "TouchdownRule":
-        """The rule written as ``spelling`` (``ValueError`` for an unknown one)."""
-        for rule in cls:
-            if rule.spelling == spelling:
-                return rule
-        raise ValueError(f"unknown touchdown rule {spelling!r}; one of "
-                         f"{[rule.spelling for rule in cls]}.")
+class SwingLaw(Spelled):
+    """How the swing leg moves until it lands (docs/model.md, 'Swing-leg laws';
+    ``SLIPParams.swing_law``). Each law's angle is ``kernels.model.swing_leg_angle``; its
+    coefficient is the ``SLIPParams`` field of ``SWING_LAW_COEFFICIENTS``."""
+
+    HELD = 0
+    """Held at the angle of attack α chosen on S (the paper's leg)."""
+    RETRACT = 1
+    """Turning at the retraction rate ω from S: α + ω·t."""
+    RETRACT_FROM_APEX = 2
+    """Held until the apex of a flight, then turning at ω: α + ω·τ with τ the time since the
+    apex of the ballistic arc (Seyfarth, Geyer & Herr 2003); held in a step without flight."""
+    FEEDBACK = 3
+    """Set by the body's vertical speed: α + c·v_y, with the gain c."""
+
+
+SWING_LAW_COEFFICIENTS = {SwingLaw.HELD: None, SwingLaw.RETRACT: "retraction_rate",
+                          SwingLaw.RETRACT_FROM_APEX: "retraction_rate",
+                          SwingLaw.FEEDBACK: "swing_gain"}
+"""The ``SLIPParams`` field that holds each swing-leg law's coefficient (None: it has none);
+the kernels take it as ``Model.swing_coefficient``, in radians."""
 
 
 class Phase(IntEnum):

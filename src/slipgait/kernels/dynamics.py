@@ -1,7 +1,8 @@
 """Equations of motion of the bipedal SLIP and its guards and resets (numba, SI units, radians).
 
 Cartesian state ``s = (x, y, vx, vy)`` of the body [m, m, m/s, m/s]; feet are points on the
-ground (y = 0) at horizontal positions ``feet[i]`` [m]. ``model`` is a ``Model`` record.
+ground (y = 0) at horizontal positions ``feet[i]`` [m]. ``model`` is a ``model.Model`` record,
+whose laws (the swing leg's angle, the stance leg's force) are ``model.py``'s.
 Nothing here knows of phases' order, outcomes or recording: that is ``stepmap.py``.
 
 Adding a guard (an event that can end a phase):
@@ -24,6 +25,7 @@ import numpy as np
 from numba import njit
 
 from .codes import TouchdownRule
+from .model import IN_FLIGHT, acceleration, swing_leg_angle, swing_leg_moves
 
 STATE_SIZE = 4
 VERTICAL = 0.5 * math.pi
@@ -33,38 +35,16 @@ LOADING = int(TouchdownRule.LOADING)
 FALLING = int(TouchdownRule.FALLING)
 
 
-class Model(NamedTuple):
-    """The model as the kernels take it (numba types it as a tuple of four floats).
-
-    Build it with floats (``Model(*map(float, values))``): integers would compile another
-    specialisation of every kernel, with integer arithmetic where it matters.
-    """
-
-    m: float
-    """Body mass [kg]."""
-    k: float
-    """Leg stiffness [N/m]."""
-    r0: float
-    """Leg rest length [m]."""
-    g: float
-    """Gravity [m/s²]."""
-    retraction_rate: float = 0.0
-    """Swing-leg retraction rate ω [rad/s]: the swing leg's angle grows as α + ω·t from the
-    start of the step (docs/model.md, 'Swing-leg retraction'); 0 holds it at α."""
-
-
 class Touchdown(NamedTuple):
     """How the swing leg lands in this step, as the kernels take it (numba types it as a tuple
-    of three floats and an integer; build it with ``touchdown_at``)."""
+    of two floats and an integer; build it with ``touchdown_at``)."""
 
     height: float
     """Body height at which the swing leg, at rest length and angle ``alpha``, reaches the
-    ground: ``r0·sin α`` [m]."""
+    ground: ``r0·sin α`` [m] (where a held leg lands)."""
     alpha: float
-    """Angle of attack from the horizontal at the start of the step, on S [rad] (nan while it
-    is not yet chosen)."""
-    retraction_rate: float
-    """Swing-leg retraction rate ω [rad/s] (``Model.retraction_rate``)."""
+    """Angle of attack from the horizontal chosen on S [rad], from which the swing-leg law
+    moves the leg (``model.swing_leg_angle``; nan while it is not yet chosen)."""
     rule: int
     """``TouchdownRule`` code."""
 
@@ -72,15 +52,16 @@ class Touchdown(NamedTuple):
 @njit(cache=True, inline="always")
 def touchdown_at(alpha, model, rule):
     """The ``Touchdown`` record of a leg of rest length ``model.r0`` chosen at ``alpha`` [rad]
-    on S, retracting at ``model.retraction_rate``, under touchdown rule ``rule``."""
-    return Touchdown(model.r0 * math.sin(alpha), alpha, model.retraction_rate, rule)
+    on S, under touchdown rule ``rule``."""
+    return Touchdown(model.r0 * math.sin(alpha), alpha, rule)
 
 
 @njit(cache=True, inline="always")
-def landing_angle(touchdown, t):
-    """Angle of the swing leg from the horizontal [rad] at time ``t`` [s] of the step:
-    ``α + ω·t`` (exactly ``α`` for ω = 0)."""
-    return touchdown.alpha + touchdown.retraction_rate * t
+def landing_angle(s, t, feet, n_legs, touchdown, model):
+    """Angle of the swing leg from the horizontal [rad] at state ``s`` and time ``t`` [s] of
+    the step, in stance on ``feet[:n_legs]`` (``model.IN_FLIGHT``: none), by the swing-leg law
+    (``model.swing_leg_angle``)."""
+    return swing_leg_angle(touchdown.alpha, t, s[0], s[1], s[2], s[3], feet, n_legs, model)[0]
 
 
 @njit(cache=True, inline="always")
@@ -92,47 +73,13 @@ def lands_past_vertical(angle):
     return angle > VERTICAL
 
 
-@njit(cache=True, inline="always")
-def leg_length(x, y, foot):
-    """Distance from the foot at ``(foot, 0)`` to the body at ``(x, y)`` [m]."""
-    return math.sqrt((x - foot) ** 2 + y * y)
-
-
-@njit(cache=True, inline="always")
-def leg_force(x, y, foot, k, r0):
-    """Force of a stance leg on the body [N], as ``(fx, fy)``.
-
-    A massless linear spring along the leg, magnitude ``k·(r0 − L)``. That it only pushes is
-    enforced by the lift-off guard, which ends the contact at ``L = r0``; the force is not
-    clipped to zero beyond ``r0`` because a kink would make the error estimate of every step
-    that straddles the lift-off reject it down to tiny steps. Trial stages past ``r0`` see the
-    smooth continuation, and the located event lies at ``L = r0`` where both agree.
-    """
-    length = leg_length(x, y, foot)
-    scale = k * (r0 - length) / length
-    return scale * (x - foot), scale * y
-
-
-@njit(cache=True, inline="always")
-def acceleration(x, y, feet, n_legs, model):
-    """Acceleration ``(ax, ay)`` [m/s²] of the body at ``(x, y)`` in stance on ``feet[:n_legs]``."""
-    m, k, r0, g = model.m, model.k, model.r0, model.g
-    fx_total = 0.0
-    fy_total = 0.0
-    for i in range(n_legs):
-        fx, fy = leg_force(x, y, feet[i], k, r0)
-        fx_total += fx
-        fy_total += fy
-    return fx_total / m, fy_total / m - g
-
-
 @njit(cache=True)
 def rhs(s, feet, n_legs, model, out):
     """Time derivative of the state in stance on the first ``n_legs`` feet (1 or 2).
 
     ``out`` receives ``(vx, vy, ax, ay)`` [m/s, m/s, m/s², m/s²].
     """
-    ax, ay = acceleration(s[0], s[1], feet, n_legs, model)
+    ax, ay = acceleration(s[0], s[1], s[2], s[3], feet, n_legs, model)
     out[0] = s[2]
     out[1] = s[3]
     out[2] = ax
@@ -140,21 +87,21 @@ def rhs(s, feet, n_legs, model, out):
 
 
 @njit(cache=True, inline="always")
-def touchdown_guard(y, vy, t, touchdown, r0):
-    """Height of the swing leg's foot above the ground [m] at time ``t`` [s] of the step, and
-    its rate [m/s]; zero when the swing leg reaches the ground.
+def touchdown_guard(x, y, vx, vy, t, feet, n_legs, touchdown, model):
+    """Height of the swing leg's foot above the ground [m] with the body at ``(x, y)`` moving
+    at ``(vx, vy)`` at time ``t`` [s] of the step, in stance on ``feet[:n_legs]``
+    (``model.IN_FLIGHT``: none), and its rate [m/s]; zero when the swing leg reaches the ground.
 
-    The swing leg of rest length r0 at angle α(t) from the horizontal reaches down to
-    ``y − r0·sin α(t)``, with α(t) = α + ω·t (``landing_angle``), so its rate is
-    ``v_y − r0·ω·cos α(t)``. Without retraction (ω = 0) the foot's height is ``y − r0·sin α``
-    with the stored ``touchdown.height`` and its rate ``v_y``, computed without the
-    trigonometry (the guard is evaluated several times per integration step).
+    The swing leg of rest length r0 at angle α(t) from the horizontal (``swing_leg_angle``)
+    reaches down to ``y − r0·sin α(t)``, so its rate is ``v_y − r0·α'(t)·cos α(t)``. A held leg
+    (``swing_leg_moves`` false) has the stored ``touchdown.height`` and the rate ``v_y``,
+    computed without the trigonometry (the guard is evaluated several times per integration
+    step).
     """
-    if touchdown.retraction_rate == 0.0:
+    if not swing_leg_moves(model):
         return y - touchdown.height, vy
-    angle = landing_angle(touchdown, t)
-    return (y - r0 * math.sin(angle),
-            vy - r0 * touchdown.retraction_rate * math.cos(angle))
+    angle, rate = swing_leg_angle(touchdown.alpha, t, x, y, vx, vy, feet, n_legs, model)
+    return y - model.r0 * math.sin(angle), vy - model.r0 * rate * math.cos(angle)
 
 
 @njit(cache=True)
@@ -256,8 +203,8 @@ GUARD_FORWARD = 5
 """Forward speed reaches zero while decreasing."""
 GUARD_FLIGHT_TOUCHDOWN = 6
 """Swing leg reaches the ground from above, in flight: ``touchdown_guard`` crossing downward
-under every rule (a retracting leg only: without retraction flight is solved in closed form,
-``flight_touchdown_time``)."""
+under every rule (a moving swing leg only, ``swing_leg_moves``: a held leg's flight is solved
+in closed form, ``flight_touchdown_time``)."""
 N_GUARDS = 7
 """Number of guard codes (``GUARD_TOUCHDOWN`` … ``GUARD_FLIGHT_TOUCHDOWN``)."""
 
@@ -283,21 +230,38 @@ def guard(kind, s, t, feet, model, touchdown):
     The guard fires where its value crosses zero. The derivative [m/s] serves to find an
     extremum inside a step, where a guard may cross zero and come back; it is nan for the
     speed guard, whose extrema are not tracked. Only the touchdown guards depend on ``t``
-    (through a retracting swing leg) and on ``touchdown`` (a ``Touchdown``).
+    and on ``touchdown`` (a ``Touchdown``), through the swing-leg law.
     """
-    if kind == GUARD_TOUCHDOWN:
-        return touchdown_guard(s[1], s[3], t, touchdown, model.r0)
+    if kind == GUARD_TOUCHDOWN:  # from single stance on feet[0]
+        return touchdown_guard(s[0], s[1], s[2], s[3], t, feet, 1, touchdown, model)
     if kind == GUARD_GROUND:
         return s[1], s[3]
     if kind == GUARD_MIDSTANCE:
         return midstance_guard(s[0], feet[0]), s[2]
     if kind == GUARD_FORWARD:
         return s[2], math.nan
-    if kind == GUARD_FLIGHT_TOUCHDOWN:  # last: watched only in a retracting leg's flight
-        return touchdown_guard(s[1], s[3], t, touchdown, model.r0)
-    dx = s[0] - guard_foot(kind, feet)  # a lift-off guard: leg length − r0 and its rate
+    if kind == GUARD_FLIGHT_TOUCHDOWN:  # last: watched only in a moving swing leg's flight
+        return touchdown_guard(s[0], s[1], s[2], s[3], t, feet, IN_FLIGHT, touchdown, model)
+    return liftoff_guard(s, guard_foot(kind, feet), feet, model)
+
+
+@njit(cache=True, inline="always")
+def liftoff_guard(s, foot, feet, model):
+    """The lift-off guard of the leg on ``foot`` and its rate: where the leg's force
+    (``model.leg_force``) reaches zero while it extends. Without damping that is
+    ``L − r0`` [m] with rate ``L'``; with damping c it is ``−force/k = L − r0 + (c/k)·L'``, whose
+    rate ``L' + (c/k)·L''`` takes the acceleration in stance on every foot of ``feet`` in
+    stance (the second is nan in single stance)."""
+    dx = s[0] - foot
     length = math.sqrt(dx * dx + s[1] * s[1])
-    return length - model.r0, (dx * s[2] + s[1] * s[3]) / length
+    rate = (dx * s[2] + s[1] * s[3]) / length
+    if model.leg_damping == 0.0:
+        return length - model.r0, rate
+    n_legs = 1 if math.isnan(feet[1]) else 2
+    ax, ay = acceleration(s[0], s[1], s[2], s[3], feet, n_legs, model)
+    curvature = (s[2] * s[2] + s[3] * s[3] + dx * ax + s[1] * ay - rate * rate) / length
+    ratio = model.leg_damping / model.k
+    return length - model.r0 + ratio * rate, rate + ratio * curvature
 
 
 @njit(cache=True, inline="always")
@@ -318,13 +282,13 @@ def guard_direction(kind, rule):
 
 
 @njit(cache=True)
-def guard_accepts(kind, s, t, feet, touchdown):
+def guard_accepts(kind, s, t, feet, model, touchdown):
     """Whether a located crossing of guard ``kind`` at time ``t`` [s] is a real event.
 
     A touchdown needs the body ahead of the stance foot; under the ``loading`` rule a crossing
     at which the new leg (at its angle then, ``landing_angle``) would not load leaves the leg
     in swing and is passed over, and under the ``falling`` rule so does one while the body
-    rises (a retracting leg can reach the ground then; a fixed one cannot). A crossing with
+    rises (a moving swing leg can reach the ground then; a held one cannot). A crossing with
     the leg turned past the vertical (``lands_past_vertical``) is taken under every rule: the
     step ends there and fails (``stepmap.after_first_stance``).
     """
@@ -332,7 +296,8 @@ def guard_accepts(kind, s, t, feet, touchdown):
         return True
     if s[0] <= feet[0]:
         return False
-    angle = landing_angle(touchdown, t)
+    angle = landing_angle(s, t, feet, 1 if kind == GUARD_TOUCHDOWN else IN_FLIGHT, touchdown,
+                          model)
     if lands_past_vertical(angle):
         return True
     if touchdown.rule == LOADING:

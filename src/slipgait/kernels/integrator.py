@@ -22,17 +22,18 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from .dynamics import (GUARD_TOUCHDOWN, N_GUARDS, STATE_SIZE, Model, Touchdown, acceleration,
+from .dynamics import (GUARD_TOUCHDOWN, N_GUARDS, STATE_SIZE, Touchdown,
                        extends_past_rest_length, guard, guard_accepts, guard_direction,
                        guard_foot, leg_length_motion, rest_length_dip_time, rhs,
                        touchdown_guard)
+from .model import Model, acceleration
 from .recording import record_sample, uniform_times
 from .tableau import A, D, E3, E5, ERROR_EXPONENT, INTERPOLATOR_POWER, N_STAGES, N_STAGES_EXTENDED
 
 
 class Tolerances(NamedTuple):
     """The integration tolerances as the kernels take them (a tuple of four floats for numba;
-    build it with floats, as ``Model``)."""
+    build it with floats, as ``model.Model``)."""
 
     rtol: float
     """Relative tolerance of the local error estimate."""
@@ -160,7 +161,7 @@ def rk_step(s, f, h, K, feet, n_legs, model, s_new):
                 a2 += c * K[q, 2]
                 a3 += c * K[q, 3]
         vx, vy = s[2] + h * a2, s[3] + h * a3
-        ax, ay = acceleration(s[0] + h * a0, s[1] + h * a1, feet, n_legs, model)
+        ax, ay = acceleration(s[0] + h * a0, s[1] + h * a1, vx, vy, feet, n_legs, model)
         K[i, 0] = vx
         K[i, 1] = vy
         K[i, 2] = ax
@@ -193,7 +194,7 @@ def _stage_state(s, h, K, i, out):
 @njit(cache=True, inline="always")
 def _stage_derivative(state, feet, n_legs, model, K, i):
     """Row ``i`` of ``K`` = rhs(state)."""
-    ax, ay = acceleration(state[0], state[1], feet, n_legs, model)
+    ax, ay = acceleration(state[0], state[1], state[2], state[3], feet, n_legs, model)
     K[i, 0] = state[2]
     K[i, 1] = state[3]
     K[i, 2] = ax
@@ -323,9 +324,10 @@ def guard_on_interpolant(kind, rate, s, F, t, h, theta, context, probe):
 
 
 @njit(cache=True)
-def illinois(kind, rate, s, F, t, h, a, fa, b, fb, context, probe):
-    """Zero in [a, b] (fractions of the step of size ``h`` [s] from ``(t, s)``, fa·fb ≤ 0) of
-    the guard or its rate."""
+def illinois(kind, rate, s, F, t, h, bracket, context, probe):
+    """Zero of the guard or its rate in ``bracket = (a, fa, b, fb)``: fractions a < b of the
+    step of size ``h`` [s] from ``(t, s)`` with the values fa, fb there (fa·fb ≤ 0)."""
+    a, fa, b, fb = bracket
     for _ in range(200):
         if abs(b - a) <= ROOT_TOLERANCE or fb == 0.0:
             break
@@ -353,18 +355,19 @@ def guard_crossing(i, G, s, F, t, h, context, probe):
     split, f_split = 1.0, after  # the end of the first bracket: the extremum, if any
     n_brackets = 1
     if may_hide_crossings(before, after, G[RATE_BEFORE, i], G[RATE_AFTER, i], direction):
-        split = illinois(kind, True, s, F, t, h, 0.0, G[RATE_BEFORE, i], 1.0,
-                         G[RATE_AFTER, i], context, probe)
+        split = illinois(kind, True, s, F, t, h, (0.0, G[RATE_BEFORE, i], 1.0,
+                                                  G[RATE_AFTER, i]), context, probe)
         f_split = guard_on_interpolant(kind, False, s, F, t, h, split, context, probe)
         n_brackets = 2
     start, f_start = 0.0, before
     for j in range(n_brackets):
         end, f_end = (split, f_split) if j == 0 else (1.0, after)
         if crossed(f_start, f_end, direction):
-            theta = illinois(kind, False, s, F, t, h, start, f_start, end, f_end, context,
+            theta = illinois(kind, False, s, F, t, h, (start, f_start, end, f_end), context,
                              probe)
             dense_state(s, F, theta, probe)
-            if guard_accepts(kind, probe, t + theta * h, context.feet, context.touchdown):
+            if guard_accepts(kind, probe, t + theta * h, context.feet, context.model,
+                             context.touchdown):
                 return theta
         start, f_start = end, f_end
     return 2.0
@@ -414,13 +417,20 @@ def rest_length_start(guards, values, s, f, feet, h):
     (``dynamics.extends_past_rest_length``): a leg that is longer than r0 and extending within
     COINCIDENCE_S lifts off at once, which the sign test of ``crossed`` could miss for a guard
     that starts a rounding error above zero. Every other such leg is integrated as usual, its
-    first step kept below a quarter of any dip below r0.
+    first step kept below a quarter of any dip below r0. A lift-off guard that starts above
+    the tolerance belongs to a damped leg that would pull (on S, extending fast near rest
+    length: ``dynamics.liftoff_guard``): it lifts off at once, since a leg only pushes (an
+    undamped leg starts no phase longer than r0).
     Returns ``(index, h)``: the guard index of a leg that lifts off at once or NO_EVENT, and
     the first step size.
     """
     for i in range(guards.shape[0]):
         foot = guard_foot(guards[i], feet)
-        if math.isnan(foot) or abs(values[i]) > REST_LENGTH_TOLERANCE:
+        if math.isnan(foot):
+            continue
+        if values[i] > REST_LENGTH_TOLERANCE:
+            return i, h
+        if values[i] < -REST_LENGTH_TOLERANCE:
             continue
         rate, curvature = leg_length_motion(s, f, foot)
         if extends_past_rest_length(values[i], rate, curvature, COINCIDENCE_S):
@@ -488,8 +498,7 @@ def integrate_phase_path(s, t, h, t_end, context, tol, recorder, work, path):
         if may_cross(guards, G, touchdown.rule):
             if uniform:  # the event overwrites s; the samples before it need the step's start
                 work[STEP_START_ROW, :] = s
-            index, second, theta = event_in_step(s, f, s_new, t, h, K, F, stage, probe, G,
-                                                 context)
+            index, second, theta = event_in_step(s, f, s_new, t, h, K, F, probe, G, context)
             if index != NO_EVENT:
                 if uniform:
                     record_on_clock(recorder, work[STEP_START_ROW], F, t, h, t + theta * h,
@@ -557,13 +566,14 @@ def _guards_at(context, s, t, G, value_row, rate_row):
 
 
 @njit(cache=True)
-def event_in_step(s, f, s_new, t, h, K, F, stage, probe, G, context):
+def event_in_step(s, f, s_new, t, h, K, F, probe, G, context):
     """First event inside the accepted step of size ``h`` [s] from ``(t, s)`` to ``s_new``
     (stages in ``K``), for a step where ``may_cross``.
 
-    Fills the step's dense output ``F`` and returns as ``event_on_dense``.
+    Fills the step's dense output ``F`` (with ``probe`` as the scratch state of its extra
+    stages, free until the event search writes it) and returns as ``event_on_dense``.
     """
-    dense_coefficients(s, s_new, h, K, context.feet, context.n_legs, context.model, F, stage)
+    dense_coefficients(s, s_new, h, K, context.feet, context.n_legs, context.model, F, probe)
     return event_on_dense(s, f, s_new, t, h, K, F, probe, G, context)
 
 
@@ -598,7 +608,7 @@ def store_step(row, t, h, s, f, s_new):
 
 
 @njit(cache=True, inline="always")
-def touchdown_may_cross(path, n, touchdown, r0, direction):
+def touchdown_may_cross(path, n, feet, touchdown, model, direction):
     """``may_cross`` for the touchdown guard alone over stored step ``n`` of ``path``, on the
     stored times, heights and vertical speeds without copying the states: the same
     arithmetic, so the same decision bit for bit, at a fraction of the cost (most stored
@@ -606,10 +616,12 @@ def touchdown_may_cross(path, n, touchdown, r0, direction):
     instead, for any guards, measured ~8 % slower per map step (seven alternations): the
     views and the guard dispatch cost what the copy did."""
     t, h = path[n, 0], path[n, 1]
-    before, rate_before = touchdown_guard(path[n, STORED_START + 1], path[n, STORED_START + 3],
-                                          t, touchdown, r0)  # y, then v_y
-    after, rate_after = touchdown_guard(path[n, STORED_END + 1], path[n, STORED_END + 3],
-                                        t + h, touchdown, r0)
+    before, rate_before = touchdown_guard(
+        path[n, STORED_START], path[n, STORED_START + 1], path[n, STORED_START + 2],
+        path[n, STORED_START + 3], t, feet, 1, touchdown, model)
+    after, rate_after = touchdown_guard(
+        path[n, STORED_END], path[n, STORED_END + 1], path[n, STORED_END + 2],
+        path[n, STORED_END + 3], t + h, feet, 1, touchdown, model)
     if crossed(before, after, direction):
         return True
     return may_hide_crossings(before, after, rate_before, rate_after, direction)
@@ -641,7 +653,7 @@ def replay_path(path, n_steps, dense, n_new, context, s, work):
     touchdown_direction = guard_direction(GUARD_TOUCHDOWN, touchdown.rule)
     for n in range(n_steps):
         if touchdown_only and n < n_steps - 1 and not touchdown_may_cross(
-                path, n, touchdown, model.r0, touchdown_direction):
+                path, n, feet, touchdown, model, touchdown_direction):
             continue  # the decision ``may_cross`` makes below, read off the stored row
         watched = PhaseContext(guards if n == n_steps - 1 else new_guards, feet, n_legs, model,
                                touchdown)

@@ -18,14 +18,15 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-from .dynamics import leg_force
+from .model import leg_force
 
 SAMPLE_COLUMNS = 12
 """t [s], x, y [m], vx, vy [m/s], phase code, start-foot x [m], new-foot x [m] (nan when in
 swing), start-leg force (fx, fy) [N], new-leg force (fx, fy) [N]."""
 
-EVENT_COLUMNS = 6
-"""t [s], event kind code, x, y [m], vx, vy [m/s]."""
+EVENT_COLUMNS = 7
+"""t [s], event kind code, x, y [m], vx, vy [m/s], the landing leg's angle from the
+horizontal [rad] (at a touchdown; nan at other events)."""
 
 CLOCK_SIZE = 3
 """``(dt [s], k, t0 [s])``: sampling interval (0: the integrator's nodes), index of the next
@@ -77,7 +78,6 @@ def record_sample(samples, counts, t, s, phase, start_foot, new_foot, model):
     counts[0] = n + 1
     if n >= samples.shape[0]:
         return
-    k, r0 = model.k, model.r0
     samples[n, 0] = t
     for j in range(4):
         samples[n, 1 + j] = s[j]
@@ -85,14 +85,15 @@ def record_sample(samples, counts, t, s, phase, start_foot, new_foot, model):
     samples[n, 6] = start_foot
     samples[n, 7] = new_foot
     for column, foot in ((8, start_foot), (10, new_foot)):
-        fx, fy = (0.0, 0.0) if math.isnan(foot) else leg_force(s[0], s[1], foot, k, r0)
+        fx, fy = (0.0, 0.0) if math.isnan(foot) else leg_force(s[0], s[1], s[2], s[3], foot,
+                                                                model)
         samples[n, column] = fx
         samples[n, column + 1] = fy
 
 
 @njit(cache=True)
-def record_event(events, counts, t, kind, s):
-    """Append one event row."""
+def record_event(events, counts, t, kind, s, angle=math.nan):
+    """Append one event row; ``angle`` [rad] is the landing leg's at a touchdown."""
     n = counts[1]
     counts[1] = n + 1
     if n >= events.shape[0]:
@@ -101,3 +102,4 @@ def record_event(events, counts, t, kind, s):
     events[n, 1] = kind
     for j in range(4):
         events[n, 2 + j] = s[j]
+    events[n, 6] = angle

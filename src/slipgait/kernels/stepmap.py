@@ -45,6 +45,7 @@ from .dynamics import (
     touchdown_loads,
     touchdown_reset,
 )
+from .model import IN_FLIGHT, swing_leg_moves
 from .integrator import (NO_EVENT, PATH_COLUMNS, WORKSPACE_ROWS, PhaseContext, PhaseRecorder,
                          copy_state, integrate_phase, integrate_phase_path, phase_guards,
                          replay_path)
@@ -61,7 +62,7 @@ DOUBLE_STANCE_GUARDS = phase_guards(GUARD_LIFTOFF_FIRST, GUARD_LIFTOFF_SECOND, G
 TO_MIDSTANCE_GUARDS = phase_guards(GUARD_MIDSTANCE, GUARD_LIFTOFF_FIRST, GUARD_GROUND,
                                    GUARD_FORWARD)
 FLIGHT_GUARDS = phase_guards(GUARD_FLIGHT_TOUCHDOWN, GUARD_GROUND)
-"""The guards of a flight integrated numerically (a retracting swing leg, ``fly``)."""
+"""The guards of a flight integrated numerically (a moving swing leg, ``fly``)."""
 ANGLE_FREE_GUARDS = TO_TOUCHDOWN_GUARDS[1:]
 """The guards of the first single stance phase that do not depend on the angle of attack (all
 but the first, the touchdown)."""
@@ -117,11 +118,11 @@ def fly(s, t, h, feet, model, touchdown, tol, recorder, work):
     Returns ``(failure, t, h)``: ``failure`` 0 with ``s`` the state at touchdown at time ``t``,
     or FALL (the swing leg never reaches the ground from above: ``s`` and ``t`` stay those of
     the lift-off) or TIMEOUT. A leg held at its angle lands where the parabola meets
-    ``r0·sin α`` (``flight_touchdown_time``); a retracting one (``retraction_rate`` > 0) is
-    integrated (``fly_retracting``).
+    ``r0·sin α`` (``flight_touchdown_time``); a moving one (``model.swing_leg_moves``) is
+    integrated (``fly_moving_leg``).
     """
-    if touchdown.retraction_rate != 0.0:
-        return fly_retracting(s, t, h, feet, model, touchdown, tol, recorder, work)
+    if swing_leg_moves(model):
+        return fly_moving_leg(s, t, h, feet, model, touchdown, tol, recorder, work)
     g = model.g
     record, samples, counts, clock = (recorder.record, recorder.samples, recorder.counts,
                                       recorder.clock)
@@ -145,15 +146,16 @@ def fly(s, t, h, feet, model, touchdown, tol, recorder, work):
 
 
 @njit(cache=True)
-def fly_retracting(s, t, h, feet, model, touchdown, tol, recorder, work):
-    """``fly`` for a retracting swing leg: the foot's height ``y − r0·sin(α + ω·t)`` has no
+def fly_moving_leg(s, t, h, feet, model, touchdown, tol, recorder, work):
+    """``fly`` for a moving swing leg: the foot's height ``y − r0·sin α(t)`` has no
     closed-form zero, so flight (no leg in stance) is integrated by ``integrate_phase`` with
     the flight touchdown and the ground as guards. Its stages are exact on the parabola (the
     error estimate vanishes, so the steps grow to ``max_step_s``), and the touchdown is
     located on the dense output as every other event."""
     x0, y0, vx0, vy0 = s[0], s[1], s[2], s[3]
     index, _, t_end, h = integrate_phase(
-        s, t, h, tol.max_time_s, PhaseContext(FLIGHT_GUARDS, feet, 0, model, touchdown), tol,
+        s, t, h, tol.max_time_s, PhaseContext(FLIGHT_GUARDS, feet, IN_FLIGHT, model, touchdown),
+        tol,
         _phase_recorder(recorder, FLIGHT, math.nan, math.nan), work)
     if index == 0:
         return 0, t_end, h
@@ -184,8 +186,9 @@ def step_map(r, vy, vx, alpha, model, rule, tol, recorder):
         Forward speed on S [m/s].
     alpha : float
         Angle of attack from the horizontal [rad].
-    model : dynamics.Model
-        Mass [kg], leg stiffness [N/m], rest length [m] and gravity [m/s²].
+    model : model.Model
+        Mass [kg], leg stiffness [N/m], rest length [m], gravity [m/s²] and the laws of the
+        swing leg and the stance legs.
     rule : int
         ``TouchdownRule`` code.
     tol : integrator.Tolerances
@@ -262,14 +265,14 @@ def after_first_stance(index, s, t, h, feet, model, touchdown, tol, recorder, wo
     r0 = model.r0
     record, events, counts = recorder.record, recorder.events, recorder.counts
     if index == 0:
-        alpha = landing_angle(touchdown, t)
+        alpha = landing_angle(s, t, feet, 1, touchdown, model)
         failure = landing_failure(s, alpha)
         if failure != 0:
             return finish(failure, s, t, recorder)
         gait = WALK if s[3] < 0.0 else GROUNDED_RUN
         feet[1] = touchdown_reset(s[0], alpha, r0)
         if record:
-            record_event(events, counts, t, EVENT_TOUCHDOWN, s)
+            record_event(events, counts, t, EVENT_TOUCHDOWN, s, alpha)
         failure, t, h = double_stance(s, t, h, feet, model, touchdown, tol, recorder, work)
         if failure != 0:
             return finish(failure, s, t, recorder)
@@ -280,13 +283,13 @@ def after_first_stance(index, s, t, h, feet, model, touchdown, tol, recorder, wo
         failure, t, h = fly(s, t, h, feet, model, touchdown, tol, recorder, work)
         if failure != 0:
             return finish(failure, s, t, recorder)
-        alpha = landing_angle(touchdown, t)
+        alpha = landing_angle(s, t, feet, IN_FLIGHT, touchdown, model)
         failure = landing_failure(s, alpha)
         if failure != 0:
             return finish(failure, s, t, recorder)
         feet[1] = touchdown_reset(s[0], alpha, r0)
         if record:
-            record_event(events, counts, t, EVENT_FLIGHT_TOUCHDOWN, s)
+            record_event(events, counts, t, EVENT_FLIGHT_TOUCHDOWN, s, alpha)
     else:
         return finish(common_failure(index), s, t, recorder)
     feet[0], feet[1] = feet[1], math.nan
@@ -415,7 +418,7 @@ ended it (NO_EVENT: time bound), its end time and next step size [s], its accept
 cached by ``replay_path``, and the state at its end."""
 StepInputs = namedtuple("StepInputs", ["state", "model", "rule", "tol"])
 """What every angle's step from one state shares: the state on S (r [m], vy, vx [m/s]), the
-``dynamics.Model``, the ``TouchdownRule`` code and the ``integrator.Tolerances``."""
+``model.Model``, the ``TouchdownRule`` code and the ``integrator.Tolerances``."""
 BAND_FAILURES = (FALL, BACKWARDS)
 """The failures a strided scan fills in without integrating (``fill_failure_bands``): the
 body falling or rolling back, which fill wide bands along α. The other failures are not

@@ -7,10 +7,11 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from slipgait.kernels.codes import TouchdownRule
+from slipgait.kernels.codes import SwingLaw, TouchdownRule
 from slipgait.kernels.dynamics import (GUARD_FORWARD, GUARD_GROUND, GUARD_LIFTOFF_FIRST,
-                                       GUARD_TOUCHDOWN, N_GUARDS, Model, Touchdown, guard,
+                                       GUARD_TOUCHDOWN, N_GUARDS, Touchdown, guard,
                                        guard_direction, rhs)
+from slipgait.kernels.model import Model
 from slipgait.kernels.integrator import (NO_EVENT, PATH_COLUMNS, RATE_AFTER, RATE_BEFORE,
                                          VALUE_AFTER, VALUE_BEFORE, WORKSPACE_ROWS, PhaseContext,
                                          PhaseRecorder, Tolerances, crossed, dense_coefficients,
@@ -34,7 +35,7 @@ def quiet_phase():
 def single_stance(guards, feet, touchdown_height, alpha):
     """The ``PhaseContext`` of single stance on ``feet[0]`` watching ``guards``."""
     return PhaseContext(phase_guards(*guards), feet, 1, MODEL,
-                        Touchdown(touchdown_height, alpha, 0.0, int(TouchdownRule.LOADING)))
+                        Touchdown(touchdown_height, alpha, int(TouchdownRule.LOADING)))
 
 
 @pytest.mark.parametrize("before, after, direction, expected", [
@@ -97,13 +98,14 @@ SPEEDS = st.sampled_from([-0.3, 0.0, 0.3]) | st.floats(-1.0, 1.0)
 @settings(max_examples=300, deadline=None)
 @given(y_before=HEIGHTS, y_after=HEIGHTS, vy_before=SPEEDS, vy_after=SPEEDS,
        alpha=st.floats(1.0, 1.5), t=st.floats(0.0, 0.6),
-       retraction_rate=st.sampled_from([0.0, 0.0, 1.0, 5.0]) | st.floats(0.0, 30.0),
+       law=st.sampled_from(list(SwingLaw)),
+       coefficient=st.sampled_from([0.0, 0.0, 1.0, 5.0]) | st.floats(-0.5, 30.0),
        rule=st.sampled_from(list(TouchdownRule)))
 def test_touchdown_pre_check_on_a_stored_row_equals_may_cross(y_before, y_after, vy_before,
-                                                              vy_after, alpha, t,
-                                                              retraction_rate, rule):
+                                                              vy_after, alpha, t, law,
+                                                              coefficient, rule):
     """The replay skips a stored step by ``touchdown_may_cross``; it must decide exactly as
-    ``may_cross`` on the guard table of that step would, for a held and a retracting leg."""
+    ``may_cross`` on the guard table of that step would, for a held leg and every law."""
     s, s_new = np.array([0.1, y_before, 1.0, vy_before]), np.array([0.2, y_after, 1.0, vy_after])
     h = 0.01
     path = np.zeros((1, PATH_COLUMNS))
@@ -111,13 +113,14 @@ def test_touchdown_pre_check_on_a_stored_row_equals_may_cross(y_before, y_after,
     guards = np.array([GUARD_TOUCHDOWN])
     table = np.empty((4, 1))
     feet = np.array([0.0, math.nan])
-    touchdown = Touchdown(R0 * math.sin(alpha), alpha, retraction_rate, int(rule))
-    table[VALUE_BEFORE, 0], table[RATE_BEFORE, 0] = guard(GUARD_TOUCHDOWN, s, t, feet, MODEL,
+    model = Model(M, K, R0, G, int(law), coefficient)
+    touchdown = Touchdown(R0 * math.sin(alpha), alpha, int(rule))
+    table[VALUE_BEFORE, 0], table[RATE_BEFORE, 0] = guard(GUARD_TOUCHDOWN, s, t, feet, model,
                                                           touchdown)
     table[VALUE_AFTER, 0], table[RATE_AFTER, 0] = guard(GUARD_TOUCHDOWN, s_new, t + h, feet,
-                                                        MODEL, touchdown)
+                                                        model, touchdown)
     direction = guard_direction(GUARD_TOUCHDOWN, int(rule))
-    assert touchdown_may_cross(path, 0, touchdown, R0, direction) == may_cross(
+    assert touchdown_may_cross(path, 0, feet, touchdown, model, direction) == may_cross(
         guards, table, int(rule))
 
 

@@ -5,7 +5,7 @@ import math
 import numpy as np
 import pytest
 
-from slipgait.kernels.dynamics import Model
+from slipgait.kernels.model import Model
 from slipgait.kernels.recording import (CLOCK_SIZE, EVENT_COLUMNS, SAMPLE_COLUMNS, no_recorder,
                                         record_event, record_sample, uniform_times)
 

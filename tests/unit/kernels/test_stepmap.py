@@ -5,8 +5,9 @@ import math
 import numpy as np
 
 from slipgait import Outcome, SLIPParams
-from slipgait.kernels.dynamics import Model, touchdown_at
+from slipgait.kernels.dynamics import touchdown_at
 from slipgait.kernels.integrator import WORKSPACE_ROWS, Tolerances
+from slipgait.kernels.model import Model
 from slipgait.kernels.recording import no_recorder
 from slipgait.kernels.stepmap import (DURATION, R_NEXT, VX_NEXT, VY_NEXT, AngleScan,
                                       double_stance, step_map, step_map_angles_batch,

@@ -185,11 +185,17 @@ def test_an_interrupt_during_held_renames_acts_after_them():
 
     done = []
     worker = threading.Thread(target=lambda: done.append(True))
-    with pytest.raises(KeyboardInterrupt):
-        with interrupts_held():
-            os.kill(os.getpid(), signal.SIGINT)  # noted, not acted on
-            worker.start()
-            worker.join()
-            done.append("after the signal")
-    assert done == [True, "after the signal"]  # the block ran to its end, then the interrupt
-    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler
+    # Python's own handler, whatever an earlier test in this process left installed (a fresh
+    # clone's CI run once found none raised here, while every local run did)
+    before = signal.signal(signal.SIGINT, signal.default_int_handler)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            with interrupts_held():
+                os.kill(os.getpid(), signal.SIGINT)  # noted, not acted on
+                worker.start()
+                worker.join()
+                done.append("after the signal")
+        assert done == [True, "after the signal"]  # the block ran to its end, then the
+        assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # interrupt
+    finally:
+        signal.signal(signal.SIGINT, before)

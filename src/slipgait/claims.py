@@ -16,14 +16,17 @@ from dataclasses import dataclass
 
 import numpy as np
 import pandas as pd
+import xarray as xr
 
 from .analysis.phase import wrap_degrees
-from .codes import Gait
-from .comparison import FEWEST, PHASE_BAND_LIMIT_DEG, PaperStrategy
-from .gaits import transition_energy
+from .codes import Gait, Phase
+from .comparison import (EXPERIMENT_PHASE_DEG, FEWEST, PHASE_BAND_LIMIT_DEG, PaperStrategy,
+                         grf_progression)
+from .gaits import robust_froude_range, transition_energy
 from .params import SLIPParams
+from .regions import steps_into
 from .section import apex, r_range
-from .study import StudyResults, TransitionStudy
+from .study import PAPER, StudyResults, TransitionStudy
 
 UNMEASURED = ("not measured in this run: the paper does not state m, k and r0; `slipgait "
               "reproduce --preset paper-calibrated` shows how far the leg stiffness alone moves "
@@ -357,13 +360,18 @@ def _transition_claims(transitions: TransitionStudy | None, values):
                      "'When the transition matches the hip excursion of the experimental data, "
                      "the Froude number varies from 0.16 in walking to 0.08 in running': "
                      "symmetric robust start and target gaits of the planned transition"))
-    rows.append(_row("Froude number at constant Froude", "≈ 0.17",
-                     f"{values['froude_constant']:.3f}", froude_tolerance,
-                     _agrees(values, "froude_constant"),
+    froude = values["froude_constant"]
+    beyond = abs(froude - QUANTITIES["froude_constant"].paper) - FROUDE_TOLERANCE
+    rows.append(_row("Froude number at constant Froude", "≈ 0.17", f"{froude:.3f}",
+                     froude_tolerance, _agrees(values, "froude_constant"),
                      "'The simulated Froude number for this transition [constant Froude] is "
-                     "about 0.17': start gait of the transition"))
+                     "about 0.17': start gait of the transition",
+                     f"measured: the transition starts from the fastest symmetric robust walking "
+                     f"at {PAPER.transition_energy:g} J, Froude {froude:.4f}, {beyond:.4f} "
+                     f"beyond the tolerance; {UNMEASURED}"))
     hip_tolerance = f"±{100 * HIP_TOLERANCE:g} % of the paper's value"
-    said = {"fit": "'The hip excursion has an amplitude of 5.2 cm in walking and 8.3 cm'",
+    said = {"fit": "'The hip excursion has an amplitude of 5.2 cm in walking and 8.3 cm which "
+                   "also similar to the one reported in [Ivanenko2011] which is around 7 cm'",
             "constant": "'When the transition keeps the Froude number constant the hip "
                         "excursion decreases from 5.7 cm in walking to 3.7 cm in running'"}
     for name, key in (("fitting the experiment", "fit"), ("at constant Froude", "constant")):
@@ -497,14 +505,491 @@ def _angular_gap(value: float, low: float, high: float, turn: float) -> float:
     return max(low - shifted, shifted - high, 0.0)
 
 
+LOW_ENERGY_DELTA = 0.75
+"""The Δα [deg] whose energies with robust walking are the paper's "low energy levels": the
+largest of the paper's Δα below 1° ("considering an interval length lower than 1°, robust walking
+exists only at low locomotion energies")."""
+
+
+def _energies(mask: xr.DataArray) -> list[float]:
+    """The energies [J] at which a region (``fraction_…`` on energy) is not empty."""
+    return [float(E) for E in mask.energy.values[mask.values > 0]]
+
+
+def _energy_list(energies: list[float]) -> str:
+    """``830, 840 J`` or ``none``."""
+    return ", ".join(f"{E:g}" for E in energies) + " J" if energies else "none"
+
+
+def _robustness_statements(regions, params) -> list[dict]:
+    """§3 on the robust areas and speeds of Fig. VxVblStbl a and d, each measured as worded."""
+    if regions is None or any(f"fraction_robust_{gait}" not in regions for gait in Gait):
+        return []
+    return [_grounded_robustness_row(regions), _walking_at_low_energies_row(regions),
+            *([_walking_froude_by_delta_row(regions, params)] if params else [])]
+
+
+def _grounded_robustness_row(regions) -> dict:
+    """'the grounded running gait is less robust than walking and running': at every energy and
+    Δα its robust area is below both others' (or it has none)."""
+    area = {gait: 100 * regions[f"fraction_robust_{gait}"] for gait in Gait}
+    others = np.minimum(area[Gait.WALK], area[Gait.RUN])
+    grounded = area[Gait.GROUNDED_RUN]
+    less = (grounded < others) | (grounded == 0)
+    excess = (grounded - others).where(grounded > 0)
+    if not np.isfinite(excess.max()):
+        return _row("grounded running is less robust than walking and running",
+                    "less robust than both", "no robust grounded running",
+                    "every energy and Δα of Fig. VxVblStbl a", True,
+                    "'Results show that the grounded running gait is less robust that walking "
+                    "and running': robust area of grounded running below those of walking and "
+                    "of running (or none), at each energy and Δα")
+    worst = excess.where(excess == excess.max(), drop=True)
+    E, delta = float(worst.energy[0]), float(worst.delta_alpha[0])
+    at = {gait: float(area[gait].sel(energy=E, delta_alpha=delta)) for gait in Gait}
+    case = (f"{E:g} J, Δα = {delta:g}°: grounded running {at[Gait.GROUNDED_RUN]:.1f} %, walking "
+            f"{at[Gait.WALK]:.1f} %, running {at[Gait.RUN]:.1f} % of S")
+    return _row("grounded running is less robust than walking and running",
+                "less robust than both", f"less at {int(less.sum())} of {less.size} (E, Δα); "
+                f"most robust against the others at {case}",
+                "every energy and Δα of Fig. VxVblStbl a", bool(less.all()),
+                "'Results show that the grounded running gait is less robust that walking and "
+                "running': robust area of grounded running below those of walking and of "
+                "running (or none), at each energy and Δα",
+                f"measured: at {case}")
+
+
+def _walking_at_low_energies_row(regions) -> dict:
+    """'For an interval length bigger than 1° walking is not possible in all the low energy
+    levels': each Δα > 1° lacks robust walking at one of the energies with robust walking at
+    Δα < 1° at least."""
+    low = _energies(regions.fraction_robust_walk.sel(delta_alpha=LOW_ENERGY_DELTA))
+    bigger = [float(d) for d in regions.delta_alpha.values if d > 1.0]
+    missing = {d: sorted(set(low) - set(_energies(regions.fraction_robust_walk.sel(
+        delta_alpha=d)))) for d in bigger}
+    shown = "; ".join(f"Δα = {d:g}°: none at {_energy_list(gone)}" for d, gone in
+                      missing.items())
+    full = [d for d, gone in missing.items() if not gone]
+    return _row("for Δα > 1° robust walking is missing at some low energy",
+                "not at all low energies", shown or "no Δα > 1°",
+                f"every Δα > 1°, against the energies with robust walking at Δα = "
+                f"{LOW_ENERGY_DELTA:g}° ({_energy_list(low)})",
+                bool(bigger) and not full,
+                "'For an interval length bigger than 1° walking walking is not possible in all "
+                "the low energy levels': for each Δα > 1° of Fig. VxVblStbl a, the 'low "
+                "energies' where robust walking exists at Δα < 1° ('considering an interval "
+                "length lower than 1°, robust walking exists only at low locomotion energies') "
+                "without robust walking",
+                "measured: robust walking exists at every low energy for Δα = "
+                + ", ".join(f"{d:g}°" for d in full))
+
+
+def _walking_froude_by_delta_row(regions, params) -> dict:
+    """'The bigger the Δα, the lower the walking Froude number' (Fig. VxVblStbl d): the top
+    Froude number of robust walking strictly lower at each next Δα, or walking gone. Never
+    higher, by construction (a larger Δα's robust set lies inside the smaller's): only a
+    strict drop can fail."""
+    top = robust_froude_range(regions, params).froude_max_walk
+    pairs = same = 0
+    ties = []
+    for E in top.energy.values:
+        values = top.sel(energy=E).values
+        for k in range(values.size - 1):
+            if np.isfinite(values[k]):
+                pairs += 1
+                if np.isfinite(values[k + 1]) and values[k + 1] >= values[k]:
+                    same += 1
+                    ties.append(f"{E:g} J, Δα {top.delta_alpha.values[k]:g}° → "
+                                f"{top.delta_alpha.values[k + 1]:g}°")
+    return _row("the bigger Δα, the lower the top Froude number of robust walking",
+                "lower at each larger Δα",
+                f"lower (or walking gone) at {pairs - same} of {pairs} steps of Δα",
+                "strict: a top speed that stays is not lower", same == 0,
+                "'Results show that the length of the interval affects the maximum Froude "
+                "number in the walking gait. The bigger the Δα, the lower the walking Froude "
+                "number': the largest Froude number over robust walking (Fig. VxVblStbl d) at "
+                "each energy, from each Δα to the next (it cannot rise: the robust set of a "
+                "larger Δα lies inside the smaller's)",
+                "measured: the top speed stays at " + "; ".join(ties[:4])
+                + (f" and {len(ties) - 4} more" if len(ties) > 4 else ""))
+
+
+def _symmetric_walking_statements(gaits, params) -> list[dict]:
+    """§3.1 on symmetric robust walking as energy grows (Fig. VxVblStbl e–g)."""
+    if not gaits or params is None:
+        return []
+    walking = {E: rows for E, rows in robust_walking(gaits).items() if len(rows)}
+    r_apex = apex(min(gaits), params)[0]
+    distance = pd.Series({E: float(np.min(np.abs(rows.r - r_apex))) for E, rows in
+                          walking.items()})
+    top = pd.Series({E: float(rows.froude.max()) for E, rows in walking.items()})
+    away = bool(distance.is_monotonic_increasing and distance.iloc[-1] > distance.iloc[0])
+    slower = bool(top.is_monotonic_decreasing and top.iloc[-1] < top.iloc[0])
+    shown = (f"nearest the apex {', '.join(f'{1000 * d:.0f}' for d in distance)} mm; top Froude "
+             f"{', '.join(f'{f:.3f}' for f in top)} at {_energy_list(list(distance.index))}")
+    above = {E: table[(table.robust == True) & (table.gait != Gait.RUN)]  # noqa: E712
+             for E, table in sorted(gaits.items()) if E > PAPER.transition_energy}
+    left = {E: rows for E, rows in above.items() if len(rows)}
+    remaining = "; ".join(f"{E:g} J: " + ", ".join(
+        f"{n} robust symmetric {Gait(g).noun}" for g, n in rows.gait.value_counts().items())
+        for E, rows in left.items())
+    return [
+        _row("symmetric robust walking moves away from the apex as energy grows, i.e. it "
+             "becomes slower", "away and slower", shown,
+             "the direction at every energy (the distance never shrinks, the top speed never "
+             "grows)", away and slower,
+             "'The figure shows that symmetric robust walking moves away from the apex of the "
+             "hemisphere as energy increases, i.e. it becomes slower': the least distance in r "
+             "of robust symmetric walking from the apex, and its largest Froude number, at each "
+             "energy with robust symmetric walking",
+             _away_cause(distance, top, away, slower)),
+        _row("above 840 J the only robust gait remaining is symmetric running",
+             "symmetric running only", remaining or f"running only above "
+             f"{PAPER.transition_energy:g} J", "none other at any energy above 840 J",
+             not left and bool(above),
+             "'For higher energies the gait transition is imminent, since the only robust gait "
+             "remaining is symmetric running': robust symmetric gaits other than running at the "
+             f"energies above {PAPER.transition_energy:g} J (Δα = 1°)",
+             f"measured: {remaining}"),
+    ]
+
+
+def _away_cause(distance: pd.Series, top: pd.Series, away: bool, slower: bool) -> str:
+    """What of 'moves away from the apex … i.e. it becomes slower' fails, measured."""
+    parts = []
+    if not away:
+        parts.append(f"its distance from the apex shrinks somewhere "
+                     f"({', '.join(f'{1000 * d:.0f}' for d in distance)} mm)")
+    if not slower:
+        fastest = float(top.idxmax())
+        parts.append(f"its top Froude number rises with energy up to {fastest:g} J "
+                     f"({top.iloc[0]:.3f} → {top.max():.3f}) and falls only after it")
+    return "measured: " + "; ".join(parts) if parts else ""
+
+
+def _mechanism_statements(maps, regions) -> list[dict]:
+    """§3.2: the energies of each transition mechanism, and §4: mechanism 1 not reversible."""
+    if regions is None or "fraction_mechanism1_entry" not in regions:
+        return []
+    at = regions.sel(delta_alpha=PAPER.transition_delta)
+    found = {name: _energies(at[f"fraction_{name}"]) for name in
+             ("mechanism1_entry", "mechanism2_run_to_walk", "mechanism2_walk_to_run")}
+    between = [E for E in at.energy.values if 830.0 <= E <= 840.0]
+    exact = "exact: the energies of the paper's grid (every 10 J) between 830 and 840 J"
+    said = ("'This mechanism can be used in robust walking between 830 J and 840 J (see Figure "
+            "TrnstionRegion a)'", "'This mechanism is applicable for robust running between 830 "
+            "J and 840 J while in robust walking is only applicable around 840 J'")
+    around = found["mechanism2_walk_to_run"]
+    rows = [_row("mechanism 1 (robust walking → non-robust walking → robust running) at 830–840 J",
+                 "830–840 J", _energy_list(found["mechanism1_entry"]), exact,
+                 found["mechanism1_entry"] == between,
+                 f"{said[0]}: energies with robust walking that steps admissibly into the "
+                 "non-robust walking states that step admissibly into robust running (Δα = 1°)",
+                 f"measured: mechanism 1 exists at {_energy_list(found['mechanism1_entry'])}"),
+            _row("mechanism 2 from robust running at 830–840 J", "830–840 J",
+                 _energy_list(found["mechanism2_run_to_walk"]), exact,
+                 found["mechanism2_run_to_walk"] == between,
+                 f"{said[1]}: energies with robust running that steps admissibly into robust "
+                 "walking (Δα = 1°)",
+                 f"measured: at {_energy_list(found['mechanism2_run_to_walk'])}"),
+            _row("mechanism 2 from robust walking only around 840 J", "around 840 J",
+                 _energy_list(around), f"±{ENERGY_TOLERANCE:g} J (one step of the energy grid)",
+                 bool(around) and all(_within(E, 840.0, ENERGY_TOLERANCE) for E in around),
+                 f"{said[1]}: energies with robust walking that steps admissibly into robust "
+                 "running (Δα = 1°)", f"measured: at {_energy_list(around)}")]
+    if maps is not None:
+        rows.append(_irreversible_row(maps, regions, found["mechanism1_entry"]))
+    return rows
+
+
+def _irreversible_row(maps, regions, energies: list[float]) -> dict:
+    """§4 'The latter mechanism is not reversible, meaning that the system cannot go from
+    running back to this region in a single step': no running step of robust running lands in
+    mechanism 1's non-robust walking region, at the energies where mechanism 1 exists."""
+    counts = {}
+    for E in energies:
+        steps = steps_into(maps, regions, E, PAPER.transition_delta, Gait.RUN, "robust_run",
+                           "mechanism1_bridge")
+        counts[E] = {name: int(mask.sum()) for name, mask in steps.items()}
+    shown = "; ".join(f"{E:g} J: {c['any_angle']} of {c['source']} robust running states "
+                      f"({c['admissible']} with an admissible interval)"
+                      for E, c in counts.items()) or "mechanism 1 not found"
+    back = [E for E, c in counts.items() if c["any_angle"]]
+    return _row("mechanism 1 is not reversible: robust running cannot step back into its "
+                "non-robust walking region", "cannot, in a single step", shown,
+                "none, with any angle of the axis", bool(counts) and not back,
+                "'The latter mechanism is not reversible, meaning that the system cannot go from "
+                "running back to this region in a single step': robust running states with a "
+                "running step (any angle) into the non-robust walking states of mechanism 1, at "
+                "the energies where it exists (Δα = 1°)",
+                f"measured: running steps back at {_energy_list(back)}" if counts else
+                "not measured: no energy has mechanism 1")
+
+
+HUMAN_FROUDE = 0.5
+"""The Froude number of human gait transitions the paper compares with (Ivanenko 2011)."""
+SIXTY_PERCENT_TOLERANCE = 5.0
+"""'about 60 %' [percentage points]: half a unit of its one significant digit."""
+THIRD_RANGE = (7 / 24, 5 / 12)
+"""'around one third': nearer to 1/3 than to the neighbouring simple fractions 1/4 and 1/2."""
+IVANENKO_HIP_CM = 7.0
+"""The running hip excursion (amplitude) of Ivanenko 2011 [cm], as the paper quotes it."""
+
+
+def _transition_statements(transitions: TransitionStudy | None) -> list[dict]:
+    """§3.3, §4 and appendices B and C on the planned transitions, each measured as worded."""
+    if transitions is None:
+        return []
+    pairs = transitions.pairs
+    rows = [*_human_froude_rows(pairs), *_hip_statement_rows(pairs), _grf_statement_row(pairs),
+            _example_paths_row(pairs[PaperStrategy.CONSTANT_HIP]), *_angle_statement_rows(pairs)]
+    if transitions.table is not None:
+        rows += _phase_statement_rows(transitions.table)
+    return rows
+
+
+def _human_froude_rows(pairs) -> list[dict]:
+    """§3.3 'about 60 % smaller than … 0.5' and §4 'around one third of … (0.5)'."""
+    shares = {strategy: 100 * (1 - float(pairs[strategy][0].start.froude) / HUMAN_FROUDE)
+              for strategy in (PaperStrategy.CONSTANT_HIP, PaperStrategy.CONSTANT_FROUDE)}
+    highest = max(float(gait.froude) for pair in pairs.values() for result in pair
+                  for gait in (result.start, result.target))
+    third = highest / HUMAN_FROUDE
+    return [
+        _row("transitions at constant hip and constant Froude: Froude number about 60 % below "
+             "the human 0.5", "≈ 60 % smaller", ", ".join(
+                 f"{share:.0f} % ({strategy})" for strategy, share in shares.items()),
+             f"±{SIXTY_PERCENT_TOLERANCE:g} points (half a unit of its one digit)",
+             all(_within(share, 60.0, SIXTY_PERCENT_TOLERANCE) for share in shares.values()),
+             "'In both situations we obtain a Froude number that is about 60% smaller than the "
+             "one found in human gait transitions, which is around of 0.5': 1 − F/0.5 of the "
+             "walk → run transitions' start gaits (the Froude number they keep or start from)",
+             "measured: the start gaits' Froude numbers are "
+             + ", ".join(f"{float(pairs[s][0].start.froude):.3f}" for s in shares)),
+        _row("the highest Froude number of the strategies is about one third of the human 0.5",
+             "≈ 1/3", f"{third:.2f} (Froude {highest:.3f})",
+             f"nearer 1/3 than 1/4 or 1/2: {THIRD_RANGE[0]:.2f}–{THIRD_RANGE[1]:.2f}",
+             THIRD_RANGE[0] < third < THIRD_RANGE[1],
+             "'The highest Froude number achieved using the previous strategies is around one "
+             "third of the one observed in humans (0.5)': the largest Froude number of the "
+             "start and target gaits of all six transitions over 0.5",
+             f"measured: {third:.2f}"),
+    ]
+
+
+def _hip_statement_rows(pairs) -> list[dict]:
+    """§4 the running hip excursion against Ivanenko's 7 cm, and its direction at constant
+    Froude."""
+    fit = pairs[PaperStrategy.FITTING_EXPERIMENT][0]
+    running = 100 * float(fit.target.hip_amplitude)
+    similar = abs(8.3 - IVANENKO_HIP_CM)  # what the paper itself calls similar
+    froude = pairs[PaperStrategy.CONSTANT_FROUDE][0]
+    start, target = (100 * float(g.hip_amplitude) for g in (froude.start, froude.target))
+    return [
+        _row("the running hip excursion fitting the experiment is similar to Ivanenko's 7 cm",
+             "8.3 cm, similar to ≈ 7 cm", f"{running:.1f} cm",
+             f"±{similar:.1f} cm (the paper calls its 8.3 cm similar to 7 cm)",
+             _within(running, IVANENKO_HIP_CM, similar),
+             "'The hip excursion has an amplitude of 5.2 cm in walking and 8.3 cm which also "
+             "similar to the one reported in [Ivanenko2011] which is around 7 cm': amplitude of "
+             "the target running gait of the fitting strategy's walk → run transition",
+             f"measured: {running:.1f} cm"),
+        _row("at constant Froude the hip excursion decreases from walking to running",
+             "decreases", f"{start:.1f} → {target:.1f} cm", "the direction", target < start,
+             "'When the transition keeps the Froude number constant the hip excursion decreases "
+             "from 5.7 cm in walking to 3.7 cm in running': start and target gaits of the "
+             "walk → run transition at constant Froude", f"measured: {start:.1f} → {target:.1f} "
+             "cm"),
+    ]
+
+
+def _grf_statement_row(pairs) -> dict:
+    """§3.3 'A reduction of the peak in more than one step appears only on the case where we
+    matched the hip excursion of the experimental data'."""
+    falls = {strategy: grf_progression(pair[1], 2) for strategy, pair in pairs.items()}
+    fitting = PaperStrategy.FITTING_EXPERIMENT
+    only = falls[fitting][0] and not any(ok for s, (ok, _) in falls.items() if s != fitting)
+    shown = "; ".join(f"{strategy}: {'falls' if ok else 'does not fall'} at each of the last "
+                      f"two ({' → '.join(f'{v:.2f}' for v in peaks)} m g)"
+                      for strategy, (ok, peaks) in falls.items())
+    return _row("the running GRF peak falls over more than one step only when fitting the "
+                "experiment", "fitting strategy only", shown,
+                "exact: falls at each of the last two running contacts for that strategy alone",
+                only,
+                "'A reduction of the peak in more than one step appears only on the case where "
+                "we matched the hip excursion of the experimental data': the first GRF peak of "
+                "the running contacts of each run → walk transition, from its last steady step "
+                "on", "measured: the peak falls at each of the last two contacts for "
+                + (", ".join(str(s) for s, (ok, _) in falls.items() if ok) or "no strategy"))
+
+
+def _example_paths_row(pair) -> dict:
+    """§3.3 the numbered examples of Fig. TrnstionRegion a: walk → run by mechanism 1 in four
+    steps (1 → 2* → 3* → 4–5), run → walk by mechanism 2 in four (5 → 6* → 7* → 8–9), both
+    keeping the hip excursion."""
+    ours = [(result.mechanism, len(result.transition)) for result in pair]
+    paper = [(1, 4), (2, 4)]
+    return _row("the example transitions at constant hip excursion: walk → run by mechanism 1 "
+                "in 4 steps, run → walk by mechanism 2 in 4", "W→R mechanism 1, 4 steps; R→W "
+                "mechanism 2, 4 steps",
+                "; ".join(f"{d} mechanism {m}, {n} steps" for d, (m, n) in zip(("W→R", "R→W"),
+                                                                              ours)),
+                "exact: the mechanism and the number of steps", ours == paper,
+                "'For the first transition, the system starts at symmetric robust walking (1), "
+                "in the first step it moves to the non-robust transition region (2*) and "
+                "executes the transition to robust running (3*). With two further steps the "
+                "system is able to reach symmetric robust running (4-5). The transition in the "
+                "other direction starts at symmetric robust running (5). Then the system moves "
+                "to the robust transition region (6*) from which, in a single step, it changes "
+                "to robust walking (7*). With two more steps the system reaches symmetric "
+                "robust walking (8-9). In both transitions, the hip excursion was kept as "
+                "constant as possible.': our constant-hip transitions (planned with the fewest "
+                "steps), their mechanism and steps from the symmetric start to the symmetric "
+                "target gait",
+                "measured: " + "; ".join(
+                    f"{d} by mechanism {m} in {n} steps where the paper's example takes "
+                    f"mechanism {pm} in {pn}" for d, (m, n), (pm, pn)
+                    in zip(("W→R", "R→W"), ours, paper) if (m, n) != (pm, pn)))
+
+
+def _angle_statement_rows(pairs) -> list[dict]:
+    """Appendix B: the ~5° steady-state difference (needs the experiment) and 'selecting only
+    the even or the odd steps … the change of the angles of attack is going to look less
+    drastic' (measured on the model's run → walk sequences)."""
+    largest = {}
+    for strategy, pair in pairs.items():
+        sequence = np.array([float(pair[1].start.alpha), *pair[1].transition["alpha"],
+                             float(pair[1].target.alpha)])
+        every = float(np.max(np.abs(np.diff(sequence))))
+        halves = max(float(np.max(np.abs(np.diff(sequence[k::2])), initial=0.0))
+                     for k in (0, 1))
+        largest[strategy] = (every, halves)
+    calmer = all(halves < every for every, halves in largest.values())
+    return [
+        _row("the steady angles of attack differ from the experiment's by about 5°", "≈ 5°",
+             "the experiment's angles are not available", "—", None,
+             "'The difference of the angle of attack between the steady state gait (e.g. "
+             "walking or running) from the experiment and the model is around five degrees.'",
+             "the leg angles of Ivanenko 2011 (Fig. 2) are not published as numbers, and the "
+             "shipped recording is simulated (`slipgait.samples`)"),
+        _row("every other step, the model's run → walk angles change less drastically",
+             "less drastic", "; ".join(f"{strategy}: largest change {every:.1f}° every step, "
+                                       f"{halves:.1f}° every other" for strategy, (every, halves)
+                                       in largest.items()),
+             "the largest change between the angles kept, for every strategy", calmer,
+             "'This can be emulated with the model selecting only the even or the odd steps. In "
+             "any of these cases, the change of the angles of attack is going to look less "
+             "drastic and qualitatively more similar to the ones from the experiment.': the "
+             "largest change of the angle of attack [deg] along each run → walk sequence (start "
+             "gait, transition steps, target gait), and along its even or odd steps alone",
+             "measured: keeping every other step does not calm every sequence"),
+    ]
+
+
+def _band_sign(low: float, high: float) -> float:
+    """+1 or −1 when every angle of [low, high] [deg] has that sign in (−180°, 180°]; 0 when
+    the band holds 0° or 180°; nan without a band."""
+    if not (np.isfinite(low) and np.isfinite(high)):
+        return float("nan")
+    if np.ceil(low / 180.0) * 180.0 <= high:
+        return 0.0
+    return float(np.sign(wrap_degrees(0.5 * (low + high))))
+
+
+def _phase_statement_rows(table: pd.DataFrame) -> list[dict]:
+    """Appendix C on the directions and sizes of the phase changes against the experiment's
+    (W→R −35.0°, R→W +86.8°), over the band of analysis choices."""
+    experiment = EXPERIMENT_PHASE_DEG
+    signs = {row.strategy: _band_sign(row.phase_run_to_walk_low, row.phase_run_to_walk_high)
+             for row in table.itertuples()}
+    wanted = np.sign(experiment[Gait.RUN])
+    opposite = [s for s, sign in signs.items() if sign == -wanted]
+    undecided = [s for s, sign in signs.items() if not sign == sign or sign == 0]
+    direction = ("all" if not opposite and not undecided else None if not opposite else False)
+    shown = "; ".join(f"{row.strategy} {row.phase_run_to_walk:+.1f}° [{row.phase_run_to_walk_low:+.0f}, "
+                      f"{row.phase_run_to_walk_high:+.0f}]" for row in table.itertuples())
+    froude = table[table.strategy == str(PaperStrategy.CONSTANT_FROUDE)].iloc[0]
+    low, high = froude.phase_walk_to_run_low, froude.phase_walk_to_run_high
+    close = 36.3 - abs(experiment[Gait.WALK])  # what the paper itself calls very close
+    sizes = [abs(wrap_degrees(x)) for x in np.linspace(low, high, 181)] if np.isfinite(low) \
+        else []
+    near = bool(sizes) and min(abs(x - abs(experiment[Gait.WALK])) for x in sizes) <= close
+    reversed_ = _band_sign(low, high) == -np.sign(experiment[Gait.WALK])
+    inside = [row.strategy for row in table.itertuples()
+              if _in_band(experiment[Gait.WALK], row.phase_walk_to_run_low,
+                          row.phase_walk_to_run_high)
+              and _in_band(experiment[Gait.RUN], row.phase_run_to_walk_low,
+                           row.phase_run_to_walk_high)]
+    band = "over the band of analysis choices (a band holding 0° or 180° decides no direction)"
+    return [
+        _row("every strategy matches the experiment's direction of the run → walk phase change",
+             "all match (+86.8°)", shown, band,
+             direction == "all" if direction is not None else None,
+             "'All the simulated examples are able to match the direction of the change of "
+             "phase in the running to walking transition.': sign of each run → walk phase change "
+             "against the experiment's",
+             f"measured: {', '.join(opposite)} opposite" if opposite else
+             f"the analysis choices decide the direction for {', '.join(undecided)}"),
+        _row("walk → run at constant Froude: size very close to the experiment's, direction "
+             "opposite", "|36.3°| ≈ |−35.0°|, opposite",
+             f"{froude.phase_walk_to_run:+.1f}° [{low:+.0f}, {high:+.0f}]",
+             f"size within {close:.1f}° of 35.0° (the paper's own distance) somewhere in the "
+             f"band; direction {band}", near and reversed_,
+             "'The absolute value of the phase change for the transition from walking to "
+             "running at constant Froude number is very close to the experimental value, "
+             "however the direction of the change is opposite.'",
+             f"measured: the size is {min(sizes, default=float('nan')):.0f}–"
+             f"{max(sizes, default=float('nan')):.0f}° over the choices; the direction is "
+             f"{'opposite' if reversed_ else 'not opposite throughout'}"),
+        _row("no transition's phase change is in full accordance with the experiment", "none",
+             ", ".join(inside) if inside else "none", "both directions inside our band",
+             not inside,
+             "'However, none of the transitions shows a phase change in full accordance with "
+             "the experimental data.': the experiment's W→R and R→W values both inside a "
+             "strategy's bands", f"measured: {', '.join(inside)} hold both"),
+    ]
+
+
+def _in_band(value: float, low: float, high: float) -> bool:
+    """Whether ``value`` [deg] lies in [low, high] modulo 360°."""
+    return any(_angular_gap(value, low, high, turn) == 0 for turn in (-360.0, 0.0, 360.0))
+
+
+def _hopping_statement(hop) -> list[dict]:
+    """§3.4 'from single stance phase to double stance phase then to single stance phase and
+    finally to flight phase': the phases of one hopping cycle from S."""
+    if hop is None:
+        return []
+    traj = hop.trajectory
+    one = traj.phase[traj.step < 2]
+    changes = np.concatenate([[True], one[1:] != one[:-1]])
+    order = [Phase(code).name.lower().replace("_", " ") for code in one[changes]]
+    paper = ["single stance", "double stance", "single stance", "flight"]
+    return [_row("the hopping cycle's phases: single → double → single stance → flight",
+                 " → ".join(paper), " → ".join(order), "exact order (then back to single "
+                 "stance)", order[:4] == paper and order[4:] in ([], ["single stance"]),
+                 "'By looking at the vertical ground reaction forces in the figure, we see the "
+                 "different phases that compose this gait; from single stance phase to double "
+                 "stance phase then to single stance phase and finally to flight phase.': the "
+                 "contact phases of one W_α R_β cycle from S", f"measured: {' → '.join(order)}")]
+
+
 def evaluate_claims(results: StudyResults) -> pd.DataFrame:
     """Claims table from a study's results (the claims of stages that gave nothing are left
     out)."""
     values = measure_quantities(results)
-    rows = (_region_claims(results.regions, results.refinement, values)
+    regions = results.regions
+    params = (SLIPParams.from_attrs(regions.attrs)
+              if regions is not None and "param_k" in regions.attrs else None)
+    rows = (_region_claims(regions, results.refinement, values)
+            + _robustness_statements(regions, params)
             + _gait_claims(results.gaits, values)
-            + _milestone_claims(results.gaits, results.regions)
-            + _transition_claims(results.transitions, values))
+            + _milestone_claims(results.gaits, regions)
+            + _symmetric_walking_statements(results.gaits, params)
+            + _mechanism_statements(results.maps, regions)
+            + _transition_claims(results.transitions, values)
+            + _transition_statements(results.transitions)
+            + _hopping_statement(results.hopping))
     hop = results.hopping
     found = "not found" if hop is None else (
         f"found: α = {hop.alpha:.1f}° in [{hop.alpha_interval[0]:.1f}, "

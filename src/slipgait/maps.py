@@ -164,6 +164,16 @@ class Grid:
         second angle (every Δα > 0 resolved exactly)."""
         return cls(n_r=31, n_vy=31, alpha_step=0.5)
 
+    def finer(self, factor: float = 1.5) -> Grid:
+        """This grid with ``factor`` times as many intervals on each axis (r, v_y and the
+        angles), the angle range kept: the grid on which a claim is checked to hold
+        (``claims``). The angle stride is the default for the finer angle step."""
+        check_number("factor", factor, "1", 1.0, 10.0)
+        spacing = self.alpha_step / factor
+        return Grid(n_r=round((self.n_r - 1) * factor) + 1,
+                    n_vy=round((self.n_vy - 1) * factor) + 1, alpha_min=self.alpha_min,
+                    alpha_max=self.alpha_max, alpha_step=spacing)
+
     @property
     def delta_alpha_floor(self) -> float:
         """The Δα [deg] its maps resolve: every Δα above it (and, with ``angle_stride`` 1,

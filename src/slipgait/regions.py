@@ -34,7 +34,7 @@ if TYPE_CHECKING:
     import pandas as pd
 
 __all__ = ["compute_regions", "contains", "image_cells", "refine_max_interval",
-           "run_points"]
+           "run_points", "steps_into"]
 
 """Gait names used in mask names (``viable_walk``...) and their outcome codes (from ``Gait``)."""
 
@@ -243,6 +243,43 @@ def _energy_dataset(masks, feasible, intervals, r_axis, vy_axis, deltas) -> xr.D
                                                 "long_name": "smallest admissible interval"}),
         "r": ("r_index", r_axis, {"units": "m", "long_name": "leg length on S"}),
         "vy": ("vy_index", vy_axis, {"units": "m/s", "long_name": "vertical speed on S"})})
+
+
+def steps_into(maps: xr.Dataset, regions: xr.Dataset, E: float, delta_alpha: float,
+               gait: Gait | str, source: str, target: str) -> dict[str, np.ndarray]:
+    """The states of one region that a single step of ``gait`` takes into another.
+
+    Parameters
+    ----------
+    maps, regions : xarray.Dataset
+        Return maps (``compute_maps``) and their regions (``compute_regions``, same grid).
+    E : float
+        Energy [J], one of both Datasets'.
+    delta_alpha : float
+        Smallest admissible interval [deg], one of the regions'.
+    gait : Gait or str
+        The gait of the step.
+    source, target : str
+        Mask names of ``regions`` (``robust_run``, ``mechanism1_bridge``...).
+
+    Returns
+    -------
+    dict
+        ``source`` (n_r, n_vy) the source region; ``any_angle``: its states with at least one
+        angle whose ``gait`` step lands in ``target``; ``admissible``: those with a run of such
+        angles spanning ``delta_alpha`` (a robust step), by the regions' membership rule.
+    """
+    gait = Gait(gait)
+    one, sets = maps.sel(energy=E), regions.sel(energy=E, delta_alpha=delta_alpha)
+    rule = membership_rule(regions.attrs.get("membership_rule", MembershipRule.CELL))
+    image_i, image_j = image_cells(one["r_next"].values, one["vy_next"].values,
+                                   one["r"].values, one["vy"].values, rule)
+    good = one["outcome"].values == gait.outcome
+    start, members = sets[source].values, sets[target].values
+    points = run_points(delta_alpha, _check_maps(maps))
+    return {"source": start,
+            "any_angle": admissible_into(good, image_i, image_j, rule, members, 1, start),
+            "admissible": admissible_into(good, image_i, image_j, rule, members, points, start)}
 
 
 REFINEMENTS = (1, 2, 5, 10)

@@ -207,3 +207,102 @@ def test_transition_lengths_must_span_the_papers_three_to_eight(lengths, verdict
     row = _length_row(lengths, [3, 4, 5, 3, 4, 4])
     assert row["verdict"] == verdict
     assert (row["cause"] != "") == (verdict != "agrees")
+
+
+def _areas(walk, grounded, run, deltas=(0.75, 1.5, 2.0), energies=(780.0, 790.0)):
+    """Regions holding only robust areas [fraction of S], one value per energy × Δα each."""
+    coords = {"energy": list(energies), "delta_alpha": list(deltas)}
+    shape = (len(energies), len(deltas))
+    return xr.Dataset({f"fraction_robust_{name}": (("energy", "delta_alpha"),
+                                                   np.broadcast_to(value, shape).astype(float))
+                       for name, value in (("walk", walk), ("grounded_run", grounded),
+                                           ("run", run))}, coords=coords)
+
+
+def test_grounded_running_less_robust_fails_where_walking_has_gone():
+    from slipgait.claims import _grounded_robustness_row
+
+    assert _grounded_robustness_row(_areas(0.3, 0.1, 0.2))["verdict"] == "agrees"
+    assert _grounded_robustness_row(_areas(0.3, 0.0, 0.0))["verdict"] == "agrees"  # none
+    row = _grounded_robustness_row(_areas([[0.3, 0.3, 0.3], [0.0, 0.0, 0.0]], 0.05, 0.2))
+    assert row["verdict"] == "differs" and "790 J" in row["cause"] and "3 of 6" in row["ours"]
+
+
+def test_walking_missing_at_low_energies_is_judged_per_delta_alpha():
+    from slipgait.claims import _walking_at_low_energies_row
+
+    # robust walking at 780 and 790 J for Δα = 0.75°; none at 780 J for Δα = 1.5° and 2°
+    gone = _areas([[0.3, 0.0, 0.0], [0.3, 0.1, 0.0]], 0.0, 0.2)
+    assert _walking_at_low_energies_row(gone)["verdict"] == "agrees"
+    kept = _areas([[0.3, 0.3, 0.2], [0.3, 0.1, 0.1]], 0.0, 0.2)  # at 1.5° and 2° everywhere
+    row = _walking_at_low_energies_row(kept)
+    assert row["verdict"] == "differs" and "1.5°, 2°" in row["cause"]
+
+
+def test_band_sign_decides_a_direction_only_for_a_band_without_0_or_180():
+    from slipgait.claims import _band_sign
+
+    assert _band_sign(38.0, 81.0) == 1.0
+    assert _band_sign(-172.0, -117.0) == -1.0
+    assert _band_sign(-112.0, 38.0) == 0.0
+    assert _band_sign(165.0, 228.0) == 0.0  # crosses 180
+    assert _band_sign(190.0, 200.0) == -1.0  # −170 … −160
+    assert np.isnan(_band_sign(np.nan, 1.0))
+
+
+def _phase_table(run_to_walk_bands, walk_to_run=(87.0, 151.0)):
+    names = ["const. Froude number", "const. hip excursion", "fitting experiment"]
+    rows = [{"strategy": name, "phase_walk_to_run": sum(walk_to_run) / 2,
+             "phase_walk_to_run_low": walk_to_run[0], "phase_walk_to_run_high": walk_to_run[1],
+             "phase_run_to_walk": sum(band) / 2, "phase_run_to_walk_low": band[0],
+             "phase_run_to_walk_high": band[1]} for name, band in zip(names, run_to_walk_bands)]
+    return pd.DataFrame(rows)
+
+
+def test_phase_directions_and_sizes_against_the_experiment():
+    from slipgait.claims import _phase_statement_rows
+
+    rows = _phase_statement_rows(_phase_table([(38, 81), (37, 65), (-112, 38)]))
+    assert [row["verdict"] for row in rows] == ["not comparable", "differs", "agrees"]
+    assert "fitting experiment" in rows[0]["cause"]
+    # the experiment's +86.8° inside every R→W band and −35° at the W→R size: all hold
+    rows = _phase_statement_rows(_phase_table([(60, 100)] * 3, walk_to_run=(30.0, 40.0)))
+    assert [row["verdict"] for row in rows] == ["agrees", "agrees", "agrees"]
+    rows = _phase_statement_rows(_phase_table([(-100, -60)] * 3, walk_to_run=(-40.0, -30.0)))
+    assert rows[0]["verdict"] == "differs" and rows[1]["verdict"] == "differs"
+    assert rows[2]["verdict"] == "agrees"  # −100…−60 holds no +86.8°: none in accordance
+    rows = _phase_statement_rows(_phase_table([(60, 100)] * 3, walk_to_run=(-40.0, -30.0)))
+    assert rows[2]["verdict"] == "differs" and "const. hip excursion" in rows[2]["cause"]
+
+
+def test_hopping_phase_order_is_read_from_one_cycle():
+    from slipgait.claims import _hopping_statement
+
+    def hop(phases, steps):
+        return SimpleNamespace(trajectory=SimpleNamespace(phase=np.array(phases),
+                                                          step=np.array(steps)))
+
+    # single, double, single (walking step), flight, single (running step), then cycle 2
+    row = _hopping_statement(hop([1, 2, 2, 1, 1, 0, 1, 2], [0, 0, 0, 0, 1, 1, 1, 2]))[0]
+    assert row["verdict"] == "agrees"
+    row = _hopping_statement(hop([1, 0, 1, 1, 2, 1], [0, 0, 0, 1, 1, 1]))[0]  # run, then walk
+    assert row["verdict"] == "differs" and "flight → single stance → double" in row["ours"]
+
+
+def test_mechanism_energies_are_judged_on_the_paper_grid_energies():
+    from slipgait.claims import _mechanism_statements
+
+    energies = [820.0, 830.0, 840.0, 850.0]
+
+    def regions(entry, run_to_walk, walk_to_run):
+        data = {f"fraction_{name}": (("energy", "delta_alpha"), np.array(value)[:, None])
+                for name, value in (("mechanism1_entry", entry),
+                                    ("mechanism2_run_to_walk", run_to_walk),
+                                    ("mechanism2_walk_to_run", walk_to_run))}
+        return xr.Dataset(data, coords={"energy": energies, "delta_alpha": [1.0]})
+
+    rows = _mechanism_statements(None, regions([0, .1, .1, 0], [0, .1, .2, 0], [0, 0, .1, 0]))
+    assert [row["verdict"] for row in rows] == ["agrees"] * 3  # no maps: no reversibility row
+    rows = _mechanism_statements(None, regions([0, 0, .1, 0], [.1, .1, .2, 0], [.1, 0, 0, 0]))
+    assert [row["verdict"] for row in rows] == ["differs"] * 3
+    assert "840 J" in rows[0]["cause"] and "820 J" in rows[2]["cause"]

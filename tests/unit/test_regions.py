@@ -140,3 +140,21 @@ def test_every_function_taking_delta_alpha_checks_it_before_any_map(delta, monke
     for call in calls:
         with pytest.raises(ValueError, match="`delta_alpha` must be finite angles"):
             call()
+
+
+def test_steps_into_counts_single_angles_and_admissible_runs_apart():
+    from slipgait.regions import steps_into
+
+    maps = synthetic(OUTCOME, TARGET)
+    reg = compute_regions(maps, [2.0, 3.0], rule="nearest")
+    # robust walking at Δα = 2° (states 0 and 1) as the target at both Δα
+    target = reg["robust_walk"].isel(delta_alpha=0).broadcast_like(reg["robust_walk"])
+    reg = reg.assign(walk_at_two=target.transpose(*reg["robust_walk"].dims))
+    wide = steps_into(maps, reg, 800.0, 2.0, "run", "feasible", "walk_at_two")
+    narrow = steps_into(maps, reg, 800.0, 3.0, "run", "feasible", "walk_at_two")
+    # state 3 runs into state 0 at 63-65 deg: three angles span 2 deg, not 3
+    for result, admissible in ((wide, [0, 0, 0, 1, 0]), (narrow, [0, 0, 0, 0, 0])):
+        np.testing.assert_array_equal(result["any_angle"][:, 1], [0, 0, 0, 1, 0])
+        np.testing.assert_array_equal(result["admissible"][:, 1], admissible)
+    assert not steps_into(maps, reg, 800.0, 2.0, "walk", "feasible", "walk_at_two")[
+        "any_angle"][3:, 1].any()  # states 3 and 4 walk only to 4 and off the grid

@@ -906,8 +906,9 @@ def _phase_statement_rows(table: pd.DataFrame) -> list[dict]:
     opposite = [s for s, sign in signs.items() if sign == -wanted]
     undecided = [s for s, sign in signs.items() if not sign == sign or sign == 0]
     direction = ("all" if not opposite and not undecided else None if not opposite else False)
-    shown = "; ".join(f"{row.strategy} {row.phase_run_to_walk:+.1f}° [{row.phase_run_to_walk_low:+.0f}, "
-                      f"{row.phase_run_to_walk_high:+.0f}]" for row in table.itertuples())
+    shown = "; ".join(f"{row.strategy} {row.phase_run_to_walk:+.1f}° "
+                      f"[{row.phase_run_to_walk_low:+.0f}, {row.phase_run_to_walk_high:+.0f}]"
+                      for row in table.itertuples())
     froude = table[table.strategy == str(PaperStrategy.CONSTANT_FROUDE)].iloc[0]
     low, high = froude.phase_walk_to_run_low, froude.phase_walk_to_run_high
     close = 36.3 - abs(experiment[Gait.WALK])  # what the paper itself calls very close

@@ -119,9 +119,12 @@ CLAIM_COLUMNS = {
     "paper": ("text", "the paper's value, as it states it"),
     "ours": ("text", "our value in the paper's terms (the numbers: claim_values)"),
     "tolerance": ("text", "how far ours may lie from the paper's and still agree, and why"),
-    "verdict": ("text", "agrees, differs or not comparable"),
+    "verdict": ("text", "agrees, differs, not comparable, or resolution-sensitive (another "
+                        "verdict on the finer grid)"),
     "why": ("text", "the paper's sentence, quoted, and how we measure it"),
     "cause": ("text", "the measured cause of a difference, or why it is not comparable"),
+    "finer grid": ("text", "whether the verdict holds on a grid finer in every axis, and our "
+                           "value there (`claims.with_finer_grid`)"),
 }
 """Units and meaning of the columns of ``evaluate_claims``."""
 
@@ -973,6 +976,39 @@ def _hopping_statement(hop) -> list[dict]:
                  "different phases that compose this gait; from single stance phase to double "
                  "stance phase then to single stance phase and finally to flight phase.': the "
                  "contact phases of one W_α R_β cycle from S", f"measured: {' → '.join(order)}")]
+
+
+RESOLUTION_SENSITIVE = "resolution-sensitive"
+"""The verdict of a claim whose verdict on the finer grid is another."""
+
+
+def with_finer_grid(table: pd.DataFrame, finer: pd.DataFrame | None, factor: float
+                    ) -> pd.DataFrame:
+    """The claims table ``table`` with the column "finer grid": each claim evaluated again on
+    a grid ``factor`` times finer in every axis (``finer``, ``evaluate_claims`` of that grid's
+    study; None when it was not computed). A claim whose verdict there is another becomes
+    ``RESOLUTION_SENSITIVE``, its cause giving both verdicts and values: an answer holds only
+    as far as the grid supports it."""
+    table = table.copy()
+    if finer is None:
+        table["finer grid"] = "not evaluated"
+        return table
+    there = finer.drop_duplicates("claim").set_index("claim")
+    holds, verdicts, causes = [], [], []
+    for row in table.itertuples(index=False):
+        if row.claim not in there.index:
+            holds.append(f"not evaluated: no value on the {factor:g}× finer grid")
+            verdicts.append(row.verdict)
+            causes.append(row.cause)
+            continue
+        other = there.loc[row.claim]
+        same = other.verdict == row.verdict
+        holds.append(f"{'yes' if same else 'no'}: {other.ours} ({other.verdict})")
+        verdicts.append(row.verdict if same else RESOLUTION_SENSITIVE)
+        causes.append(row.cause if same else (
+            f"{RESOLUTION_SENSITIVE}: {row.verdict} on the grid ({row.ours}), {other.verdict} "
+            f"on the {factor:g}× finer grid ({other.ours})"))
+    return table.assign(verdict=verdicts, cause=causes, **{"finer grid": holds})
 
 
 def evaluate_claims(results: StudyResults) -> pd.DataFrame:

@@ -1006,6 +1006,11 @@ def reproduce(
                                      "simulation, swing-leg retraction; most of an hour more "
                                      "on the paper grid). The quick grid runs them anyway, as "
                                      "a preview."),
+    finer: bool = typer.Option(True, "--finer/--no-finer",
+                               help="Evaluate every claim again on a grid 1.5 times finer in "
+                                    "every axis; a claim whose verdict changes there is "
+                                    "'resolution-sensitive' (default; on the paper grid 13 "
+                                    "more maps of 3.4 times the cost each)."),
     threads: int = THREADS,
     cache_dir: Path = CACHE_DIR,
     params: dict = MODEL,
@@ -1028,7 +1033,8 @@ def reproduce(
         quick = grid == "quick"
     try:
         result = run(out, quick=quick, console=console, preset=preset, params=model,
-                     cache_dir=cache_dir, threads=threads, beyond=True if beyond else None)
+                     cache_dir=cache_dir, threads=threads, beyond=True if beyond else None,
+                     finer=finer)
     except KeyboardInterrupt:
         error_console.print(Text("interrupted: the report holds the finished stages",
                                  style="bold red"))

@@ -25,7 +25,7 @@ from rich.text import Text
 from ._version import __version__
 from .calibration import evaluate_claims_at
 from .claims import (CLAIM_COLUMNS, VALUE_COLUMNS, claim_values, evaluate_claims,
-                     measure_quantities)
+                     measure_quantities, with_finer_grid)
 from .codes import Gait
 from .comparison import (LENGTH_COLUMNS, PHASE_COLUMNS, STRATEGY_COLUMNS, PaperStrategy,
                          paper_transition_lengths, paper_transitions, phase_analysis,
@@ -249,6 +249,7 @@ class Setting:
     params: SLIPParams
     resources: Resources = Resources()
     beyond: bool = True
+    finer: bool = True
 
     @property
     def threads(self) -> int | None:
@@ -259,7 +260,8 @@ class Setting:
 def reproduce(out: str | Path = "reproduction", quick: bool = False,
               console: Console | None = None, preset: str = "paper", *,
               params: SLIPParams | None = None, cache_dir: str | Path | None = None,
-              threads: int | None = None, beyond: bool | None = None) -> Reproduction:
+              threads: int | None = None, beyond: bool | None = None,
+              finer: bool = True) -> Reproduction:
     """Run the pipeline and write every figure, table and ``report.html`` to ``out``.
 
     Parameters
@@ -286,6 +288,10 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
         Also run the studies beyond the paper (robustness by simulation, swing-leg
         retraction). Default: on the quick grid, as a preview of each; not on the paper grid,
         where the retraction alone computes 52 more maps (most of an hour here).
+    finer : bool
+        Evaluate every claim again on a grid ``PAPER.finer_factor`` (1.5) times finer in every
+        axis, and mark a claim whose verdict changes there resolution-sensitive (default). On
+        the paper grid this computes 13 maps of 3.4 times the cost each.
 
     Returns
     -------
@@ -305,7 +311,7 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
     label = preset if params == preset_params else "custom"
     setting = Setting(Grid.quick() if quick else Grid.paper(), params,
                       Resources(cache_dir, threads, progress=True),
-                      beyond=quick if beyond is None else bool(beyond))
+                      beyond=quick if beyond is None else bool(beyond), finer=bool(finer))
     out = check_output_folder(out, "out")
     out.mkdir(parents=True, exist_ok=True)
     pipeline = Pipeline(out, console or Console())
@@ -479,6 +485,10 @@ def stages(pipeline: Pipeline, setting: Setting) -> None:
             pipeline.run(stage, study, pipeline, setting)
         else:
             pipeline.skip(stage, BEYOND_SKIPPED)
+    if setting.finer:
+        pipeline.run(Stage.FINER_GRID, _finer_grid_claims, setting)
+    else:
+        pipeline.skip(Stage.FINER_GRID, "not asked for (`slipgait reproduce --finer` runs it)")
     pipeline.run(Stage.CLAIMS, _claims, pipeline)
 
 
@@ -500,9 +510,41 @@ def _claims_by_preset(pipeline, setting, label):
     return table
 
 
+def _finer_grid_claims(setting) -> pd.DataFrame:
+    """The claims evaluated again on the grid ``PAPER.finer_factor`` times finer in every axis:
+    what the claims read (maps at the paper's energies, regions, the refined interval,
+    symmetric gaits, transitions and their lengths, hopping) computed there, without figures."""
+    grid, params, threads = setting.grid.finer(PAPER.finer_factor), setting.params, \
+        setting.threads
+    E, delta = PAPER.transition_energy, PAPER.transition_delta
+    maps = compute_maps(PAPER.energies, grid, params, **setting.resources.maps)
+    regions = compute_regions(maps, list(PAPER.deltas))
+    gaits = symmetric_gaits_by_energy(regions, params, grid=grid, delta_alpha=delta,
+                                      threads=threads)
+    found = {"maps": maps, "regions": regions, "gaits": gaits,
+             "refinement": refine_max_interval(maps, regions, params, threads=threads)}
+    try:
+        pairs = paper_transitions(E, delta, params=params, grid=grid, maps=maps,
+                                  threads=threads)
+        found["transitions"] = TransitionStudy(
+            pairs, strategy_table(pairs, grid.alpha_max),
+            paper_transition_lengths(E, delta, params=params, grid=grid, maps=maps,
+                                     threads=threads))
+    except NoTransition:
+        pass  # the transition claims are then not evaluated on the finer grid
+    try:
+        found["hopping"] = find_hopping(E, delta, params=params, grid=grid, maps=maps,
+                                        threads=threads)
+    except NoTransition:
+        pass
+    return evaluate_claims(StudyResults(**found))
+
+
 def _claims(pipeline):
-    """The claims table from the stages that ran (those that gave nothing are left out)."""
-    table = evaluate_claims(pipeline.study())
+    """The claims table from the stages that ran (those that gave nothing are left out), each
+    with whether it holds on the finer grid."""
+    table = with_finer_grid(evaluate_claims(pipeline.study()),
+                            pipeline.results.get(Stage.FINER_GRID), PAPER.finer_factor)
     pipeline.table("table_claims", table, CLAIM_COLUMNS)
     pipeline.table("table_claim_values", claim_values(measure_quantities(pipeline.study())),
                    VALUE_COLUMNS)

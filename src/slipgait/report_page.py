@@ -188,7 +188,7 @@ OUTPUTS = {output.name: output for section in SECTIONS for output in section.out
     output.name: output for output in (CLAIMS, CLAIM_VALUES)}
 """Every registered output by name."""
 TEMPLATE = "report.html.j2"
-VERDICTS = ("agrees", "differs", "not comparable")
+VERDICTS = ("agrees", "differs", "not comparable", "resolution-sensitive")
 """The verdicts of the claims table, in the order the page counts them."""
 PLURALS = {"agrees": "agree", "differs": "differ"}
 """The verdicts' verbs after a count other than one ("8 agree, 1 differs")."""

@@ -57,6 +57,9 @@ class PaperSettings:
     retraction_step : tuple of float
         The state on S and angle of attack of the retracted step drawn on the model page:
         (E [J], r [m], v_y [m/s], α [deg]): a running step of the held leg.
+    finer_factor : float
+        How many times finer in every axis (r, v_y, α) the grid is on which every claim is
+        evaluated again (``claims.with_finer_grid``).
     """
 
     energies: str = "780:900:10"
@@ -68,6 +71,7 @@ class PaperSettings:
     monte_carlo_walkers: int = 600
     retraction_rates: tuple[float, ...] = (0.0, 25.0, 50.0, 100.0, 200.0)
     retraction_step: tuple[float, float, float, float] = (860.0, 0.90, 0.0, 78.0)
+    finer_factor: float = 1.5
 
 
 PAPER = PaperSettings()
@@ -190,6 +194,7 @@ class Stage(Enum):
     SENSITIVITY = ("sensitivity", "sensitivity")
     MONTE_CARLO = ("robustness by simulation", "monte_carlo")
     RETRACTION = ("swing-leg retraction", None)
+    FINER_GRID = ("claims on a finer grid", None)
     CLAIMS = ("claims", None)
     CLAIMS_BY_PRESET = ("claims by preset", None)
 

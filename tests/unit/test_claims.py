@@ -306,3 +306,23 @@ def test_mechanism_energies_are_judged_on_the_paper_grid_energies():
     rows = _mechanism_statements(None, regions([0, 0, .1, 0], [.1, .1, .2, 0], [.1, 0, 0, 0]))
     assert [row["verdict"] for row in rows] == ["differs"] * 3
     assert "840 J" in rows[0]["cause"] and "820 J" in rows[2]["cause"]
+
+
+def test_a_verdict_that_changes_on_the_finer_grid_is_resolution_sensitive():
+    from slipgait.claims import with_finer_grid
+
+    def table(*rows):
+        return pd.DataFrame([{"claim": claim, "ours": ours, "verdict": verdict, "cause": cause}
+                             for claim, ours, verdict, cause in rows])
+
+    grid = table(("a", "840 J", "agrees", ""), ("b", "0.160", "differs", "measured: low"),
+                 ("c", "3–5", "differs", "measured"))
+    finer = table(("a", "850 J", "differs", "x"), ("b", "0.158", "differs", "measured: low"))
+    merged = with_finer_grid(grid, finer, 1.5)
+    assert list(merged.verdict) == ["resolution-sensitive", "differs", "differs"]
+    assert merged.cause[0] == ("resolution-sensitive: agrees on the grid (840 J), differs on the "
+                               "1.5× finer grid (850 J)")
+    assert merged["finer grid"].tolist() == ["no: 850 J (differs)", "yes: 0.158 (differs)",
+                                             "not evaluated: no value on the 1.5× finer grid"]
+    assert (with_finer_grid(grid, None, 1.5)["finer grid"] == "not evaluated").all()
+    assert list(grid.verdict) == ["agrees", "differs", "differs"]  # the input is kept

@@ -133,7 +133,11 @@ def test_the_retraction_section_answers_with_the_sweeps_numbers_and_links_its_ne
 def test_claims_have_a_verdict_each(output):
     claims = pd.read_csv(output / "table_claims.csv")
     assert len(claims) >= 10
-    assert set(claims.verdict) <= {"agrees", "differs", "not comparable"}
+    assert set(claims.verdict) <= {"agrees", "differs", "not comparable", "resolution-sensitive"}
+    # every claim evaluated again on the 1.5× finer grid (transitions and hopping there too)
+    holds = claims["finer grid"].str.extract(r"^(yes|no):")[0]
+    assert holds.notna().mean() > 0.9, claims.loc[holds.isna(), ["claim", "finer grid"]]
+    assert ((holds == "no") == (claims.verdict == "resolution-sensitive")).all()
     assert claims.why.notna().all() and claims.tolerance.notna().all()
     assert claims[claims.verdict != "agrees"].cause.notna().all()
     assert claims.claim.str.contains("Froude number as in Fig. VxVblStbl d").any()

@@ -488,3 +488,14 @@ def test_cache_clear_in_a_read_only_folder_removes_nothing_and_says_so(tmp_path,
     assert "removed 0 map(s)" in result.output and "could not be removed" in result.output
     assert sorted(p.relative_to(entry) for p in entry.rglob("*")) == files  # untouched
     assert "Traceback" not in result.output
+
+
+def test_a_finer_grid_has_factor_times_the_intervals_on_every_axis():
+    finer = Grid.paper().finer(1.5)
+    assert (finer.n_r, finer.n_vy) == (181, 181)
+    assert finer.alpha.size == 676 and finer.alpha[0] == 45.0 and finer.alpha[-1] == 90.0
+    assert finer.delta_alpha_floor < 0.25  # it resolves every Δα of the paper
+    quick = Grid.quick().finer(2)
+    assert (quick.n_r, quick.alpha_step) == (61, 0.25)
+    with pytest.raises(ValueError, match="factor"):
+        Grid.paper().finer(1.0)

@@ -125,10 +125,11 @@ _SECTIONS = [
        hopping_figure)]),
     ("angles", "Angle of attack during transitions", "Appendix B, figs. angleW2R and angleR2W",
      [("fig_angleW2R", "Fig. angleW2R.", "Change of the angle of attack per step in the three "
-       "walk → run transitions, relative to the steady start gait.",
-       angle_sequence_figure),
-      ("fig_angleR2W", "Fig. angleR2W.", "The same for run → walk.",
-       angle_sequence_figure)]),
+       "walk → run transitions, relative to the angle of steady walking (appendix B). The "
+       "paper's dotted experimental curve is not drawn: the measured angles of Ivanenko 2011 "
+       "are not published as numbers.", angle_sequence_figure),
+      ("fig_angleR2W", "Fig. angleR2W.", "The same for run → walk, relative to the target "
+       "walking gait's angle; without the experimental curve.", angle_sequence_figure)]),
     ("phase", "Phase of the hip oscillation", "Appendix C, figs. TransPoint and PhaseDiff, "
      "table SummPhaseDiff",
      [("fig_TransPoint", "Fig. TransPoint.", "Hilbert analysis of a simulated walk → run "

@@ -276,9 +276,11 @@ def test_per_step_figures_show_steady_steps_around_the_shaded_transition(transit
     assert low == LEAD_STEPS - 0.5 and high == len(walk.steps) - HOLD_STEPS - 0.5
     fig = angle_sequence_figure({"walk → run": walk, "run → walk": run})
     _check(fig, tmp_path, 2)
-    for ax in fig.axes:
-        change = ax.lines[0].get_ydata()
-        np.testing.assert_array_equal(change[:LEAD_STEPS], 0.0)  # the start gait's own angle
+    # appendix B: against the angle of walking — the start gait of walk → run, the target
+    # gait of run → walk
+    walk_change, run_change = (ax.lines[0].get_ydata() for ax in fig.axes)
+    np.testing.assert_array_equal(walk_change[:LEAD_STEPS], 0.0)
+    assert np.all(run_change[:LEAD_STEPS] == float(run.start.alpha - run.target.alpha))
 
 
 def test_grf_transition_figure_shows_strides_before_the_change(transitions_840, tmp_path):

@@ -133,7 +133,9 @@ _SECTIONS = [
     ("phase", "Phase of the hip oscillation", "Appendix C, figs. TransPoint and PhaseDiff, "
      "table SummPhaseDiff",
      [("fig_TransPoint", "Fig. TransPoint.", "Hilbert analysis of a simulated walk → run "
-       "transition: hip height and instantaneous frequency, whose peak marks the transition.",
+       "transition: hip height and instantaneous frequency, whose peak marks the transition. "
+       "The paper draws the experiment's hip height here; its recording is not published, so "
+       "the simulated transition stands in.",
        transition_point_figure),
       ("fig_PhaseDiff", "Fig. PhaseDiff.", "Phase before and after the transition with the "
        "straight-line fits whose difference is the phase change.",

@@ -220,7 +220,9 @@ def _region_claims(regions, refinement, values):
             "largest admissible angle interval", "23°", f"{largest:.1f}°",
             f"±{INTERVAL_TOLERANCE:g}° (a whole degree read off the figure)",
             _agrees(values, "largest_interval"),
-            f"'the biggest interval size found with the system is 23°': longest run of one "
+            "'The viability regions are the initial conditions that can perform an step "
+            "selecting an angle of attack from a continuous interval of length Δα the biggest "
+            f"interval size found with the system is 23°': longest run of one "
             f"gait's angles ({finest.gait}, {finest.energy:g} J): "
             f"{grid.interval:.1f}° on the grid, {largest:.1f}° with angles and states "
             f"{finest.factor:g}× finer around it",
@@ -248,8 +250,8 @@ def _grounded_coverage_claims(regions) -> list[dict]:
                  "no other states", f"{largest:.1f} points of S more ({E:g} J, Δα = {delta:g}°)",
                  f"≤ {COVERAGE_TOLERANCE:g} point of S (one curve in Fig. VxVblStbl c)",
                  largest <= COVERAGE_TOLERANCE,
-                 "'for a Δα bigger than 0.5° grounded running does not cover different initial "
-                 "conditions from walking and running': coverage of S by robust gaits and "
+                 "'Results show that for a Δα bigger than 0.5° grounded running does not cover "
+                 "different initial conditions from walking and running': coverage of S by robust gaits and "
                  "viable transitions with all gaits minus without grounded running, largest over "
                  "the energies and Δα > 0.5°",
                  f"measured: at {E:g} J and Δα = {delta:g}° grounded running and the transitions "
@@ -293,8 +295,10 @@ def _gait_claims(gaits, values):
         n = _segments(gaits[830.0], Gait.WALK)
         rows.append(_row("symmetric robust walking splits into two segments near 830 J",
                          "2 segments", f"{n} segment(s) at 830 J", "exact count", n == 2,
-                         "'at this energy the region of symmetric walking breaks down into two "
-                         "unconnected segments': connected runs of robust symmetric walking "
+                         "'At 830 J symmetric robust walking is constrained to the rightmost "
+                         "side of the viability region reducing the speed of this gait "
+                         "considerably. Furthermore, at this energy the region of symmetric "
+                         "walking breaks down into two unconnected segments': connected runs of robust symmetric walking "
                          "along r at Δα = 1°"))
     return rows
 
@@ -328,15 +332,16 @@ def _milestone_claims(gaits, regions) -> list[dict]:
     return [
         _row("symmetric robust walking reaches the apex up to 810 J", "810 J",
              f"{last_apex:g} J", tolerance, last_apex == 810.0,
-             "'symmetric robust walking intersects the apex of the hemisphere producing the "
-             "fastest forward speed up to energies of 810 J': last energy with robust symmetric "
+             "'However, symmetric robust walking intersects the apex of the hemisphere "
+             "producing the fastest forward speed up to energies of 810 J, favoring walking in "
+             "terms of energy efficiency': last energy with robust symmetric "
              f"walking within one scan step ({1000 * step:.2f} mm) of the apex r = "
              f"{r_apex:.4f} m",
              f"measured: robust symmetric walking holds the apex up to {last_apex:g} J"),
         _row("at 830 J symmetric robust walking is constrained to the rightmost side", "830 J",
              f"{first_right:g} J", tolerance, first_right == 830.0,
              "'At 830 J symmetric robust walking is constrained to the rightmost side of the "
-             "viability region': first energy where all robust symmetric walking lies in the "
+             "viability region reducing the speed of this gait considerably': first energy where all robust symmetric walking lies in the "
              "right half of the r range between the apex and its upper end",
              f"measured: first at {first_right:g} J"),
         _row("the top speed of symmetric robust walking changes slope suddenly at 830 J",
@@ -361,7 +366,9 @@ def _transition_claims(transitions: TransitionStudy | None, values):
                      f"{values['froude_fit_start']:.3f} → {values['froude_fit_target']:.3f}",
                      froude_tolerance, _agrees(values, "froude_fit_start", "froude_fit_target"),
                      "'When the transition matches the hip excursion of the experimental data, "
-                     "the Froude number varies from 0.16 in walking to 0.08 in running': "
+                     "the Froude number varies from 0.16 in walking to 0.08 in running, while in "
+                     "the experiment it is almost constant (slowly varying treadmill speed, see "
+                     "[Ivanenko2011] for details on the experiment)': "
                      "symmetric robust start and target gaits of the planned transition"))
     froude = values["froude_constant"]
     beyond = abs(froude - QUANTITIES["froude_constant"].paper) - FROUDE_TOLERANCE
@@ -458,7 +465,7 @@ def _duty_row(pairs: dict) -> dict:
                 f"±{DUTY_TOLERANCE:g} (half a unit of the paper's one decimal), for every "
                 "transition", inside,
                 "'Walking has a duty factor around 0.7 and running has a duty factor around "
-                "0.4': mean over each transition's steady steps of the gait (lead and hold), "
+                "0.4, in accordance with the experiment': mean over each transition's steady steps of the gait (lead and hold), "
                 "lowest–highest of the six transitions",
                 f"measured: the steady gaits have these duty factors; averaging in the "
                 f"transition steps, which are no steady gait, would give "
@@ -496,8 +503,11 @@ def _phase_row(row, paper: tuple[float, float], bands: list[tuple[float, float]]
                 "wide agrees; outside any band differs)",
                 not outside if comparable else None,
                 "appendix C: 'Taking this point [the highest peak in the frequency signal] as "
-                "the origin of time … the change of phase is calculated as the difference of "
-                "these initial phases normalized to (−π, π]'; central choice [band over 2–4 "
+                "the origin of time, we calculate the initial phase of walking and the initial "
+                "phase of running, by means of fitting a first order polynomial to the phase "
+                "signal of each gait. … The change of phase is calculated as the difference of "
+                "these initial phases normalized to the interval (−π, π]'; central choice [band "
+                "over 2–4 "
                 "steady steps kept and a fit guard of 0.5–1.5 steps, which the paper does not "
                 "state]", cause)
 
@@ -579,10 +589,11 @@ def _walking_at_low_energies_row(regions) -> dict:
                 f"{LOW_ENERGY_DELTA:g}° ({_energy_list(low)})",
                 bool(bigger) and not full,
                 "'For an interval length bigger than 1° walking walking is not possible in all "
-                "the low energy levels': for each Δα > 1° of Fig. VxVblStbl a, the 'low "
-                "energies' where robust walking exists at Δα < 1° ('considering an interval "
-                "length lower than 1°, robust walking exists only at low locomotion energies') "
-                "without robust walking",
+                "the low energy levels': for each Δα > 1° of Fig. VxVblStbl a, the low energy "
+                "levels where robust walking exists at Δα < 1° (the sentence before: 'In "
+                "addition considering an interval length lower than 1°, robust walking exists "
+                "only at low locomotion energies, while running increases robustness for higher "
+                "energies') without robust walking",
                 "measured: robust walking exists at every low energy for Δα = "
                 + ", ".join(f"{d:g}°" for d in full))
 

@@ -1,10 +1,13 @@
 """End-to-end: ``slipgait reproduce --quick`` writes every figure, table and a report."""
 
 import os
+import re
 import signal
 import time
 from html.parser import HTMLParser
+from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 from typer.testing import CliRunner
@@ -548,3 +551,37 @@ def test_the_studies_beyond_the_paper_run_when_asked(tmp_path, beyond):
     assert sorted(skipped) == ([] if beyond else sorted(s.label for s in studies))
     said = " ".join(report._banner(pipeline, quick=False))
     assert ("`slipgait reproduce --beyond` runs them" in said) == (not beyond)
+
+
+PAPER_SENTENCES = Path(__file__).parents[1] / "data" / "paper_sentences.txt"
+QUOTE = re.compile(r"(?:^|(?<=[\s(]))'(.+?)'(?![A-Za-z])")
+"""A quoted passage of a claim's "why": an apostrophe inside a word opens or closes none."""
+
+
+def quoted_parts(why: str) -> list[str]:
+    """The pieces of a row's first quote (the sentence it is judged by), split at its "…" and
+    without bracketed insertions."""
+    quote = QUOTE.search(why).group(1)
+    return [part.strip() for part in re.sub(r" ?\[[^\]]*\]", "", quote).split("…")
+            if part.strip()]
+
+
+def test_every_claim_quotes_whole_sentences_of_the_paper(output):
+    lines = [line for line in PAPER_SENTENCES.read_text(encoding="utf-8").splitlines()
+             if line and not line.startswith("#")]
+    text = " ".join(lines)
+    starts = np.cumsum([0] + [len(line) + 1 for line in lines[:-1]])
+    ends = {start + len(line) for start, line in zip(starts, lines)}
+    for why in pd.read_csv(output / "table_claims.csv").why:
+        parts = quoted_parts(why)
+        assert all(part in text for part in parts), why
+        first, last = text.index(parts[0]), text.index(parts[-1]) + len(parts[-1])
+        assert first in set(starts), f"the quote starts inside a sentence: {why}"
+        assert {last, last + 1} & ends, f"the quote ends inside a sentence: {why}"
+
+
+def test_the_quote_check_refuses_a_cut_sentence():
+    cut = "'The hip excursion has an amplitude of 5.2 cm in walking and 8.3 cm': amplitude"
+    text = PAPER_SENTENCES.read_text(encoding="utf-8")
+    part = quoted_parts(cut)[0]
+    assert part in text and f"{part}." not in text  # in the paper, but not a sentence's end

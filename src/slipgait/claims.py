@@ -485,7 +485,7 @@ def _phase_row(row, paper: tuple[float, float], bands: list[tuple[float, float]]
     found = bool(np.all(np.isfinite(widths)))
     outside = found and any(gap > 0 for gap in gaps)
     comparable = found and (outside or max(widths) <= PHASE_BAND_LIMIT_DEG)
-    shown = [f"{central:+.1f}° [{wrap_degrees(low):+.0f}, {wrap_degrees(high):+.0f}]"
+    shown = [f"{central:+.1f}° {_band_text(low, high)}"
              for central, (low, high) in zip((row.phase_walk_to_run, row.phase_run_to_walk),
                                              bands)]
     if not comparable:
@@ -510,6 +510,14 @@ def _phase_row(row, paper: tuple[float, float], bands: list[tuple[float, float]]
                 "over 2–4 "
                 "steady steps kept and a fit guard of 0.5–1.5 steps, which the paper does not "
                 "state]", cause)
+
+
+def _band_text(low: float, high: float) -> str:
+    """``[+38, +81]`` (each end in (−180°, 180°]), or what stands for a band a choice of the
+    analysis left without a value."""
+    if not (np.isfinite(low) and np.isfinite(high)):
+        return "[no band: for some analysis choice no transition is found]"
+    return f"[{wrap_degrees(low):+.0f}, {wrap_degrees(high):+.0f}]"
 
 
 def _angular_gap(value: float, low: float, high: float, turn: float) -> float:
@@ -921,7 +929,7 @@ def _phase_statement_rows(table: pd.DataFrame) -> list[dict]:
     undecided = [s for s, sign in signs.items() if not sign == sign or sign == 0]
     direction = ("all" if not opposite and not undecided else None if not opposite else False)
     shown = "; ".join(f"{row.strategy} {row.phase_run_to_walk:+.1f}° "
-                      f"[{row.phase_run_to_walk_low:+.0f}, {row.phase_run_to_walk_high:+.0f}]"
+                      f"{_band_text(row.phase_run_to_walk_low, row.phase_run_to_walk_high)}"
                       for row in table.itertuples())
     froude = table[table.strategy == str(PaperStrategy.CONSTANT_FROUDE)].iloc[0]
     low, high = froude.phase_walk_to_run_low, froude.phase_walk_to_run_high
@@ -947,7 +955,7 @@ def _phase_statement_rows(table: pd.DataFrame) -> list[dict]:
              f"the analysis choices decide the direction for {', '.join(undecided)}"),
         _row("walk → run at constant Froude: size very close to the experiment's, direction "
              "opposite", "|36.3°| ≈ |−35.0°|, opposite",
-             f"{froude.phase_walk_to_run:+.1f}° [{low:+.0f}, {high:+.0f}]",
+             f"{froude.phase_walk_to_run:+.1f}° {_band_text(low, high)}",
              f"size within {close:.1f}° of 35.0° (the paper's own distance) somewhere in the "
              f"band; direction {band}", near and reversed_,
              "'The absolute value of the phase change for the transition from walking to "

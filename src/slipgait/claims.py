@@ -588,8 +588,8 @@ def _walking_at_low_energies_row(regions) -> dict:
     bigger = [float(d) for d in regions.delta_alpha.values if d > 1.0]
     missing = {d: sorted(set(low) - set(_energies(regions.fraction_robust_walk.sel(
         delta_alpha=d)))) for d in bigger}
-    shown = "; ".join(f"Δα = {d:g}°: none at {_energy_list(gone)}" for d, gone in
-                      missing.items())
+    shown = "; ".join(f"Δα = {d:g}°: " + (f"none at {_energy_list(gone)}" if gone else
+                                         "at every one") for d, gone in missing.items())
     full = [d for d, gone in missing.items() if not gone]
     return _row("for Δα > 1° robust walking is missing at some low energy",
                 "not at all low energies", shown or "no Δα > 1°",
@@ -645,8 +645,10 @@ def _symmetric_walking_statements(gaits, params) -> list[dict]:
     distance = pd.Series({E: float(np.min(np.abs(rows.r - r_apex))) for E, rows in
                           walking.items()})
     top = pd.Series({E: float(rows.froude.max()) for E, rows in walking.items()})
-    away = bool(distance.is_monotonic_increasing and distance.iloc[-1] > distance.iloc[0])
-    slower = bool(top.is_monotonic_decreasing and top.iloc[-1] < top.iloc[0])
+    step = min(float(np.min(np.diff(np.sort(t.r.unique())))) for t in gaits.values()
+               if t.r.nunique() > 1)  # the scan's spacing in r [m]: distances within it tie
+    away = bool(np.all(np.diff(distance) >= -step) and distance.iloc[-1] > distance.iloc[0])
+    slower = bool(np.all(np.diff(top) <= 0) and top.iloc[-1] < top.iloc[0])
     shown = (f"nearest the apex {', '.join(f'{1000 * d:.0f}' for d in distance)} mm; top Froude "
              f"{', '.join(f'{f:.3f}' for f in top)} at {_energy_list(list(distance.index))}")
     above = {E: table[(table.robust == True) & (table.gait != Gait.RUN)]  # noqa: E712
@@ -664,7 +666,7 @@ def _symmetric_walking_statements(gaits, params) -> list[dict]:
              "hemisphere as energy increases, i.e. it becomes slower': the least distance in r "
              "of robust symmetric walking from the apex, and its largest Froude number, at each "
              "energy with robust symmetric walking",
-             _away_cause(distance, top, away, slower)),
+             _away_cause(distance, top, away, slower, step)),
         _row("above 840 J the only robust gait remaining is symmetric running",
              "symmetric running only", remaining or f"running only above "
              f"{PAPER.transition_energy:g} J", "none other at any energy above 840 J",
@@ -676,16 +678,21 @@ def _symmetric_walking_statements(gaits, params) -> list[dict]:
     ]
 
 
-def _away_cause(distance: pd.Series, top: pd.Series, away: bool, slower: bool) -> str:
-    """What of 'moves away from the apex … i.e. it becomes slower' fails, measured."""
+def _away_cause(distance: pd.Series, top: pd.Series, away: bool, slower: bool,
+                step: float) -> str:
+    """What of 'moves away from the apex … i.e. it becomes slower' fails, measured; distances
+    within one scan step ``step`` [m] are the same."""
     parts = []
     if not away:
-        parts.append(f"its distance from the apex shrinks somewhere "
-                     f"({', '.join(f'{1000 * d:.0f}' for d in distance)} mm)")
+        nearer = [E for E, change in zip(distance.index[1:], np.diff(distance))
+                  if change < -step]
+        parts.append(f"it comes nearer the apex at {_energy_list(nearer)}" if nearer else
+                     "it stays at the apex")
     if not slower:
-        fastest = float(top.idxmax())
-        parts.append(f"its top Froude number rises with energy up to {fastest:g} J "
-                     f"({top.iloc[0]:.3f} → {top.max():.3f}) and falls only after it")
+        rises = [E for E, change in zip(top.index[1:], np.diff(top)) if change > 0]
+        parts.append(f"its top Froude number grows at {_energy_list(rises)} "
+                     f"({top.iloc[0]:.3f} at {top.index[0]:g} J, {top.iloc[-1]:.3f} at "
+                     f"{top.index[-1]:g} J)")
     return "measured: " + "; ".join(parts) if parts else ""
 
 
@@ -736,15 +743,18 @@ def _irreversible_row(maps, regions, energies: list[float]) -> dict:
     shown = "; ".join(f"{E:g} J: {c['any_angle']} of {c['source']} robust running states "
                       f"({c['admissible']} with an admissible interval)"
                       for E, c in counts.items()) or "mechanism 1 not found"
-    back = [E for E, c in counts.items() if c["any_angle"]]
+    back = [E for E, c in counts.items() if c["admissible"]]
     return _row("mechanism 1 is not reversible: robust running cannot step back into its "
                 "non-robust walking region", "cannot, in a single step", shown,
-                "none, with any angle of the axis", bool(counts) and not back,
+                "none with an admissible interval (a viable step, as the paper's transitions "
+                "are; single angles shown)", bool(counts) and not back,
                 "'The latter mechanism is not reversible, meaning that the system cannot go from "
-                "running back to this region in a single step': robust running states with a "
-                "running step (any angle) into the non-robust walking states of mechanism 1, at "
-                "the energies where it exists (Δα = 1°)",
-                f"measured: running steps back at {_energy_list(back)}" if counts else
+                "running back to this region in a single step': robust running states with an "
+                "admissible interval of running steps into the non-robust walking states of "
+                "mechanism 1, at the energies where it exists (Δα = 1°)",
+                (f"measured: robust running steps back at {_energy_list(back)}"
+                 + (f" (none at {_energy_list(sorted(set(counts) - set(back)))})"
+                    if set(counts) - set(back) else "")) if counts else
                 "not measured: no energy has mechanism 1")
 
 

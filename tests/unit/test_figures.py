@@ -318,6 +318,10 @@ def test_transition_regions_figure_hatches_both_mechanisms_and_numbers_states(tr
     assert {"////", 4 * "\\", "----"} <= hatched  # both one-step directions, and mechanism 1
     one = regions.sel(energy=840.0, delta_alpha=1.0)
     assert one.mechanism2_walk_to_run.any() and one.mechanism2_run_to_walk.any()
+    # the example paths are named in the figure's legend, below the panels, not over a set
+    assert all(ax.get_legend() is None for ax in fig.axes)
+    assert {"walk → run", "run → walk"} <= {t.get_text() for t in fig.legends[0].get_texts()}
+    _check_legends_inside(fig)
     labels = [t for t in fig.axes[-1].texts]
     assert labels[0].get_text().startswith("1")
     positions = [tuple(np.round(t.xy, 4)) for t in labels]

@@ -107,7 +107,6 @@ def transition_regions_figure(regions: xr.Dataset, energies: Iterable[float], de
                             bbox=LABEL_BOX)
             number, previous_end = number + len(states), states[-1]
         ax.set(title=f"examples at E = {E:g} J", xlabel=axis_label(regions["r"]))
-        ax.legend(fontsize="small", loc="lower left")
     axes[0].set_ylabel(axis_label(regions["vy"]))
     fig.suptitle(f"Viable transitions, Δα = {delta_alpha:g}°")
     handles = [Patch(color=GAIT_COLOURS[Gait.RUN], alpha=0.55, label="robust running"),
@@ -120,5 +119,8 @@ def transition_regions_figure(regions: xr.Dataset, energies: Iterable[float], de
                      label="one step to the non-robust transition region"),
                Patch(facecolor="none", edgecolor=GAIT_COLOURS[Gait.WALK], ls="--",
                      label="non-robust transition region (mechanism 1)")]
-    fig.legend(handles=handles, loc="outside lower center", ncols=3, fontsize="small")
+    # the example paths join the figure's legend, below the panels: inside one it covered sets
+    handles += axes[-1].get_legend_handles_labels()[0] if examples else []
+    fig.legend(handles=handles, loc="outside lower center", ncols=4 if examples else 3,
+               fontsize="small")
     return fig

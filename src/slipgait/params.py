@@ -23,6 +23,12 @@ SWING_LAWS = tuple(law.spelling for law in SwingLaw)
 ("held", "retract", "retract-from-apex", "feedback"), in the order of their codes."""
 
 
+def coefficient_field(law: str) -> str | None:
+    """The ``SLIPParams`` field holding the coefficient of the swing-leg law spelled ``law``
+    (``"retract"`` → ``"retraction_rate"``), None for the held leg."""
+    return SWING_LAW_COEFFICIENTS[SwingLaw.from_spelling(law)]
+
+
 def check_number(name: str, value: float, unit: str, low: float, high: float,
                  low_allowed: bool = False) -> float:
     """``value`` as a float, after checking that it is a finite real number (numpy's included:
@@ -310,12 +316,14 @@ class SLIPParams:
                 f"{self.m * self.g / self.k:g} m is not below `r0` = {self.r0!r} m; "
                 "raise `k` or `r0`."
             )
+        # what equality and the hash compare, made once (as_dict resolves the law)
+        object.__setattr__(self, "_identity", tuple(self.as_dict().items()))
 
     def _check_swing_coefficients(self) -> None:
         """Refuse a swing-leg coefficient given to a law that does not take it (a retraction
         rate with the feedback law, a gain with a held leg...)."""
         chosen = self.swing_law or self._law_from_coefficients()
-        own = SWING_LAW_COEFFICIENTS[SwingLaw.from_spelling(chosen)]
+        own = coefficient_field(chosen)
         for name in sorted(set(SWING_LAW_COEFFICIENTS.values()) - {None, own}):
             if getattr(self, name) != 0.0:
                 laws = [law.spelling for law, coefficient in SWING_LAW_COEFFICIENTS.items()
@@ -339,7 +347,7 @@ class SLIPParams:
         """The swing-leg law this model has: ``swing_law``, or the one its coefficients imply,
         and ``"held"`` for a law whose coefficient is 0 (it never moves the leg)."""
         law = self.swing_law or self._law_from_coefficients()
-        coefficient = SWING_LAW_COEFFICIENTS[SwingLaw.from_spelling(law)]
+        coefficient = coefficient_field(law)
         return SwingLaw.HELD.spelling if coefficient is None or getattr(
             self, coefficient) == 0.0 else law
 
@@ -347,7 +355,7 @@ class SLIPParams:
     def swing_coefficient(self) -> float:
         """The coefficient of the swing-leg law (``swing_law_name``) in its unit (deg/s, deg
         per m/s), 0 for the held leg."""
-        name = SWING_LAW_COEFFICIENTS[SwingLaw.from_spelling(self.swing_law_name)]
+        name = coefficient_field(self.swing_law_name)
         return 0.0 if name is None else getattr(self, name)
 
     @property
@@ -357,10 +365,10 @@ class SLIPParams:
         return self.leg_damping == 0.0
 
     def __eq__(self, other: object) -> bool:
-        return isinstance(other, SLIPParams) and self.as_dict() == other.as_dict()
+        return isinstance(other, SLIPParams) and self._identity == other._identity
 
     def __hash__(self) -> int:
-        return hash(tuple(self.as_dict().items()))
+        return hash(self._identity)
 
     @classmethod
     def paper(cls) -> SLIPParams:
@@ -402,7 +410,7 @@ class SLIPParams:
         """The swing-leg law in words with its coefficient (``"retract-from-apex,
         retraction_rate 50 deg/s"``), or ``"held at α, as in the paper"``."""
         law = self.swing_law_name
-        name = SWING_LAW_COEFFICIENTS[SwingLaw.from_spelling(law)]
+        name = coefficient_field(law)
         if name is None:
             return "held at α, as in the paper"
         unit = self.__dataclass_fields__[name].metadata["unit"]

@@ -251,16 +251,20 @@ def steps_into(maps: xr.Dataset, regions: xr.Dataset, E: float, delta_alpha: flo
 
     Parameters
     ----------
-    maps, regions : xarray.Dataset
-        Return maps (``compute_maps``) and their regions (``compute_regions``, same grid).
+    maps : xarray.Dataset
+        Return maps (``compute_maps``).
+    regions : xarray.Dataset
+        Their regions (``compute_regions`` of the same maps).
     E : float
         Energy [J], one of both Datasets'.
     delta_alpha : float
         Smallest admissible interval [deg], one of the regions'.
     gait : Gait or str
         The gait of the step.
-    source, target : str
-        Mask names of ``regions`` (``robust_run``, ``mechanism1_bridge``...).
+    source : str
+        Mask name of ``regions`` whose states step (``robust_run``...).
+    target : str
+        Mask name of ``regions`` they step into (``mechanism1_bridge``...).
 
     Returns
     -------

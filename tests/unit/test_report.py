@@ -58,10 +58,11 @@ def test_every_figure_and_table_is_written(output):
 
 
 def test_every_stage_caches_its_maps_in_the_cache_dir_asked_for(output):
-    # one map per energy of 780:900:10 for each of the three touchdown rules (sensitivity) and
-    # each retraction rate but 0; the other stages reuse the loading rule's without retraction
+    # one map per energy of 780:900:10 for each of the three touchdown rules (sensitivity),
+    # each retraction rate but 0 and the finer grid of the claims; the other stages reuse the
+    # loading rule's without retraction
     rates = len(PAPER.retraction_rates) - 1
-    assert int((output / "cached-maps.txt").read_text()) == (3 + rates) * 13
+    assert int((output / "cached-maps.txt").read_text()) == (3 + rates + 1) * 13
 
 
 def test_report_parses_and_embeds_figures(output):

@@ -404,8 +404,40 @@ def _transition_claims(transitions: TransitionStudy | None, values):
         if paper:
             bands = [(row.phase_walk_to_run_low, row.phase_walk_to_run_high),
                      (row.phase_run_to_walk_low, row.phase_run_to_walk_high)]
-            rows.append(_phase_row(row, paper, bands))
+            rows.append(_phase_row(row, paper, bands, transitions.table.attrs.get(
+                "bands", "the analysis choices")))
     return rows
+
+
+PHASE_DIRECTIONS = ("walk_to_run", "run_to_walk")
+"""The suffixes of the phase-change columns of ``comparison.strategy_table``."""
+
+
+def phase_bands_over_grids(table: pd.DataFrame, finer: pd.DataFrame | None) -> pd.DataFrame:
+    """The strategy table ``table`` with each phase-change band widened to hold the same
+    strategy's band on the finer grid (``finer``, its ``strategy_table``; None leaves it): a
+    band is over every analysis choice the paper leaves open and the grid, so a difference
+    inside the grid's variation is not measured. The finer band is turned by whole turns to
+    lie nearest the grid's central value; a band without a value on either grid stays
+    without."""
+    if finer is None:
+        return table
+    widened = table.copy()
+    other = finer.set_index("strategy")
+    for index, row in table.iterrows():
+        if row.strategy not in other.index:
+            continue
+        for direction in PHASE_DIRECTIONS:
+            central = row[f"phase_{direction}"]
+            low, high = (other.loc[row.strategy, f"phase_{direction}_{end}"]
+                         for end in ("low", "high"))
+            turn = 360.0 * np.round((0.5 * (low + high) - central) / 360.0)
+            widened.loc[index, f"phase_{direction}_low"] = np.minimum(
+                row[f"phase_{direction}_low"], low - turn)  # nan stays nan
+            widened.loc[index, f"phase_{direction}_high"] = np.maximum(
+                row[f"phase_{direction}_high"], high - turn)
+    widened.attrs["bands"] = "the analysis choices and the grids (this and the finer one)"
+    return widened
 
 
 def _length_row(lengths: pd.DataFrame | None, counts: list[int]) -> dict:
@@ -472,7 +504,8 @@ def _duty_row(pairs: dict) -> dict:
                 f"{mixed[Gait.WALK]:.2f} / {mixed[Gait.RUN]:.2f}")
 
 
-def _phase_row(row, paper: tuple[float, float], bands: list[tuple[float, float]]) -> dict:
+def _phase_row(row, paper: tuple[float, float], bands: list[tuple[float, float]],
+               over: str = "the analysis choices") -> dict:
     """A phase-change claim judged by the band of our value over the analysis choices the paper
     leaves open (appendix C fixes the origin at the highest frequency peak), angles compared
     modulo 360°: differs when a paper value lies outside its band, whatever the band's width
@@ -495,12 +528,12 @@ def _phase_row(row, paper: tuple[float, float], bands: list[tuple[float, float]]
     else:
         cause = ("measured: the paper's values lie " + ", ".join(
             f"{gap:.0f}° outside our band" if gap > 0 else "inside" for gap in gaps)
-            + " (W→R, R→W); every analysis choice the paper leaves open is in the band"
+            + f" (W→R, R→W); the band holds the values over {over}"
             + (f", {max(widths):.0f}° wide at most" if outside else ""))
     return _row(f"phase change, {row.strategy} (W→R, R→W)",
                 f"{paper[0]:.1f}°, {paper[1]:.1f}°", ", ".join(shown),
-                f"band over the analysis choices (inside one at most {PHASE_BAND_LIMIT_DEG:g}° "
-                "wide agrees; outside any band differs)",
+                f"band over {over} (inside one at most {PHASE_BAND_LIMIT_DEG:g}° wide agrees; "
+                "outside any band differs)",
                 not outside if comparable else None,
                 "appendix C: 'Taking this point [the highest peak in the frequency signal] as "
                 "the origin of time, we calculate the initial phase of walking and the initial "

@@ -25,7 +25,7 @@ from rich.text import Text
 from ._version import __version__
 from .calibration import evaluate_claims_at
 from .claims import (CLAIM_COLUMNS, VALUE_COLUMNS, claim_values, evaluate_claims,
-                     measure_quantities, with_finer_grid)
+                     measure_quantities, phase_bands_over_grids, with_finer_grid)
 from .codes import Gait
 from .comparison import (LENGTH_COLUMNS, PHASE_COLUMNS, STRATEGY_COLUMNS, PaperStrategy,
                          paper_transition_lengths, paper_transitions, phase_analysis,
@@ -486,7 +486,7 @@ def stages(pipeline: Pipeline, setting: Setting) -> None:
         else:
             pipeline.skip(stage, BEYOND_SKIPPED)
     if setting.finer:
-        pipeline.run(Stage.FINER_GRID, _finer_grid_claims, setting)
+        pipeline.run(Stage.FINER_GRID, _finer_grid_study, setting)
     else:
         pipeline.skip(Stage.FINER_GRID, "not asked for (`slipgait reproduce --finer` runs it)")
     pipeline.run(Stage.CLAIMS, _claims, pipeline)
@@ -510,10 +510,10 @@ def _claims_by_preset(pipeline, setting, label):
     return table
 
 
-def _finer_grid_claims(setting) -> pd.DataFrame:
-    """The claims evaluated again on the grid ``PAPER.finer_factor`` times finer in every axis:
-    what the claims read (maps at the paper's energies, regions, the refined interval,
-    symmetric gaits, transitions and their lengths, hopping) computed there, without figures."""
+def _finer_grid_study(setting) -> StudyResults:
+    """What the claims read, computed on the grid ``PAPER.finer_factor`` times finer in every
+    axis (maps at the paper's energies, regions, the refined interval, symmetric gaits,
+    transitions and their lengths, hopping), without figures."""
     grid, params, threads = setting.grid.finer(PAPER.finer_factor), setting.params, \
         setting.threads
     E, delta = PAPER.transition_energy, PAPER.transition_delta
@@ -537,14 +537,20 @@ def _finer_grid_claims(setting) -> pd.DataFrame:
                                         threads=threads)
     except NoTransition:
         pass
-    return evaluate_claims(StudyResults(**found))
+    return StudyResults(**found)
 
 
 def _claims(pipeline):
     """The claims table from the stages that ran (those that gave nothing are left out), each
-    with whether it holds on the finer grid."""
-    table = with_finer_grid(evaluate_claims(pipeline.study()),
-                            pipeline.results.get(Stage.FINER_GRID), PAPER.finer_factor)
+    with whether it holds on the finer grid, the phase bands over both grids."""
+    study, finer = pipeline.study(), pipeline.results.get(Stage.FINER_GRID)
+    if finer is not None and study.transitions is not None and finer.transitions is not None:
+        table = phase_bands_over_grids(study.transitions.table, finer.transitions.table)
+        study = dataclasses.replace(study, transitions=dataclasses.replace(
+            study.transitions, table=table))
+    table = with_finer_grid(evaluate_claims(study),
+                            None if finer is None else evaluate_claims(finer),
+                            PAPER.finer_factor)
     pipeline.table("table_claims", table, CLAIM_COLUMNS)
     pipeline.table("table_claim_values", claim_values(measure_quantities(pipeline.study())),
                    VALUE_COLUMNS)

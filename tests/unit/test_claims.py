@@ -326,3 +326,33 @@ def test_a_verdict_that_changes_on_the_finer_grid_is_resolution_sensitive():
                                              "not evaluated: no value on the 1.5× finer grid"]
     assert (with_finer_grid(grid, None, 1.5)["finer grid"] == "not evaluated").all()
     assert list(grid.verdict) == ["agrees", "differs", "differs"]  # the input is kept
+
+
+def test_phase_bands_are_widened_over_the_finer_grid_by_whole_turns():
+    from slipgait.claims import phase_bands_over_grids
+
+    grid = _phase_table([(38, 81), (37, 65), (-112, 38)], walk_to_run=(87.0, 151.0))
+    finer = _phase_table([(17, 65), (47, 65), (np.nan, np.nan)], walk_to_run=(-200.0, -190.0))
+    widened = phase_bands_over_grids(grid, finer)
+    assert widened.loc[0, ["phase_run_to_walk_low", "phase_run_to_walk_high"]].tolist() == \
+        [17, 81]
+    assert widened.loc[1, ["phase_run_to_walk_low", "phase_run_to_walk_high"]].tolist() == \
+        [37, 65]
+    assert np.isnan(widened.loc[2, "phase_run_to_walk_low"])  # no band on the finer grid
+    # −200…−190° is +160…+170° turned once: it widens 87…151° up to 170°, not down to −200°
+    assert widened.loc[0, ["phase_walk_to_run_low", "phase_walk_to_run_high"]].tolist() == \
+        [87, 170]
+    assert phase_bands_over_grids(grid, None) is grid
+    assert "grids" in widened.attrs["bands"] and not grid.attrs
+    # the paper's R→W 35.3° at constant Froude: 3° outside the grid's band, inside the widened
+    from slipgait.claims import _phase_row
+
+    def cause(table):
+        row = table.iloc[0]
+        bands = [(row[f"phase_{d}_low"], row[f"phase_{d}_high"])
+                 for d in ("walk_to_run", "run_to_walk")]
+        return _phase_row(row, (36.3, 35.3), bands, table.attrs.get("bands", "choices"))["cause"]
+
+    assert "51° outside our band, 3° outside our band" in cause(grid)
+    assert "51° outside our band, inside (W→R, R→W)" in cause(widened)
+    assert "the grids (this and the finer one)" in cause(widened)

@@ -34,6 +34,7 @@ nav:
       - Dask: guide/dask.md
   - "Tutorial: robust walking at 840 J": tutorial.ipynb
   - "Claims of the paper beside ours": claims.md
+  - "Gallery: which run made which figure": gallery.md
   - Numerics and performance: numerics.md
   - Development: development.md
   - API reference:

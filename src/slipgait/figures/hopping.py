@@ -42,8 +42,10 @@ def hopping_figure(regions_one: xr.Dataset, cycle: HopCycle) -> Figure:
         plane.annotate("", head, tail, arrowprops={"arrowstyle": "->", "lw": 1.5,
                                                    "color": "k",
                                                    "connectionstyle": "arc3,rad=0.3"})
-        plane.annotate(label, tail, fontsize=8, xytext=(6, -10), textcoords="offset points",
-                       zorder=5, bbox=LABEL_BOX)
+        # left of its state: the cycle's states lie at the right edge of the plane, where
+        # labels to their right ran off the data and over the arrows
+        plane.annotate(label, tail, fontsize=8, xytext=(-8, -4), textcoords="offset points",
+                       ha="right", va="top", zorder=5, bbox=LABEL_BOX)
     plane.plot(*zip(start, middle), "ko", ms=4)
     plane.set(title=f"(a) transition regions in S, E = {cycle.trajectory.E:g} J",
               xlabel=axis_label(regions_one["r"]), ylabel=axis_label(regions_one["vy"]))

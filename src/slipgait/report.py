@@ -243,13 +243,15 @@ def _interrupts_deferred(console):
 @dataclasses.dataclass(frozen=True)
 class Setting:
     """What every stage computes with: the grid, the model, where and on how many threads the
-    maps are computed, and whether the studies beyond the paper run (``BEYOND_STAGES``)."""
+    maps are computed, whether the studies beyond the paper and the claims on a finer grid
+    run, and the commit of the code loaded when the run started (``source_commit``)."""
 
     grid: Grid
     params: SLIPParams
     resources: Resources = Resources()
     beyond: bool = True
     finer: bool = True
+    commit: str = "unknown"
 
     @property
     def threads(self) -> int | None:
@@ -311,7 +313,8 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
     label = preset if params == preset_params else "custom"
     setting = Setting(Grid.quick() if quick else Grid.paper(), params,
                       Resources(cache_dir, threads, progress=True),
-                      beyond=quick if beyond is None else bool(beyond), finer=bool(finer))
+                      beyond=quick if beyond is None else bool(beyond), finer=bool(finer),
+                      commit=source_commit())  # the code loaded now, whatever lands meanwhile
     out = check_output_folder(out, "out")
     out.mkdir(parents=True, exist_ok=True)
     pipeline = Pipeline(out, console or Console())
@@ -799,7 +802,7 @@ def write_report(pipeline: Pipeline, setting: Setting, quick: bool, seconds: flo
               ("swing-leg law", params.describe_swing_law()),
               ("energies, Δα", f"{PAPER.energies} J; Δα ∈ "
                                f"{{{', '.join(f'{d:g}' for d in PAPER.deltas)}}}°"),
-              ("slipgait", f"{__version__}, commit {source_commit()}"),
+              ("slipgait", f"{__version__}, commit {setting.commit} (at the run's start)"),
               ("run", time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())),
               ("wall time", f"{seconds / 60:.1f} min ({seconds:.0f} s)")]
     inputs = [("parameters", params.as_dict()), ("solver", SolverOptions().as_dict()),

@@ -83,7 +83,8 @@ _SECTIONS = [
        "and 10 times finer than the grid).")]),
     ("viability", "Viability regions", "Appendix, figs. Viability3 and Viability4",
      [("fig_Viability3", "Fig. Viability3.", "Viable running (left) and walking (right) from "
-       "780 to 810 J, darker for larger Δα.",
+       "780 to 810 J, one copper shade per Δα, darker for smaller Δα (the set of a larger Δα "
+       "lies inside and is drawn over it).",
        viability_figure),
       ("fig_Viability4", "Fig. Viability4.", "The same from 820 to 880 J.",
        viability_figure)]),

@@ -5,9 +5,12 @@ computes only comparisons.
 
 Adding a claim: write a function ``_..._claims(<the StudyResults fields it reads>, values)``
 returning rows built by ``_row`` — the claim in words, the paper's value, ours, the tolerance
-with its reason, the verdict, and ``why`` quoting the paper's sentence (the report test checks
-every row quotes one) — and call it in ``evaluate_claims``. A claim with a number the
+with its reason, the verdict, and ``why`` quoting the paper's whole sentence first (the
+report test checks the quote against ``tests/data/paper_sentences.txt``, where a sentence not
+yet listed is added) — and call it in ``evaluate_claims``. A claim with a number the
 calibration may fit also gets a ``QUANTITIES`` entry, measured in ``measure_quantities``.
+Every claim is evaluated on the run's grid and on a finer one (``with_finer_grid``): the claim
+text is the key that pairs the two rows, so it holds no number.
 """
 
 from __future__ import annotations

@@ -934,10 +934,14 @@ def _angle_statement_rows(pairs) -> list[dict]:
         largest[strategy] = (every, halves)
     calmer = all(halves < every for every, halves in largest.values())
     return [
-        _row("the steady angles of attack differ from the experiment's by about 5°", "≈ 5°",
-             "the experiment's angles are not available", "—", None,
+        _row("the steady angles of attack differ from the experiment's by about 5°, and the "
+             "run → walk angles change more drastically than the experiment's",
+             "≈ 5°; more drastic", "the experiment's angles are not available", "—", None,
              "'The difference of the angle of attack between the steady state gait (e.g. "
-             "walking or running) from the experiment and the model is around five degrees.'",
+             "walking or running) from the experiment and the model is around five degrees. … "
+             "Fig. angleR2W shows a more drastic change of the angles of attack compare with the "
+             "experiment result, however the data of the experiment is from one leg which allow "
+             "the identification of the angle of attack every two steps.'",
              "the leg angles of Ivanenko 2011 (Fig. 2) are not published as numbers, and the "
              "shipped recording is simulated (`slipgait.samples`)"),
         _row("every other step, the model's run → walk angles change less drastically",

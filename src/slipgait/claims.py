@@ -306,6 +306,13 @@ def _gait_claims(gaits, values):
     return rows
 
 
+def _scan_step(gaits: dict) -> float:
+    """The spacing [m] of the symmetric-gait scan along r: the smallest gap between the scanned
+    leg lengths of any energy's table."""
+    scans = [np.diff(np.sort(table.r.unique())) for table in gaits.values()]
+    return float(min(np.min(d) for d in scans if d.size))
+
+
 def robust_walking(gaits: dict) -> dict[float, pd.DataFrame]:
     """Energy [J] → the rows of robust symmetric walking of each ``symmetric_gaits`` table."""
     return {float(E): table[(table.gait == Gait.WALK) & (table.robust == True)]  # noqa: E712
@@ -320,8 +327,7 @@ def _milestone_claims(gaits, regions) -> list[dict]:
     params = SLIPParams.from_attrs(regions.attrs)
     r_apex = apex(min(gaits), params)[0]  # r0 − m·g/k, the same at every energy
     walking = robust_walking(gaits)
-    scans = [np.diff(np.sort(table.r.unique())) for table in gaits.values()]
-    step = float(min(np.min(d) for d in scans if d.size))  # the scan's spacing in r [m]
+    step = _scan_step(gaits)
     tolerance = "exact: an energy of the paper's own grid (780–900 J every 10 J, as ours)"
     at_apex = [E for E, rows in walking.items() if np.any(np.abs(rows.r - r_apex) <= step)]
     last_apex = max(at_apex) if at_apex else np.nan
@@ -681,8 +687,7 @@ def _symmetric_walking_statements(gaits, params) -> list[dict]:
     distance = pd.Series({E: float(np.min(np.abs(rows.r - r_apex))) for E, rows in
                           walking.items()})
     top = pd.Series({E: float(rows.froude.max()) for E, rows in walking.items()})
-    step = min(float(np.min(np.diff(np.sort(t.r.unique())))) for t in gaits.values()
-               if t.r.nunique() > 1)  # the scan's spacing in r [m]: distances within it tie
+    step = _scan_step(gaits)  # distances within one scan step tie
     away = bool(np.all(np.diff(distance) >= -step) and distance.iloc[-1] > distance.iloc[0])
     slower = bool(np.all(np.diff(top) <= 0) and top.iloc[-1] < top.iloc[0])
     shown = (f"nearest the apex {', '.join(f'{1000 * d:.0f}' for d in distance)} mm; top Froude "

@@ -40,6 +40,7 @@ nav:
   - API reference:
       - Parameters and the section S: api/params.md
       - The step map: api/step.md
+      - The apex map of running: api/apex.md
       - Return maps and regions: api/maps.md
       - Gaits and observables: api/gaits.md
       - Transitions and hopping: api/transitions.md

@@ -269,3 +269,54 @@ def reference_step_energy(E: float, r: float, vy: float, alpha_deg: float, p: SL
                    3: Outcome.BACKWARDS}[index]
         return failure, *failed
     return gait, s[1], s[3], s[2], s[4]
+
+
+def reference_apex_step(E: float, y: float, alpha_deg: float, p: SLIPParams,
+                        legs: str = "bipedal", rtol: float = RTOL, atol: float = ATOL):
+    """Reference apex map of running, restated from docs/model.md ('The apex map of
+    running'): from the apex (0, y) with v_y = 0 and v_x from E, flight until the swing leg
+    (at ``alpha_deg`` at the apex, moved by its law) lands, stance on the new foot until it
+    lifts off (the bipedal model: to midstance, then with the other leg watched at its angle of
+    attack), then the rise to the next apex. Returns (Outcome, y_next, landing angle [deg]),
+    nan after a failure."""
+    solver = {"method": "DOP853", "rtol": rtol, "atol": atol}
+    alpha = math.radians(alpha_deg)
+    angle = swing_angle(alpha, p)
+    vx = math.sqrt(2.0 * (E - p.m * p.g * y) / p.m)
+    fell, t, s = _flight(np.array([0.0, y, vx, 0.0, 0.0]), 0.0, alpha, angle, p, solver)
+    if fell:
+        return Outcome.FALL, math.nan, math.nan
+    landing = angle(t, s, True)
+    failure = _landing_failure(s, landing)
+    if failure is not None:
+        return failure, math.nan, math.nan
+    front = s[0] + p.r0 * math.cos(landing)
+    failure, s = (_monopod_stance if legs == "monopod" else _bipedal_stance)(
+        s, t, front, angle, p, solver)
+    if failure is not None:
+        return failure, math.nan, math.degrees(landing)
+    if s[3] <= 0.0:
+        return Outcome.NO_APEX, math.nan, math.degrees(landing)
+    return Outcome.RUN, s[1] + s[3] ** 2 / (2.0 * p.g), math.degrees(landing)
+
+
+def _monopod_stance(s, t, front, angle, p, solver):
+    """One leg on ``front`` from touchdown to lift-off: (failure or None, state)."""
+    index, t, s = _integrate(s, [front], [_liftoff(front, p), *_failure_events()], p, t, solver)
+    return {0: None, None: Outcome.TIMEOUT, 1: Outcome.FALL, 2: Outcome.BACKWARDS}[index], s
+
+
+def _bipedal_stance(s, t, front, angle, p, solver):
+    """The bipedal model's stance on ``front``: to midstance, then on until lift-off unless
+    the other leg, at its angle of attack, touches down first (a walk or grounded run)."""
+    midstance = _event(lambda t, z: z[0] - front, 1)
+    index, t, s = _integrate(s, [front], [midstance, _liftoff(front, p), *_failure_events()], p,
+                             t, solver)
+    if index != 0:
+        return {None: Outcome.TIMEOUT, 1: Outcome.LIFTOFF_BEFORE_MIDSTANCE, 2: Outcome.FALL,
+                3: Outcome.BACKWARDS}[index], s
+    index, t, s = _until_touchdown(s, t, [front], [_liftoff(front, p), *_failure_events()], angle,
+                                   -1 if p.touchdown_rule == "falling" else 0, p, solver)
+    if index == 0:
+        return (Outcome.WALK if s[3] < 0 else Outcome.GROUNDED_RUN), s
+    return {1: None, None: Outcome.TIMEOUT, 2: Outcome.FALL, 3: Outcome.BACKWARDS}[index], s

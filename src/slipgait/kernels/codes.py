@@ -42,6 +42,9 @@ class Outcome(IntEnum):
     """The swing leg reached the ground turned past the vertical (a landing angle above 90°
     from the horizontal, the foot behind the body): a leg never lands there, whatever the
     touchdown rule (docs/model.md, 'Swing-leg laws')."""
+    NO_APEX = 19
+    """The stance leg lifted off with the body not rising (v_y ≤ 0): no flight apex follows
+    (the apex map of running only, ``apexmap.apex_map``)."""
 
     @property
     def is_gait(self) -> bool:

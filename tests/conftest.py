@@ -1,5 +1,9 @@
 """Shared fixtures: random feasible states of S and symmetric fixed points found by the tests,
-and a map cache of the test session's own (the user's cache is never read or written)."""
+and a map cache of the test session's own (the user's cache is never read or written); the
+check that claims quote whole sentences of a paper."""
+
+import re
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -49,3 +53,32 @@ def running_fixed_point():
 def _session_map_cache(tmp_path_factory, monkeypatch):
     """Every test caches maps in one folder of this test session, not in the user's cache."""
     monkeypatch.setenv("SLIPGAIT_CACHE_DIR", str(tmp_path_factory.getbasetemp() / "map-cache"))
+
+
+QUOTE = re.compile(r"(?:^|(?<=[\s(]))'(.+?)'(?![A-Za-z])")
+"""A quoted passage of a claim's "why": an apostrophe inside a word opens or closes none."""
+
+
+def quoted_parts(why: str) -> list[str]:
+    """The pieces of a row's first quote (the sentence it is judged by), split at its "…" and
+    without bracketed insertions."""
+    quote = QUOTE.search(why).group(1)
+    return [part.strip() for part in re.sub(r" ?\[[^\]]*\]", "", quote).split("…")
+            if part.strip()]
+
+
+def assert_quotes_whole_sentences(whys, sentences: Path) -> None:
+    """Each claim's first quote (in ``whys``) is made of whole sentences of the list in
+    ``sentences`` (one per line, ``#`` comments): it starts at a sentence's start and ends at
+    one's end."""
+    lines = [line for line in sentences.read_text(encoding="utf-8").splitlines()
+             if line and not line.startswith("#")]
+    text = " ".join(lines)
+    starts = np.cumsum([0] + [len(line) + 1 for line in lines[:-1]])
+    ends = {start + len(line) for start, line in zip(starts, lines)}
+    for why in whys:
+        parts = quoted_parts(why)
+        assert all(part in text for part in parts), why
+        first, last = text.index(parts[0]), text.index(parts[-1]) + len(parts[-1])
+        assert first in set(starts), f"the quote starts inside a sentence: {why}"
+        assert {last, last + 1} & ends, f"the quote ends inside a sentence: {why}"

@@ -228,7 +228,8 @@ def apex_fixed_points(E: float, alpha: float, params: SLIPParams | None = None,
     The map is evaluated on ``heights`` (``apex_heights`` by default); between neighbours that
     both reach an apex and where P(y) − y changes sign, the root is found by Brent's method
     (to 1e-12 m) and its slope by a central difference (``SLOPE_STEP_M``). A fixed point
-    between two heights of which one fails is not found: the scan's spacing bounds what it
+    between two heights of which one fails is not found, nor one whose bracket holds a band
+    of failures (the sign change is then across the band): the scan's spacing bounds what it
     resolves.
 
     Returns
@@ -242,16 +243,29 @@ def apex_fixed_points(E: float, alpha: float, params: SLIPParams | None = None,
     points = []
     for j in np.flatnonzero(np.isfinite(gap[:-1]) & np.isfinite(gap[1:])
                             & (np.sign(gap[:-1]) != np.sign(gap[1:]))):
-        points.append(_fixed_point(E, alpha, ys[j], ys[j + 1], params, options, legs))
+        point = _fixed_point(E, alpha, ys[j], ys[j + 1], params, options, legs)
+        if point is not None:
+            points.append(point)
     return points
 
 
-def _fixed_point(E, alpha, low, high, params, options, legs) -> ApexFixedPoint:
-    """The fixed point bracketed by the apex heights ``low`` < ``high`` [m]."""
-    def gap(y):
-        return float(apex_step(E, y, alpha, params, options, legs).y_next) - y
+class _NoApex(Exception):
+    """Raised inside a root search when the runner reaches no apex at a trial height."""
 
-    height = brentq(gap, low, high, xtol=1e-12) if gap(low) != 0.0 else low
+
+def _fixed_point(E, alpha, low, high, params, options, legs) -> ApexFixedPoint | None:
+    """The fixed point bracketed by the apex heights ``low`` < ``high`` [m], or None when a
+    band of failures lies inside the bracket (the sign change is across it, not a root)."""
+    def gap(y):
+        value = float(apex_step(E, y, alpha, params, options, legs).y_next) - y
+        if math.isnan(value):
+            raise _NoApex
+        return value
+
+    try:
+        height = brentq(gap, low, high, xtol=1e-12) if gap(low) != 0.0 else low
+    except _NoApex:
+        return None
     near = apex_step(E, np.array([height - SLOPE_STEP_M, height, height + SLOPE_STEP_M]), alpha,
                      params, options, legs)
     slope = (near.y_next[2] - near.y_next[0]) / (2.0 * SLOPE_STEP_M)

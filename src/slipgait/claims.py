@@ -180,7 +180,7 @@ PAPER_PHASES = {PaperStrategy.CONSTANT_FROUDE: (36.3, 35.3),
 """Paper table SummPhaseDiff: simulated phase changes W→R, R→W [deg]."""
 
 
-def _row(claim, paper, ours, tolerance, agrees, why, cause=UNMEASURED):
+def claim_row(claim, paper, ours, tolerance, agrees, why, cause=UNMEASURED):
     """One claim: the paper's value, ours, the tolerance with its reason, a verdict and why;
     ``agrees`` None means not comparable (``cause`` then says why)."""
     verdict = "not comparable" if agrees is None else ("agrees" if agrees else "differs")
@@ -209,7 +209,7 @@ def _region_claims(regions, refinement, values):
         return []
     big = regions.delta_alpha > 0.5
     grounded = 100 * float(regions.fraction_robust_grounded_run.where(big).max())
-    rows = [_row("grounded running covers less than 15 % of S for Δα > 0.5°", "< 15 %",
+    rows = [claim_row("grounded running covers less than 15 % of S for Δα > 0.5°", "< 15 %",
                  f"≤ {grounded:.1f} %", "bound: ours below 15 %", grounded < 15,
                  "'For a Δα bigger than 0.5°, the grounded running gait covers less than 15% of "
                  "the initial conditions in the section S': largest robust grounded running "
@@ -219,7 +219,7 @@ def _region_claims(regions, refinement, values):
     if refinement is not None:
         grid, finest = refinement.iloc[0], refinement.iloc[-1]
         largest = values["largest_interval"]
-        rows.append(_row(
+        rows.append(claim_row(
             "largest admissible angle interval", "23°", f"{largest:.1f}°",
             f"±{INTERVAL_TOLERANCE:g}° (a whole degree read off the figure)",
             _agrees(values, "largest_interval"),
@@ -249,7 +249,7 @@ def _grounded_coverage_claims(regions) -> list[dict]:
     where = extra.where(extra == extra.max(), drop=True)
     E, delta = float(where.energy[0]), float(where.delta_alpha[0])
     largest = float(extra.max())
-    rows = [_row("for Δα > 0.5° grounded running covers no states beyond walking and running",
+    rows = [claim_row("for Δα > 0.5° grounded running covers no states beyond walking and running",
                  "no other states", f"{largest:.1f} points of S more ({E:g} J, Δα = {delta:g}°)",
                  f"≤ {COVERAGE_TOLERANCE:g} point of S (one curve in Fig. VxVblStbl c)",
                  largest <= COVERAGE_TOLERANCE,
@@ -263,7 +263,7 @@ def _grounded_coverage_claims(regions) -> list[dict]:
                  "here")]
     above = 100 * regions.fraction_transition_to_grounded_run.where(regions.delta_alpha > 0.75)
     bound = float(above.max())
-    rows.append(_row("for Δα > 0.75° the viable transition to robust grounded running covers "
+    rows.append(claim_row("for Δα > 0.75° the viable transition to robust grounded running covers "
                      "less than 10 % of S", f"< {GROUNDED_TRANSITION_BOUND:g} %",
                      f"≤ {bound:.1f} %", "bound: ours below 10 %",
                      bound < GROUNDED_TRANSITION_BOUND,
@@ -281,13 +281,13 @@ def _gait_claims(gaits, values):
     froude, vx = values["transition_energy"], transition_energy(gaits, "vx")
     said = ("'At 840 J, symmetric robust running and walking share all the possible "
             "velocities, facilitating gait transitions'")
-    rows = [_row("robust running shares all speeds of robust walking (transition energy, "
+    rows = [claim_row("robust running shares all speeds of robust walking (transition energy, "
                  "Froude number as in Fig. VxVblStbl d)", "≈ 840 J", f"{froude:g} J",
                  energy_tolerance, _agrees(values, "transition_energy"),
                  f"{said}, read where the paper reads it, in Fig. VxVblStbl d (Froude number): "
                  "first energy where the Froude range of symmetric robust walking lies inside "
                  "that of running"),
-            _row("the same sentence read in forward speed v_x", "≈ 840 J", f"{vx:g} J",
+            claim_row("the same sentence read in forward speed v_x", "≈ 840 J", f"{vx:g} J",
                  energy_tolerance, _within(vx, 840.0, ENERGY_TOLERANCE),
                  f"{said}, 'velocities' read as v_x on S: first energy where the fastest "
                  "symmetric robust running is as fast in v_x as the fastest walking (the "
@@ -296,7 +296,7 @@ def _gait_claims(gaits, values):
                  f"smaller leg length on S), so in v_x running catches up at {vx:g} J")]
     if 830.0 in gaits:
         n = _segments(gaits[830.0], Gait.WALK)
-        rows.append(_row("symmetric robust walking splits into two segments near 830 J",
+        rows.append(claim_row("symmetric robust walking splits into two segments near 830 J",
                          "2 segments", f"{n} segment(s) at 830 J", "exact count", n == 2,
                          "'At 830 J symmetric robust walking is constrained to the rightmost "
                          "side of the viability region reducing the speed of this gait "
@@ -339,7 +339,7 @@ def _milestone_claims(gaits, regions) -> list[dict]:
     # the first energy of the slowdown: its slope (from the energy before) dropped most
     kink = float((slope - slope.shift(1)).idxmin()) if top.size >= 3 else np.nan
     return [
-        _row("symmetric robust walking reaches the apex up to 810 J", "810 J",
+        claim_row("symmetric robust walking reaches the apex up to 810 J", "810 J",
              f"{last_apex:g} J", tolerance, last_apex == 810.0,
              "'However, symmetric robust walking intersects the apex of the hemisphere "
              "producing the fastest forward speed up to energies of 810 J, favoring walking in "
@@ -347,13 +347,13 @@ def _milestone_claims(gaits, regions) -> list[dict]:
              f"walking within one scan step ({1000 * step:.2f} mm) of the apex r = "
              f"{r_apex:.4f} m",
              f"measured: robust symmetric walking holds the apex up to {last_apex:g} J"),
-        _row("at 830 J symmetric robust walking is constrained to the rightmost side", "830 J",
+        claim_row("at 830 J symmetric robust walking is constrained to the rightmost side", "830 J",
              f"{first_right:g} J", tolerance, first_right == 830.0,
              "'At 830 J symmetric robust walking is constrained to the rightmost side of the "
              "viability region reducing the speed of this gait considerably': first energy where all robust symmetric walking lies in the "
              "right half of the r range between the apex and its upper end",
              f"measured: first at {first_right:g} J"),
-        _row("the top speed of symmetric robust walking changes slope suddenly at 830 J",
+        claim_row("the top speed of symmetric robust walking changes slope suddenly at 830 J",
              "830 J", f"{kink:g} J", tolerance, kink == 830.0,
              "'At 830 J symmetric robust walking is constrained to the rightmost side of the "
              "viability region reducing the speed of this gait considerably. … This is also "
@@ -371,7 +371,7 @@ def _transition_claims(transitions: TransitionStudy | None, values):
     results = transitions.pairs
     rows = []
     froude_tolerance = f"±{FROUDE_TOLERANCE:g} (one unit of the paper's last digit)"
-    rows.append(_row("Froude number fitting the experiment's hip excursion", "0.16 → 0.08",
+    rows.append(claim_row("Froude number fitting the experiment's hip excursion", "0.16 → 0.08",
                      f"{values['froude_fit_start']:.3f} → {values['froude_fit_target']:.3f}",
                      froude_tolerance, _agrees(values, "froude_fit_start", "froude_fit_target"),
                      "'When the transition matches the hip excursion of the experimental data, "
@@ -381,7 +381,7 @@ def _transition_claims(transitions: TransitionStudy | None, values):
                      "symmetric robust start and target gaits of the planned transition"))
     froude = values["froude_constant"]
     beyond = abs(froude - QUANTITIES["froude_constant"].paper) - FROUDE_TOLERANCE
-    rows.append(_row("Froude number at constant Froude", "≈ 0.17", f"{froude:.3f}",
+    rows.append(claim_row("Froude number at constant Froude", "≈ 0.17", f"{froude:.3f}",
                      froude_tolerance, _agrees(values, "froude_constant"),
                      "'The simulated Froude number for this transition [constant Froude] is "
                      "about 0.17': start gait of the transition",
@@ -395,7 +395,7 @@ def _transition_claims(transitions: TransitionStudy | None, values):
                         "excursion decreases from 5.7 cm in walking to 3.7 cm in running'"}
     for name, key in (("fitting the experiment", "fit"), ("at constant Froude", "constant")):
         start, target = f"hip_{key}_start", f"hip_{key}_target"
-        rows.append(_row(f"hip excursion {name}",
+        rows.append(claim_row(f"hip excursion {name}",
                          f"{QUANTITIES[start].paper} → {QUANTITIES[target].paper} cm",
                          f"{values[start]:.1f} → {values[target]:.1f} cm", hip_tolerance,
                          _agrees(values, start, target),
@@ -462,7 +462,7 @@ def _length_row(lengths: pd.DataFrame | None, counts: list[int]) -> dict:
     wanted = set(range(3, 9))
     claim = "the number of transition steps can be selected from at least 3 to 8"
     if lengths is None:
-        return _row(claim, "3–8", f"{min(counts)}–{max(counts)}",
+        return claim_row(claim, "3–8", f"{min(counts)}–{max(counts)}",
                     "span: every length from 3 to 8 the fewest steps of some transition",
                     wanted <= set(counts), why + "; of the shortest plans only",
                     "not measured: only the shortest transitions were planned")
@@ -475,7 +475,7 @@ def _length_row(lengths: pd.DataFrame | None, counts: list[int]) -> dict:
                        for row in planned.itertuples())
     exact = (f"; planned for exactly n = {planned.tried.iloc[0]} steps the strategies make "
              f"{padded}, the longer ones by idling on the start gait" if len(planned) else "")
-    return _row(claim, "3–8", f"{min(made, default=0)}–{max(made, default=0)} ({shown})",
+    return claim_row(claim, "3–8", f"{min(made, default=0)}–{max(made, default=0)} ({shown})",
                 "span: every length from 3 to 8 the fewest steps of some transition",
                 not missing, why + " (`transitions.fewest_transition_steps`)" + exact,
                 f"measured: no transition needs {', '.join(map(str, missing))} steps at the "
@@ -501,7 +501,7 @@ def _duty_row(pairs: dict) -> dict:
     inside = all(_within(value, QUANTITIES[f"duty_{gait}"].paper, DUTY_TOLERANCE)
                  for gait in spans for value in spans[gait])
     mixed = {gait: float(every[every.gait == gait].duty_factor.mean()) for gait in spans}
-    return _row("duty factor near 0.7 walking and 0.4 running", "0.7 / 0.4",
+    return claim_row("duty factor near 0.7 walking and 0.4 running", "0.7 / 0.4",
                 " / ".join(f"{low:.2f}–{high:.2f}" for low, high in spans.values()),
                 f"±{DUTY_TOLERANCE:g} (half a unit of the paper's one decimal), for every "
                 "transition", inside,
@@ -539,7 +539,7 @@ def _phase_row(row, paper: tuple[float, float], bands: list[tuple[float, float]]
             f"{gap:.0f}° outside our band" if gap > 0 else "inside" for gap in gaps)
             + f" (W→R, R→W); the band holds the values over {over}"
             + (f", {max(widths):.0f}° wide at most" if outside else ""))
-    return _row(f"phase change, {row.strategy} (W→R, R→W)",
+    return claim_row(f"phase change, {row.strategy} (W→R, R→W)",
                 f"{paper[0]:.1f}°, {paper[1]:.1f}°", ", ".join(shown),
                 f"band over {over} (inside one at most {PHASE_BAND_LIMIT_DEG:g}° wide agrees; "
                 "outside any band differs)",
@@ -601,7 +601,7 @@ def _grounded_robustness_row(regions) -> dict:
     less = (grounded < others) | (grounded == 0)
     excess = (grounded - others).where(grounded > 0)
     if not np.isfinite(excess.max()):
-        return _row("grounded running is less robust than walking and running",
+        return claim_row("grounded running is less robust than walking and running",
                     "less robust than both", "no robust grounded running",
                     "every energy and Δα of Fig. VxVblStbl a", True,
                     "'Results show that the grounded running gait is less robust that walking "
@@ -612,7 +612,7 @@ def _grounded_robustness_row(regions) -> dict:
     at = {gait: float(area[gait].sel(energy=E, delta_alpha=delta)) for gait in Gait}
     case = (f"{E:g} J, Δα = {delta:g}°: grounded running {at[Gait.GROUNDED_RUN]:.1f} %, walking "
             f"{at[Gait.WALK]:.1f} %, running {at[Gait.RUN]:.1f} % of S")
-    return _row("grounded running is less robust than walking and running",
+    return claim_row("grounded running is less robust than walking and running",
                 "less robust than both", f"less at {int(less.sum())} of {less.size} (E, Δα); "
                 f"most robust against the others at {case}",
                 "every energy and Δα of Fig. VxVblStbl a", bool(less.all()),
@@ -633,7 +633,7 @@ def _walking_at_low_energies_row(regions) -> dict:
     shown = "; ".join(f"Δα = {d:g}°: " + (f"none at {_energy_list(gone)}" if gone else
                                          "at every one") for d, gone in missing.items())
     full = [d for d, gone in missing.items() if not gone]
-    return _row("for Δα > 1° robust walking is missing at some low energy",
+    return claim_row("for Δα > 1° robust walking is missing at some low energy",
                 "not at all low energies", shown or "no Δα > 1°",
                 f"every Δα > 1°, against the energies with robust walking at Δα = "
                 f"{LOW_ENERGY_DELTA:g}° ({_energy_list(low)})",
@@ -665,7 +665,7 @@ def _walking_froude_by_delta_row(regions, params) -> dict:
                     same += 1
                     ties.append(f"{E:g} J, Δα {top.delta_alpha.values[k]:g}° → "
                                 f"{top.delta_alpha.values[k + 1]:g}°")
-    return _row("the bigger Δα, the lower the top Froude number of robust walking",
+    return claim_row("the bigger Δα, the lower the top Froude number of robust walking",
                 "lower at each larger Δα",
                 f"lower (or walking gone) at {pairs - same} of {pairs} steps of Δα",
                 "strict: a top speed that stays is not lower", same == 0,
@@ -699,7 +699,7 @@ def _symmetric_walking_statements(gaits, params) -> list[dict]:
         f"{n} robust symmetric {Gait(g).noun}" for g, n in rows.gait.value_counts().items())
         for E, rows in left.items())
     return [
-        _row("symmetric robust walking moves away from the apex as energy grows, i.e. it "
+        claim_row("symmetric robust walking moves away from the apex as energy grows, i.e. it "
              "becomes slower", "away and slower", shown,
              "the direction at every energy (the distance never shrinks, the top speed never "
              "grows)", away and slower,
@@ -708,7 +708,7 @@ def _symmetric_walking_statements(gaits, params) -> list[dict]:
              "of robust symmetric walking from the apex, and its largest Froude number, at each "
              "energy with robust symmetric walking",
              _away_cause(distance, top, away, slower, step)),
-        _row("above 840 J the only robust gait remaining is symmetric running",
+        claim_row("above 840 J the only robust gait remaining is symmetric running",
              "symmetric running only", remaining or f"running only above "
              f"{PAPER.transition_energy:g} J", "none other at any energy above 840 J",
              not left and bool(above),
@@ -750,19 +750,19 @@ def _mechanism_statements(maps, regions) -> list[dict]:
             "TrnstionRegion a)'", "'This mechanism is applicable for robust running between 830 "
             "J and 840 J while in robust walking is only applicable around 840 J'")
     around = found["mechanism2_walk_to_run"]
-    rows = [_row("mechanism 1 (robust walking → non-robust walking → robust running) at 830–840 J",
+    rows = [claim_row("mechanism 1 (robust walking → non-robust walking → robust running) at 830–840 J",
                  "830–840 J", _energy_list(found["mechanism1_entry"]), exact,
                  found["mechanism1_entry"] == between,
                  f"{said[0]}: energies with robust walking that steps admissibly into the "
                  "non-robust walking states that step admissibly into robust running (Δα = 1°)",
                  f"measured: mechanism 1 exists at {_energy_list(found['mechanism1_entry'])}"),
-            _row("mechanism 2 from robust running at 830–840 J", "830–840 J",
+            claim_row("mechanism 2 from robust running at 830–840 J", "830–840 J",
                  _energy_list(found["mechanism2_run_to_walk"]), exact,
                  found["mechanism2_run_to_walk"] == between,
                  f"{said[1]}: energies with robust running that steps admissibly into robust "
                  "walking (Δα = 1°)",
                  f"measured: at {_energy_list(found['mechanism2_run_to_walk'])}"),
-            _row("mechanism 2 from robust walking only around 840 J", "around 840 J",
+            claim_row("mechanism 2 from robust walking only around 840 J", "around 840 J",
                  _energy_list(around), f"±{ENERGY_TOLERANCE:g} J (one step of the energy grid)",
                  bool(around) and all(_within(E, 840.0, ENERGY_TOLERANCE) for E in around),
                  f"{said[1]}: energies with robust walking that steps admissibly into robust "
@@ -785,7 +785,7 @@ def _irreversible_row(maps, regions, energies: list[float]) -> dict:
                       f"({c['admissible']} with an admissible interval)"
                       for E, c in counts.items()) or "mechanism 1 not found"
     back = [E for E, c in counts.items() if c["admissible"]]
-    return _row("mechanism 1 is not reversible: robust running cannot step back into its "
+    return claim_row("mechanism 1 is not reversible: robust running cannot step back into its "
                 "non-robust walking region", "cannot, in a single step", shown,
                 "none with an admissible interval (a viable step, as the paper's transitions "
                 "are; single angles shown)", bool(counts) and not back,
@@ -829,7 +829,7 @@ def _human_froude_rows(pairs) -> list[dict]:
                   for gait in (result.start, result.target))
     third = highest / HUMAN_FROUDE
     return [
-        _row("transitions at constant hip and constant Froude: Froude number about 60 % below "
+        claim_row("transitions at constant hip and constant Froude: Froude number about 60 % below "
              "the human 0.5", "≈ 60 % smaller", ", ".join(
                  f"{share:.0f} % ({strategy})" for strategy, share in shares.items()),
              f"±{SIXTY_PERCENT_TOLERANCE:g} points (half a unit of its one digit)",
@@ -839,7 +839,7 @@ def _human_froude_rows(pairs) -> list[dict]:
              "walk → run transitions' start gaits (the Froude number they keep or start from)",
              "measured: the start gaits' Froude numbers are "
              + ", ".join(f"{float(pairs[s][0].start.froude):.3f}" for s in shares)),
-        _row("the highest Froude number of the strategies is about one third of the human 0.5",
+        claim_row("the highest Froude number of the strategies is about one third of the human 0.5",
              "≈ 1/3", f"{third:.2f} (Froude {highest:.3f})",
              f"nearer 1/3 than 1/4 or 1/2: {THIRD_RANGE[0]:.2f}–{THIRD_RANGE[1]:.2f}",
              THIRD_RANGE[0] < third < THIRD_RANGE[1],
@@ -859,7 +859,7 @@ def _hip_statement_rows(pairs) -> list[dict]:
     froude = pairs[PaperStrategy.CONSTANT_FROUDE][0]
     start, target = (100 * float(g.hip_amplitude) for g in (froude.start, froude.target))
     return [
-        _row("the running hip excursion fitting the experiment is similar to Ivanenko's 7 cm",
+        claim_row("the running hip excursion fitting the experiment is similar to Ivanenko's 7 cm",
              "8.3 cm, similar to ≈ 7 cm", f"{running:.1f} cm",
              f"±{similar:.1f} cm (the paper calls its 8.3 cm similar to 7 cm)",
              _within(running, IVANENKO_HIP_CM, similar),
@@ -867,7 +867,7 @@ def _hip_statement_rows(pairs) -> list[dict]:
              "similar to the one reported in [Ivanenko2011] which is around 7 cm': amplitude of "
              "the target running gait of the fitting strategy's walk → run transition",
              f"measured: {running:.1f} cm"),
-        _row("at constant Froude the hip excursion decreases from walking to running",
+        claim_row("at constant Froude the hip excursion decreases from walking to running",
              "decreases", f"{start:.1f} → {target:.1f} cm", "the direction", target < start,
              "'When the transition keeps the Froude number constant the hip excursion decreases "
              "from 5.7 cm in walking to 3.7 cm in running': start and target gaits of the "
@@ -885,7 +885,7 @@ def _grf_statement_row(pairs) -> dict:
     shown = "; ".join(f"{strategy}: {'falls' if ok else 'does not fall'} at each of the last "
                       f"two ({' → '.join(f'{v:.2f}' for v in peaks)} m g)"
                       for strategy, (ok, peaks) in falls.items())
-    return _row("the running GRF peak falls over more than one step only when fitting the "
+    return claim_row("the running GRF peak falls over more than one step only when fitting the "
                 "experiment", "fitting strategy only", shown,
                 "exact: falls at each of the last two running contacts for that strategy alone",
                 only,
@@ -902,7 +902,7 @@ def _example_paths_row(pair) -> dict:
     keeping the hip excursion."""
     ours = [(result.mechanism, len(result.transition)) for result in pair]
     paper = [(1, 4), (2, 4)]
-    return _row("the example transitions at constant hip excursion: walk → run by mechanism 1 "
+    return claim_row("the example transitions at constant hip excursion: walk → run by mechanism 1 "
                 "in 4 steps, run → walk by mechanism 2 in 4", "W→R mechanism 1, 4 steps; R→W "
                 "mechanism 2, 4 steps",
                 "; ".join(f"{d} mechanism {m}, {n} steps" for d, (m, n) in zip(("W→R", "R→W"),
@@ -939,7 +939,7 @@ def _angle_statement_rows(pairs) -> list[dict]:
         largest[strategy] = (every, halves)
     calmer = all(halves < every for every, halves in largest.values())
     return [
-        _row("the steady angles of attack differ from the experiment's by about 5°, and the "
+        claim_row("the steady angles of attack differ from the experiment's by about 5°, and the "
              "run → walk angles change more drastically than the experiment's",
              "≈ 5°; more drastic", "the experiment's angles are not available", "—", None,
              "'The difference of the angle of attack between the steady state gait (e.g. "
@@ -949,7 +949,7 @@ def _angle_statement_rows(pairs) -> list[dict]:
              "the identification of the angle of attack every two steps.'",
              "the leg angles of Ivanenko 2011 (Fig. 2) are not published as numbers, and the "
              "shipped recording is simulated (`slipgait.samples`)"),
-        _row("every other step, the model's run → walk angles change less drastically",
+        claim_row("every other step, the model's run → walk angles change less drastically",
              "less drastic", "; ".join(f"{strategy}: largest change {every:.1f}° every step, "
                                        f"{halves:.1f}° every other" for strategy, (every, halves)
                                        in largest.items()),
@@ -1000,7 +1000,7 @@ def _phase_statement_rows(table: pd.DataFrame) -> list[dict]:
                            row.phase_run_to_walk_high)]
     band = "over the band of analysis choices (a band holding 0° or 180° decides no direction)"
     return [
-        _row("every strategy matches the experiment's direction of the run → walk phase change",
+        claim_row("every strategy matches the experiment's direction of the run → walk phase change",
              "all match (+86.8°)", shown, band,
              direction == "all" if direction is not None else None,
              "'All the simulated examples are able to match the direction of the change of "
@@ -1008,7 +1008,7 @@ def _phase_statement_rows(table: pd.DataFrame) -> list[dict]:
              "against the experiment's",
              f"measured: {', '.join(opposite)} opposite" if opposite else
              f"the analysis choices decide the direction for {', '.join(undecided)}"),
-        _row("walk → run at constant Froude: size very close to the experiment's, direction "
+        claim_row("walk → run at constant Froude: size very close to the experiment's, direction "
              "opposite", "|36.3°| ≈ |−35.0°|, opposite",
              f"{froude.phase_walk_to_run:+.1f}° {_band_text(low, high)}",
              f"size within {close:.1f}° of 35.0° (the paper's own distance) somewhere in the "
@@ -1019,7 +1019,7 @@ def _phase_statement_rows(table: pd.DataFrame) -> list[dict]:
              f"measured: the size is {min(sizes, default=float('nan')):.0f}–"
              f"{max(sizes, default=float('nan')):.0f}° over the choices; the direction is "
              f"{'opposite' if reversed_ else 'not opposite throughout'}"),
-        _row("no transition's phase change is in full accordance with the experiment", "none",
+        claim_row("no transition's phase change is in full accordance with the experiment", "none",
              ", ".join(inside) if inside else "none", "both directions inside our band",
              not inside,
              "'However, none of the transitions shows a phase change in full accordance with "
@@ -1043,7 +1043,7 @@ def _hopping_statement(hop) -> list[dict]:
     changes = np.concatenate([[True], one[1:] != one[:-1]])
     order = [Phase(code).name.lower().replace("_", " ") for code in one[changes]]
     paper = ["single stance", "double stance", "single stance", "flight"]
-    return [_row("the hopping cycle's phases: single → double → single stance → flight",
+    return [claim_row("the hopping cycle's phases: single → double → single stance → flight",
                  " → ".join(paper), " → ".join(order), "exact order (then back to single "
                  "stance)", order[:4] == paper and order[4:] in ([], ["single stance"]),
                  "'By looking at the vertical ground reaction forces in the figure, we see the "
@@ -1106,7 +1106,7 @@ def evaluate_claims(results: StudyResults) -> pd.DataFrame:
         f"found: α = {hop.alpha:.1f}° in [{hop.alpha_interval[0]:.1f}, "
         f"{hop.alpha_interval[1]:.1f}], β = {hop.beta:.1f}° in [{hop.beta_interval[0]:.1f}, "
         f"{hop.beta_interval[1]:.1f}]")
-    rows.append(_row("a robust hopping gait exists at 840 J", "exists", found, "existence",
+    rows.append(claim_row("a robust hopping gait exists at 840 J", "exists", found, "existence",
                      hop is not None,
                      "'By selecting alternatively the right angles of attack, the system can "
                      "sequentially walk and run, producing the hopping gait' (at 840 J): a "

@@ -26,7 +26,7 @@ from .outputs import (NETCDF_SUFFIXES, TABLE_SUFFIXES, check_companion_file, che
                       interrupts_handled_by, is_slipgait_figure, phase_figure_path,
                       table_csv_text, table_json_text, units_line, write_figure,
                       write_files_atomically, write_netcdf, write_table_csv)
-from .codes import (CALIBRATION_PARAMETERS, POLICIES, STRATEGIES, Gait,
+from .codes import (CALIBRATION_PARAMETERS, PAPERS, POLICIES, STRATEGIES, Gait,
                     same_spelling)
 from .params import PRESETS, SWEEP_PARAMETERS, SLIPParams, SolverOptions, parse_numbers
 
@@ -1011,6 +1011,10 @@ def reproduce(
                                     "every axis; a claim whose verdict changes there is "
                                     "'resolution-sensitive' (default; on the paper grid 13 "
                                     "more maps of 3.4 times the cost each)."),
+    paper: str = choice("martinez-salazar", "--paper", choices=PAPERS,
+                        help="Which paper: 'martinez-salazar' (this package's, default) or "
+                             "'seyfarth2003' (Seyfarth, Geyer & Herr 2003, swing-leg "
+                             "retraction, on the apex map: about 3 minutes, --quick 30 s)."),
     threads: int = THREADS,
     cache_dir: Path = CACHE_DIR,
     params: dict = MODEL,
@@ -1034,7 +1038,7 @@ def reproduce(
     try:
         result = run(out, quick=quick, console=console, preset=preset, params=model,
                      cache_dir=cache_dir, threads=threads, beyond=True if beyond else None,
-                     finer=finer)
+                     finer=finer, paper=paper)
     except KeyboardInterrupt:
         error_console.print(Text("interrupted: the report holds the finished stages",
                                  style="bold red"))

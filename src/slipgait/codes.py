@@ -17,12 +17,15 @@ from enum import StrEnum
 from .kernels.codes import (SWING_LAW_COEFFICIENTS, EventKind, Outcome, Phase, SwingLaw,
                             TouchdownRule)
 
-__all__ = ["EventKind", "Gait", "Outcome", "Phase", "SwingLaw", "TouchdownRule", "POLICIES",
-           "STRATEGIES", "SWING_LAW_COEFFICIENTS", "same_spelling"]
+__all__ = ["EventKind", "Gait", "Outcome", "Phase", "SwingLaw", "TouchdownRule", "PAPERS",
+           "POLICIES", "STRATEGIES", "SWING_LAW_COEFFICIENTS", "same_spelling"]
 
 STRATEGIES = ("froude", "hip", "hip-ratio")
 """How a planned transition pairs its start and target gaits (``transitions.plan_transition``):
 the same Froude number, the same hip excursion, or a hip excursion ratio."""
+PAPERS = ("martinez-salazar", "seyfarth2003")
+"""The papers ``reproduce`` reproduces: this package's (Martinez Salazar, Carbajal &
+Ivanenko) and Seyfarth, Geyer & Herr (2003), on the apex map (``seyfarth_report``)."""
 POLICIES = ("interval", "symmetric")
 """How a Monte Carlo walker picks its angles (``montecarlo.monte_carlo``)."""
 CALIBRATION_PARAMETERS = {"k": ("leg stiffness", "N/m")}

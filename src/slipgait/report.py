@@ -26,7 +26,7 @@ from ._version import __version__
 from .calibration import evaluate_claims_at
 from .claims import (CLAIM_COLUMNS, VALUE_COLUMNS, claim_values, evaluate_claims,
                      measure_quantities, phase_bands_over_grids, with_finer_grid)
-from .codes import Gait
+from .codes import PAPERS, Gait
 from .comparison import (LENGTH_COLUMNS, PHASE_COLUMNS, STRATEGY_COLUMNS, PaperStrategy,
                          paper_transition_lengths, paper_transitions, phase_analysis,
                          phase_table, strategy_table)
@@ -263,7 +263,7 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
               console: Console | None = None, preset: str = "paper", *,
               params: SLIPParams | None = None, cache_dir: str | Path | None = None,
               threads: int | None = None, beyond: bool | None = None,
-              finer: bool = True) -> Reproduction:
+              finer: bool = True, paper: str = "martinez-salazar") -> Reproduction:
     """Run the pipeline and write every figure, table and ``report.html`` to ``out``.
 
     Parameters
@@ -294,6 +294,11 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
         Evaluate every claim again on a grid ``PAPER.finer_factor`` (1.5) times finer in every
         axis, and mark a claim whose verdict changes there resolution-sensitive (default). On
         the paper grid this computes 13 maps of 3.4 times the cost each.
+    paper : {"martinez-salazar", "seyfarth2003"}
+        Which paper (``PAPERS``): the paper of this package (default), or Seyfarth, Geyer &
+        Herr (2003) on the apex map (``seyfarth_report.reproduce_seyfarth``, their model:
+        ``preset``, ``params``, ``cache_dir``, ``beyond`` and ``finer`` do not apply and are
+        refused; ``quick`` gives coarser scans).
 
     Returns
     -------
@@ -308,6 +313,11 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
     KeyboardInterrupt
         After an interrupt, once the report of the finished stages is written.
     """
+    if paper == "seyfarth2003":
+        return _reproduce_seyfarth(out, quick, console, threads, preset=preset, params=params,
+                                   cache_dir=cache_dir, beyond=beyond, finer=finer)
+    if paper not in PAPERS:
+        raise ValueError(f"`paper` must be one of {list(PAPERS)}, got {paper!r}.")
     preset_params = SLIPParams.preset(preset)
     params = preset_params if params is None else check_instance(params, SLIPParams, "params")
     label = preset if params == preset_params else "custom"
@@ -337,6 +347,18 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
     if pipeline.interrupted:
         raise KeyboardInterrupt
     return Reproduction(report, pipeline.failed)
+
+
+def _reproduce_seyfarth(out, quick, console, threads, **others) -> Reproduction:
+    """``reproduce(paper="seyfarth2003")``: refuses the options of the other paper, given."""
+    given = [name for name, value in others.items()
+             if value not in (None, "paper") and not (name == "finer" and value is True)]
+    if given:
+        raise ValueError(f"`paper` = 'seyfarth2003' computes their model on the apex map; "
+                         f"{', '.join(f'`{name}`' for name in given)} do not apply to it.")
+    from .seyfarth_report import reproduce_seyfarth  # it builds on this module's pipeline
+
+    return reproduce_seyfarth(out, quick=quick, console=console, threads=threads)
 
 
 BEYOND_SKIPPED = "beyond the paper (`slipgait reproduce --beyond` runs it)"
@@ -766,14 +788,28 @@ def source_commit() -> str:
     return commit.stdout.strip() + ("+" if dirty.stdout.strip() else "")
 
 
-def _banner(pipeline: Pipeline, quick: bool) -> list[str]:
-    """Warnings a reader must see first: interruption, failed stages, a preview grid."""
+def run_warnings(pipeline: Pipeline) -> list[str]:
+    """What a reader of any reproduction's page must see first about its run: an interruption,
+    failed stages."""
     lines = []
     if pipeline.interrupted:
         lines.append("Interrupted: only the stages listed below ran.")
     if pipeline.failed:
         lines.append(f"Stages failed: {', '.join(pipeline.failed)} (tracebacks in "
                      f"{pipeline.log.name}); what depends on them is missing.")
+    return lines
+
+
+def run_facts(commit: str, seconds: float) -> list[tuple[str, str]]:
+    """The banner rows of any reproduction about its run: the code, the date, the wall time."""
+    return [("slipgait", f"{__version__}, commit {commit} (at the run's start)"),
+            ("run", time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())),
+            ("wall time", f"{seconds / 60:.1f} min ({seconds:.0f} s)")]
+
+
+def _banner(pipeline: Pipeline, quick: bool) -> list[str]:
+    """Warnings a reader must see first: interruption, failed stages, a preview grid."""
+    lines = run_warnings(pipeline)
     if quick:
         lines.append("Preview on the quick grid (Grid.quick()): every verdict below is a "
                      "preview; the paper grid gives the reproduction.")
@@ -802,9 +838,7 @@ def write_report(pipeline: Pipeline, setting: Setting, quick: bool, seconds: flo
               ("swing-leg law", params.describe_swing_law()),
               ("energies, Δα", f"{PAPER.energies} J; Δα ∈ "
                                f"{{{', '.join(f'{d:g}' for d in PAPER.deltas)}}}°"),
-              ("slipgait", f"{__version__}, commit {setting.commit} (at the run's start)"),
-              ("run", time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime())),
-              ("wall time", f"{seconds / 60:.1f} min ({seconds:.0f} s)")]
+              *run_facts(setting.commit, seconds)]
     inputs = [("parameters", params.as_dict()), ("solver", SolverOptions().as_dict()),
               ("grid", dataclasses.asdict(grid))]
     return render_report(pipeline.out / "report.html", claims, pipeline.files, pipeline.stages,

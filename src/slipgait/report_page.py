@@ -27,6 +27,8 @@ from .figures.region_plane import region_plane_figure
 from .figures.retraction import retracted_step_figure, retraction_figure
 from .figures.robust_areas import robust_areas_figure
 from .figures.section_s import section_s_figure
+from .figures.seyfarth import (apex_return_maps_figure, apex_runs_figure,
+                               return_map_surface_figure, stiffness_figure)
 from .figures.survival import survival_figure
 from .figures.transition_point import transition_point_figure
 from .figures.transition_regions import transition_regions_figure
@@ -182,13 +184,75 @@ SECTIONS = tuple(Section(anchor, title, reference, tuple(Output(*entry) for entr
 (``report.Pipeline`` refuses any other), so none lands on the page without a section, a paper
 label and a caption. Adding a report figure: draw it in ``figures/``, list it here, write it in
 a stage of ``report.stages`` with ``pipeline.figure(name, ...)``."""
+_SEYFARTH_SECTIONS = [
+    ("seyfarth-runs", "Runs to steady state", "their Fig. 2: from y0 = 1.25 m at 5 m/s, the "
+     "leg retracted (α_R = 60°, ω_R = 50 deg/s) and held",
+     [("fig_seyfarth_2", "Fig. 2.", "Apex heights (a) and landing angles (b) step by step from "
+       "y0 = 1.25 m, their monopod; dotted: the stable fixed point and its landing angle α0*; "
+       "ringed: the first step in steady state (every later apex within 1 cm). The held leg's "
+       "angle is not in their caption: ours is 68°.", apex_runs_figure),
+      ("table_seyfarth_runs", "Fig. 2's runs.", "Both runs step by step, in both stances.")]),
+    ("seyfarth-maps", "Return maps and stable fixed points", "their Figs 3 and 4: the apex "
+     "map at the energies of 5 and 3 m/s at 1 m, ω_R = 0, 25, 50 deg/s",
+     [("fig_seyfarth_3", "Fig. 3.", "Return maps y_{i+1}(y_i) at the energy of 5 m/s at an "
+       "apex of 1 m for ω_R = 0, 25, 50 deg/s, each at the least, middle and greatest α_R with "
+       "a stable fixed point (dots), their monopod; black: a tracing from the highest "
+       "attracted apex; grey: the identity.", apex_return_maps_figure),
+      ("fig_seyfarth_4", "Fig. 4.", "As Fig. 3 at the energy of 3 m/s at 1 m.",
+       apex_return_maps_figure),
+      ("table_seyfarth_ranges", "Stable ranges.", "Per stance, speed and ω_R: the least and "
+       "greatest α_R with a stable fixed point."),
+      ("table_seyfarth_attraction", "Attraction.", "The characteristic maps' stable fixed "
+       "points and the lowest and highest apexes they attract."),
+      ("table_seyfarth_fixed_points", "Fixed points.", "Every fixed point of every scanned "
+       "α_R, with its slope.")]),
+    ("seyfarth-stiffness", "Leg stiffness", "their Fig. 5: a permanent change of the leg "
+     "stiffness, from y0 = 1 m at 5 m/s",
+     [("fig_seyfarth_5", "Fig. 5.", "(a) The least and greatest leg stiffness with a periodic "
+       "run from y0 = 1 m at 5 m/s, per ω_R, α_R the middle of the stable range at 20 kN/m "
+       "(dashed: the scan's ends); (b) the periodic run's landing angle against the stiffness, "
+       "their monopod.", stiffness_figure),
+      ("table_seyfarth_stiffness", "Fig. 5's scan.", "The landing angle of the periodic run "
+       "at each scanned stiffness (empty: none).")]),
+    ("seyfarth-surface", "The return-map surface", "their Fig. 6: the held leg at 5 m/s",
+     [("fig_seyfarth_6", "Fig. 6.", "(a) Return maps of the held leg at several angles of "
+       "attack α0, 68° red; (b) the next apex height over the apex height and α0, with the "
+       "isolines y_{i+1} = 1, 1.5, 2 m (their 'optimal' control), their monopod.",
+       return_map_surface_figure)]),
+]
+SEYFARTH_SECTIONS = tuple(Section(anchor, title, reference,
+                                  tuple(Output(*entry) for entry in entries))
+                          for anchor, title, reference, entries in _SEYFARTH_SECTIONS)
+"""The registry of the Seyfarth reproduction's outputs (``seyfarth_report``), as
+``SECTIONS``."""
+
+
+@dataclass(frozen=True)
+class Page:
+    """Which paper a report page reproduces: its authors and title for the heading, the
+    command that regenerates it, its sections and whether the claims have a numeric table."""
+
+    authors: str
+    title: str
+    command: str
+    sections: tuple[Section, ...]
+    values: bool = True
+
+
+PAPER_PAGE = Page("Martinez Salazar, Carbajal & Ivanenko", "Robustness: a new SLIP model "
+                  "based criterion for gait transitions in bipedal locomotion",
+                  "slipgait reproduce", SECTIONS)
+SEYFARTH_PAGE = Page("Seyfarth, Geyer & Herr (2003)", "Swing-leg retraction: a simple control "
+                     "model for stable running", "slipgait reproduce --paper seyfarth2003",
+                     SEYFARTH_SECTIONS, values=False)
 CLAIMS = Output("table_claims", "Claims.", "The paper's claims beside ours, each with its "
                 "verdict.")
 """The claims table, shown first on the page rather than in a section."""
 CLAIM_VALUES = Output("table_claim_values", "Claims as numbers.", "The claims that carry a "
                       "number: the paper's value, the tolerance, ours, whether it agrees.")
 """The numbers of the claims table, linked beside it."""
-OUTPUTS = {output.name: output for section in SECTIONS for output in section.outputs} | {
+OUTPUTS = {output.name: output for section in SECTIONS + SEYFARTH_SECTIONS
+           for output in section.outputs} | {
     output.name: output for output in (CLAIMS, CLAIM_VALUES)}
 """Every registered output by name."""
 TEMPLATE = "report.html.j2"
@@ -256,11 +320,11 @@ def _item(path_by_name: dict, output: Output) -> Item | None:
     return None
 
 
-def _sections(files: list[Path]) -> list[dict]:
-    """The sections with the registered outputs that were written."""
+def _sections(files: list[Path], registry: tuple[Section, ...]) -> list[dict]:
+    """The sections of ``registry`` with the registered outputs that were written."""
     path_by_name = {path.name: path for path in files}
     sections = []
-    for section in SECTIONS:
+    for section in registry:
         items = [item for output in section.outputs if (item := _item(path_by_name, output))]
         if items:
             sections.append({"anchor": section.anchor, "title": section.title,
@@ -270,7 +334,8 @@ def _sections(files: list[Path]) -> list[dict]:
 
 def render_report(path: Path, claims: pd.DataFrame, files: list[Path], stages: list[dict],
                   banner: list[tuple[str, str]], warnings: list[str],
-                  inputs: list[tuple[str, dict]], log: str | None = None) -> Path:
+                  inputs: list[tuple[str, dict]], log: str | None = None,
+                  page: Page = PAPER_PAGE) -> Path:
     """Write the report page to ``path``.
 
     Parameters
@@ -291,6 +356,8 @@ def render_report(path: Path, claims: pd.DataFrame, files: list[Path], stages: l
         Name of the log of failed stages beside the page, linked when given.
     warnings : list of str
         Lines a reader must see first (failed stages, interruption, preview grid).
+    page : Page
+        Which paper's page: its heading, command and sections (the paper's by default).
     """
     from jinja2 import Environment, PackageLoader, select_autoescape
 
@@ -306,7 +373,7 @@ def render_report(path: Path, claims: pd.DataFrame, files: list[Path], stages: l
               for name, values in inputs]
     page = environment.get_template(TEMPLATE).render(
         claims=Markup(table_html(claims, row_class)), claims_total=len(claims),
-        verdicts=list(verdicts), sections=_sections(files),
+        verdicts=list(verdicts), sections=_sections(files, page.sections), page=page,
         stages=Markup(table_html(pd.DataFrame(stages))), banner=banner, warnings=warnings,
         inputs=tables, log=log)
     return write_atomically(path, lambda target: target.write_text(page, encoding="utf-8"))

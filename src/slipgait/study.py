@@ -179,8 +179,9 @@ class StudyResults:
 
 
 class Stage(Enum):
-    """A stage of the reproduction: its name in the report and logs, and the ``StudyResults``
-    field its result fills (None: it only writes figures and tables)."""
+    """A stage of a reproduction: its name in the report and logs, and the ``StudyResults``
+    field its result fills (None: it only writes figures and tables, or belongs to the
+    Seyfarth reproduction, ``seyfarth_report``, whose results are ``SeyfarthResults``)."""
 
     MAPS = ("maps", "maps")
     REGIONS = ("regions", "regions")
@@ -197,6 +198,13 @@ class Stage(Enum):
     FINER_GRID = ("claims on a finer grid", None)
     CLAIMS = ("claims", None)
     CLAIMS_BY_PRESET = ("claims by preset", None)
+    APEX_FIXED_POINTS = ("apex fixed points", None)
+    APEX_RETURN_MAPS = ("return maps and attraction", None)
+    APEX_RUNS = ("runs to steady state", None)
+    APEX_STIFFNESS = ("leg stiffness", None)
+    APEX_SURFACE = ("return-map surface", None)
+    SEYFARTH_FINER = ("their claims on finer scans", None)
+    SEYFARTH_CLAIMS = ("their claims", None)
 
     @property
     def label(self) -> str:

@@ -15,6 +15,8 @@ from typer.testing import CliRunner
 from slipgait.cli import app
 from slipgait.study import PAPER, Stage
 
+from ..conftest import assert_quotes_whole_sentences, quoted_parts
+
 FIGURES = ["fig_VxVblStbl_abc", "fig_VxVblStbl_d", "fig_VxVblStbl_efg", "fig_Viability3",
            "fig_Viability4", "fig_TrnstionRegion_a", "fig_TrnstionRegion_b",
            "fig_GRFTransition", "fig_DFE", "fig_angleW2R", "fig_angleR2W", "fig_TransPoint",
@@ -357,17 +359,20 @@ def test_an_output_the_report_does_not_know_is_refused(tmp_path):
 
 
 def test_every_output_the_pipeline_writes_is_registered_with_the_function_that_draws_it():
-    """Read off the source of ``report``: each ``pipeline.figure(name, draw(...))`` names a
-    registered figure drawn by that function, each ``pipeline.table(name, ...)`` a registered
-    table, and every registered output is written by some stage."""
+    """Read off the sources of ``report`` and ``seyfarth_report``: each
+    ``pipeline.figure(name, draw(...))`` names a registered figure drawn by that function, each
+    ``pipeline.table(name, ...)`` a registered table, and every registered output is written
+    by some stage."""
     import ast
     import inspect
 
     import slipgait.report as report
+    import slipgait.seyfarth_report as seyfarth_report
     from slipgait.report_page import OUTPUTS
 
     written = set()
-    for node in ast.walk(ast.parse(inspect.getsource(report))):
+    source = inspect.getsource(report) + "\n" + inspect.getsource(seyfarth_report)
+    for node in ast.walk(ast.parse(source)):
         if isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute) \
                 and node.func.attr in ("figure", "table") and node.args \
                 and isinstance(node.args[0], ast.Constant):
@@ -555,30 +560,10 @@ def test_the_studies_beyond_the_paper_run_when_asked(tmp_path, beyond):
 
 
 PAPER_SENTENCES = Path(__file__).parents[1] / "data" / "paper_sentences.txt"
-QUOTE = re.compile(r"(?:^|(?<=[\s(]))'(.+?)'(?![A-Za-z])")
-"""A quoted passage of a claim's "why": an apostrophe inside a word opens or closes none."""
-
-
-def quoted_parts(why: str) -> list[str]:
-    """The pieces of a row's first quote (the sentence it is judged by), split at its "…" and
-    without bracketed insertions."""
-    quote = QUOTE.search(why).group(1)
-    return [part.strip() for part in re.sub(r" ?\[[^\]]*\]", "", quote).split("…")
-            if part.strip()]
 
 
 def test_every_claim_quotes_whole_sentences_of_the_paper(output):
-    lines = [line for line in PAPER_SENTENCES.read_text(encoding="utf-8").splitlines()
-             if line and not line.startswith("#")]
-    text = " ".join(lines)
-    starts = np.cumsum([0] + [len(line) + 1 for line in lines[:-1]])
-    ends = {start + len(line) for start, line in zip(starts, lines)}
-    for why in pd.read_csv(output / "table_claims.csv").why:
-        parts = quoted_parts(why)
-        assert all(part in text for part in parts), why
-        first, last = text.index(parts[0]), text.index(parts[-1]) + len(parts[-1])
-        assert first in set(starts), f"the quote starts inside a sentence: {why}"
-        assert {last, last + 1} & ends, f"the quote ends inside a sentence: {why}"
+    assert_quotes_whole_sentences(pd.read_csv(output / "table_claims.csv").why, PAPER_SENTENCES)
 
 
 def test_the_quote_check_refuses_a_cut_sentence():

@@ -31,6 +31,7 @@ nav:
       - Sweeps and calibration: guide/sweeps.md
       - Recorded signals: guide/recordings.md
       - Reproducing the paper: guide/reproduction.md
+      - "A second paper: Seyfarth 2003": guide/seyfarth.md
       - Dask: guide/dask.md
   - "Tutorial: robust walking at 840 J": tutorial.ipynb
   - "Claims of the paper beside ours": claims.md

@@ -20,6 +20,8 @@ from .figures.region_plane import region_plane_figure
 from .figures.retraction import retracted_step_figure, retraction_figure
 from .figures.robust_areas import robust_areas_figure
 from .figures.section_s import section_s_figure
+from .figures.seyfarth import (apex_return_maps_figure, apex_runs_figure,
+                               return_map_surface_figure, stiffness_figure)
 from .figures.survival import survival_figure, survival_map_figure
 from .figures.sweep import sweep_figure
 from .figures.trajectory import trajectory_figure
@@ -28,11 +30,13 @@ from .figures.transition_regions import transition_regions_figure
 from .figures.viability import viability_figure
 
 __all__ = [
-    "angle_sequence_figure", "calibration_figure", "dfe_figure", "froude_hip_figure",
+    "angle_sequence_figure", "apex_return_maps_figure", "apex_runs_figure",
+    "calibration_figure", "dfe_figure", "froude_hip_figure",
     "froude_range_figure", "grf_transitions_figure", "hopping_figure",
     "phase_difference_figure", "region_plane_figure", "retracted_step_figure",
-    "retraction_figure", "robust_areas_figure",
-    "section_s_figure", "survival_figure", "survival_map_figure", "sweep_figure",
+    "retraction_figure", "return_map_surface_figure", "robust_areas_figure",
+    "section_s_figure", "stiffness_figure", "survival_figure", "survival_map_figure",
+    "sweep_figure",
     "trajectory_animation", "trajectory_figure", "transition_point_figure",
     "transition_regions_figure", "viability_figure", "write_animation",
 ]

@@ -90,11 +90,12 @@ def apex_return_maps_figure(curves: pd.DataFrame, attraction: pd.DataFrame,
         if here.empty:
             ax.text(0.5, 0.5, "no α_R with a stable\nfixed point", transform=ax.transAxes,
                     ha="center", va="center")
-        for (which, alpha), curve in here[~here.tracing].groupby(["characteristic", "alpha"], sort=False):
+        maps = here[~here.tracing].groupby(["characteristic", "alpha"], sort=False)
+        for (which, alpha), curve in maps:
             ax.plot(curve.y, curve.y_next, MAP_STYLES[which], color=colours[which],
                     label=f"α_R = {alpha:g}° ({which})")
             top = max(top, float(curve.y.max()))
-        for (which, _), tracing in here[here.tracing].groupby(["characteristic", "alpha"], sort=False):
+        for _, tracing in here[here.tracing].groupby(["characteristic", "alpha"], sort=False):
             ax.plot(*_cobweb(tracing.y.to_numpy(), tracing.y_next.to_numpy()), color="k",
                     lw=0.8)
             ax.annotate("", (tracing.y.iloc[0], tracing.y_next.iloc[0]),
@@ -102,7 +103,8 @@ def apex_return_maps_figure(curves: pd.DataFrame, attraction: pd.DataFrame,
                         arrowprops={"arrowstyle": "-|>", "color": "k", "lw": 0.8,
                                     "mutation_scale": 9})
         for point in points[points.rate == rate].itertuples():
-            ax.plot([point.height], [point.height], "o", color=colours[point.characteristic], mec="k")
+            ax.plot([point.height], [point.height], "o", color=colours[point.characteristic],
+                    mec="k")
         if not here.empty:
             ax.legend(loc="upper left", fontsize=8)
     for ax in axes:

@@ -834,7 +834,6 @@ def write_report(pipeline: Pipeline, setting: Setting, quick: bool, seconds: flo
                        f"{grid.alpha_max:g}° every {grid.alpha_step:g}°"),
               ("model", f"{params.describe()} "
                         f"({'custom' if label == 'custom' else f'preset {label!r}'})"),
-              ("touchdown rule", params.touchdown_rule),
               ("swing-leg law", params.describe_swing_law()),
               ("energies, Δα", f"{PAPER.energies} J; Δα ∈ "
                                f"{{{', '.join(f'{d:g}' for d in PAPER.deltas)}}}°"),

@@ -89,7 +89,7 @@ def test_report_reads_in_the_papers_order_with_labels_and_complete_tables(output
         assert label in text
     areas = pd.read_csv(output / "table_region_areas.csv")
     assert f"({len(areas)} rows)" in text and len(areas) == 13 * 8  # no table cut short
-    assert "Grid.quick() — a preview" in text and "touchdown rule" in text
+    assert "Grid.quick() — a preview" in text and "touchdown_rule loading" in text  # the model
     assert 'class="agrees"' in text and "(1.8" not in text  # no raw complex numbers
 
 

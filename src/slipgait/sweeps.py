@@ -97,7 +97,10 @@ def sweep(parameter: str, values: ArrayLike | str,
         of the self-stable symmetric gaits: both multipliers of modulus below 1; nan if none)
         and ``stable_count_<gait>``, and ``transition_energy`` (value) [J]; for an energy
         sweep, the one crossing over all values, repeated. Attributes: ``parameter``,
-        ``delta_alpha`` [deg] and the base model (``param_<field>``; the swept field varies).
+        ``delta_alpha`` [deg], the base model (``param_<field>``; the swept field varies) and
+        ``swept_swing_law``, the swing-leg law of the swept models (a retraction sweep's base
+        at ω = 0 is the held leg, so its ``param_swing_law`` cannot tell ``retract`` from
+        ``retract-from-apex``).
     """
     executor = check_executor(executor, scheduler)
     grid = check_instance(grid, Grid, "grid", Grid.quick)
@@ -110,8 +113,10 @@ def sweep(parameter: str, values: ArrayLike | str,
         rows = [_one_value(case_params, case_energies, delta_alpha, grid, options, executor,
                            cache_dir, threads, progress)
                 for case_params, case_energies in cases]
+    moving = {case_params.swing_law_name for case_params, _ in cases} - {"held"}
     return _sweep_dataset(parameter, values, rows).assign_attrs(
-        delta_alpha=float(delta_alpha), **base.as_attrs())
+        delta_alpha=float(delta_alpha), **base.as_attrs(),
+        swept_swing_law=moving.pop() if moving else base.swing_law_name)
 
 
 def _sweep_cases(parameter: str, values, energies, base: SLIPParams, scale: bool):

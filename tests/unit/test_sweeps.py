@@ -78,6 +78,7 @@ def test_a_retraction_sweep_is_the_pipeline_run_with_each_rate(retraction, cache
     assert retraction.attrs["parameter"] == "retraction_rate"
     assert retraction["value"].attrs["units"] == "deg/s"
     assert retraction.attrs["delta_alpha"] == 1.0
+    assert retraction.attrs["swept_swing_law"] == "retract"  # the base at ω = 0 reads "held"
     params = SLIPParams(retraction_rate=50.0)
     regions = compute_regions(compute_maps("840:880:40", GRID, params, cache_dir=cache), 1.0)
     np.testing.assert_array_equal(retraction["fraction_robust_run"].values[1],
@@ -92,6 +93,15 @@ def test_a_retraction_sweep_is_the_pipeline_run_with_each_rate(retraction, cache
     assert retraction["stable_alpha_min_run"].attrs["units"] == "degree"
     assert not np.array_equal(retraction["fraction_robust_walk"].values[0],
                               retraction["fraction_robust_walk"].values[1])
+
+
+def test_a_sweep_records_the_swing_law_it_swept(cache):
+    """A sweep of the retraction rate from 0 with ``retract-from-apex`` recorded the held leg
+    as its model: at ω = 0 the law is the held leg. ``swept_swing_law`` names the law."""
+    result = sweep("retraction_rate", [0.0, 25.0], [880.0], grid=GRID, cache_dir=cache,
+                   params=SLIPParams(swing_law="retract-from-apex"))
+    assert result.attrs["param_swing_law"] == "held"
+    assert result.attrs["swept_swing_law"] == "retract-from-apex"
 
 
 def test_the_retraction_answers_quote_the_sweeps_numbers(retraction):

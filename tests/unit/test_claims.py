@@ -74,9 +74,10 @@ def test_a_missing_hopping_cycle_differs_with_a_cause_and_gait_claims_show_toler
 
 
 def test_not_comparable_carries_its_reason():
-    from slipgait.claims import _row
+    from slipgait.claims import claim_row
 
-    row = _row("phase change", "36°", "+141°", "—", None, "Hilbert phase", "swings with choices")
+    row = claim_row("phase change", "36°", "+141°", "—", None, "Hilbert phase",
+                    "swings with choices")
     assert row["verdict"] == "not comparable" and row["cause"] == "swings with choices"
 
 

@@ -1,10 +1,10 @@
 """Names and integer codes of the API: step outcomes, touchdown rules, swing-leg laws, gaits,
 contact phases, event kinds.
 
-``Outcome``, ``TouchdownRule``, ``SwingLaw``, ``Phase`` and ``EventKind`` are defined in
-``kernels.codes`` (the kernels compile them in as constants) and imported from here by
-everything above the step/maps/gridsets layer, so that no other module reaches into
-``kernels``. Their values are stable: they are stored in return maps on disk. ``Gait`` is the
+``Outcome``, ``TouchdownRule``, ``Phase`` and ``EventKind`` are defined in ``kernels.codes``
+and ``SwingLaw`` beside the laws in ``kernels.model`` (the kernels compile them in as
+constants); everything above the step/maps/gridsets layer imports them from here, so that no
+other module reaches into ``kernels``. Their values are stable: they are stored in return maps on disk. ``Gait`` is the
 one spelling of the gait names used in region variables (``robust_grounded_run``), tables,
 figures and arguments.
 """
@@ -14,11 +14,11 @@ from __future__ import annotations
 from collections.abc import Iterable
 from enum import StrEnum
 
-from .kernels.codes import (SWING_LAW_COEFFICIENTS, EventKind, Outcome, Phase, SwingLaw,
-                            TouchdownRule)
+from .kernels.codes import EventKind, Outcome, Phase, TouchdownRule
+from .kernels.model import SwingLaw
 
 __all__ = ["EventKind", "Gait", "Outcome", "Phase", "SwingLaw", "TouchdownRule", "PAPERS",
-           "POLICIES", "STRATEGIES", "SWING_LAW_COEFFICIENTS", "same_spelling"]
+           "POLICIES", "STRATEGIES", "same_spelling"]
 
 STRATEGIES = ("froude", "hip", "hip-ratio")
 """How a planned transition pairs its start and target gaits (``transitions.plan_transition``):

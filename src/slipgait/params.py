@@ -8,12 +8,12 @@ from __future__ import annotations
 
 import math
 import numbers
-from dataclasses import asdict, dataclass, field, fields
+from dataclasses import InitVar, asdict, dataclass, field, fields, replace
 from typing import Any
 
 import numpy as np
 
-from .codes import SWING_LAW_COEFFICIENTS, SwingLaw, TouchdownRule, same_spelling
+from .codes import SwingLaw, TouchdownRule, same_spelling
 
 TOUCHDOWN_RULES = tuple(rule.spelling for rule in TouchdownRule)
 """Names of the swing-leg touchdown rules (docs/model.md): ``TouchdownRule`` spelled out
@@ -23,10 +23,19 @@ SWING_LAWS = tuple(law.spelling for law in SwingLaw)
 ("held", "retract", "retract-from-apex", "feedback"), in the order of their codes."""
 
 
+def swing_coefficient_fields() -> dict[str, tuple[str, ...]]:
+    """The ``SLIPParams`` fields that are swing-leg laws' coefficients, each with the laws it
+    serves (its ``swing_laws``): ``{"retraction_rate": ("retract", "retract-from-apex"),
+    ...}``. The first law is the one the coefficient alone implies."""
+    return {spec.name: spec.metadata["swing_laws"] for spec in fields(SLIPParams)
+            if spec.metadata["swing_laws"]}
+
+
 def coefficient_field(law: str) -> str | None:
     """The ``SLIPParams`` field holding the coefficient of the swing-leg law spelled ``law``
     (``"retract"`` → ``"retraction_rate"``), None for the held leg."""
-    return SWING_LAW_COEFFICIENTS[SwingLaw.from_spelling(law)]
+    return next((name for name, laws in swing_coefficient_fields().items() if law in laws),
+                None)
 
 
 def check_number(name: str, value: float, unit: str, low: float, high: float,
@@ -173,7 +182,8 @@ def check_instance(value: object, kind: type, name: str, default: object = None)
 
 def parameter(default: Any, words: str, unit: str, help: str, *, high: float = math.inf,
               low: float = 0.0, low_allowed: bool = False, kernel: str | None = None,
-              choices: tuple[str, ...] | None = None, sweep: bool = False) -> Any:
+              choices: tuple[str, ...] | None = None, sweep: bool = False,
+              swing_laws: tuple[str, ...] = ()) -> Any:
     """A field of ``SLIPParams`` with what every user of the parameter list reads from it
     (``dataclasses.field(metadata=...)``).
 
@@ -202,10 +212,15 @@ def parameter(default: Any, words: str, unit: str, help: str, *, high: float = m
         The spellings a word-valued parameter may take.
     sweep : bool
         Whether ``sweeps.sweep`` may vary it.
+    swing_laws : tuple of str
+        The swing-leg laws (``SwingLaw`` spellings) whose coefficient it is, the one it implies
+        alone first (``"retract"`` for a retraction rate); the kernels take it as
+        ``Model.swing_coefficient``, in radians.
     """
     return field(default=default, metadata={
         "words": words, "unit": unit, "help": help, "high": high, "low": low,
-        "low_allowed": low_allowed, "kernel": kernel, "choices": choices, "sweep": sweep})
+        "low_allowed": low_allowed, "kernel": kernel, "choices": choices, "sweep": sweep,
+        "swing_laws": swing_laws})
 
 
 @dataclass(frozen=True, eq=False)
@@ -239,7 +254,7 @@ class SLIPParams:
         α + ω·t from the apex of a flight (Seyfarth, Geyer & Herr 2003), ``"feedback"`` as
         α + c·v_y. None (default): ``"retract"`` if ``retraction_rate`` > 0, ``"feedback"``
         if ``swing_gain`` ≠ 0, else ``"held"``. A law whose coefficient is 0 is the held leg
-        (``swing_law_name``).
+        (``swing_law_name``). ``with_swing_law`` sets a law and its coefficient at once.
     retraction_rate : float
         Swing-leg retraction rate ω [deg/s], in [0, 2000], of the laws ``"retract"`` and
         ``"retract-from-apex"``.
@@ -249,6 +264,10 @@ class SLIPParams:
         Damping c of each leg [N·s/m], in [0, 1e5]: the leg's force is k(r0 − L) − c·L',
         pushing only. 0 (default) is the paper's lossless leg; a damped leg loses energy in
         every step, so return maps refuse it (docs/model.md, 'Leg damping').
+    retraction_from : {"S", "apex"}, optional
+        Where the retraction clock starts, another spelling of ``swing_law`` (Seyfarth, Geyer
+        & Herr's "retraction from the apex"): ``"apex"`` is ``"retract-from-apex"``, ``"S"``
+        ``"retract"``. Not stored: the model keeps ``swing_law``.
 
     Raises
     ------
@@ -286,17 +305,21 @@ class SLIPParams:
         0.0, "swing-leg retraction rate ω", "deg/s", "Swing-leg retraction rate ω [deg/s], "
         "0 to 2000, of the laws 'retract' (α + ω·t from S) and 'retract-from-apex' (from the "
         "apex of a flight); 0: held at α, the paper's.", high=MAX_RETRACTION_RATE,
-        low_allowed=True, sweep=True)
+        low_allowed=True, sweep=True, swing_laws=("retract", "retract-from-apex"))
     swing_gain: float = parameter(
         0.0, "swing gain c", "deg/(m/s)", "Gain c of the 'feedback' swing-leg law, α + c·v_y "
         "[deg per m/s], -90 to 90.", high=MAX_SWING_GAIN, low=-MAX_SWING_GAIN,
-        low_allowed=True)
+        low_allowed=True, swing_laws=("feedback",))
     leg_damping: float = parameter(
         0.0, "leg damping c", "N s/m", "Leg damping c [N s/m], 0 to 1e5: force k(r0 - L) - "
         "c·L', pushing only; a damped leg loses energy, so maps refuse it.",
         high=MAX_LEG_DAMPING, low_allowed=True, kernel="leg_damping")
+    retraction_from: InitVar[str | None] = None
 
-    def __post_init__(self) -> None:
+    def __post_init__(self, retraction_from: str | None) -> None:
+        if retraction_from is not None:
+            object.__setattr__(self, "swing_law",
+                               self._law_retracting_from(retraction_from))
         for spec in fields(self):
             if spec.metadata["choices"] is None:  # stored as floats: one cache key
                 meta = spec.metadata
@@ -319,28 +342,62 @@ class SLIPParams:
         # what equality and the hash compare, made once (as_dict resolves the law)
         object.__setattr__(self, "_identity", tuple(self.as_dict().items()))
 
+    def _law_retracting_from(self, start: str) -> str:
+        """The retracting law whose clock starts at ``start`` (``retraction_from``), after
+        checking that ``swing_law`` does not name another."""
+        laws = {"S": SwingLaw.RETRACT.spelling, "apex": SwingLaw.RETRACT_FROM_APEX.spelling}
+        if start not in laws:
+            raise ValueError(f"`retraction_from` must be 'S' or 'apex', got {start!r}.")
+        law = laws[start]
+        if self.swing_law is not None and same_spelling(self.swing_law, (law,)) is None:
+            raise ValueError(f"`retraction_from`={start!r} is the swing-leg law {law!r}, but "
+                             f"`swing_law` is {self.swing_law!r}; give one of them.")
+        return law
+
+    def with_swing_law(self, law: str, coefficient: float = 0.0) -> SLIPParams:
+        """This model with the swing-leg law ``law`` at ``coefficient``, in the unit of its
+        field (deg/s for a retraction rate, deg per m/s for a gain), every other law's
+        coefficient 0.
+
+        Examples
+        --------
+        >>> SLIPParams().with_swing_law("retract-from-apex", 50.0).describe_swing_law()
+        'retract-from-apex, retraction_rate 50 deg/s'
+        >>> SLIPParams(retraction_rate=50.0).with_swing_law("held").swing_law_name
+        'held'
+        """
+        spelled = same_spelling(law, SWING_LAWS)
+        if spelled is None:
+            raise ValueError(f"`swing_law` must be one of {SWING_LAWS}, got {law!r}.")
+        name = coefficient_field(spelled)
+        if name is None and coefficient != 0.0:
+            raise ValueError(f"The swing-leg law {spelled!r} has no coefficient, got "
+                             f"{coefficient!r}.")
+        changes = dict.fromkeys(swing_coefficient_fields(), 0.0)
+        return replace(self, swing_law=spelled,
+                       **changes | ({} if name is None else {name: coefficient}))
+
     def _check_swing_coefficients(self) -> None:
         """Refuse a swing-leg coefficient given to a law that does not take it (a retraction
         rate with the feedback law, a gain with a held leg...)."""
         chosen = self.swing_law or self._law_from_coefficients()
         own = coefficient_field(chosen)
-        for name in sorted(set(SWING_LAW_COEFFICIENTS.values()) - {None, own}):
-            if getattr(self, name) != 0.0:
-                laws = [law.spelling for law, coefficient in SWING_LAW_COEFFICIENTS.items()
-                        if coefficient == name]
+        for name, laws in swing_coefficient_fields().items():
+            if name != own and getattr(self, name) != 0.0:
                 raise ValueError(f"`{name}` is the coefficient of the swing-leg law "
                                  f"{' or '.join(map(repr, laws))}, not of {chosen!r}; set "
                                  f"`swing_law` to one of them, or `{name}` to 0.")
 
     def _law_from_coefficients(self) -> str:
         """The swing-leg law a model without ``swing_law`` has: the one whose coefficient is
-        set (``retract`` for a retraction rate), else ``held``."""
-        if self.swing_gain != 0.0 and self.retraction_rate != 0.0:
-            raise ValueError("`retraction_rate` and `swing_gain` belong to different swing-leg "
+        set (the first of its ``swing_laws``: ``retract`` for a retraction rate), else
+        ``held``."""
+        coefficients = swing_coefficient_fields()
+        given = [name for name in coefficients if getattr(self, name) != 0.0]
+        if len(given) > 1:
+            raise ValueError(f"`{given[0]}` and `{given[1]}` belong to different swing-leg "
                              "laws; give one of them, with `swing_law`.")
-        if self.swing_gain != 0.0:
-            return SwingLaw.FEEDBACK.spelling
-        return (SwingLaw.RETRACT if self.retraction_rate != 0.0 else SwingLaw.HELD).spelling
+        return coefficients[given[0]][0] if given else SwingLaw.HELD.spelling
 
     @property
     def swing_law_name(self) -> str:

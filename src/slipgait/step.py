@@ -17,9 +17,9 @@ import numba
 import numpy as np
 from numpy.typing import ArrayLike
 
-from .kernels.codes import Outcome, SwingLaw, TouchdownRule
+from .kernels.codes import Outcome, TouchdownRule
 from .kernels.integrator import Tolerances
-from .kernels.model import Model
+from .kernels.model import Model, SwingLaw
 from .kernels.recording import EVENT_COLUMNS, SAMPLE_COLUMNS, Recorder, no_recorder
 from .kernels.stepmap import (R_NEXT, VY_NEXT, AngleScan, step_map, step_map_angles_batch,
                               step_map_batch)

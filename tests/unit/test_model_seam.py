@@ -12,8 +12,9 @@ from typer.testing import CliRunner
 
 import slipgait as sg
 from slipgait.cli import app
-from slipgait.codes import SWING_LAW_COEFFICIENTS, SwingLaw
+from slipgait.codes import SwingLaw
 from slipgait.kernels.model import Model
+from slipgait.params import coefficient_field, swing_coefficient_fields
 from slipgait.step import kernel_model
 
 runner = CliRunner()
@@ -40,7 +41,7 @@ def test_kernel_functions_take_at_most_ten_parameters():
 def test_every_field_reaches_the_kernels():
     """A field of SLIPParams fills a slot of the kernels' Model, or is the rule, the law or a
     law's coefficient: a new parameter cannot be left out of the kernels by mistake."""
-    coefficients = {name for name in SWING_LAW_COEFFICIENTS.values() if name}
+    coefficients = set(swing_coefficient_fields())
     for spec in dataclasses.fields(sg.SLIPParams):
         slot = spec.metadata["kernel"]
         if slot is None:
@@ -53,6 +54,18 @@ def test_every_field_reaches_the_kernels():
     assert model.swing_law == SwingLaw.RETRACT_FROM_APEX
     assert model.swing_coefficient == pytest.approx(math.radians(90.0))
     assert all(isinstance(value, float) for value in model[:4])
+
+
+def test_every_moving_law_has_one_coefficient_field():
+    """A law is declared by its code (kernels/model.py) and the field of its coefficient
+    (``swing_laws``, params.py): a law left without one, or a field naming a law that does not
+    exist, would be the held leg silently."""
+    declared = [law for laws in swing_coefficient_fields().values() for law in laws]
+    assert sorted(declared) == sorted(law.spelling for law in SwingLaw if law != SwingLaw.HELD)
+    assert coefficient_field("held") is None
+    for law in declared:
+        name = coefficient_field(law)
+        assert sg.SLIPParams(swing_law=law, **{name: 5.0}).swing_law_name == law
 
 
 @pytest.mark.parametrize("kwargs, message", [
@@ -144,3 +157,27 @@ def test_the_cli_takes_the_laws_and_refuses_a_damped_map(tmp_path):
     help_text = runner.invoke(app, ["simulate", "--help"]).output
     for option in ("--swing-law", "--retraction-rate", "--swing-gain", "--leg-damping"):
         assert option in help_text
+
+
+def test_retraction_from_is_another_spelling_of_the_law():
+    """Seyfarth, Geyer & Herr's 'retraction from the apex' spelled as they say it: the same
+    model as ``swing_law``, and a contradiction refused."""
+    from_apex = sg.SLIPParams(retraction_rate=50.0, retraction_from="apex")
+    assert from_apex == sg.SLIPParams(retraction_rate=50.0, swing_law="retract-from-apex")
+    assert dataclasses.replace(from_apex, k=21_000.0).swing_law_name == "retract-from-apex"
+    assert sg.SLIPParams(retraction_rate=50.0, retraction_from="S").swing_law_name == "retract"
+    with pytest.raises(ValueError, match="`retraction_from` must be 'S' or 'apex'"):
+        sg.SLIPParams(retraction_from="top")
+    with pytest.raises(ValueError, match="but `swing_law` is 'retract'"):
+        sg.SLIPParams(retraction_from="apex", swing_law="retract")
+
+
+def test_with_swing_law_sets_one_law_and_clears_the_others():
+    feedback = sg.SLIPParams(retraction_rate=50.0).with_swing_law("feedback", -3.0)
+    assert (feedback.swing_law_name, feedback.swing_gain, feedback.retraction_rate) == (
+        "feedback", -3.0, 0.0)
+    assert sg.SLIPParams().with_swing_law("retract_from_apex", 0.0) == sg.SLIPParams()
+    with pytest.raises(ValueError, match="'held' has no coefficient"):
+        sg.SLIPParams().with_swing_law("held", 1.0)
+    with pytest.raises(ValueError, match="`swing_law` must be one of"):
+        sg.SLIPParams().with_swing_law("hop", 1.0)

@@ -1,5 +1,5 @@
 """Integer codes shared by the kernels and the Python API: step outcomes, touchdown rules,
-swing-leg laws, phases, events.
+phases, events (the swing-leg laws' codes live with the laws, ``model.SwingLaw``).
 
 Plain ``IntEnum`` classes, usable as constants inside numba code. The integer values are stable:
 they are stored in return maps on disk, so never renumber a member, only add new ones.
@@ -92,29 +92,6 @@ class TouchdownRule(Spelled):
     step (``Outcome.NO_LOAD_TOUCHDOWN``)."""
     FALLING = 2
     """At the first crossing of the touchdown height while the body descends."""
-
-
-class SwingLaw(Spelled):
-    """How the swing leg moves until it lands (docs/model.md, 'Swing-leg laws';
-    ``SLIPParams.swing_law``). Each law's angle is ``kernels.model.swing_leg_angle``; its
-    coefficient is the ``SLIPParams`` field of ``SWING_LAW_COEFFICIENTS``."""
-
-    HELD = 0
-    """Held at the angle of attack α chosen on S (the paper's leg)."""
-    RETRACT = 1
-    """Turning at the retraction rate ω from S: α + ω·t."""
-    RETRACT_FROM_APEX = 2
-    """Held until the apex of a flight, then turning at ω: α + ω·τ with τ the time since the
-    apex of the ballistic arc (Seyfarth, Geyer & Herr 2003); held in a step without flight."""
-    FEEDBACK = 3
-    """Set by the body's vertical speed: α + c·v_y, with the gain c."""
-
-
-SWING_LAW_COEFFICIENTS = {SwingLaw.HELD: None, SwingLaw.RETRACT: "retraction_rate",
-                          SwingLaw.RETRACT_FROM_APEX: "retraction_rate",
-                          SwingLaw.FEEDBACK: "swing_gain"}
-"""The ``SLIPParams`` field that holds each swing-leg law's coefficient (None: it has none);
-the kernels take it as ``Model.swing_coefficient``, in radians."""
 
 
 class Phase(IntEnum):

@@ -5,14 +5,14 @@ import math
 import numpy as np
 import pytest
 
-from slipgait.kernels.codes import SwingLaw, TouchdownRule
+from slipgait.kernels.codes import TouchdownRule
 from slipgait.kernels.dynamics import (GUARD_LIFTOFF_FIRST, Touchdown,
                                        extends_past_rest_length, flight_touchdown_time, guard,
                                        landing_angle, leg_length_motion, midstance_guard,
                                        rest_length_dip_time, touchdown_at, touchdown_guard,
                                        touchdown_loads, touchdown_reset)
 from slipgait.kernels.integrator import COINCIDENCE_S
-from slipgait.kernels.model import IN_FLIGHT, Model, leg_force
+from slipgait.kernels.model import IN_FLIGHT, Model, SwingLaw, leg_force
 
 K, R0, G = 20_000.0, 1.0, 9.81
 ALPHA = math.radians(70.0)

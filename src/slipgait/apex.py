@@ -255,9 +255,19 @@ class _NoApex(Exception):
 
 def _fixed_point(E, alpha, low, high, params, options, legs) -> ApexFixedPoint | None:
     """The fixed point bracketed by the apex heights ``low`` < ``high`` [m], or None when a
-    band of failures lies inside the bracket (the sign change is across it, not a root)."""
+    band of failures lies inside the bracket (the sign change is across it, not a root).
+
+    The bracket lies between checked heights of the scan, so the search calls the kernel
+    directly rather than re-validating every trial height through ``apex_step``."""
+    alpha_rad = float(alpha_to_radians(alpha))
+
+    def next_apexes(heights):
+        heights = np.atleast_1d(np.asarray(heights, dtype=float))
+        return _apex_values(np.full(heights.shape, float(E)), heights,
+                            np.full(heights.shape, alpha_rad), params, options, legs, None)[1]
+
     def gap(y):
-        value = float(apex_step(E, y, alpha, params, options, legs).y_next) - y
+        value = float(next_apexes(y)[Y_NEXT][0]) - y
         if math.isnan(value):
             raise _NoApex
         return value
@@ -266,10 +276,9 @@ def _fixed_point(E, alpha, low, high, params, options, legs) -> ApexFixedPoint |
         height = brentq(gap, low, high, xtol=1e-12) if gap(low) != 0.0 else low
     except _NoApex:
         return None
-    near = apex_step(E, np.array([height - SLOPE_STEP_M, height, height + SLOPE_STEP_M]), alpha,
-                     params, options, legs)
-    slope = (near.y_next[2] - near.y_next[0]) / (2.0 * SLOPE_STEP_M)
-    return ApexFixedPoint(float(height), float(slope), float(near.landing_angle[1]))
+    near = next_apexes([height - SLOPE_STEP_M, height, height + SLOPE_STEP_M])
+    slope = (near[Y_NEXT][2] - near[Y_NEXT][0]) / (2.0 * SLOPE_STEP_M)
+    return ApexFixedPoint(float(height), float(slope), math.degrees(near[LANDING_ANGLE][1]))
 
 
 def iterate_apex(E: float, y0: ArrayLike, alpha: float, n_steps: int,

@@ -96,10 +96,8 @@ SEYFARTH = SeyfarthSettings()
 
 def retraction_params(rate: float, base: SLIPParams | None = None) -> SLIPParams:
     """The model with the leg retracted from the apex at ``rate`` [deg/s] (held at 0)."""
-    base = base if base is not None else SLIPParams()
-    if rate == 0.0:
-        return replace(base, swing_law="held", retraction_rate=0.0)
-    return replace(base, swing_law="retract-from-apex", retraction_rate=float(rate))
+    return (base if base is not None else SLIPParams()).with_swing_law("retract-from-apex",
+                                                                         float(rate))
 
 
 def fixed_point_scan(speed: float, rate: float, legs: str, settings: SeyfarthSettings = SEYFARTH,
@@ -117,22 +115,27 @@ def fixed_point_scan(speed: float, rate: float, legs: str, settings: SeyfarthSet
     return pd.DataFrame(rows, columns=["alpha", "height", "slope", "stable", "landing_angle"])
 
 
+def stable_angles(scan: pd.DataFrame) -> np.ndarray:
+    """The scanned α_R with a stable fixed point [deg], ascending, each once."""
+    return np.unique(scan.alpha[scan.stable])
+
+
 def stable_range(scan: pd.DataFrame) -> tuple[float, float, int]:
     """The least and greatest α_R with a stable fixed point [deg] and how many scanned angles
     have one (nan, nan, 0 if none)."""
-    stable = np.unique(scan.alpha[scan.stable])
+    stable = stable_angles(scan)
     if stable.size == 0:
         return math.nan, math.nan, 0
-    return float(stable.min()), float(stable.max()), int(stable.size)
+    return float(stable[0]), float(stable[-1]), int(stable.size)
 
 
 def characteristic_angles(scan: pd.DataFrame) -> tuple[float, ...]:
     """Their three characteristic return maps: the minimum, mean and maximum α_R with a stable
     fixed point, the mean the scanned angle nearest the middle of the range [deg]."""
-    low, high, count = stable_range(scan)
-    if count == 0:
+    stable = stable_angles(scan)
+    if stable.size == 0:
         return ()
-    stable = np.unique(scan.alpha[scan.stable])
+    low, high = float(stable[0]), float(stable[-1])
     middle = float(stable[np.argmin(np.abs(stable - 0.5 * (low + high)))])
     return tuple(dict.fromkeys((low, middle, high)))
 
@@ -297,11 +300,11 @@ def steady_state_runs(settings: SeyfarthSettings = SEYFARTH,
             stable = [p for p in apex_fixed_points(E, alpha, params, legs=stance) if p.stable]
             height = stable[0].height if stable else math.nan
             steady = steps_to_steady(path, height, settings.steady_tolerance) if stable else -1
-            landing = apex_step(E, np.where(np.isfinite(path[:-1]), path[:-1], 2.0), alpha,
-                                params, legs=stance).landing_angle
+            reached = path[:-1][np.isfinite(path[:-1])]  # a failed step ends the run
+            landing = apex_step(E, reached, alpha, params, legs=stance).landing_angle
             for i, y in enumerate(path[:-1]):
                 rows.append({"legs": stance, "rate": rate, "alpha": alpha, "step": i,
-                             "y": y, "landing_angle": landing[i] if np.isfinite(y) else
+                             "y": y, "landing_angle": landing[i] if i < reached.size else
                              math.nan, "fixed_height": height, "steady_from": steady})
     return pd.DataFrame(rows, columns=list(RUN_COLUMNS))
 

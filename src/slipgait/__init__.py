@@ -19,7 +19,7 @@ _EXPORTS = {
     "StepResult": ".step", "simulate": ".step", "step": ".step", "step_angles": ".step",
     "step_batch": ".step",
     "apex_step": ".apex", "apex_energy": ".apex", "apex_fixed_points": ".apex",
-    "apex_basin": ".apex", "iterate_apex": ".apex",
+    "apex_basin": ".apex", "iterate_apex": ".apex", "apex_path": ".apex",
     "Trajectory": ".trajectory",
     "symmetric_gaits": ".gaits", "symmetric_gaits_by_energy": ".gaits",
     "plan_transition": ".transitions", "transition_lengths": ".transitions",

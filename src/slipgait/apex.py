@@ -13,14 +13,18 @@ from dataclasses import dataclass
 from typing import NamedTuple
 
 import numpy as np
+import pandas as pd
 from numpy.typing import ArrayLike
 from scipy.optimize import brentq
 
 from .codes import Outcome
-from .kernels.apexmap import DURATION, LANDING_ANGLE, VX_NEXT, Y_NEXT, apex_map_batch
+from .kernels.apexmap import (DURATION, LANDING_ANGLE, VX_NEXT, Y_NEXT, apex_map,
+                              apex_map_batch)
+from .kernels.recording import EVENT_COLUMNS, SAMPLE_COLUMNS, Recorder
 from .params import SLIPParams, SolverOptions, as_real_array, check_instance
-from .step import (_check_batch_memory, _check_finite, _kernel_arguments, alpha_to_radians,
-                   announce_compile, numba_threads)
+from .step import (EVENT_ROWS_PER_STEP, SAMPLE_ROWS_PER_STEP, _check_batch_memory,
+                   _check_finite, _kernel_arguments, alpha_to_radians, announce_compile,
+                   numba_threads)
 
 LEGS = ("bipedal", "monopod")
 """The stance of an apex step: the bipedal model's, in which the other leg can touch down
@@ -33,6 +37,8 @@ HEIGHT_SAMPLES = 600
 SLOPE_STEP_M = 1e-6
 """Half-width of the central difference that gives a fixed point's slope [m]: the map's
 integration noise (~1e-10 m at rtol 1e-10) then moves the slope by about 1e-4."""
+PATH_SAMPLE_INTERVAL_S = 0.002
+"""Sampling interval of ``apex_path`` [s]: 1 cm at 5 m/s."""
 BASIN_STEPS = 200
 """Steps a start is iterated to decide whether it reaches a fixed point (``apex_basin``)."""
 BASIN_TOLERANCE_M = 1e-4
@@ -303,6 +309,98 @@ def iterate_apex(E: float, y0: ArrayLike, alpha: float, n_steps: int,
                                  legs, None)
         path[i + 1][alive] = values[Y_NEXT]
     return path
+
+
+class ApexPath(NamedTuple):
+    """The centre of mass's path over steps of the apex map (``apex_path``): x = 0 and t = 0
+    at the first apex."""
+
+    samples: pd.DataFrame
+    """One row per sample: ``step`` (from 0), ``t`` [s], ``x``, ``y`` [m], ``vx``, ``vy``
+    [m/s], ``phase`` (``Phase`` code: flight or single stance) and ``foot``, the stance
+    foot's x [m] (nan in flight)."""
+    events: pd.DataFrame
+    """One row per touchdown and lift-off: ``step``, ``t`` [s], ``kind`` (``EventKind``:
+    FLIGHT_TOUCHDOWN or LIFTOFF), ``x``, ``y`` [m] of the body and ``landing_angle`` [deg]
+    (at a touchdown; nan at a lift-off)."""
+    outcomes: list
+    """The ``Outcome`` of each step taken: RUN but for a last step that failed."""
+
+
+def apex_path(E: float, y0: float, alpha: float, n_steps: int,
+              params: SLIPParams | None = None, options: SolverOptions | None = None,
+              legs: str = "bipedal") -> ApexPath:
+    """The path of the centre of mass over ``n_steps`` steps of the apex map from the apex
+    height ``y0`` [m] at energy ``E`` [J] and angle ``alpha`` [deg] (their Fig. 2).
+
+    The steps are those of ``apex_step`` (the same kernel, recording every
+    ``PATH_SAMPLE_INTERVAL_S`` from its dense output, and each apex); each starts where the
+    last ended, and the path ends at the last apex, or where a step fails.
+
+    Returns
+    -------
+    ApexPath
+
+    Examples
+    --------
+    >>> path = apex_path(apex_energy(5.0, 1.0), 1.25, 68.0, 3, legs="monopod")
+    >>> len(path.outcomes), round(float(path.samples.y.iloc[0]), 2)
+    (3, 1.25)
+    """
+    params = _check_apex_params(params, legs)
+    if isinstance(n_steps, bool) or not isinstance(n_steps, (int, np.integer)) or n_steps < 1:
+        raise ValueError(f"`n_steps` must be a whole number of steps >= 1, got {n_steps!r}.")
+    E, y = (float(_check_finite(name, value, unit)) for name, value, unit in
+            (("E", E, "J"), ("y0", y0, "m")))
+    alpha_rad = float(alpha_to_radians(alpha))
+    _check_apexes(np.array([E]), np.array([y]), np.array([alpha_rad]), params)
+    samples, events, outcomes = [], [], []
+    x0 = t0 = 0.0
+    for i in range(n_steps):
+        vx = math.sqrt(2.0 * (E - params.m * params.g * y) / params.m)
+        (code, y, _, _, duration), recorder = _recorded_apex_step(y, vx, alpha_rad, params,
+                                                                  options, legs)
+        rows = recorder.samples[:recorder.counts[0]]
+        samples.append(_path_frame(rows, i, x0, t0))
+        events.append(_event_frame(recorder.events[:recorder.counts[1]], i, x0, t0))
+        outcomes.append(Outcome(code))
+        if code != Outcome.RUN:
+            break
+        x0, t0 = x0 + rows[-1, 1], t0 + duration
+    return ApexPath(pd.concat(samples, ignore_index=True), pd.concat(events, ignore_index=True),
+                    outcomes)
+
+
+def _recorded_apex_step(y, vx, alpha_rad, params, options, legs):
+    """One recorded apex step, growing the sample buffer until it fits: the kernel's result
+    and its recorder."""
+    model, rule, tol = _kernel_arguments(params, options)
+    rows = SAMPLE_ROWS_PER_STEP
+    announce_compile(apex_map)
+    while True:
+        recorder = Recorder(True, np.empty((rows, SAMPLE_COLUMNS)),
+                            np.empty((EVENT_ROWS_PER_STEP, EVENT_COLUMNS)),
+                            np.zeros(2, dtype=np.int64),
+                            np.array([PATH_SAMPLE_INTERVAL_S, 0.0, 0.0]))
+        result = apex_map(y, vx, alpha_rad, model, rule, tol, legs == "bipedal", recorder)
+        if recorder.counts[0] <= rows:
+            return result, recorder
+        rows = int(recorder.counts[0]) + 16
+
+
+def _path_frame(rows: np.ndarray, step: int, x0: float, t0: float) -> pd.DataFrame:
+    """A step's recorded samples as rows of ``ApexPath.samples``, moved to start at
+    (``t0`` [s], ``x0`` [m])."""
+    return pd.DataFrame({"step": step, "t": t0 + rows[:, 0], "x": x0 + rows[:, 1],
+                         "y": rows[:, 2], "vx": rows[:, 3], "vy": rows[:, 4],
+                         "phase": rows[:, 5].astype(int), "foot": x0 + rows[:, 6]})
+
+
+def _event_frame(rows: np.ndarray, step: int, x0: float, t0: float) -> pd.DataFrame:
+    """A step's recorded events as rows of ``ApexPath.events``, moved likewise."""
+    return pd.DataFrame({"step": step, "t": t0 + rows[:, 0], "kind": rows[:, 1].astype(int),
+                         "x": x0 + rows[:, 2], "y": rows[:, 3],
+                         "landing_angle": np.degrees(rows[:, 6])})
 
 
 def apex_basin(E: float, alpha: float, fixed_point: ApexFixedPoint,

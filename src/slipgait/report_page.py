@@ -187,10 +187,13 @@ a stage of ``report.stages`` with ``pipeline.figure(name, ...)``."""
 _SEYFARTH_SECTIONS = [
     ("seyfarth-runs", "Runs to steady state", "their Fig. 2: from y0 = 1.25 m at 5 m/s, the "
      "leg retracted (α_R = 60°, ω_R = 50 deg/s) and held",
-     [("fig_seyfarth_2", "Fig. 2.", "Apex heights (a) and landing angles (b) step by step from "
-       "y0 = 1.25 m, their monopod; dotted: the stable fixed point and its landing angle α0*; "
-       "ringed: the first step in steady state (every later apex within 1 cm). The held leg's "
-       "angle is not in their caption: ours is 68°.", apex_runs_figure),
+     [("fig_seyfarth_2", "Fig. 2.", "Centre-of-mass paths from y0 = 1.25 m at 5 m/s, their "
+       "monopod, the leg retracted and held (a; bars: the change of height from touchdown to "
+       "take-off), the first 6 m expanded with the leg at each touchdown and, dotted red, the "
+       "steady landing angle α0* (b held, c retracted), and the apex height before each step "
+       "(d; dotted: the stable fixed point; ringed: the first step in steady state, every "
+       "later apex within 1 cm). The held leg's angle is not in their caption: ours is 68°.",
+       apex_runs_figure),
       ("table_seyfarth_runs", "Fig. 2's runs.", "Both runs step by step, in both stances.")]),
     ("seyfarth-maps", "Return maps and stable fixed points", "their Figs 3 and 4: the apex "
      "map at the energies of 5 and 3 m/s at 1 m, ω_R = 0, 25, 50 deg/s",

@@ -17,8 +17,8 @@ import numpy as np
 import pandas as pd
 import xarray as xr
 
-from .apex import (LEGS, ApexFixedPoint, apex_basin, apex_energy, apex_fixed_points, apex_heights,
-                   apex_step, iterate_apex)
+from .apex import (LEGS, ApexFixedPoint, ApexPath, apex_basin, apex_energy, apex_fixed_points,
+                   apex_heights, apex_path, apex_step, iterate_apex)
 from .claims import CLAIM_COLUMNS, claim_row
 from .params import SLIPParams
 
@@ -285,6 +285,12 @@ TRACING_STEPS = 12
 """Steps of each tracing of ``return_map_curves``."""
 
 
+def _fig2_runs(settings: SeyfarthSettings) -> tuple[tuple[float, float], ...]:
+    """Their Fig. 2's two runs as (retraction rate [deg/s], α_R [deg]): retracted from 60°
+    at 50 deg/s, and held at ``held_alpha``."""
+    return (50.0, settings.start_alpha), (0.0, settings.held_alpha)
+
+
 def steady_state_runs(settings: SeyfarthSettings = SEYFARTH,
                       legs: tuple[str, ...] = LEGS) -> pd.DataFrame:
     """Their Fig. 2: the apex heights and landing angles of 12 steps from y0 = 1.25 m at
@@ -292,7 +298,7 @@ def steady_state_runs(settings: SeyfarthSettings = SEYFARTH,
     the step from which each is in steady state (``steps_to_steady``; -1: never)."""
     rows = []
     for stance in legs:
-        for rate, alpha in ((50.0, settings.start_alpha), (0.0, settings.held_alpha)):
+        for rate, alpha in _fig2_runs(settings):
             params = retraction_params(rate)
             E = apex_energy(5.0, 1.0, params)
             path = iterate_apex(E, [settings.start_height], alpha, RUN_STEPS, params,
@@ -307,6 +313,18 @@ def steady_state_runs(settings: SeyfarthSettings = SEYFARTH,
                              "y": y, "landing_angle": landing[i] if i < reached.size else
                              math.nan, "fixed_height": height, "steady_from": steady})
     return pd.DataFrame(rows, columns=list(RUN_COLUMNS))
+
+
+def steady_state_paths(settings: SeyfarthSettings = SEYFARTH) -> dict[float, ApexPath]:
+    """The centre of mass's paths of their Fig. 2, their monopod: ``RUN_STEPS`` steps from
+    y0 = 1.25 m at 5 m/s, by retraction rate [deg/s] (50: retracted from α_R = 60°; 0: held
+    at ``held_alpha``), the runs of ``steady_state_runs``."""
+    paths = {}
+    for rate, alpha in _fig2_runs(settings):
+        params = retraction_params(rate)
+        paths[rate] = apex_path(apex_energy(5.0, 1.0, params), settings.start_height, alpha,
+                                RUN_STEPS, params, legs="monopod")
+    return paths
 
 
 RUN_STEPS = 12

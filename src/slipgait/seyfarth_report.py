@@ -24,7 +24,7 @@ from .seyfarth import (ATTRACTION_COLUMNS, FIXED_POINT_COLUMNS, RANGE_COLUMNS, R
                        SEYFARTH, SEYFARTH_CLAIM_COLUMNS, STIFFNESS_COLUMNS, SeyfarthResults,
                        SeyfarthSettings, attraction_table, fixed_point_table, range_table,
                        return_map_curves, return_map_surface, seyfarth_claims,
-                       stiffness_table, steady_state_runs)
+                       stiffness_table, steady_state_paths, steady_state_runs)
 from .step import numba_threads
 from .study import PAPER, Stage
 
@@ -118,7 +118,7 @@ def _return_maps(pipeline, fixed, settings):
 def _runs(pipeline, settings):
     runs = steady_state_runs(settings)
     pipeline.table("table_seyfarth_runs", runs, RUN_COLUMNS)
-    pipeline.figure("fig_seyfarth_2", apex_runs_figure(runs))
+    pipeline.figure("fig_seyfarth_2", apex_runs_figure(runs, steady_state_paths(settings)))
     return runs
 
 

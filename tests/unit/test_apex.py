@@ -7,8 +7,9 @@ import numpy as np
 import pytest
 
 from slipgait import Outcome, SLIPParams
-from slipgait.apex import (apex_basin, apex_energy, apex_fixed_points, apex_heights, apex_step,
-                           foot_height, iterate_apex)
+from slipgait import EventKind, Phase
+from slipgait.apex import (apex_basin, apex_energy, apex_fixed_points, apex_heights, apex_path,
+                           apex_step, foot_height, iterate_apex)
 
 E5 = apex_energy(5.0, 1.0)
 """The energy of 5 m/s at an apex of 1 m (Seyfarth, Geyer & Herr 2003, Fig. 3) [J]."""
@@ -73,6 +74,38 @@ def test_iterates_are_nan_from_the_first_failure_on():
     assert path.shape == (6, 2)
     failed = np.flatnonzero(np.isnan(path[:, 1]))
     assert failed.size and np.all(np.isnan(path[failed[0]:, 1]))
+
+
+@pytest.mark.parametrize("params, alpha", [(SLIPParams(), 68.0), (RETRACTING, 60.0)])
+def test_a_path_passes_through_the_maps_apexes_and_keeps_its_energy(params, alpha):
+    """The recorded path is the map's own steps: each step starts at the apex ``iterate_apex``
+    gives, the body moves forward without a jump, and the energy (gravity, motion and the
+    stance spring) stays the start's along every sample."""
+    path = apex_path(E5, 1.25, alpha, 6, params, legs="monopod")
+    samples = path.samples
+    apexes = iterate_apex(E5, [1.25], alpha, 6, params, legs="monopod")[:, 0]
+    assert path.outcomes == [Outcome.RUN] * 6
+    starts = samples.groupby("step").first()
+    np.testing.assert_allclose(starts.y, apexes[:-1], rtol=0, atol=1e-12)
+    assert samples.y.iloc[-1] == pytest.approx(apexes[-1], abs=1e-12)
+    assert np.all(np.diff(samples.x) >= 0.0) and np.all(np.diff(samples.t) >= 0.0)
+    assert np.max(np.abs(np.diff(samples.x))) < 0.1  # no jump where the steps join
+    stance = samples.phase == Phase.SINGLE_STANCE
+    length = np.hypot(samples.x - samples.foot, samples.y).where(stance, params.r0)
+    energy = (params.m * params.g * samples.y + 0.5 * params.m * (samples.vx**2 + samples.vy**2)
+              + 0.5 * params.k * (params.r0 - length) ** 2)
+    assert np.max(np.abs(energy - E5)) < 1e-6
+    touchdowns = path.events[path.events.kind == EventKind.FLIGHT_TOUCHDOWN]
+    lands = apex_step(E5, apexes[:-1], alpha, params, legs="monopod").landing_angle
+    np.testing.assert_allclose(touchdowns.landing_angle, lands, rtol=0, atol=1e-12)
+
+
+def test_a_path_ends_at_the_step_that_fails():
+    path = apex_path(E5, 2.2, 70.0, 5, legs="monopod")
+    assert path.outcomes[-1] != Outcome.RUN and len(path.outcomes) <= 5
+    assert path.samples.step.max() == len(path.outcomes) - 1
+    with pytest.raises(ValueError, match="`n_steps` must be a whole number"):
+        apex_path(E5, 1.25, 70.0, 0, legs="monopod")
 
 
 def test_the_bipedal_stance_can_become_a_grounded_run():

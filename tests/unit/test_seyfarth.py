@@ -2,6 +2,7 @@
 scans writes their figures, tables and claims; the figures draw what the tables hold; their
 claims quote whole sentences of their captions and summary; bad options are refused."""
 
+import math
 from pathlib import Path
 
 import numpy as np
@@ -9,13 +10,14 @@ import pandas as pd
 import pytest
 from typer.testing import CliRunner
 
+from slipgait import EventKind
 from slipgait.cli import app
-from slipgait.figures.seyfarth import (apex_return_maps_figure, apex_runs_figure,
+from slipgait.figures.seyfarth import (PATH_WINDOW_M, apex_return_maps_figure, apex_runs_figure,
                                        return_map_surface_figure, stiffness_figure)
 from slipgait.report_page import SEYFARTH_SECTIONS, VERDICTS
 from slipgait.seyfarth import (SEYFARTH, SeyfarthSettings, return_map_curves,
                                return_map_surface, seyfarth_claims, stable_range,
-                               steps_to_steady)
+                               steady_state_paths, steps_to_steady)
 from slipgait.seyfarth_report import reproduce_seyfarth
 
 from ..conftest import assert_quotes_whole_sentences
@@ -104,12 +106,47 @@ def test_the_return_map_figure_draws_each_characteristic_map_and_fixed_point(run
             sorted(here.height))
 
 
-def test_the_runs_and_stiffness_figures_draw_both_rates(run):
-    out = run[0]
-    runs = _table(out, "table_seyfarth_runs")
-    legend = [t.get_text() for t in apex_runs_figure(runs).axes[0].get_legend().get_texts()]
+def _leg_angles(ax, colour) -> list[float]:
+    """The angles from the horizontal [deg] of the two-point lines of ``colour`` in ``ax``
+    (legs drawn from the body to the foot, or from the foot up)."""
+    return [math.degrees(math.atan2(abs(np.diff(line.get_ydata())[0]),
+                                    abs(np.diff(line.get_xdata())[0])))
+            for line in ax.lines if len(line.get_xdata()) == 2 and line.get_color() == colour
+            and line.get_ydata()[1] == 0.0]
+
+
+def test_fig_2_draws_both_paths_with_their_legs_at_touchdown(run):
+    """Their Fig. 2 as captioned: the paths (a), the held leg landing at its angle every step
+    (b), the retracted leg landing off the steady angle α0* at first and on it once steady
+    (c), the apex heights (d)."""
+    runs = _table(run[0], "table_seyfarth_runs")
+    paths = steady_state_paths(SEYFARTH)
+    fig = apex_runs_figure(runs, paths)
+    a, b, c, d = fig.axes
+    assert [ax.get_title()[:3] for ax in fig.axes] == ["(a)", "(b)", "(c)", "(d)"]
+    legend = [t.get_text() for t in a.get_legend().get_texts()]
     assert any(label.startswith("held at 68°") for label in legend)
     assert any(label.startswith("ω_R = 50 deg/s, α_R = 60°") for label in legend)
+    for ax, rate in ((b, 0.0), (c, 50.0)):
+        touchdowns = paths[rate].events
+        touchdowns = touchdowns[(touchdowns.kind == EventKind.FLIGHT_TOUCHDOWN)
+                                & (touchdowns.x <= PATH_WINDOW_M)]
+        legs = _leg_angles(ax, ax.lines[0].get_color())
+        assert legs == pytest.approx(list(touchdowns.landing_angle), abs=1e-9)
+        steady = [line for line in ax.lines if line.get_color() == "red"]
+        assert len(steady) == len(touchdowns) >= 2
+    steady_angle = float(runs[(runs.legs == "monopod") & (runs.rate == 50.0)]
+                         .landing_angle.dropna().iloc[-1])
+    retracted = _leg_angles(c, c.lines[0].get_color())
+    assert abs(retracted[0] - steady_angle) > 1.0 and retracted[-1] == pytest.approx(
+        steady_angle, abs=0.5)  # steady: apexes within 1 cm, landing within ~0.2°
+    held = _leg_angles(b, b.lines[0].get_color())
+    assert held == pytest.approx([68.0] * len(held), abs=1e-9)
+    assert len([line for line in d.lines if line.get_marker() == "o"]) >= 2
+
+
+def test_the_stiffness_figure_draws_every_rate(run):
+    out = run[0]
     stiffness = _table(out, "table_seyfarth_stiffness")
     fig = stiffness_figure(stiffness)
     assert len(fig.axes[1].get_legend().get_texts()) == stiffness[

@@ -11,6 +11,7 @@ import pandas as pd
 import xarray as xr
 from matplotlib.figure import Figure
 
+from ..codes import EventKind
 from .style import copper_colours
 
 MAP_STYLES = {"min": ":", "mean": "-", "max": "--"}
@@ -27,39 +28,103 @@ def _monopod(frame: pd.DataFrame) -> pd.DataFrame:
     return frame[frame.legs == "monopod"]
 
 
-def apex_runs_figure(runs: pd.DataFrame) -> Figure:
-    """Their Fig. 2 as apex heights and landing angles step by step (``seyfarth.
-    steady_state_runs``), retracting and held.
+PATH_WINDOW_M = 6.0
+"""The stretch of their Fig. 2B and C, expanded from A [m]."""
+
+
+def apex_runs_figure(runs: pd.DataFrame, paths: dict) -> Figure:
+    """Their Fig. 2: the centre of mass's paths to steady state, retracting and held, with the
+    legs at touchdown, and the apex heights step by step.
+
+    Parameters
+    ----------
+    runs : pandas.DataFrame
+        ``seyfarth.steady_state_runs`` (their monopod's rows are drawn).
+    paths : dict of float to apex.ApexPath
+        ``seyfarth.steady_state_paths``, by retraction rate [deg/s].
 
     Returns
     -------
     matplotlib.figure.Figure
-        (a) the apex height before each step, the stable fixed point dotted and the first
-        step in steady state ringed; (b) the landing angle of each step, the periodic run's
-        α0* dotted.
+        (a) both paths y(x), a bar at each stance from the touchdown height to the take-off
+        height (their bars); (b) held and (c) retracting, the first ``PATH_WINDOW_M`` m
+        expanded, with the leg at each touchdown and, dotted red from each foot, the steady
+        landing angle α0*; (d) the apex height before each step, the stable fixed point dotted
+        and the first step in steady state ringed.
     """
-    fig = Figure(figsize=(11.0, 4.2), layout="constrained")
-    heights, angles = fig.subplots(1, 2)
+    fig = Figure(figsize=(12.0, 7.5), layout="constrained")
+    axes = fig.subplot_mosaic([["a", "a", "a"], ["b", "c", "d"]], height_ratios=[1.0, 1.1])
     monopod = _monopod(runs)
-    for (rate, run), colour in zip(monopod.groupby("rate"), copper_colours(2)[::-1]):
+    colours = dict(zip(sorted(paths, reverse=True), copper_colours(2)))
+    for rate, run in monopod.groupby("rate"):
         run = run.sort_values("step")
-        alpha, steady = float(run.alpha.iloc[0]), int(run.steady_from.iloc[0])
-        label = (f"ω_R = {rate:g} deg/s, α_R = {alpha:g}°" if rate else
-                 f"held at {alpha:g}°") + (f": steady from step {steady}" if steady >= 0
-                                          else ": no steady state")
-        heights.step(run.step, run.y, where="post", color=colour, label=label)
-        heights.plot(run.step, run.y, "o", color=colour, ms=3)
-        heights.axhline(float(run.fixed_height.iloc[0]), color=colour, ls=":", lw=1)
-        if steady >= 0:
-            heights.plot([steady], [run.y.iloc[steady]], "o", mfc="none", mec=colour, ms=10)
-        angles.plot(run.step, run.landing_angle, "o-", color=colour, ms=3)
-        angles.axhline(float(run.landing_angle.iloc[-1]), color=colour, ls=":", lw=1)
-    heights.set(xlabel="step i", ylabel="apex height y_i [m]",
-                title="(a) apex heights from y0 = 1.25 m, 5 m/s")
-    angles.set(xlabel="step i", ylabel="landing angle α0 [deg]",
-               title="(b) landing angle (dotted: steady α0*)")
-    heights.legend(loc="upper right", fontsize=8)
+        label = _run_label(run)
+        path = paths[rate]
+        axes["a"].plot(path.samples.x, path.samples.y, color=colours[rate], label=label)
+        _stance_bars(axes["a"], path, colours[rate])
+        panel = axes["b" if rate == 0.0 else "c"]
+        steady_angle = float(run.landing_angle.dropna().iloc[-1])
+        _legs_at_touchdown(panel, path, colours[rate], steady_angle)
+        panel.set_title(f"({'b' if rate == 0.0 else 'c'}) {label.split(':')[0]}, 0–"
+                        f"{PATH_WINDOW_M:g} m")
+        _apex_steps(axes["d"], run, colours[rate])
+    axes["a"].set(xlabel="x [m]", ylabel="height y [m]",
+                  title="(a) centre of mass from y0 = 1.25 m at 5 m/s; bars: touchdown to "
+                        "take-off height")
+    axes["a"].legend(loc="upper right", fontsize=8)
+    for name in "bc":
+        axes[name].set(xlabel="x [m]", ylabel="height y [m]", xlim=(0.0, PATH_WINDOW_M),
+                       ylim=(0.0, 1.35))
+    axes["d"].set(xlabel="step i", ylabel="apex height y_i [m]",
+                  title="(d) apex heights (dotted: fixed point)")
     return fig
+
+
+def _run_label(run: pd.DataFrame) -> str:
+    """A Fig. 2 run in words: its law and angle, and from which step it is steady."""
+    rate, alpha = float(run.rate.iloc[0]), float(run.alpha.iloc[0])
+    steady = int(run.steady_from.iloc[0])
+    return (f"ω_R = {rate:g} deg/s, α_R = {alpha:g}°" if rate else f"held at {alpha:g}°") + (
+        f": steady from step {steady}" if steady >= 0 else ": no steady state")
+
+
+def _stance_bars(ax, path, colour) -> None:
+    """A vertical bar at each stance of ``path``, midway between touchdown and take-off, from
+    the touchdown height to the take-off height."""
+    events = path.events
+    touchdowns = events[events.kind == EventKind.FLIGHT_TOUCHDOWN].set_index("step")
+    liftoffs = events[events.kind == EventKind.LIFTOFF].set_index("step")
+    for step in touchdowns.index.intersection(liftoffs.index):
+        down, up = touchdowns.loc[step], liftoffs.loc[step]
+        ax.plot([0.5 * (down.x + up.x)] * 2, [down.y, up.y], color=colour, lw=3.0,
+                solid_capstyle="butt")
+
+
+def _legs_at_touchdown(ax, path, colour, steady_angle) -> None:
+    """``path`` within ``PATH_WINDOW_M``, the leg (body to foot) at each touchdown, and from
+    each foot the leg at the steady landing angle ``steady_angle`` [deg], dotted red."""
+    samples = path.samples[path.samples.x <= PATH_WINDOW_M]
+    ax.plot(samples.x, samples.y, color=colour)
+    events = path.events
+    for down in events[(events.kind == EventKind.FLIGHT_TOUCHDOWN)
+                       & (events.x <= PATH_WINDOW_M)].itertuples():
+        angle = np.radians(down.landing_angle)
+        length = down.y / np.sin(angle)
+        foot = down.x + length * np.cos(angle)
+        ax.plot([down.x, foot], [down.y, 0.0], color=colour, lw=1.5)
+        steady = np.radians(steady_angle)
+        ax.plot([foot, foot - length * np.cos(steady)], [0.0, length * np.sin(steady)],
+                color="red", ls=":", lw=1.2)
+
+
+def _apex_steps(ax, run: pd.DataFrame, colour) -> None:
+    """The apex heights of a Fig. 2 run step by step, its fixed point and its steady step."""
+    steady = int(run.steady_from.iloc[0])
+    ax.step(run.step, run.y, where="post", color=colour)
+    ax.plot(run.step, run.y, "o", color=colour, ms=3)
+    ax.axhline(float(run.fixed_height.iloc[0]), color=colour, ls=":", lw=1)
+    if steady >= 0:
+        ax.plot([steady], [run.y.iloc[steady]], "o", mfc="none", mec=colour, ms=10)
 
 
 def apex_return_maps_figure(curves: pd.DataFrame, attraction: pd.DataFrame,

@@ -508,3 +508,27 @@ def test_figures_and_animations_show_themselves_in_a_notebook():
         assert "<script" in html["text/html"] and "Animation" in html["text/html"]
     finally:
         InteractiveShell.clear_instance()
+
+
+def test_show_displays_in_a_notebook_and_hands_the_figure_to_pyplot_elsewhere(monkeypatch):
+    """``fig.show()`` raised "Figure.show works only for figures managed by pyplot": in a
+    notebook (a shell with a kernel) it now displays the figure, elsewhere pyplot adopts it,
+    so that ``pyplot.show()`` shows it too."""
+    import IPython.display
+    import matplotlib.pyplot as plt
+
+    from slipgait import figures
+    from slipgait.figures.trajectory import trajectory_figure
+
+    fig = trajectory_figure(sg.simulate(820.0, 0.97, 0.0, [69.0]))
+    shown = []
+    monkeypatch.setattr(IPython.display, "display", shown.append)
+    monkeypatch.setattr(figures, "running_shell", lambda: type("Kernel", (), {"kernel": 1})())
+    fig.show()
+    assert shown == [fig] and fig.canvas.manager is None
+    monkeypatch.setattr(figures, "running_shell", lambda: None)
+    try:
+        fig.show(warn=False)
+        assert fig.canvas.manager is not None and plt.gcf() is fig
+    finally:
+        plt.close(fig)

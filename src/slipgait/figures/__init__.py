@@ -1,10 +1,20 @@
 """Figures: one module per figure, pure functions from computed data to matplotlib Figures.
 
 They compute nothing new and never call pyplot, so they work without a display; in a Jupyter
-notebook they show inline as the cell's last expression (``show_inline_in_notebooks``).
+notebook they show inline as the cell's last expression (``show_inline_in_notebooks``), and
+``fig.show()`` shows them there or, elsewhere, hands them to pyplot (``Figure.show``).
 """
 
 import sys
+
+import matplotlib.figure
+
+
+def running_shell():
+    """The IPython or Jupyter shell this process runs in, or None (IPython is never imported
+    here: only a running shell has imported it)."""
+    ipython = sys.modules.get("IPython")
+    return None if ipython is None else ipython.get_ipython()
 
 
 def show_inline_in_notebooks(shell=None) -> bool:
@@ -12,15 +22,45 @@ def show_inline_in_notebooks(shell=None) -> bool:
     matplotlib figure as a PNG image. Figures made without pyplot are never registered by the
     inline backend, so a notebook showed ``<Figure size 900x600 with 2 Axes>`` for them;
     called when this package is imported. Returns whether there was a shell."""
-    if shell is None:
-        ipython = sys.modules.get("IPython")  # never imported here: only if a shell runs
-        shell = None if ipython is None else ipython.get_ipython()
+    shell = running_shell() if shell is None else shell
     if shell is None:
         return False
     from IPython.core.pylabtools import select_figure_formats
 
     select_figure_formats(shell, {"png"})
     return True
+
+
+class Figure(matplotlib.figure.Figure):
+    """The matplotlib figure every ``sg.plot`` function returns: made without pyplot, and
+    shown by ``show`` wherever the user is."""
+
+    def show(self, warn: bool = True) -> None:
+        """Show the figure: as an image in a Jupyter notebook; elsewhere in a window of
+        pyplot's backend, the figure handed to pyplot first (matplotlib's own ``show`` works
+        only for figures pyplot made). As matplotlib's, it does not run the window's event
+        loop: a script then calls ``matplotlib.pyplot.show()``, which shows it too.
+
+        Raises
+        ------
+        RuntimeError
+            Outside a notebook with a matplotlib older than 3.10, which cannot hand a figure
+            to pyplot.
+        """
+        shell = running_shell()
+        if shell is not None and getattr(shell, "kernel", None) is not None:
+            from IPython.display import display
+
+            display(self)
+            return
+        import matplotlib.pyplot as plt
+
+        try:
+            plt.figure(self)
+        except ValueError as error:  # matplotlib < 3.10: pyplot adopts no figure
+            raise RuntimeError("Showing a figure outside a notebook needs matplotlib >= 3.10;"
+                               " save it instead: fig.savefig('figure.png').") from error
+        super().show(warn)
 
 
 show_inline_in_notebooks()

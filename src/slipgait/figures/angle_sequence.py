@@ -6,9 +6,9 @@ start gait of a walk → run transition, the target gait of a run → walk one."
 from __future__ import annotations
 
 import numpy as np
-from matplotlib.figure import Figure
 
 from ..codes import Gait
+from . import Figure
 from .style import mark_transition
 
 

@@ -9,11 +9,11 @@ from pathlib import Path
 import numpy as np
 from matplotlib import animation
 from matplotlib.backends.backend_agg import FigureCanvasAgg
-from matplotlib.figure import Figure
 
 from ..codes import Phase
 from ..outputs import write_atomically
 from ..trajectory import LEGS, Trajectory
+from . import Figure
 from .style import LEG_COLOURS, PHASE_COLOURS
 
 ANIMATION_SUFFIXES = (".gif", ".mp4")

@@ -7,8 +7,9 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 from matplotlib import colormaps
-from matplotlib.figure import Figure
 from matplotlib.ticker import MaxNLocator
+
+from . import Figure
 
 
 def calibration_figure(result: xr.Dataset) -> Figure:

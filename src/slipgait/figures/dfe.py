@@ -3,11 +3,11 @@ of the start gait, the transition (shaded), steady steps of the target gait."""
 
 from __future__ import annotations
 
-from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
 from ..codes import Gait
+from . import Figure
 from .style import GAIT_COLOURS, TRANSITION_COLOUR, mark_transition
 
 HIP_COLOUR = GAIT_COLOURS[Gait.RUN]

@@ -4,8 +4,8 @@ TrnstionRegion b: (1) constant hip excursion, (2) constant Froude number, (3) fi
 experiment)."""
 
 import pandas as pd
-from matplotlib.figure import Figure
 
+from . import Figure
 from .style import GAIT_COLOURS, LABEL_BOX
 
 

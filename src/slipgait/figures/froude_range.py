@@ -11,9 +11,9 @@ per Δα as the caption describes, is drawn lighter behind it.
 import numpy as np
 import pandas as pd
 import xarray as xr
-from matplotlib.figure import Figure
 
 from ..codes import Gait
+from . import Figure
 from .robust_areas import delta_colours
 from .style import axis_label
 

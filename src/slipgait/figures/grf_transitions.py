@@ -3,10 +3,10 @@ direction (paper fig. GRFTransition, six panels)."""
 
 from __future__ import annotations
 
-from matplotlib.figure import Figure
 
 from ..codes import Gait
 from ..trajectory import LEGS
+from . import Figure
 from .style import LEG_COLOURS, shade_phases
 
 

@@ -7,11 +7,11 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 import xarray as xr
-from matplotlib.figure import Figure
 from matplotlib.patches import Patch
 
 from ..codes import Gait
 from ..trajectory import LEGS
+from . import Figure
 from .region_plane import fill_mask
 from .style import GAIT_COLOURS, LABEL_BOX, LEG_COLOURS, axis_label, shade_phases
 

@@ -8,9 +8,9 @@ panel (a))."""
 import math
 
 import numpy as np
-from matplotlib.figure import Figure
 
 from ..analysis.phase import PhaseAnalysis
+from . import Figure
 from .style import LABEL_BOX
 
 COLOURS = ("#c2378f", "#3b7dd8")

@@ -15,13 +15,13 @@ import pandas as pd
 import xarray as xr
 from matplotlib.axes import Axes
 from matplotlib.colors import ListedColormap
-from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
 from ..codes import Gait
 from ..params import SLIPParams
 from ..section import apex, feasible_boundary
+from . import Figure
 from .style import GAIT_COLOURS, axis_label
 
 SYMMETRIC_STYLES = {True: {"color": "k", "lw": 2.6}, False: {"color": "0.55", "lw": 1.0}}

@@ -8,11 +8,11 @@ from collections.abc import Mapping
 
 import numpy as np
 import xarray as xr
-from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from ..codes import Gait
 from ..trajectory import Trajectory
+from . import Figure
 from .robust_areas import GAIT_STYLES
 from .style import GAIT_COLOURS, axis_label, copper_colours
 

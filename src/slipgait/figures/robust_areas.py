@@ -9,10 +9,10 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import xarray as xr
-from matplotlib.figure import Figure
 from matplotlib.lines import Line2D
 
 from ..codes import Gait
+from . import Figure
 from .style import axis_label, copper_colours
 
 GAIT_STYLES = {Gait.WALK: "-", Gait.RUN: "--", Gait.GROUNDED_RUN: "-."}

@@ -6,10 +6,10 @@ starts and ends."""
 from __future__ import annotations
 
 import numpy as np
-from matplotlib.figure import Figure
 
 from matplotlib.patches import Patch
 
+from . import Figure
 from .style import LEG_COLOURS, PHASE_COLOURS, shade_phases
 
 EVENT_LABELS = {"touchdown": "touchdown", "rear_liftoff": "lift-off (rear leg)",

@@ -9,9 +9,9 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 import xarray as xr
-from matplotlib.figure import Figure
 
 from ..codes import EventKind
+from . import Figure
 from .style import copper_colours
 
 MAP_STYLES = {"min": ":", "mean": "-", "max": "--"}

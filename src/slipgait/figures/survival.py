@@ -7,8 +7,8 @@ from collections.abc import Sequence
 
 import numpy as np
 import xarray as xr
-from matplotlib.figure import Figure
 
+from . import Figure
 from .style import axis_label
 
 CLASS_STYLES = {"robust": ("#1a7f37", "-", "inside ρ"),

@@ -6,9 +6,9 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 from matplotlib import colormaps
-from matplotlib.figure import Figure
 
 from ..codes import Gait
+from . import Figure
 from .style import axis_label
 
 GAIT_STYLES = {Gait.WALK: "--", Gait.RUN: "-"}

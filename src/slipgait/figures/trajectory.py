@@ -1,10 +1,10 @@
 """Figure of one simulated trajectory: body path and vertical ground reaction force per leg."""
 
-from matplotlib.figure import Figure
 from matplotlib.patches import Patch
 
 from ..codes import Phase
 from ..trajectory import LEGS, Trajectory
+from . import Figure
 from .style import LEG_COLOURS, PHASE_COLOURS, shade_phases
 
 

@@ -1,9 +1,9 @@
 """Appendix C figure: transition-point determination. Hip signal (left axis) and the
 instantaneous frequency (right axis) with an arrow at its highest peak (paper fig. TransPoint)."""
 
-from matplotlib.figure import Figure
 
 from ..analysis.phase import PhaseAnalysis
+from . import Figure
 
 
 def transition_point_figure(analysis: PhaseAnalysis, what: str = "") -> Figure:

@@ -11,10 +11,10 @@ from collections.abc import Iterable
 
 import numpy as np
 import xarray as xr
-from matplotlib.figure import Figure
 from matplotlib.patches import Patch
 
 from ..codes import Gait
+from . import Figure
 from .region_plane import fill_mask
 from .style import GAIT_COLOURS, LABEL_BOX, axis_label
 

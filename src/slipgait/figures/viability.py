@@ -12,9 +12,9 @@ from collections.abc import Iterable
 
 import numpy as np
 import xarray as xr
-from matplotlib.figure import Figure
 
 from ..codes import Gait
+from . import Figure
 from .robust_areas import delta_colours
 from .style import axis_label
 

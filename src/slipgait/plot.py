@@ -1,8 +1,8 @@
 """Every figure of slipgait in one place: ``import slipgait.plot as sp``, then
 ``sp.region_plane_figure(regions, [840.0], 1.0)``. Each function returns a matplotlib
-``Figure`` (shown inline as a notebook cell's last expression, or with
-``IPython.display.display(fig)``; ``fig.savefig(path)`` to write it: these figures are made
-without pyplot, so ``fig.show()`` has no window to open), except ``trajectory_animation``,
+``Figure`` (shown inline as a notebook cell's last expression or by ``fig.show()``, which
+outside a notebook hands it to pyplot's window; ``fig.savefig(path)`` to write it), except
+``trajectory_animation``,
 which returns a ``FuncAnimation`` (``write_animation(anim, "walk.gif")``; it plays as a
 notebook cell's last expression). The functions live in the modules of
 ``slipgait.figures``, one per figure, where their docstrings say what each draws."""

@@ -194,7 +194,11 @@ _SEYFARTH_SECTIONS = [
        "(d; dotted: the stable fixed point; ringed: the first step in steady state, every "
        "later apex within 1 cm). The held leg's angle is not in their caption: ours is 68°.",
        apex_runs_figure),
-      ("table_seyfarth_runs", "Fig. 2's runs.", "Both runs step by step, in both stances.")]),
+      ("table_seyfarth_runs", "Fig. 2's runs.", "Both runs step by step, in both stances."),
+      ("table_seyfarth_steady_sensitivity", "Fig. 2's choices.", "The step from which each "
+       "run is steady, their monopod, for steady bands of 0.5, 1 and 2 cm and angles within "
+       "±1° of Fig. 2's every 0.2° (the held leg's angle and the band are not in their "
+       "caption), 40 steps from y0 = 1.25 m; -1: the run never settles there.")]),
     ("seyfarth-maps", "Return maps and stable fixed points", "their Figs 3 and 4: the apex "
      "map at the energies of 5 and 3 m/s at 1 m, ω_R = 0, 25, 50 deg/s",
      [("fig_seyfarth_3", "Fig. 3.", "Return maps y_{i+1}(y_i) at the energy of 5 m/s at an "

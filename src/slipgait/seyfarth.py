@@ -301,11 +301,9 @@ def steady_state_runs(settings: SeyfarthSettings = SEYFARTH,
         for rate, alpha in _fig2_runs(settings):
             params = retraction_params(rate)
             E = apex_energy(5.0, 1.0, params)
-            path = iterate_apex(E, [settings.start_height], alpha, RUN_STEPS, params,
-                                legs=stance)[:, 0]
-            stable = [p for p in apex_fixed_points(E, alpha, params, legs=stance) if p.stable]
-            height = stable[0].height if stable else math.nan
-            steady = steps_to_steady(path, height, settings.steady_tolerance) if stable else -1
+            path, height = _settling_run(E, alpha, params, stance, settings.start_height,
+                                         RUN_STEPS)
+            steady = steps_to_steady(path, height, settings.steady_tolerance)
             reached = path[:-1][np.isfinite(path[:-1])]  # a failed step ends the run
             landing = apex_step(E, reached, alpha, params, legs=stance).landing_angle
             for i, y in enumerate(path[:-1]):
@@ -313,6 +311,56 @@ def steady_state_runs(settings: SeyfarthSettings = SEYFARTH,
                              "y": y, "landing_angle": landing[i] if i < reached.size else
                              math.nan, "fixed_height": height, "steady_from": steady})
     return pd.DataFrame(rows, columns=list(RUN_COLUMNS))
+
+
+def _settling_run(E: float, alpha: float, params: SLIPParams, legs: str, start: float,
+                  steps: int) -> tuple[np.ndarray, float]:
+    """The apex heights of ``steps`` steps from ``start`` [m] and the height of the lowest
+    stable fixed point they may settle on [m] (nan: none)."""
+    path = iterate_apex(E, [start], alpha, steps, params, legs=legs)[:, 0]
+    stable = [point for point in apex_fixed_points(E, alpha, params, legs=legs)
+              if point.stable]
+    return path, (stable[0].height if stable else math.nan)
+
+
+def steady_state_sensitivity(settings: SeyfarthSettings = SEYFARTH) -> pd.DataFrame:
+    """How Fig. 2's step counts depend on the two choices their caption leaves open, their
+    monopod: the steady band (``STEADY_BANDS_M``) and the angle of each run, α_R within
+    ±``SENSITIVITY_SPREAD_DEG`` of Fig. 2's (the held leg's is not stated), every
+    ``SENSITIVITY_STEP_DEG``; ``SENSITIVITY_STEPS`` steps from y0 = 1.25 m, so that a slow
+    settling is not cut short."""
+    offsets = np.arange(-SENSITIVITY_SPREAD_DEG, SENSITIVITY_SPREAD_DEG + 1e-9,
+                        SENSITIVITY_STEP_DEG)
+    rows = []
+    for rate, centre in _fig2_runs(settings):
+        params = retraction_params(rate)
+        E = apex_energy(5.0, 1.0, params)
+        for alpha in np.round(centre + offsets, 6):
+            path, height = _settling_run(E, float(alpha), params, "monopod",
+                                         settings.start_height, SENSITIVITY_STEPS)
+            for band in STEADY_BANDS_M:
+                rows.append({"rate": rate, "alpha": float(alpha), "band": band,
+                             "fixed_height": height,
+                             "steady_from": steps_to_steady(path, height, band)})
+    return pd.DataFrame(rows, columns=list(SENSITIVITY_COLUMNS))
+
+
+STEADY_BANDS_M = (0.005, 0.01, 0.02)
+"""The steady bands of ``steady_state_sensitivity`` [m]: half, once and twice ours."""
+SENSITIVITY_SPREAD_DEG = 1.0
+"""How far from Fig. 2's angles ``steady_state_sensitivity`` reaches [deg]."""
+SENSITIVITY_STEP_DEG = 0.2
+"""The angle spacing of ``steady_state_sensitivity`` [deg]."""
+SENSITIVITY_STEPS = 40
+"""Steps of each run of ``steady_state_sensitivity``."""
+SENSITIVITY_COLUMNS = {
+    "rate": FIXED_POINT_COLUMNS["rate"], "alpha": FIXED_POINT_COLUMNS["alpha"],
+    "band": ("m", "the steady band: every later apex within it of the fixed point"),
+    "fixed_height": ("m", "apex height of the stable fixed point (nan: none)"),
+    "steady_from": ("1", "the step from which the run stays in the band (-1: never, or no "
+                         "stable fixed point, or the run fails)"),
+}
+"""Units and meaning of the columns of ``steady_state_sensitivity``."""
 
 
 def steady_state_paths(settings: SeyfarthSettings = SEYFARTH) -> dict[float, ApexPath]:
@@ -397,6 +445,8 @@ class SeyfarthResults:
     attraction: pd.DataFrame | None = None
     runs: pd.DataFrame | None = None
     stiffness: pd.DataFrame | None = None
+    sensitivity: pd.DataFrame | None = None
+    """``steady_state_sensitivity``, quoted beside Fig. 2's claim when present."""
 
 
 HEIGHT_TOLERANCE = 0.1
@@ -537,7 +587,7 @@ def _steady_claim(results, legs):
         "from y0 = 1.25 m retraction settles in fewer steps than the held leg",
         "2 steps retracting (α_R = 60°, 50 deg/s), ≈ 8 held",
         f"{_steps_text(retracting)} retracting, {_steps_text(held)} held "
-        f"({runs.alpha[0.0]:g}°)",
+        f"({runs.alpha[0.0]:g}°){_sensitivity_text(results.sensitivity)}",
         "±25 % of each count (±1, ±2 steps)", retracting >= 0 and held >= 0 and all(near),
         "'Here the model with retraction reached a steady state condition after two steps in "
         "contrast to approximately 8 steps for the model without retraction (A,B).' (Fig. 2): "
@@ -545,6 +595,27 @@ def _steady_claim(results, legs):
         f" cm of the stable fixed point, 5 m/s; the held leg at {settings.held_alpha:g}° "
         "(their angle is not stated; the angle their Fig. 6 marks)",
         "outside the tolerance, or a run that fails or has no stable fixed point to settle on")]
+
+
+def _sensitivity_text(sensitivity: pd.DataFrame | None) -> str:
+    """Fig. 2's step counts over the bands and angles of ``steady_state_sensitivity``: their
+    range for each run, over the angles at which the run settles at all."""
+    if sensitivity is None:
+        return ""
+    parts, counts = [], {}
+    for rate, words in ((50.0, "retracting"), (0.0, "held")):
+        here = sensitivity[(sensitivity.rate == rate) & (sensitivity.steady_from >= 0)]
+        counts[rate] = here.steady_from
+        if here.empty:
+            parts.append(f"{words} never settles")
+            continue
+        parts.append(f"{words} {here.steady_from.min()}–{here.steady_from.max()} (α "
+                     f"{here.alpha.min():g}–{here.alpha.max():g}°)")
+    fewer = (not counts[50.0].empty and not counts[0.0].empty
+             and counts[50.0].max() < counts[0.0].min())
+    bands = "–".join(f"{100 * band:g}" for band in (STEADY_BANDS_M[0], STEADY_BANDS_M[-1]))
+    return (f"; with steady bands of {bands} cm and α within ±{SENSITIVITY_SPREAD_DEG:g}°: "
+            f"{', '.join(parts)}, retracting {'' if fewer else 'not '}fewer in every case")
 
 
 def _steps_text(steps: int) -> str:

@@ -21,10 +21,11 @@ from .apex import apex_energy
 from .claims import with_finer_grid
 from .report_page import SEYFARTH_PAGE, render_report
 from .seyfarth import (ATTRACTION_COLUMNS, FIXED_POINT_COLUMNS, RANGE_COLUMNS, RUN_COLUMNS,
-                       SEYFARTH, SEYFARTH_CLAIM_COLUMNS, STIFFNESS_COLUMNS, SeyfarthResults,
-                       SeyfarthSettings, attraction_table, fixed_point_table, range_table,
-                       return_map_curves, return_map_surface, seyfarth_claims,
-                       stiffness_table, steady_state_paths, steady_state_runs)
+                       SENSITIVITY_COLUMNS, SEYFARTH, SEYFARTH_CLAIM_COLUMNS, STIFFNESS_COLUMNS,
+                       SeyfarthResults, SeyfarthSettings, attraction_table, fixed_point_table,
+                       range_table, return_map_curves, return_map_surface, seyfarth_claims,
+                       stiffness_table, steady_state_paths, steady_state_runs,
+                       steady_state_sensitivity)
 from .step import numba_threads
 from .study import PAPER, Stage
 
@@ -87,12 +88,13 @@ def _stages(pipeline: Pipeline, settings: SeyfarthSettings) -> None:
     ranges = range_table(fixed) if fixed is not None else None
     attraction = pipeline.run(Stage.APEX_RETURN_MAPS, _return_maps, pipeline, fixed, settings,
                               needs=(Stage.APEX_FIXED_POINTS,))
-    runs = pipeline.run(Stage.APEX_RUNS, _runs, pipeline, settings)
+    runs, sensitivity = pipeline.run(Stage.APEX_RUNS, _runs, pipeline, settings) or (None,
+                                                                                     None)
     stiffness = pipeline.run(Stage.APEX_STIFFNESS, _stiffness, pipeline, ranges, settings,
                              needs=(Stage.APEX_FIXED_POINTS,))
     pipeline.run(Stage.APEX_SURFACE, lambda: pipeline.figure(
         "fig_seyfarth_6", return_map_surface_figure(return_map_surface(settings))))
-    results = SeyfarthResults(fixed, ranges, attraction, runs, stiffness)
+    results = SeyfarthResults(fixed, ranges, attraction, runs, stiffness, sensitivity)
     needs = (Stage.APEX_FIXED_POINTS, Stage.APEX_RETURN_MAPS, Stage.APEX_RUNS,
              Stage.APEX_STIFFNESS)
     finer = pipeline.run(Stage.SEYFARTH_FINER, _finer_claims, settings, needs=needs)
@@ -119,7 +121,9 @@ def _runs(pipeline, settings):
     runs = steady_state_runs(settings)
     pipeline.table("table_seyfarth_runs", runs, RUN_COLUMNS)
     pipeline.figure("fig_seyfarth_2", apex_runs_figure(runs, steady_state_paths(settings)))
-    return runs
+    sensitivity = steady_state_sensitivity(settings)
+    pipeline.table("table_seyfarth_steady_sensitivity", sensitivity, SENSITIVITY_COLUMNS)
+    return runs, sensitivity
 
 
 def _stiffness(pipeline, ranges, settings):

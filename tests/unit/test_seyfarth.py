@@ -88,6 +88,32 @@ def test_a_claim_turns_when_its_measurement_does(run):
     assert first.claim.startswith("the range of α_R") and first.verdict == "differs"
 
 
+def test_fig_2s_sensitivity_holds_its_run_and_reaches_the_claim(run):
+    """The table of Fig. 2's open choices holds the runs' own count at their band and angle,
+    and the claim quotes its ranges, retracting fewer in every case or not, as the table
+    says."""
+    from slipgait.seyfarth import SeyfarthResults
+
+    out = run[0]
+    sensitivity = _table(out, "table_seyfarth_steady_sensitivity")
+    runs = _table(out, "table_seyfarth_runs")
+    for rate, alpha in ((50.0, SMALL.start_alpha), (0.0, SMALL.held_alpha)):
+        row = sensitivity[(sensitivity.rate == rate) & np.isclose(sensitivity.alpha, alpha)
+                          & (sensitivity.band == SMALL.steady_tolerance)]
+        ours = runs[(runs.legs == "monopod") & (runs.rate == rate)].steady_from.iloc[0]
+        assert len(row) == 1 and int(row.steady_from.iloc[0]) == ours
+    claims = _table(out, "table_claims")
+    steady = claims[claims.claim.str.contains("settles in fewer steps")].ours.iloc[0]
+    assert "retracting fewer in every case" in steady
+    slow = sensitivity.copy()
+    slow.loc[slow.rate == 50.0, "steady_from"] = 30  # retraction made slow: the claim says so
+    tables = {name: _table(out, f"table_seyfarth_{name}") for name in
+              ("fixed_points", "ranges", "attraction", "runs", "stiffness")}
+    claims = seyfarth_claims(SeyfarthResults(**tables, sensitivity=slow))
+    steady = claims[claims.claim.str.contains("settles in fewer steps")].ours.iloc[0]
+    assert "retracting 30–30" in steady and "retracting not fewer in every case" in steady
+
+
 def test_the_return_map_figure_draws_each_characteristic_map_and_fixed_point(run):
     out = run[0]
     attraction = _table(out, "table_seyfarth_attraction")

@@ -3,8 +3,9 @@
 ``Figure`` (shown inline as a notebook cell's last expression or by ``fig.show()``, which
 outside a notebook hands it to pyplot's window; ``fig.savefig(path)`` to write it), except
 ``trajectory_animation``,
-which returns a ``FuncAnimation`` (``write_animation(anim, "walk.gif")``; it plays as a
-notebook cell's last expression). The functions live in the modules of
+which returns a ``TrajectoryAnimation``, a ``FuncAnimation`` (``write_animation(anim,
+"walk.gif")`` writes it in seconds, with a bar of the frames; it plays as a notebook cell's
+last expression). The functions live in the modules of
 ``slipgait.figures``, one per figure, where their docstrings say what each draws."""
 
 from .figures.angle_sequence import angle_sequence_figure

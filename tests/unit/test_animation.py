@@ -1,6 +1,7 @@
 """The animation of a trajectory: what each frame draws, and the files it is written to."""
 
 import gc
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -23,9 +24,9 @@ def test_each_frame_draws_the_body_the_legs_on_the_ground_and_the_swing_leg(walk
     from matplotlib.lines import Line2D
 
     anim = trajectory_animation(walk, fps=20.0, speed=1.0)
-    assert anim._save_count == len(frame_times(walk, 20.0, 1.0))
+    assert anim.n_frames == anim._save_count == len(frame_times(walk, 20.0, 1.0))
     double = int(np.flatnonzero(np.isfinite(walk.foot_x).all(axis=1))[5])  # double stance
-    drawn = anim._func(int(np.searchsorted(frame_times(walk, 20.0, 1.0), walk.t[double])))
+    drawn = anim.draw_frame(int(np.searchsorted(frame_times(walk, 20.0, 1.0), walk.t[double])))
     legs = [line for line in drawn if isinstance(line, Line2D) and len(line.get_xdata()) == 2
             and line.get_marker() in ("None", None, "")]
     solid = [line for line in legs if line.get_linestyle() == "-"]
@@ -71,13 +72,67 @@ def test_a_retracting_swing_leg_turns_from_its_angle_on_S_to_its_landing_angle()
     assert np.allclose(angles[before_touchdown], 64.0 + rate * (walk.t[before_touchdown] - start))
 
 
-def test_a_gif_is_written_frame_by_frame(walk, tmp_path):
+def test_a_gif_is_written_frame_by_frame_with_progress(walk, tmp_path, capsys):
     from PIL import Image
 
     path = write_animation(trajectory_animation(walk, fps=10.0, speed=2.0), tmp_path / "w.gif",
-                           fps=10.0)
+                           fps=10.0, progress=True)
+    frames = len(frame_times(walk, 10.0, 2.0))
     with Image.open(path) as gif:
-        assert gif.n_frames == len(frame_times(walk, 10.0, 2.0))
+        assert gif.n_frames == frames and gif.info["duration"] == 100
+    assert f"animation frames: {frames}/{frames} completed" in capsys.readouterr().err
+
+
+def test_blitted_frames_are_the_full_drawings_pixel_for_pixel(walk):
+    """``rgba_frames`` draws the still figure once per backdrop colour and the moving artists
+    over it: each frame, in every phase, must be exactly what a full draw of it shows."""
+    anim = trajectory_animation(walk, fps=20.0, speed=1.0)
+    frames = list(anim.rgba_frames())
+    assert len(frames) == anim.n_frames
+    phases = walk.phase[np.clip(np.searchsorted(walk.t, frame_times(walk, 20.0, 1.0)), 0,
+                                len(walk.t) - 1)]
+    firsts = [int(np.flatnonzero(phases == phase)[0]) for phase in np.unique(phases)]
+    assert len(firsts) >= 2  # single and double stance at least
+    canvas = anim.figure.canvas
+    for frame in {0, anim.n_frames - 1, *firsts, *(f + 1 for f in firsts)} - {anim.n_frames}:
+        anim.draw_frame(frame)
+        canvas.draw()
+        assert np.array_equal(frames[frame], np.asarray(canvas.buffer_rgba())), frame
+    assert not np.array_equal(frames[0], frames[-1])  # the frames move
+
+
+def test_an_mp4_draws_each_frame_once_through_its_writer(walk, tmp_path, monkeypatch):
+    """Without ffmpeg here, a stand-in for matplotlib's ``FFMpegWriter`` records what reaches
+    it: every frame, in order, on the animation's figure."""
+    from matplotlib import animation
+
+    import slipgait.figures.animation as module
+
+    grabbed = []
+
+    class Recorder(animation.AbstractMovieWriter):
+        def setup(self, fig, outfile, dpi=None):
+            super().setup(fig, outfile, dpi)
+
+        def grab_frame(self, **savefig_kwargs):  # draws, as FFMpegWriter's savefig does
+            self.fig.canvas.draw()
+            grabbed.append(self.fig.axes[0].texts[0].get_text())
+
+        def finish(self):
+            Path(self.outfile).write_bytes(b"mp4")
+
+    monkeypatch.setattr(module.animation, "FFMpegWriter", Recorder)
+    monkeypatch.setattr(module, "check_animation_writer", lambda path: None)
+    anim = trajectory_animation(walk, fps=10.0, speed=2.0)
+    draws = []
+    anim.figure.canvas.mpl_connect("draw_event", draws.append)
+    assert write_animation(anim, tmp_path / "w.mp4").read_bytes() == b"mp4"
+    assert len(draws) == anim.n_frames  # the writer's draw only
+    expected = []
+    for frame in range(anim.n_frames):
+        anim.draw_frame(frame)
+        expected.append(anim.figure.axes[0].texts[0].get_text())
+    assert grabbed == expected and len(set(grabbed)) > 1
 
 
 @pytest.mark.parametrize("args, message", [

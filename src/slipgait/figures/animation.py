@@ -12,6 +12,7 @@ from matplotlib.backends.backend_agg import FigureCanvasAgg
 
 from ..codes import Phase
 from ..outputs import write_atomically
+from ..progress import map_progress
 from ..trajectory import LEGS, Trajectory
 from . import Figure
 from .style import LEG_COLOURS, PHASE_COLOURS
@@ -111,17 +112,65 @@ def leg_lines(traj: Trajectory, i: int, next_contact: np.ndarray,
     return lines
 
 
-class NotebookAnimation(animation.FuncAnimation):
-    """A ``FuncAnimation`` that plays in a notebook as a cell's last expression (its JavaScript
-    player, ``to_jshtml``): matplotlib's own shows nothing unless ``rcParams["animation.html"]``
-    is set, and ``to_jshtml()`` typed in a cell printed 586 044 characters of HTML."""
+class TrajectoryAnimation(animation.FuncAnimation):
+    """A ``FuncAnimation`` of a trajectory that plays in a notebook as a cell's last expression
+    (its JavaScript player, ``to_jshtml``: matplotlib's own shows nothing unless
+    ``rcParams["animation.html"]`` is set, and ``to_jshtml()`` typed in a cell printed 586 044
+    characters of HTML), and whose frames ``write_animation`` renders fast (``rgba_frames``).
+
+    Parameters
+    ----------
+    fig : Figure
+        The figure drawn on, its layout already fixed (``trajectory_animation``).
+    draw_frame : callable
+        ``draw_frame(frame)`` sets the moving artists to frame ``frame`` and returns them.
+    backdrop : Artist
+        The one moving artist behind the others (the phase's colour over the whole axes).
+    n_frames : int
+        Number of frames.
+    fps : float
+        Frames per second of the film.
+    """
+
+    def __init__(self, fig: Figure, draw_frame, backdrop, n_frames: int, fps: float):
+        super().__init__(fig, draw_frame, frames=n_frames, interval=1000.0 / fps, blit=False)
+        self.figure, self.draw_frame, self.backdrop = fig, draw_frame, backdrop
+        self.n_frames, self.fps = n_frames, fps
 
     def _repr_html_(self) -> str:
         return self.to_jshtml()
 
+    def rgba_frames(self):
+        """Yield each frame's pixels, a (height, width, 4) uint8 RGBA array, drawn by blitting:
+        the still figure under each backdrop colour drawn once, each frame's moving artists
+        over it. matplotlib's ``Animation.save`` draws every frame in full three times (the
+        README's five-step example took 101 s; ``benchmarks/animation_speed.py``)."""
+        canvas = self.figure.canvas
+        moving = sorted((artist for artist in self.draw_frame(0) if artist is not self.backdrop),
+                        key=lambda artist: artist.get_zorder())  # stable: ties as returned
+        backgrounds = {}
+        for artist in moving:
+            artist.set_animated(True)  # left out of a full draw: the still background
+        try:
+            for frame in range(self.n_frames):
+                self.draw_frame(frame)
+                colour = tuple(self.backdrop.get_facecolor())
+                if colour in backgrounds:
+                    canvas.restore_region(backgrounds[colour])
+                else:
+                    canvas.draw()
+                    backgrounds[colour] = canvas.copy_from_bbox(self.figure.bbox)
+                    self.draw_frame(frame)  # the figure's first draw has matplotlib draw frame 0
+                for artist in moving:
+                    self.figure.draw_artist(artist)
+                yield np.array(canvas.buffer_rgba())
+        finally:
+            for artist in moving:
+                artist.set_animated(False)
+
 
 def trajectory_animation(traj: Trajectory, fps: float = 25.0,
-                         speed: float = 0.5) -> animation.FuncAnimation:
+                         speed: float = 0.5) -> TrajectoryAnimation:
     """An animation of a trajectory: the body (a disc), each leg on the ground (solid, its
     colour as in the trajectory figure), the swing leg that lands next (dashed, at rest length
     and the angle of attack), the ground, the path so far, and time, step and phase.
@@ -137,7 +186,7 @@ def trajectory_animation(traj: Trajectory, fps: float = 25.0,
 
     Returns
     -------
-    NotebookAnimation
+    TrajectoryAnimation
         A ``matplotlib.animation.FuncAnimation``: write it with ``write_animation``; as a
         notebook cell's last expression it plays there.
     """
@@ -158,7 +207,10 @@ def trajectory_animation(traj: Trajectory, fps: float = 25.0,
             for leg in LEGS for swing in (False, True)}
     body, = ax.plot([], [], "o", color="k", ms=9)
     label = ax.text(0.01, 0.97, "", transform=ax.transAxes, va="top", fontsize="small")
-    backdrop = ax.axvspan(0, 0, color="none")  # coloured by the phase of each frame
+    low, high = ax.get_xlim()
+    backdrop = ax.axvspan(low, high, color="none", alpha=0.35)  # the phase of each frame
+    fig.get_layout_engine().execute(fig)
+    fig.set_layout_engine("none")  # laid out once: constrained layout took half of each frame
 
     def draw(frame: int):
         i = samples[frame]
@@ -171,15 +223,11 @@ def trajectory_animation(traj: Trajectory, fps: float = 25.0,
         phase = Phase(int(traj.phase[i]))
         backdrop.set_color(PHASE_COLOURS.get(phase, "none"))
         backdrop.set_alpha(0.35)
-        low, high = ax.get_xlim()
-        backdrop.set_x(low)
-        backdrop.set_width(high - low)
         label.set_text(f"t = {traj.t[i]:.3f} s, step {int(traj.step[i]) + 1}, "
                        f"{phase.name.lower().replace('_', ' ')}")
-        return [path, body, label, backdrop, *legs.values()]
+        return [path, *legs.values(), body, label, backdrop]  # in the order drawn
 
-    return NotebookAnimation(fig, draw, frames=len(samples), interval=1000.0 / fps,
-                                   blit=False)
+    return TrajectoryAnimation(fig, draw, backdrop, len(samples), fps)
 
 
 def check_animation_writer(path: Path) -> None:
@@ -194,11 +242,58 @@ def check_animation_writer(path: Path) -> None:
                          "(pillow) instead.")
 
 
-def write_animation(anim: animation.FuncAnimation, path: str | Path, fps: float = 25.0) -> Path:
-    """Write ``anim`` to ``path``: GIF through pillow, MP4 through ffmpeg (the suffix picks;
-    ``check_animation_writer`` says what is possible)."""
+def write_animation(anim: TrajectoryAnimation, path: str | Path, fps: float | None = None,
+                    progress: bool | None = None) -> Path:
+    """Write ``anim`` to ``path``: GIF through pillow from its blitted frames
+    (``TrajectoryAnimation.rgba_frames``), MP4 through ffmpeg, one full draw per frame (the
+    suffix picks; ``check_animation_writer`` says what is possible).
+
+    Parameters
+    ----------
+    anim : TrajectoryAnimation
+        From ``trajectory_animation``.
+    path : str or Path
+        The file, ``.gif`` or ``.mp4``; written atomically (an interrupted write leaves none).
+    fps : float, optional
+        Frames per second of the film; by default the animation's own.
+    progress : bool, optional
+        A bar of the frames written; None shows it where a person watches.
+
+    Returns
+    -------
+    Path
+        The file written.
+    """
     path = Path(path)
     check_animation_writer(path)
-    writer = (animation.PillowWriter(fps=fps) if path.suffix.lower() == ".gif"
-              else animation.FFMpegWriter(fps=fps))
-    return write_atomically(path, lambda target: anim.save(target, writer=writer))
+    fps = anim.fps if fps is None else fps
+    check_film(fps, 1.0)
+    write = _write_gif if path.suffix.lower() == ".gif" else _write_mp4
+    with map_progress(anim.n_frames, progress, "animation frames") as advance:
+        return write_atomically(path, lambda target: write(anim, target, fps, advance))
+
+
+def _write_gif(anim: TrajectoryAnimation, target: Path, fps: float, advance) -> None:
+    """The frames as one looping GIF (pillow), each frame's 256 colours chosen by pillow's fast
+    octree: within one level of each flat colour and at most 15 on antialiased edges, where
+    pillow's default for RGBA frames merged the white figure into the phase's tint and the
+    median cut of matplotlib's ``PillowWriter`` took 3.5 of the README example's 5 s."""
+    from PIL import Image
+
+    frames = []
+    for pixels in anim.rgba_frames():
+        frames.append(Image.fromarray(pixels[..., :3]).quantize(
+            256, method=Image.Quantize.FASTOCTREE, dither=Image.Dither.NONE))
+        advance(1)
+    frames[0].save(target, save_all=True, append_images=frames[1:],
+                   duration=int(1000 / fps), loop=0)
+
+
+def _write_mp4(anim: TrajectoryAnimation, target: Path, fps: float, advance) -> None:
+    """The frames as an MP4 through matplotlib's ``FFMpegWriter``, each drawn once."""
+    writer = animation.FFMpegWriter(fps=fps)
+    with writer.saving(anim.figure, target, dpi=anim.figure.dpi):
+        for frame in range(anim.n_frames):
+            anim.draw_frame(frame)
+            writer.grab_frame()
+            advance(1)

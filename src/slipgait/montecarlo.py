@@ -308,7 +308,8 @@ def monte_carlo(E: float, gait: str = Gait.WALK, delta_alpha: float = 1.0,
                                   request.starts, request.params, rng, request.rule)
     choose = _policy(request, maps, regions, threads)
     steps, end_code = _walk(request, r, vy, choose, rng, threads,
-                            lambda: map_progress(request.n_steps, progress, "walkers"))
+                            lambda: map_progress(request.n_steps, progress,
+                                                 "steps, all walkers at once"))
     return _result(request, _Walkers(r, vy, classes, steps, end_code), regions_one)
 
 

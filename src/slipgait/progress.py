@@ -1,5 +1,5 @@
-"""Progress of long computations: a rich bar on a terminal or in a notebook, plain lines in a
-log, or nothing.
+"""Progress of long computations: a rich bar on a terminal, tqdm's bar in a notebook (a widget
+with ipywidgets, a line updated in place without), plain lines in a log, or nothing.
 
 Every public function that may compute for long takes ``progress``: True, False, or None (the
 default), which shows progress where a person watches — a terminal or a Jupyter notebook — and
@@ -45,14 +45,22 @@ def map_progress(total: int, enabled: bool | None, description: str = "return ma
     """Yield ``advance(n)``, which moves the progress of ``total`` units on by n; ``enabled``
     None shows it where a person watches (``wanted``).
 
-    On a terminal a rich bar is drawn. Elsewhere (a pipe, a log file, CI) a bar cannot be
-    redrawn, so plain lines go to stderr instead: one every ``LOG_INTERVAL_S`` seconds, and a
-    last one that says whether the work completed or where it stopped.
+    On a terminal a rich bar is drawn; in a Jupyter notebook, where rich's live display needs
+    ipywidgets and plain lines would fill a red stderr box, ``tqdm.auto``'s bar. Elsewhere (a
+    pipe, a log file, CI) a bar cannot be redrawn, so plain lines go to stderr instead: one
+    every ``LOG_INTERVAL_S`` seconds, and a last one that says whether the work completed or
+    where it stopped.
     """
     if not wanted(enabled):
         yield lambda n: None
         return
     console = Console(stderr=True)
+    if console.is_jupyter:
+        from tqdm.auto import tqdm
+
+        with tqdm(total=total, desc=description) as bar:
+            yield bar.update
+        return
     if not console.is_terminal:
         with _log_progress(total, description, sys.stderr) as advance:
             yield advance

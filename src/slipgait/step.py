@@ -362,8 +362,9 @@ def step_angles(E: float, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
                 stride: int = 1) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Apply P_alpha to many states, each for every angle of an axis: the return-map kernel.
 
-    Gives exactly ``step_batch(E, r[..., None], vy[..., None], alpha)`` (bit for bit), about
-    twice as fast with many angles: the first single stance phase of a step does not depend on
+    Gives exactly ``step_batch(E, r[..., None], vy[..., None], alpha)`` (bit for bit),
+    1.5–1.7× as fast with many angles (docs/numerics.md, measured on the map kernel side by
+    side): the first single stance phase of a step does not depend on
     α until the swing leg touches down, so it is integrated once per state and replayed for each
     angle (``kernels.stepmap.step_map_angles``).
 

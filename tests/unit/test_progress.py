@@ -44,6 +44,21 @@ def test_map_progress_off_a_terminal_writes_plain_lines(capsys):
     assert "━" not in err  # no frozen bar
 
 
+def test_in_a_notebook_the_bar_is_tqdms(monkeypatch, capsys):
+    """In Jupyter rich's bar needs ipywidgets and plain lines fill a red box: ``tqdm.auto``
+    draws there (here, without a kernel, its text bar on stderr)."""
+    class Console:
+        def __init__(self, **kwargs):
+            self.is_terminal, self.is_jupyter = False, True
+
+    monkeypatch.setattr(progress, "Console", Console)
+    with progress.map_progress(4, True, "return maps") as advance:
+        advance(3)
+        advance(1)
+    err = capsys.readouterr().err
+    assert "return maps: 100%" in err and "4/4" in err and "completed" not in err
+
+
 def test_disabled_progress_writes_nothing(capsys):
     with progress.map_progress(4, False) as advance:
         advance(4)

@@ -390,9 +390,12 @@ def simulate(
 @fail_cleanly
 @with_model_options
 def animate(
-    energy: float = typer.Option(..., "--energy", "-E", help="Total energy E [J]."),
+    energy: float = typer.Option(None, "--energy", "-E", help="Total energy E [J]."),
     out: Path = typer.Option(..., "--out", "-o",
                              help="The animation: .gif (pillow) or .mp4 (needs ffmpeg)."),
+    trajectory: Path = typer.Option(None, "--trajectory", "-t",
+                                    help="Film a trajectory saved by `simulate --out traj.nc` "
+                                         "(instead of -E and a state or a gait)."),
     gait: str = choice(None, "--gait", choices=tuple(Gait),
                        help="Animate the fastest symmetric gait of this kind at E (instead of "
                             "--r and --alpha)."),
@@ -409,15 +412,36 @@ def animate(
     params: SLIPParams = MODEL,
     options: SolverOptions = SOLVER,
 ) -> None:
-    """Animate steps from a state on S, or a symmetric gait: the body, the legs on the ground
-    and the swing leg at its angle of attack."""
+    """Animate steps from a state on S, a symmetric gait or a saved trajectory: the body, the
+    legs on the ground and the swing leg at its angle of attack."""
     from .figures.animation import (check_animation_writer, check_film, trajectory_animation,
                                     write_animation)
-    from .step import simulate as run
+    from .trajectory import Trajectory
 
     out = _file(out, "--out", (".gif", ".mp4"))
     check_animation_writer(out)
     check_film(fps, speed)
+    if trajectory is not None:
+        if any(value is not None for value in (energy, gait, r, alpha, steps)):
+            raise ValueError("give either `--trajectory` (its energy and model are the file's) "
+                             "or `-E` with a state or a gait, not both.")
+        traj = Trajectory.from_netcdf(trajectory)
+    else:
+        traj = _simulated_for_film(energy, gait, r, vy, alpha, steps, speed / fps, params,
+                                   options)
+    write_animation(trajectory_animation(traj, fps, speed), out, fps)
+    _say_written(f"animation of {len(traj.steps)} steps ({traj.t[-1]:.2f} s) written to {out}")
+
+
+def _simulated_for_film(energy, gait, r, vy, alpha, steps, frame_interval, params, options):
+    """The trajectory ``animate`` films without ``--trajectory``: from ``--r``, ``--vy`` and
+    ``--alpha``, or the fastest symmetric ``--gait`` at E, sampled at least every frame
+    (``frame_interval`` [s] of model time)."""
+    from .step import simulate as run
+
+    if energy is None:
+        raise ValueError("give `-E` (the energy) with `--r` and `--alpha` or `--gait`, or "
+                         "`--trajectory`.")
     if gait is not None:
         if r is not None or alpha is not None:
             raise ValueError("give either `--gait` or `--r` and `--alpha`, not both.")
@@ -425,10 +449,8 @@ def animate(
         steps = steps or 4
     elif r is None or alpha is None:
         raise ValueError("give `--r` and `--alpha` (a state and its angles), or `--gait`.")
-    traj = run(energy, r, vy, parse_angles(alpha, steps), params, options,
-               dt=min(speed / fps, 0.01))
-    write_animation(trajectory_animation(traj, fps, speed), out, fps)
-    _say_written(f"animation of {len(traj.steps)} steps ({traj.t[-1]:.2f} s) written to {out}")
+    return run(energy, r, vy, parse_angles(alpha, steps), params, options,
+               dt=min(frame_interval, 0.01))
 
 
 def _fastest_symmetric(energy, gait, params, options) -> tuple[float, str]:

@@ -34,8 +34,8 @@ COLUMNS = {
     "gait": ("text", "walk, grounded_run or run"),
     "r": ("m", "leg length on S (v_y = 0) of the fixed point"),
     "alpha": ("deg", "angle of attack from the horizontal, chosen on S"),
-    "landing_alpha": ("deg", "angle the new leg touches down at (alpha + retraction rate × "
-                             "time from S; alpha without retraction)"),
+    "landing_alpha": ("deg", "angle the new leg touches down at, by the swing-leg law "
+                             "(alpha for the held leg)"),
     "vx": ("m/s", "forward speed on S"),
     "froude": ("1", "Froude number ω² r0 / g with ω = v_x / r on S (the paper's)"),
     "froude_mean_speed": ("1", "Froude number of the mean forward speed, v̄² / (g r0)"),

@@ -30,6 +30,14 @@ STEP_FIELDS = ("step", "alpha", "landing_alpha", "outcome", "code", "r", "vy", "
 """Columns of ``Trajectory.steps``, in order."""
 EVENT_FIELDS = ("step", "t", "kind", "x", "y", "vx", "vy")
 """Columns of ``Trajectory.events``, in order."""
+STORED_STEP_FIELDS = tuple(name for name in STEP_FIELDS if name not in ("step", "outcome"))
+"""Columns of ``Trajectory.steps`` stored by ``to_xarray`` (as ``step_<name>``): the step is
+the index, its outcome follows from its code."""
+STORED_SAMPLE_FIELDS = ("x", "y", "vx", "vy", "phase", "step", "foot_x", "force_x", "force_y")
+"""Sample variables ``to_xarray`` stores on ``time`` (and ``leg``), beside ``grf_y``."""
+TRAJECTORY_VARIABLES = (*STORED_SAMPLE_FIELDS, *(f"step_{name}" for name in STORED_STEP_FIELDS),
+                        *(f"event_{name}" for name in EVENT_FIELDS))
+"""Variables of ``Trajectory.to_xarray`` that ``from_xarray`` reads."""
 DESCRIPTION_FIELDS = ("file", "column", "units", "meaning")
 """Columns of the ``<stem>_columns.csv`` that ``Trajectory.to_csv`` writes."""
 
@@ -175,13 +183,12 @@ class Trajectory:
                                      ("step", self.step), ("foot_x", self.foot_x),
                                      ("force_x", self.force_x), ("force_y", self.force_y),
                                      ("grf_y", self.grf_y))}
-        for name in ("alpha", "landing_alpha", "code", "r", "vy", "vx", "r_next", "vy_next",
-                     "vx_next", "duration"):
+        for name in STORED_STEP_FIELDS:
             data[f"step_{name}"] = ("step_index", self.steps[name].to_numpy(),
                                     _attributes(f"step_{name}"))
         kinds = [EventKind[kind.upper()].value for kind in self.events["kind"]]
         data["event_kind"] = ("event", np.array(kinds, dtype=np.int8), _attributes("event_kind"))
-        for name in ("step", "t", "x", "y", "vx", "vy"):
+        for name in (name for name in EVENT_FIELDS if name != "kind"):
             data[f"event_{name}"] = ("event", self.events[name].to_numpy(),
                                      _attributes(f"event_{name}"))
         ds = xr.Dataset(data, coords={"time": ("time", self.t[keep], {"units": "s",
@@ -194,8 +201,57 @@ class Trajectory:
 
     def to_netcdf(self, path) -> Path:
         """Write ``to_xarray()`` to a netCDF file, atomically and with the CF global
-        attributes (``outputs.write_netcdf``); returns its path."""
+        attributes (``outputs.write_netcdf``); returns its path (``from_netcdf`` reads it)."""
         return write_netcdf(self.to_xarray(), path, "slipgait trajectory")
+
+    @classmethod
+    def from_xarray(cls, ds: xr.Dataset) -> Trajectory:
+        """The trajectory of a dataset written by ``to_xarray``, to plot, animate or analyse
+        again: its samples as stored (one per time stamp: at an event, the state after it),
+        its steps and events whole, its energy and model from the attributes.
+
+        Raises
+        ------
+        ValueError
+            If ``ds`` is not a slipgait trajectory (a variable or attribute missing), naming
+            what is missing.
+        """
+        missing = [name for name in (*TRAJECTORY_VARIABLES, "energy_J")
+                   if name not in ds.variables and name not in ds.attrs]
+        if missing:
+            raise ValueError(f"not a slipgait trajectory (Trajectory.to_netcdf): it has no "
+                             f"{', '.join(missing)}.")
+        steps = pd.DataFrame({name: ds[f"step_{name}"].values for name in STORED_STEP_FIELDS})
+        steps.insert(0, "step", np.arange(len(steps)))
+        steps.insert(3, "outcome", [Outcome(int(code)).label for code in steps["code"]])
+        events = pd.DataFrame({name: ds[f"event_{name}"].values for name in EVENT_FIELDS
+                               if name != "kind"})
+        events.insert(2, "kind", [EventKind(int(code)).name.lower()
+                                  for code in ds["event_kind"].values])
+        events["step"] = events["step"].astype(int)
+        return cls(E=float(ds.attrs["energy_J"]), params=SLIPParams.from_attrs(ds.attrs),
+                   t=ds["time"].values, x=ds["x"].values, y=ds["y"].values,
+                   vx=ds["vx"].values, vy=ds["vy"].values,
+                   phase=ds["phase"].values.astype(np.int8), step=ds["step"].values.astype(int),
+                   foot_x=ds["foot_x"].values, force_x=ds["force_x"].values,
+                   force_y=ds["force_y"].values, events=events[list(EVENT_FIELDS)],
+                   steps=steps[list(STEP_FIELDS)])
+
+    @classmethod
+    def from_netcdf(cls, path: str | Path) -> Trajectory:
+        """The trajectory in a netCDF file written by ``to_netcdf`` (or ``slipgait simulate
+        --out traj.nc``): ``from_xarray`` of it.
+
+        Raises
+        ------
+        ValueError
+            If the file does not exist or is not a slipgait trajectory, in one line.
+        """
+        path = Path(path)
+        if not path.is_file():
+            raise ValueError(f"no trajectory file {str(path)!r}.")
+        with xr.open_dataset(path) as ds:
+            return cls.from_xarray(ds.load())
 
 
 def csv_paths(path: str | Path) -> list[Path]:
@@ -227,8 +283,8 @@ COLUMNS = {
     "force_y": ("N", "vertical leg force on the body"),
     "grf_y": ("1", "vertical ground reaction force / (m g)"),
     "alpha": ("deg", "angle of attack of the step, chosen on S"),
-    "landing_alpha": ("deg", "angle of the new leg at touchdown: alpha + retraction rate × "
-                             "time from S (nan if it never touched down)"),
+    "landing_alpha": ("deg", "angle of the new leg at touchdown, by the swing-leg law "
+                             "(alpha for the held leg; nan if it never touched down)"),
     "outcome": ("1", "gait or failure"),
     "code": ("1", "Outcome code of the step"), "r": ("m", "leg length on S at the step's start"),
     "r_next": ("m", "leg length on S after the step"),

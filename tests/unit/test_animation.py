@@ -135,11 +135,27 @@ def test_an_mp4_draws_each_frame_once_through_its_writer(walk, tmp_path, monkeyp
     assert grabbed == expected and len(set(grabbed)) > 1
 
 
+def test_animate_films_a_saved_trajectory(walk, tmp_path, monkeypatch):
+    from PIL import Image
+
+    monkeypatch.chdir(tmp_path)
+    walk.to_netcdf(tmp_path / "walk.nc")
+    result = CliRunner().invoke(app, ["animate", "--trajectory", "walk.nc", "--out", "w.gif",
+                                      "--fps", "10", "--speed", "2"])
+    assert result.exit_code == 0, result.output
+    with Image.open(tmp_path / "w.gif") as gif:
+        assert gif.n_frames == len(frame_times(walk, 10.0, 2.0))
+    missing = CliRunner().invoke(app, ["animate", "-t", "gone.nc", "--out", "w2.gif"])
+    assert missing.exit_code == 2 and "no trajectory file 'gone.nc'" in missing.output
+    assert not (tmp_path / "w2.gif").exists()
+
+
 @pytest.mark.parametrize("args, message", [
     (["--out", "w.png", "--r", "0.97", "--alpha", "69"], "must end in .gif, .mp4"),
     (["--out", "w.gif"], "give `--r` and `--alpha`"),
     (["--out", "w.gif", "--gait", "walk", "--r", "0.97"], "either `--gait`"),
     (["--out", "w.gif", "--r", "0.97", "--alpha", "69", "--fps", "500"], "`--fps` must be"),
+    (["--out", "w.gif", "--trajectory", "walk.nc"], "either `--trajectory`"),
 ])
 def test_animate_refuses_bad_input_in_one_line(args, message, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)

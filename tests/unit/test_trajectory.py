@@ -94,6 +94,39 @@ def test_exports_round_trip(tmp_path, walking_fixed_point):
     ds.close()
 
 
+def test_a_saved_trajectory_loads_back_to_plot_and_animate(tmp_path):
+    """``Trajectory.from_netcdf`` gives back what ``to_netcdf`` wrote: steps and events whole,
+    energy and model (here a retracting leg), the samples one per instant; it can be drawn and
+    filmed again."""
+    from slipgait.figures.animation import swing_leg_angles, trajectory_animation
+    from slipgait.trajectory import Trajectory
+
+    params = sg.SLIPParams(retraction_rate=30.0)
+    traj = sg.simulate(820.0, 0.97, 0.0, [68.0, 69.0, 70.0], params)
+    loaded = Trajectory.from_netcdf(traj.to_netcdf(tmp_path / "walk.nc"))
+    assert loaded.E == traj.E and loaded.params == params
+    pd.testing.assert_frame_equal(loaded.steps, traj.steps)
+    pd.testing.assert_frame_equal(loaded.events, traj.events)
+    kept = np.r_[np.diff(traj.t) > 0, True]
+    for name in ("t", "x", "y", "vx", "vy", "phase", "step", "foot_x", "force_y"):
+        np.testing.assert_array_equal(getattr(loaded, name), getattr(traj, name)[kept], name)
+    np.testing.assert_allclose(loaded.energy(), traj.E, rtol=1e-7)
+    np.testing.assert_allclose(swing_leg_angles(loaded), swing_leg_angles(traj)[kept])
+    film = trajectory_animation(loaded, fps=5.0)
+    assert film.n_frames > 1 and len(list(film.rgba_frames())) == film.n_frames
+    assert len(sg.plot.trajectory_figure(loaded).axes) == 2
+
+
+def test_loading_what_is_not_a_trajectory_says_so_in_one_line(tmp_path):
+    from slipgait.trajectory import Trajectory
+
+    with pytest.raises(ValueError, match="no trajectory file"):
+        Trajectory.from_netcdf(tmp_path / "missing.nc")
+    xr.Dataset({"x": ("time", [0.0, 1.0])}).to_netcdf(tmp_path / "other.nc")
+    with pytest.raises(ValueError, match=r"not a slipgait trajectory .*: it has no y, vx"):
+        Trajectory.from_netcdf(tmp_path / "other.nc")
+
+
 def test_simulate_rejects_bad_angles():
     with pytest.raises(ValueError, match=r"`alpha` must lie in \[0.01, 90\] deg"):
         sg.simulate(820.0, 0.97, 0.0, [69.0, 120.0])

@@ -297,8 +297,8 @@ def iterate_apex(E: float, y0: ArrayLike, alpha: float, n_steps: int,
     alpha_rad = alpha_to_radians(alpha)
     E = float(E)
     _check_apexes(np.full(y.shape, E), y, np.full(y.shape, float(alpha_rad)), params)
-    path = np.full((n_steps + 1, *y.shape), np.nan)
-    path[0] = y
+    path = np.full((n_steps + 1, y.size), np.nan)  # a scalar y0 stepped as one start
+    path[0] = y.ravel()
     for i in range(n_steps):
         alive = np.isfinite(path[i]) & (path[i] > params.r0 * math.sin(alpha_rad)) & (
             E > params.m * params.g * path[i])
@@ -308,7 +308,7 @@ def iterate_apex(E: float, y0: ArrayLike, alpha: float, n_steps: int,
                                  np.full(int(alive.sum()), float(alpha_rad)), params, options,
                                  legs, None)
         path[i + 1][alive] = values[Y_NEXT]
-    return path
+    return path.reshape(n_steps + 1, *y.shape)
 
 
 class ApexPath(NamedTuple):

@@ -74,6 +74,8 @@ def test_iterates_are_nan_from_the_first_failure_on():
     assert path.shape == (6, 2)
     failed = np.flatnonzero(np.isnan(path[:, 1]))
     assert failed.size and np.all(np.isnan(path[failed[0]:, 1]))
+    one = iterate_apex(E5, 0.95, 70.0, 5, legs="monopod")  # a scalar start: one column less
+    assert one.shape == (6,) and np.array_equal(one, path[:, 0], equal_nan=True)
 
 
 @pytest.mark.parametrize("params, alpha", [(SLIPParams(), 68.0), (RETRACTING, 60.0)])

@@ -1,10 +1,11 @@
 """Names and integer codes of the API: step outcomes, touchdown rules, swing-leg laws, gaits,
 contact phases, event kinds.
 
-``Outcome``, ``TouchdownRule``, ``Phase`` and ``EventKind`` are defined in ``kernels.codes``
-and ``SwingLaw`` beside the laws in ``kernels.model`` (the kernels compile them in as
-constants); everything above the step/maps/gridsets layer imports them from here, so that no
-other module reaches into ``kernels``. Their values are stable: they are stored in return maps on disk. ``Gait`` is the
+``Outcome``, ``TouchdownRule``, ``Phase``, ``EventKind`` and ``SwingLaw`` are defined in
+``kernels.codes`` (the kernels compile them in as constants; that module needs no numba, so
+the command line starts without it); everything above the step/maps/gridsets layer imports
+them from here, so that no other module reaches into ``kernels``. Their values are stable:
+they are stored in return maps on disk. ``Gait`` is the
 one spelling of the gait names used in region variables (``robust_grounded_run``), tables,
 figures and arguments.
 """
@@ -14,8 +15,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from enum import StrEnum
 
-from .kernels.codes import EventKind, Outcome, Phase, TouchdownRule
-from .kernels.model import SwingLaw
+from .kernels.codes import EventKind, Outcome, Phase, SwingLaw, TouchdownRule
 
 __all__ = ["EventKind", "Gait", "Outcome", "Phase", "SwingLaw", "TouchdownRule", "PAPERS",
            "POLICIES", "STRATEGIES", "same_spelling"]

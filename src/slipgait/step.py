@@ -19,7 +19,8 @@ from numpy.typing import ArrayLike
 
 from .kernels.codes import Outcome, TouchdownRule
 from .kernels.integrator import Tolerances
-from .kernels.model import Model, SwingLaw
+from .codes import SwingLaw
+from .kernels.model import Model
 from .kernels.recording import EVENT_COLUMNS, SAMPLE_COLUMNS, Recorder, no_recorder
 from .kernels.stepmap import (R_NEXT, VY_NEXT, AngleScan, step_map, step_map_angles_batch,
                               step_map_batch)

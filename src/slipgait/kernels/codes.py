@@ -1,5 +1,7 @@
 """Integer codes shared by the kernels and the Python API: step outcomes, touchdown rules,
-phases, events (the swing-leg laws' codes live with the laws, ``model.SwingLaw``).
+phases, events, swing-leg laws (whose angles are ``model.swing_leg_angle``'s branches). Here,
+not beside the laws, because this module needs no numba: the command line imports the codes
+and starts without it (``slipgait --help`` in 0.24 s, 0.44 s with numba).
 
 Plain ``IntEnum`` classes, usable as constants inside numba code. The integer values are stable:
 they are stored in return maps on disk, so never renumber a member, only add new ones.
@@ -117,3 +119,20 @@ class EventKind(IntEnum):
     """The rear leg lifts off from double stance: single stance on the front leg begins."""
     FAILURE = 5
     """The step failed; the outcome says how."""
+
+
+class SwingLaw(Spelled):
+    """How the swing leg moves until it lands (docs/model.md, 'Swing-leg laws';
+    ``SLIPParams.swing_law``): each law's angle is a branch of ``model.swing_leg_angle``; its
+    coefficient is the ``SLIPParams`` field that names it in ``swing_laws``. The codes are
+    stored with maps on disk: never renumber a member, only add new ones."""
+
+    HELD = 0
+    """Held at the angle of attack α chosen on S (the paper's leg)."""
+    RETRACT = 1
+    """Turning at the retraction rate ω from S: α + ω·t."""
+    RETRACT_FROM_APEX = 2
+    """Held until the apex of a flight, then turning at ω: α + ω·τ with τ the time since the
+    apex of the ballistic arc (Seyfarth, Geyer & Herr 2003); held in a step without flight."""
+    FEEDBACK = 3
+    """Set by the body's vertical speed: α + c·v_y, with the gain c."""

@@ -2,7 +2,7 @@
 units, radians).
 
 - The **swing-leg law** (``swing_leg_angle``): the angle of the leg in swing and its rate at
-  time t of the step, by the law's code (``SwingLaw``, defined here) and its coefficient.
+  time t of the step, by the law's code (``codes.SwingLaw``) and its coefficient.
 - The **leg law** (``leg_force``): the force of a leg in stance from the body's full state,
   positions and velocities: a massless linear spring, with a parallel damper when
   ``leg_damping`` > 0.
@@ -16,24 +16,7 @@ from typing import NamedTuple
 
 from numba import njit
 
-from .codes import Spelled
-
-
-class SwingLaw(Spelled):
-    """How the swing leg moves until it lands (docs/model.md, 'Swing-leg laws';
-    ``SLIPParams.swing_law``): each law's angle is a branch of ``swing_leg_angle`` below; its
-    coefficient is the ``SLIPParams`` field that names it in ``swing_laws``. The codes are
-    stored with maps on disk: never renumber a member, only add new ones."""
-
-    HELD = 0
-    """Held at the angle of attack α chosen on S (the paper's leg)."""
-    RETRACT = 1
-    """Turning at the retraction rate ω from S: α + ω·t."""
-    RETRACT_FROM_APEX = 2
-    """Held until the apex of a flight, then turning at ω: α + ω·τ with τ the time since the
-    apex of the ballistic arc (Seyfarth, Geyer & Herr 2003); held in a step without flight."""
-    FEEDBACK = 3
-    """Set by the body's vertical speed: α + c·v_y, with the gain c."""
+from .codes import SwingLaw
 
 
 HELD = int(SwingLaw.HELD)

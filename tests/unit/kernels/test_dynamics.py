@@ -12,7 +12,8 @@ from slipgait.kernels.dynamics import (GUARD_LIFTOFF_FIRST, Touchdown,
                                        rest_length_dip_time, touchdown_at, touchdown_guard,
                                        touchdown_loads, touchdown_reset)
 from slipgait.kernels.integrator import COINCIDENCE_S
-from slipgait.kernels.model import IN_FLIGHT, Model, SwingLaw, leg_force
+from slipgait.kernels.codes import SwingLaw
+from slipgait.kernels.model import IN_FLIGHT, Model, leg_force
 
 K, R0, G = 20_000.0, 1.0, 9.81
 ALPHA = math.radians(70.0)

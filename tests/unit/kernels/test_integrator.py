@@ -11,7 +11,8 @@ from slipgait.kernels.codes import TouchdownRule
 from slipgait.kernels.dynamics import (GUARD_FORWARD, GUARD_GROUND, GUARD_LIFTOFF_FIRST,
                                        GUARD_TOUCHDOWN, N_GUARDS, Touchdown, guard,
                                        guard_direction, rhs)
-from slipgait.kernels.model import Model, SwingLaw
+from slipgait.kernels.codes import SwingLaw
+from slipgait.kernels.model import Model
 from slipgait.kernels.integrator import (NO_EVENT, PATH_COLUMNS, RATE_AFTER, RATE_BEFORE,
                                          VALUE_AFTER, VALUE_BEFORE, WORKSPACE_ROWS, PhaseContext,
                                          PhaseRecorder, Tolerances, crossed, dense_coefficients,

@@ -1,5 +1,5 @@
 """Progress of long computations: a rich bar on a terminal, tqdm's bar in a notebook (a widget
-with ipywidgets, a line updated in place without), plain lines in a log, or nothing.
+with ipywidgets, a line redrawn in place without), plain lines in a log, or nothing.
 
 Every public function that may compute for long takes ``progress``: True, False, or None (the
 default), which shows progress where a person watches — a terminal or a Jupyter notebook — and
@@ -46,7 +46,7 @@ def map_progress(total: int, enabled: bool | None, description: str = "return ma
     None shows it where a person watches (``wanted``).
 
     On a terminal a rich bar is drawn; in a Jupyter notebook, where rich's live display needs
-    ipywidgets and plain lines would fill a red stderr box, ``tqdm.auto``'s bar. Elsewhere (a
+    ipywidgets and plain lines would fill a red stderr box, tqdm's (``_notebook_bar``). Elsewhere (a
     pipe, a log file, CI) a bar cannot be redrawn, so plain lines go to stderr instead: one
     every ``LOG_INTERVAL_S`` seconds, and a last one that says whether the work completed or
     where it stopped.
@@ -56,9 +56,7 @@ def map_progress(total: int, enabled: bool | None, description: str = "return ma
         return
     console = Console(stderr=True)
     if console.is_jupyter:
-        from tqdm.auto import tqdm
-
-        with tqdm(total=total, desc=description) as bar:
+        with _notebook_bar()(total=total, desc=description) as bar:
             yield bar.update
         return
     if not console.is_terminal:
@@ -70,6 +68,18 @@ def map_progress(total: int, enabled: bool | None, description: str = "return ma
     with Progress(*columns, console=console, transient=False) as bar:
         task = bar.add_task(description, total=total)
         yield lambda n: bar.advance(task, n)
+
+
+def _notebook_bar():
+    """tqdm's bar for a notebook: its widget where ipywidgets is installed, else its text bar,
+    redrawn in place (``tqdm.auto`` would warn "IProgress not found" at every bar)."""
+    try:
+        import ipywidgets  # noqa: F401 -- tqdm's widget needs it
+    except ImportError:
+        from tqdm.std import tqdm
+    else:
+        from tqdm.notebook import tqdm
+    return tqdm
 
 
 @contextlib.contextmanager

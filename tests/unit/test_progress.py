@@ -45,8 +45,8 @@ def test_map_progress_off_a_terminal_writes_plain_lines(capsys):
 
 
 def test_in_a_notebook_the_bar_is_tqdms(monkeypatch, capsys):
-    """In Jupyter rich's bar needs ipywidgets and plain lines fill a red box: ``tqdm.auto``
-    draws there (here, without a kernel, its text bar on stderr)."""
+    """In Jupyter rich's bar needs ipywidgets and plain lines fill a red box: tqdm draws there
+    (here, without ipywidgets, its text bar on stderr)."""
     class Console:
         def __init__(self, **kwargs):
             self.is_terminal, self.is_jupyter = False, True

@@ -241,6 +241,13 @@ def apex_fixed_points(E: float, alpha: float, params: SLIPParams | None = None,
     Returns
     -------
     list of ApexFixedPoint
+
+    Examples
+    --------
+    >>> import slipgait as sg
+    >>> E = sg.apex_energy(5.0, 1.0)  # 5 m/s at an apex of 1 m
+    >>> [(round(p.height, 3), p.stable) for p in sg.apex_fixed_points(E, 68.0, legs="monopod")]
+    [(0.94, True), (1.338, False)]
     """
     params = _check_apex_params(params, legs)
     ys = _scanned_heights(E, alpha, params, heights)

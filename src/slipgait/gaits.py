@@ -215,7 +215,7 @@ def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = Non
     -------
     pandas.DataFrame
         One row per gait: ``gait``, ``r`` [m], ``alpha`` [deg] (chosen on S),
-        ``landing_alpha`` [deg] (at touchdown: ``alpha`` + ω·t with swing-leg retraction),
+        ``landing_alpha`` [deg] (at touchdown, by the swing-leg law: ``alpha`` if held),
         ``vx`` [m/s] on S,
         ``froude`` (ω²·r0/g, ω = v_x/r), ``froude_mean_speed`` (v̄²/(g·r0)),
         ``hip_amplitude`` [m] (the paper's hip excursion: half the peak-to-peak height of the
@@ -226,6 +226,13 @@ def symmetric_gaits(E: float, gait: str = "all", params: SLIPParams | None = Non
         largest modulus), ``on_boundary`` (a neighbouring state within 2e-6 has another
         outcome: the gait sits on the boundary between two gaits, its multipliers are
         one-sided), ``robust``.
+
+    Examples
+    --------
+    >>> import slipgait as sg
+    >>> walks = sg.symmetric_gaits(840.0, "walk", n_r=41)
+    >>> len(walks), round(float(walks.froude.max()), 3)
+    (10, 0.195)
     """
     params = check_instance(params, SLIPParams, "params")
     E = float(check_energy(E, params))

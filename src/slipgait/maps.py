@@ -893,6 +893,13 @@ def compute_maps(energies: ArrayLike | str, grid: Grid | None = None,
     blocks come back to this process, which alone writes the cache (workers need no shared
     disk); concurrent writers of one entry (several processes or sweeps) cannot tear it: each
     writes a private temporary store and renames it into place, the first one winning.
+
+    Examples
+    --------
+    >>> import slipgait as sg
+    >>> maps = sg.compute_maps([840.0], sg.Grid.quick(), progress=False)
+    >>> maps["outcome"].dims
+    ('energy', 'r_index', 'vy_index', 'alpha')
     """
     executor = check_executor(executor, scheduler)
     check_threads(threads)  # also when every energy comes from the cache

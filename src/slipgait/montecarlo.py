@@ -293,6 +293,15 @@ def monte_carlo(E: float, gait: str = Gait.WALK, delta_alpha: float = 1.0,
     ------
     ValueError
         For bad input, or no symmetric gait of this kind at E (symmetric policy).
+
+    Examples
+    --------
+    >>> import slipgait as sg
+    >>> mc = sg.monte_carlo(820.0, "walk", 1.0, n_walkers=100, n_steps=20,
+    ...                     grid=sg.Grid.quick(), progress=False)
+    >>> {str(start): round(float(rate), 2) for start, rate in zip(mc.start_class.values,
+    ...                                                           mc.survival_rate.values)}
+    {'robust': 1.0, 'viable': 0.42, 'outside': 0.03}
     """
     from .progress import map_progress
 

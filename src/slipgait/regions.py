@@ -193,6 +193,14 @@ def compute_regions(maps: xr.Dataset, delta_alpha: ArrayLike,
     ------
     ValueError
         For a Dataset that is not a return map, Δα out of range, or an unknown rule.
+
+    Examples
+    --------
+    >>> import slipgait as sg
+    >>> maps = sg.compute_maps([840.0], sg.Grid.quick(), progress=False)
+    >>> regions = sg.compute_regions(maps, [1.0])
+    >>> round(float(regions["fraction_robust_walk"].sel(energy=840.0, delta_alpha=1.0)), 3)
+    0.099
     """
     rule = membership_rule(rule)
     angle_step = _check_maps(maps)

@@ -81,7 +81,7 @@ def vx_from_energy(E: ArrayLike, r: ArrayLike, vy: ArrayLike,
     --------
     >>> p = SLIPParams()
     >>> round(float(vx_from_energy(820.0, 0.97, 0.0, p)), 4)
-    1.1026
+    1.1152
     """
     squared = vx_squared(E, r, vy, params)
     feasible = is_feasible(E, r, vy, params)

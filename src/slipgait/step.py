@@ -20,7 +20,7 @@ from numpy.typing import ArrayLike
 from .kernels.codes import Outcome, TouchdownRule
 from .kernels.integrator import Tolerances
 from .codes import SwingLaw
-from .kernels.model import Model
+from .kernels.model import HeldModel, Model
 from .kernels.recording import EVENT_COLUMNS, SAMPLE_COLUMNS, Recorder, no_recorder
 from .kernels.stepmap import (R_NEXT, VY_NEXT, AngleScan, step_map, step_map_angles_batch,
                               step_map_batch)
@@ -133,8 +133,9 @@ def kernel_model(params: SLIPParams) -> Model:
     as its code with its coefficient in radians (deg/s → rad/s, deg per m/s → rad per m/s)."""
     slots = {spec.metadata["kernel"]: float(getattr(params, spec.name))
              for spec in fields(params) if spec.metadata["kernel"]}
-    return Model(**slots, swing_law=int(SwingLaw.from_spelling(params.swing_law_name)),
-                 swing_coefficient=math.radians(params.swing_coefficient))
+    law, coefficient = SwingLaw.from_spelling(params.swing_law_name), params.swing_coefficient
+    record = HeldModel if law == SwingLaw.HELD or coefficient == 0.0 else Model
+    return record(**slots, swing_law=int(law), swing_coefficient=math.radians(coefficient))
 
 
 def _kernel_arguments(params: SLIPParams,
@@ -323,6 +324,13 @@ def step_batch(E: ArrayLike, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
     ValueError
         For non-finite input, energies out of range, angles outside [0.01, 90] deg, or more
         steps than fit in half this machine's memory (``check_fits_in_memory``).
+
+    Examples
+    --------
+    >>> import slipgait as sg
+    >>> codes, r_next, vy_next = sg.step_batch(820.0, 0.97, 0.0, [69.0, 60.0])
+    >>> [sg.Outcome(int(code)).label for code in codes]
+    ['walk', 'liftoff before midstance']
     """
     params = check_instance(params, SLIPParams, "params")
     check_conserves_energy(params)

@@ -387,6 +387,14 @@ def plan_transition(E: float, delta_alpha: float = 1.0, start: str = Gait.WALK,
         ``n_steps`` moves, when given) joins any pair.
     ValueError
         For bad arguments.
+
+    Examples
+    --------
+    >>> import slipgait as sg
+    >>> plan = sg.plan_transition(840.0, 1.0, "walk", "froude", grid=sg.Grid.quick(),
+    ...                           progress=False)
+    >>> plan.mechanism, plan.start.gait, plan.target.gait
+    (1, 'walk', 'run')
     """
     start, strategy = _check_request(start, strategy, ratio, start_froude, n_steps)
     prepared = _prepare(E, delta_alpha, start, params, options, grid, maps,

@@ -221,6 +221,13 @@ def analyze_phase(recording: Recording | None = None, *, t: ArrayLike | None = N
     ------
     ValueError
         Without a hip-height signal, for windows that leave too few samples, or bad input.
+
+    Examples
+    --------
+    >>> import slipgait as sg
+    >>> phase = sg.analyze_phase(sg.load_recording(sg.sample_recording()))
+    >>> round(float(phase.phase_change_deg), 1)  # degrees
+    105.1
     """
     recording = recording_with("hip_height", recording, t, hip_height)
     for name, value in (("guard_s", guard_s), ("edge_s", edge_s)):

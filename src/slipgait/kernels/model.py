@@ -15,6 +15,7 @@ import math
 from typing import NamedTuple
 
 from numba import njit
+from numba.extending import overload
 
 from .codes import SwingLaw
 
@@ -53,12 +54,30 @@ class Model(NamedTuple):
     undamped leg."""
 
 
-@njit(cache=True, inline="always")
+class HeldModel(Model):
+    """A ``Model`` whose swing leg is held (``HELD``, or a coefficient of 0), built by
+    ``step.kernel_model``: numba types it apart, so every kernel compiled for it knows that
+    ``swing_leg_moves`` is false and leaves the moving laws' code out (with it compiled in,
+    unused, the held leg's paper-grid map took 1.11–1.17× as long; docs/numerics.md)."""
+
+    __slots__ = ()
+
+
 def swing_leg_moves(model):
     """Whether the swing leg's angle changes during a step (a law other than ``HELD`` with a
     coefficient other than 0): a held leg lands where the flight parabola meets r0·sin α, in
-    closed form, and its touchdown guard needs no trigonometry."""
+    closed form, and its touchdown guard needs no trigonometry. In the kernels, false at
+    compile time for a ``HeldModel``."""
     return model.swing_law != HELD and model.swing_coefficient != 0.0
+
+
+@overload(swing_leg_moves)
+def _swing_leg_moves_compiled(model):
+    """``swing_leg_moves`` in numba: a constant for a ``HeldModel``, else read from the
+    record."""
+    if model.instance_class is HeldModel:
+        return lambda model: False
+    return lambda model: model.swing_law != HELD and model.swing_coefficient != 0.0
 
 
 @njit(cache=True, inline="always")

@@ -5,6 +5,7 @@ import dataclasses
 import importlib
 import inspect
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -18,13 +19,14 @@ from slipgait.params import coefficient_field, swing_coefficient_fields
 from slipgait.step import kernel_model
 
 runner = CliRunner()
-KERNEL_MODULES = ("codes", "dynamics", "integrator", "model", "recording", "sets", "stepmap",
-                  "tableau")
+KERNEL_MODULES = ("apexmap", "codes", "dynamics", "integrator", "model", "recording", "sets",
+                  "stepmap", "tableau")
 MAX_KERNEL_PARAMETERS = 10
 
 
 def test_kernel_functions_take_at_most_ten_parameters():
-    """Beyond ten, a kernel's arguments are a record waiting to be named (CHANGELOG)."""
+    """Beyond ten, a kernel's arguments are a record waiting to be named (CHANGELOG); every
+    module of ``kernels`` is read (the list fails when one is added without it)."""
     seen = 0
     for name in KERNEL_MODULES:
         module = importlib.import_module(f"slipgait.kernels.{name}")
@@ -36,6 +38,8 @@ def test_kernel_functions_take_at_most_ten_parameters():
             count = len(inspect.signature(python).parameters)
             assert count <= MAX_KERNEL_PARAMETERS, f"{name}.{function_name} takes {count}"
     assert seen > 50
+    modules = {path.stem for path in Path(sg.__file__).parent.joinpath("kernels").glob("*.py")}
+    assert modules - {"__init__"} == set(KERNEL_MODULES)
 
 
 def test_every_field_reaches_the_kernels():

@@ -808,8 +808,9 @@ def strategies(
 @with_model_options
 def sweep(
     param: str = choice(..., "--param", "-p", choices=SWEEP_PARAMETERS,
-                        help="Parameter to sweep: k [N/m], m [kg], r0 [m], retraction-rate "
-                             "(swing-leg retraction ω [deg/s]) or energy [J]."),
+                        help="Parameter to sweep: " + ", ".join(
+                            f"{name} ({words} [{unit}])"
+                            for name, (words, unit) in SWEEP_PARAMETERS.items()) + "."),
     values: str = typer.Option(..., "--values", "-v",
                                help="Its values: 'start:stop:step' (inclusive) or a "
                                     "comma-separated list, e.g. 10000:40000:5000."),

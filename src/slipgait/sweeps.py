@@ -24,6 +24,7 @@ from .study import PAPER
 from .gaits import robust_froude_range, symmetric_gaits, transition_energy
 from .maps import Grid, check_executor, compute_maps, dask_client, parse_energies, work_seconds
 from .params import SWEEP_PARAMETERS, SLIPParams, SolverOptions, check_instance, parse_distinct
+from .progress import map_progress
 from .regions import check_delta_alpha, compute_regions
 from .section import check_energy
 
@@ -170,7 +171,7 @@ def _one_value(params, energies, delta_alpha, grid, options, executor, cache_dir
                         progress=progress, executor=executor)
     regions = compute_regions(maps, [delta_alpha])
     froude = robust_froude_range(regions, params).isel(delta_alpha=0)
-    tables = _gait_tables(regions, params, options, grid, delta_alpha, executor)
+    tables = _gait_tables(regions, params, options, grid, delta_alpha, executor, progress)
     one = regions.isel(delta_alpha=0)
     row = {"energy": maps["energy"].values, "tables": tables}
     for gait in GAIT_NAMES:
@@ -195,8 +196,9 @@ def _stable_angles(table, gait: str) -> np.ndarray:
     return table.alpha[(table.gait == gait) & (table.max_multiplier < 1.0)].to_numpy(float)
 
 
-def _gait_tables(regions, params, options, grid, delta_alpha, executor) -> dict:
-    """Symmetric gaits with the robust flag at each energy, on the Dask workers if asked."""
+def _gait_tables(regions, params, options, grid, delta_alpha, executor, progress) -> dict:
+    """Symmetric gaits with the robust flag at each energy, on the Dask workers if asked, with
+    a bar of the energies searched (a cached sweep spends its time here, after its maps)."""
     energies = [float(E) for E in regions["energy"].values]
     arguments = [(E, "all", params, options, grid.n_r, grid, regions.sel(energy=[E]),
                   delta_alpha) for E in energies]
@@ -206,7 +208,12 @@ def _gait_tables(regions, params, options, grid, delta_alpha, executor) -> dict:
         client = get_client()
         futures = [client.submit(symmetric_gaits, *args, pure=False) for args in arguments]
         return dict(zip(energies, client.gather(futures)))
-    return {E: symmetric_gaits(*args) for E, args in zip(energies, arguments)}
+    tables = {}
+    with map_progress(len(energies), progress, "symmetric gaits") as advance:
+        for E, args in zip(energies, arguments):
+            tables[E] = symmetric_gaits(*args, progress=False)
+            advance(1)
+    return tables
 
 
 def _fastest(table, gait: str) -> float:

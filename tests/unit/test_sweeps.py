@@ -49,6 +49,17 @@ def test_stiffness_changes_the_robust_regions(stiffness):
     assert not np.array_equal(soft, stiff)
 
 
+def test_a_cached_sweep_shows_its_gait_searches(stiffness, cache, capsys):
+    """With its maps cached, a sweep's time is the symmetric-gait searches: a bar of them per
+    value, not silence after the maps' bars."""
+    capsys.readouterr()
+    again = sweep("k", "15000:25000:10000", ENERGIES, grid=GRID, cache_dir=cache,
+                  progress=True)
+    err = capsys.readouterr().err
+    assert err.count("symmetric gaits: 3/3 completed") == 2, err
+    assert again.identical(stiffness)
+
+
 def test_mass_sweep_scales_the_energies(cache):
     result = sweep("m", [80.0, 88.0], "800", grid=GRID, cache_dir=cache)
     np.testing.assert_allclose(result["energy"].values[:, 0], [800.0, 880.0])

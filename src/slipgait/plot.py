@@ -1,11 +1,12 @@
 """Every figure of slipgait in one place: ``import slipgait.plot as sp``, then
 ``sp.region_plane_figure(regions, [840.0], 1.0)``. Each function returns a matplotlib
 ``Figure`` (shown inline as a notebook cell's last expression or by ``fig.show()``, which
-outside a notebook hands it to pyplot's window; ``fig.savefig(path)`` to write it), except
-``trajectory_animation``,
-which returns a ``TrajectoryAnimation``, a ``FuncAnimation`` (``write_animation(anim,
-"walk.gif")`` writes it in seconds, with a bar of the frames; it plays as a notebook cell's
-last expression). The functions live in the modules of
+outside a notebook hands it to pyplot's window; ``fig.savefig(path)`` to write it) or, given
+``figure=`` — one's own figure or one of its ``subfigures`` — draws into that and returns it;
+the single-panel ones draw into one's own axes with ``ax=``. The exception is
+``trajectory_animation``, which returns a ``TrajectoryAnimation``, a ``FuncAnimation``
+(``write_animation(anim, "walk.gif")`` writes it in seconds, with a bar of the frames; it
+plays as a notebook cell's last expression). The functions live in the modules of
 ``slipgait.figures``, one per figure, where their docstrings say what each draws."""
 
 from .figures.angle_sequence import angle_sequence_figure

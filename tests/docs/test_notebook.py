@@ -1,6 +1,6 @@
 """The first hour in a Jupyter notebook, executed by a real kernel (nbclient), without
 ``%matplotlib inline``: every figure shows as an image — as a cell's last expression and by
-``fig.show()`` — an animation plays as a cell's last expression, a trajectory shows as its
+``fig.show()``, alone or drawn into one's own figure (``figure=``, ``ax=``) — an animation plays as a cell's last expression, a trajectory shows as its
 summary above its table, and a long computation's progress is a bar, not lines in a red box.
 Kept with the docs' examples: CI runs it after the README's test command."""
 
@@ -21,6 +21,22 @@ CELLS = {
     "survival": "mc = sg.monte_carlo(820.0, 'walk', 1.0, n_walkers=20, n_steps=5,\n"
                 "                    grid=sg.Grid.quick(), progress=False)\n"
                 "sg.plot.survival_figure(mc)",
+    "survival_map": "sg.plot.survival_map_figure(mc)",
+    "robust_areas": "sg.plot.robust_areas_figure(regions)",
+    "viability": "sg.plot.viability_figure(regions, [840.0])",
+    "section_s": "sg.plot.section_s_figure({'walking': traj})",
+    "phase": "phase = sg.analyze_phase(sg.load_recording(sg.sample_recording()))\n"
+             "sg.plot.phase_difference_figure(phase)",
+    "composed": "import matplotlib.figure\n"
+                "fig = matplotlib.figure.Figure(figsize=(13, 4), layout='constrained')\n"
+                "mine, theirs = fig.subfigures(1, 2, width_ratios=(1, 2))\n"
+                "mine.subplots().plot(traj.t, traj.y)\n"
+                "sg.plot.phase_difference_figure(phase, figure=theirs)\n"
+                "fig",
+    "axes": "fig = matplotlib.figure.Figure(figsize=(11, 4), layout='constrained')\n"
+            "left, right = fig.subplots(1, 2)\n"
+            "left.plot(traj.t, traj.y)\n"
+            "sg.plot.transition_point_figure(phase, ax=right)",
     "animation": "sg.plot.trajectory_animation(traj, fps=5.0)",
 }
 """Cells of the notebook, by what each shows."""
@@ -41,7 +57,9 @@ def shown(outputs, kind):
 
 
 @pytest.mark.docs_examples
-@pytest.mark.parametrize("cell", ["trajectory", "show", "regions", "survival"])
+@pytest.mark.parametrize("cell", ["trajectory", "show", "regions", "survival", "survival_map",
+                                  "robust_areas", "viability", "section_s", "phase",
+                                  "composed", "axes"])
 def test_every_figure_shows_as_an_image(outputs, cell):
     images = shown(outputs[cell], "image/png")
     assert len(images) == 1, [output.get("data", {}).keys() for output in outputs[cell]]

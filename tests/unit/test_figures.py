@@ -14,6 +14,8 @@ from slipgait.maps import Grid, compute_maps
 from slipgait.regions import compute_regions
 from slipgait.section import apex, feasible_boundary
 
+from .composition import assert_composes, assert_draws_into_axes
+
 GRID = Grid(n_r=15, n_vy=15, alpha_min=60.0, alpha_max=90.0, alpha_step=1.0)
 
 
@@ -55,6 +57,7 @@ def test_trajectory_figure_draws_the_path_and_each_legs_force_over_the_phases(tm
     traj = sg.simulate(820.0, 0.97, 0.0, [69.0, 69.0])
     fig = trajectory_figure(traj)
     _check(fig, tmp_path, 2)
+    assert_composes(lambda **where: trajectory_figure(traj, **where))
     path, force = fig.axes[:2]
     np.testing.assert_array_equal(path.lines[0].get_xdata(), traj.x)
     np.testing.assert_array_equal(path.lines[0].get_ydata(), traj.y)
@@ -82,6 +85,7 @@ def _legends_clear_of_the_data(fig):
 def test_robust_areas_figure_plots_each_gaits_area_per_delta_alpha(regions, tmp_path):
     fig = robust_areas_figure(regions)
     _check(fig, tmp_path, 3)
+    assert_composes(lambda **where: robust_areas_figure(regions, **where))
     robust, transitions, coverage = fig.axes[:3]
     assert [ax.get_title()[:3] for ax in (robust, transitions, coverage)] == ["(a)", "(b)", "(c)"]
     assert len(robust.lines) == len(transitions.lines) == 3 * 2  # three gaits × two Δα
@@ -121,6 +125,7 @@ def test_region_plane_figure_fills_the_regions_and_draws_boundary_and_apex(regio
                       "apex of S (fastest state)"}  # every mark drawn is named
     # from the regions alone: the boundary and apex of the model they were computed with
     alone = region_plane_figure(known, [800.0, 840.0], 1.0)
+    assert_composes(lambda **where: region_plane_figure(known, [800.0, 840.0], 1.0, **where))
     for ax, E in zip(alone.axes, (800.0, 840.0)):
         np.testing.assert_array_equal(ax.lines[0].get_ydata(), feasible_boundary(E, p)[1])
         assert ax.lines[2].get_marker() == "*"
@@ -147,6 +152,7 @@ def test_region_plane_draws_symmetric_gaits_as_lines_robust_apart(regions, tmp_p
 
 def test_viability_figure_has_a_running_and_a_walking_panel_per_energy(regions, tmp_path):
     fig = viability_figure(regions, [800.0, 840.0])
+    assert_composes(lambda **where: viability_figure(regions, [800.0, 840.0], **where))
     _check(fig, tmp_path, 4)
     assert [ax.get_title() for ax in fig.axes] == [
         "viable running, E = 800 J", "viable walking, E = 800 J",
@@ -196,8 +202,12 @@ def test_froude_figures(regions, tmp_path):
     from slipgait.gaits import robust_froude_range, symmetric_gaits
 
     _check(froude_range_figure(robust_froude_range(regions)), tmp_path, 1)
+    for where in (assert_composes, assert_draws_into_axes):
+        where(lambda **w: froude_range_figure(robust_froude_range(regions), **w))
     table = symmetric_gaits(840.0, "all", n_r=15, grid=GRID, regions=regions, delta_alpha=1.0)
     _check(froude_hip_figure(table, 840.0), tmp_path, 1)
+    for where in (assert_composes, assert_draws_into_axes):
+        where(lambda **w: froude_hip_figure(table, 840.0, **w))
     # Panel (d) shows what the text reads off it: the symmetric robust gaits' Froude range
     fig = froude_range_figure(robust_froude_range(regions), {840.0: table}, 1.0)
     _check(fig, tmp_path, 1)
@@ -222,6 +232,9 @@ def test_phase_figures(tmp_path):
     result = analyze_phase(t=t, hip_height=0.95 + 0.03 * y)
     _check(transition_point_figure(result), tmp_path, 1)
     _check(phase_difference_figure(result), tmp_path, 1)
+    for where in (assert_composes, assert_draws_into_axes):
+        where(lambda **w: transition_point_figure(result, **w))
+    assert_composes(lambda **where: phase_difference_figure(result, "walk → run", **where))
     named = phase_difference_figure(result, "const. Froude number, walk → run")
     title = named.get_suptitle()
     assert f"Δφ = {result.phase_change_deg:.1f}°" in title and "const. Froude number" in title
@@ -269,6 +282,7 @@ def test_per_step_figures_show_steady_steps_around_the_shaded_transition(transit
     walk, run, _ = transitions_840
     fig = dfe_figure({"constant Froude": walk})
     _check(fig, tmp_path, 1)
+    assert_composes(lambda **where: dfe_figure({"constant Froude": walk}, **where))
     hip = fig.axes[0].lines[0].get_ydata()
     assert len(hip) == len(walk.steps)
     assert np.ptp(hip[:LEAD_STEPS]) < 1e-6  # steady before
@@ -276,6 +290,7 @@ def test_per_step_figures_show_steady_steps_around_the_shaded_transition(transit
     assert low == LEAD_STEPS - 0.5 and high == len(walk.steps) - HOLD_STEPS - 0.5
     fig = angle_sequence_figure({"walk → run": walk, "run → walk": run})
     _check(fig, tmp_path, 2)
+    assert_composes(lambda **where: angle_sequence_figure({"walk → run": walk}, **where))
     # appendix B: against the angle of walking — the start gait of walk → run, the target
     # gait of run → walk
     walk_change, run_change = (ax.lines[0].get_ydata() for ax in fig.axes)
@@ -291,6 +306,7 @@ def test_grf_transition_figure_shows_strides_before_the_change(transitions_840, 
     walk, run, _ = transitions_840
     fig = grf_transitions_figure({("froude", "walk"): walk, ("froude", "run"): run})
     _check(fig, tmp_path, 2)
+    assert_composes(lambda **where: grf_transitions_figure({("froude", "walk"): walk}, **where))
     switch = fig.axes[0].lines[-1].get_xdata()[0]  # the dotted line at the gait change
     assert switch >= walk.trajectory.steps.duration.iloc[:LEAD_STEPS].sum() - 1e-9
     # a panel whose transition steps at the end of the angle axis says so, the others do not
@@ -311,6 +327,7 @@ def test_transition_regions_figure_hatches_both_mechanisms_and_numbers_states(tr
                                     examples={"walk → run": walk.path(), "run → walk": run.path()},
                                     example_energy=840.0)
     _check(fig, tmp_path, 3)
+    assert_composes(lambda **where: transition_regions_figure(regions, [840.0], 1.0, **where))
     assert [ax.get_title() for ax in fig.axes] == ["E = 830 J", "E = 840 J",
                                                    "examples at E = 840 J"]
     hatched = {c.hatches[0] for ax in fig.axes for c in ax.collections
@@ -349,9 +366,17 @@ def test_section_s_figure_marks_S_and_the_phases(tmp_path):
     walk = sg.simulate(840.0, 0.97, 0.0, [69.0])
     fig = section_s_figure({"walking": walk})
     _check(fig, tmp_path, 1)
+    assert_composes(lambda **where: section_s_figure({"walking": walk}, **where))
     texts = [t.get_text() for t in fig.axes[0].texts]
     assert texts.count("S") == 2 and "touchdown" in texts
     assert len(fig.axes[0].patches) >= 1  # the double stance shaded
+
+    def legs(figure):
+        return [line for line in figure.axes[0].lines
+                if len(line.get_xdata()) == 2 and line.get_ydata()[0] == 0.0 < line.get_ydata()[1]]
+
+    uniform = sg.simulate(840.0, 0.97, 0.0, [69.0], dt=0.01)  # no sample at any event
+    assert len(legs(section_s_figure({"walking": uniform}))) == len(legs(fig)) >= 3
 
 
 def test_survival_figures(tmp_path):
@@ -363,6 +388,9 @@ def test_survival_figures(tmp_path):
                          cache_dir=cache)
     _check(survival_figure([result, result]), tmp_path, 2)
     _check(survival_map_figure(result), tmp_path, 1)
+    assert_composes(lambda **where: survival_figure(result, **where))
+    for where in (assert_composes, assert_draws_into_axes):
+        where(lambda **w: survival_map_figure(result, **w))
 
 
 def test_sweep_figures(tmp_path):
@@ -373,6 +401,7 @@ def test_sweep_figures(tmp_path):
     for parameter, values in (("k", [18000.0, 22000.0]), ("energy", [800.0, 840.0])):
         result = sweep(parameter, values, "800,840", grid=GRID, cache_dir=cache)
         _check(sweep_figure(result), tmp_path, 3)
+    assert_composes(lambda **where: sweep_figure(result, **where))
 
 
 def test_hopping_figure_shows_the_regions_and_the_alternating_states(tmp_path):
@@ -385,6 +414,7 @@ def test_hopping_figure_shows_the_regions_and_the_alternating_states(tmp_path):
     one = compute_regions(maps, 1.0).isel(energy=0, delta_alpha=0)
     fig = hopping_figure(one, cycle)
     _check(fig, tmp_path, 2)
+    assert_composes(lambda **where: hopping_figure(one, cycle, **where))
     plane, force = fig.axes[:2]
     arrows = [t for t in plane.texts if t.arrow_patch is not None]
     assert {tuple(a.xy) for a in arrows} == {(cycle.r, cycle.vy), tuple(cycle.middle)}
@@ -403,6 +433,7 @@ def test_calibration_figure_marks_subsets_the_agreement_band_and_the_best_value(
     result = calibrate("15000:35000:2500", evaluate=synthetic)
     fig = calibration_figure(result)
     _check(fig, tmp_path, 2)
+    assert_composes(lambda **where: calibration_figure(result, **where))
     claims_ax = fig.axes[0]
     lines = [line for line in claims_ax.lines if not line.get_label().startswith("_")]
     assert len(lines) == len(QUANTITIES)
@@ -461,6 +492,7 @@ def test_retraction_figure_draws_each_rate_the_transition_and_the_stable_angles(
     np.testing.assert_array_equal(run_counts, [0, 6, 0])
     assert len(fig.legends) == 1 and len(fig.legends[0].get_texts()) == 3
     _check(fig, tmp_path, 6)
+    assert_composes(lambda **where: retraction_figure(sweep, **where))
 
 
 def test_retracted_step_figure_lands_each_leg_at_its_retracted_angle(tmp_path):
@@ -485,6 +517,7 @@ def test_retracted_step_figure_lands_each_leg_at_its_retracted_angle(tmp_path):
     assert float(steps[40.0].steps.landing_alpha.iloc[0]) > 78.0 == float(
         steps[0.0].steps.landing_alpha.iloc[0])
     _check(fig, tmp_path, 2)
+    assert_composes(lambda **where: retracted_step_figure(steps, **where))
 
 
 def test_figures_and_animations_show_themselves_in_a_notebook():
@@ -532,3 +565,47 @@ def test_show_displays_in_a_notebook_and_hands_the_figure_to_pyplot_elsewhere(mo
         assert fig.canvas.manager is not None and plt.gcf() is fig
     finally:
         plt.close(fig)
+
+
+def test_every_figure_function_composes_and_its_composition_is_tested():
+    """Every ``sg.plot`` figure function takes ``figure=`` (the single-panel ones ``ax=`` as
+    well), and the tests draw each one into a subfigure: a function added without it fails."""
+    import inspect
+    import re
+    from pathlib import Path
+
+    tests = "".join(path.read_text() for path in Path(__file__).parent.glob("test_*.py"))
+    composed = set(re.findall(r"lambda \*\*w(?:here)?: (\w+_figure)\(", tests))
+    figures = [name for name in sg.plot.__all__ if name.endswith("_figure")]
+    assert len(figures) == 24
+    for name in figures:
+        parameters = inspect.signature(getattr(sg.plot, name)).parameters
+        assert parameters["figure"].kind is inspect.Parameter.KEYWORD_ONLY, name
+        assert parameters["figure"].default is None and name in composed, name
+    single = {name for name in figures if "ax" in inspect.signature(getattr(sg.plot, name))
+              .parameters}
+    assert single == {"froude_hip_figure", "froude_range_figure", "survival_map_figure",
+                      "transition_point_figure"}
+    assert single <= set(re.findall(r"assert_draws_into_axes\):\n\s+where\(lambda \*\*w: "
+                                    r"(\w+_figure)\(", tests))
+
+
+def test_a_figure_or_axes_that_cannot_be_drawn_into_is_refused_in_one_line():
+    import matplotlib.figure
+
+    from slipgait.figures import canvas, canvas_axes
+
+    with pytest.raises(TypeError, match="takes a matplotlib Figure or SubFigure.*not int"):
+        canvas(3, (4.0, 3.0))
+    with pytest.raises(TypeError, match="ax= takes a matplotlib Axes, not str"):
+        canvas_axes("left", None, (4.0, 3.0))
+    host = matplotlib.figure.Figure()
+    ax = host.subplots()
+    with pytest.raises(ValueError, match="not both"):
+        canvas_axes(ax, host, (4.0, 3.0))
+    with pytest.raises(ValueError, match="already holds 1 axes"):
+        canvas(host, (4.0, 3.0))
+    assert canvas_axes(ax, None, (4.0, 3.0)) == (host, ax)
+    new = canvas(None, (4.0, 3.0))
+    assert isinstance(new, sg.figures.Figure) and tuple(new.get_size_inches()) == (4.0, 3.0)
+    assert new.get_layout_engine().__class__.__name__ == "ConstrainedLayoutEngine"

@@ -21,6 +21,7 @@ from slipgait.seyfarth import (SEYFARTH, SeyfarthSettings, return_map_curves,
 from slipgait.seyfarth_report import reproduce_seyfarth
 
 from ..conftest import assert_quotes_whole_sentences
+from .composition import assert_composes
 
 SMALL = SeyfarthSettings(alpha_range=(52.0, 74.0, 1.0), heights=150,
                          stiffness_range=(10_000.0, 70_000.0, 5_000.0), periodic_steps=120)
@@ -119,6 +120,7 @@ def test_the_return_map_figure_draws_each_characteristic_map_and_fixed_point(run
     attraction = _table(out, "table_seyfarth_attraction")
     curves = return_map_curves(attraction, SMALL)
     fig = apex_return_maps_figure(curves, attraction, 5.0)
+    assert_composes(lambda **where: apex_return_maps_figure(curves, attraction, 5.0, **where))
     panels = [ax for ax in fig.axes if ax.get_title()]
     assert [ax.get_title() for ax in panels] == ["(a) ω_R = 0 deg/s", "(b) ω_R = 25 deg/s",
                                                  "(c) ω_R = 50 deg/s"]
@@ -148,6 +150,7 @@ def test_fig_2_draws_both_paths_with_their_legs_at_touchdown(run):
     runs = _table(run[0], "table_seyfarth_runs")
     paths = steady_state_paths(SEYFARTH)
     fig = apex_runs_figure(runs, paths)
+    assert_composes(lambda **where: apex_runs_figure(runs, paths, **where))
     a, b, c, d = fig.axes
     assert [ax.get_title()[:3] for ax in fig.axes] == ["(a)", "(b)", "(c)", "(d)"]
     legend = [t.get_text() for t in a.get_legend().get_texts()]
@@ -175,6 +178,7 @@ def test_the_stiffness_figure_draws_every_rate(run):
     out = run[0]
     stiffness = _table(out, "table_seyfarth_stiffness")
     fig = stiffness_figure(stiffness)
+    assert_composes(lambda **where: stiffness_figure(stiffness, **where))
     assert len(fig.axes[1].get_legend().get_texts()) == stiffness[
         stiffness.legs == "monopod"].rate.nunique()
 
@@ -183,6 +187,7 @@ def test_the_surface_marks_68_deg_and_the_control_isolines():
     surface = return_map_surface(SMALL, alphas=np.array([64.0, 68.0, 72.0]))
     assert float(surface.sel(alpha0=68.0).max()) > 1.5  # the map reaches high apexes
     fig = return_map_surface_figure(surface)
+    assert_composes(lambda **where: return_map_surface_figure(surface, **where))
     slices = fig.axes[0]
     red = [line for line in slices.lines if line.get_color() == "red"]
     assert len(red) == 1 and red[0].get_label() == "α0 = 68°"

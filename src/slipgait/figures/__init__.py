@@ -3,10 +3,13 @@
 They compute nothing new and never call pyplot, so they work without a display; in a Jupyter
 notebook they show inline as the cell's last expression (``show_inline_in_notebooks``), and
 ``fig.show()`` shows them there or, elsewhere, hands them to pyplot (``Figure.show``).
+Each draws into a new figure or, given ``figure=``, into the caller's figure or subfigure
+(``canvas``); one with a single panel also into the caller's axes, ``ax=`` (``canvas_axes``).
 """
 
 import sys
 
+import matplotlib.axes
 import matplotlib.figure
 
 
@@ -61,6 +64,53 @@ class Figure(matplotlib.figure.Figure):
             raise RuntimeError("Showing a figure outside a notebook needs matplotlib >= 3.10;"
                                " save it instead: fig.savefig('figure.png').") from error
         super().show(warn)
+
+
+def canvas(figure: matplotlib.figure.FigureBase | None,
+           figsize: tuple[float, float]) -> matplotlib.figure.FigureBase:
+    """The figure a plot lays its panels out in: the caller's ``figure`` — a matplotlib
+    ``Figure`` or ``SubFigure`` with no axes yet, such as one of ``fig.subfigures(1, 2)``, to
+    compose slipgait's panels with one's own — or, without one, a new ``Figure`` of
+    ``figsize`` [inches] with constrained layout.
+
+    Raises
+    ------
+    TypeError
+        ``figure`` is not a matplotlib figure or subfigure.
+    ValueError
+        ``figure`` already holds axes, which the panels would cover.
+    """
+    if figure is None:
+        return Figure(figsize=figsize, layout="constrained")
+    if not isinstance(figure, matplotlib.figure.FigureBase):
+        raise TypeError("figure= takes a matplotlib Figure or SubFigure (one of "
+                        f"fig.subfigures(1, 2), say), not {type(figure).__name__}.")
+    if figure.axes:
+        raise ValueError(f"figure= already holds {len(figure.axes)} axes, which the panels "
+                         "would cover: give an empty subfigure (fig.subfigures(1, 2)[1]).")
+    return figure
+
+
+def canvas_axes(ax: matplotlib.axes.Axes | None, figure: matplotlib.figure.FigureBase | None,
+                figsize: tuple[float, float]):
+    """The (figure, axes) a single-panel plot draws in: the caller's ``ax`` and the figure or
+    subfigure holding it, or one new axes on ``canvas(figure, figsize)``.
+
+    Raises
+    ------
+    TypeError
+        ``ax`` is not a matplotlib Axes, or ``figure`` is not a figure.
+    ValueError
+        Both ``ax`` and ``figure`` are given, or ``figure`` already holds axes.
+    """
+    if ax is None:
+        fig = canvas(figure, figsize)
+        return fig, fig.subplots()
+    if figure is not None:
+        raise ValueError("Give ax= or figure=, not both: the plot draws into one of them.")
+    if not isinstance(ax, matplotlib.axes.Axes):
+        raise TypeError(f"ax= takes a matplotlib Axes, not {type(ax).__name__}.")
+    return ax.get_figure(root=False), ax
 
 
 show_inline_in_notebooks()

@@ -6,9 +6,10 @@ start gait of a walk → run transition, the target gait of a run → walk one."
 from __future__ import annotations
 
 import numpy as np
+from matplotlib.figure import FigureBase
 
 from ..codes import Gait
-from . import Figure
+from . import canvas
 from .style import mark_transition
 
 
@@ -19,7 +20,8 @@ def walking_angle(result) -> float:
     return float(walk.alpha)
 
 
-def angle_sequence_figure(results: dict, measured: dict | None = None) -> Figure:
+def angle_sequence_figure(results: dict, measured: dict | None = None,
+                          *, figure: FigureBase | None = None) -> FigureBase:
     """α − α(walking) per step for each transition (steady start steps, the transition
     shaded, steady target steps), measured changes dotted if given.
 
@@ -29,8 +31,11 @@ def angle_sequence_figure(results: dict, measured: dict | None = None) -> Figure
         ``{title: TransitionResult}``.
     measured : dict, optional
         ``{title: array of angle changes [deg]}`` from ``analysis.detect_touchdowns``.
+    figure : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure to draw into, to compose with one's own panels (one of
+        ``fig.subfigures(1, 2)``, say); by default a new one.
     """
-    fig = Figure(figsize=(5.5 * len(results), 3.8), layout="constrained")
+    fig = canvas(figure, (5.5 * len(results), 3.8))
     axes = fig.subplots(1, len(results), squeeze=False)[0]
     for ax, (title, result) in zip(axes, results.items()):
         mark_transition(ax, result.steps)

@@ -7,20 +7,24 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 from matplotlib import colormaps
+from matplotlib.figure import FigureBase
 from matplotlib.ticker import MaxNLocator
 
-from . import Figure
+from . import canvas
 
 
-def calibration_figure(result: xr.Dataset) -> Figure:
+def calibration_figure(result: xr.Dataset, *, figure: FigureBase | None = None) -> FigureBase:
     """Plot ``calibration.calibrate`` output.
 
     Parameters
     ----------
     result : xarray.Dataset
         The calibration (dims value, claim).
+    figure : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure to draw into, to compose with one's own panels (one of
+        ``fig.subfigures(1, 2)``, say); by default a new one.
     """
-    fig = Figure(figsize=(13.5, 4.8), layout="constrained")
+    fig = canvas(figure, (13.5, 4.8))
     claims_ax, objective_ax = fig.subplots(1, 2, width_ratios=(1.6, 1))
     value = result["value"]
     label = f"{value.attrs['long_name']} {result.attrs['parameter']} [{value.attrs['units']}]"

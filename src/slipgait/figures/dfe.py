@@ -3,18 +3,19 @@ of the start gait, the transition (shaded), steady steps of the target gait."""
 
 from __future__ import annotations
 
+from matplotlib.figure import FigureBase
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
 from ..codes import Gait
-from . import Figure
+from . import canvas
 from .style import GAIT_COLOURS, TRANSITION_COLOUR, mark_transition
 
 HIP_COLOUR = GAIT_COLOURS[Gait.RUN]
 """Hip excursion in the blue of running; the duty factor in black."""
 
 
-def dfe_figure(results: dict) -> Figure:
+def dfe_figure(results: dict, *, figure: FigureBase | None = None) -> FigureBase:
     """One panel per transition: hip excursion [cm] (left axis, blue) and duty factor (right
     axis, black) per step, the transition's own steps shaded.
 
@@ -22,8 +23,11 @@ def dfe_figure(results: dict) -> Figure:
     ----------
     results : dict
         ``{title: TransitionResult}``, e.g. constant hip excursion and constant Froude number.
+    figure : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure to draw into, to compose with one's own panels (one of
+        ``fig.subfigures(1, 2)``, say); by default a new one.
     """
-    fig = Figure(figsize=(5.5 * len(results), 4.0), layout="constrained")
+    fig = canvas(figure, (5.5 * len(results), 4.0))
     axes = fig.subplots(1, len(results), squeeze=False)[0]
     for ax, (title, result) in zip(axes, results.items()):
         steps = result.steps

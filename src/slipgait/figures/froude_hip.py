@@ -4,8 +4,10 @@ TrnstionRegion b: (1) constant hip excursion, (2) constant Froude number, (3) fi
 experiment)."""
 
 import pandas as pd
+from matplotlib.axes import Axes
+from matplotlib.figure import FigureBase
 
-from . import Figure
+from . import canvas_axes
 from .style import GAIT_COLOURS, LABEL_BOX
 
 
@@ -15,7 +17,8 @@ def _point(gait: pd.Series) -> tuple[float, float]:
 
 
 def froude_hip_figure(gaits: pd.DataFrame, energy: float, robust_only: bool = True,
-                      arrows: dict | None = None) -> Figure:
+                      arrows: dict | None = None,
+                      *, ax: Axes | None = None, figure: FigureBase | None = None) -> FigureBase:
     """Froude number vs hip excursion [cm] of symmetric gaits (``gaits.symmetric_gaits``), the
     hip excursion as the paper defines it: the amplitude of the hip's vertical oscillation.
 
@@ -30,9 +33,13 @@ def froude_hip_figure(gaits: pd.DataFrame, energy: float, robust_only: bool = Tr
     arrows : dict, optional
         ``{label: (start, target)}`` gait rows (``TransitionResult.start``/``.target``): an
         arrow from start to target, numbered in order.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw into, beside one's own panels; by default new axes on ``figure``.
+    figure : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure to draw into, to compose with one's own panels (one of
+        ``fig.subfigures(1, 2)``, say); by default a new one.
     """
-    fig = Figure(figsize=(6.0, 4.6), layout="constrained")
-    ax = fig.subplots()
+    fig, ax = canvas_axes(ax, figure, (6.0, 4.6))
     table = gaits[gaits["robust"] == True] if robust_only else gaits  # noqa: E712
     for gait, rows in table.groupby("gait"):
         ax.plot(100 * rows["hip_amplitude"], rows["froude"], "o", ms=4,

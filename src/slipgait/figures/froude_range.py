@@ -11,9 +11,11 @@ per Δα as the caption describes, is drawn lighter behind it.
 import numpy as np
 import pandas as pd
 import xarray as xr
+from matplotlib.axes import Axes
+from matplotlib.figure import FigureBase
 
 from ..codes import Gait
-from . import Figure
+from . import canvas_axes
 from .robust_areas import delta_colours
 from .style import axis_label
 
@@ -37,12 +39,27 @@ def symmetric_froude_range(gaits: dict[float, pd.DataFrame], gait: str) -> pd.Da
 
 
 def froude_range_figure(froude: xr.Dataset, symmetric: dict[float, pd.DataFrame] | None = None,
-                        symmetric_delta: float | None = None) -> Figure:
+                        symmetric_delta: float | None = None,
+                        *, ax: Axes | None = None, figure: FigureBase | None = None) -> FigureBase:
     """Panel (d) from ``gaits.robust_froude_range`` output (the whole robust regions) and,
     when given, the symmetric gait tables per energy found at Δα = ``symmetric_delta`` [deg]
-    (drawn as the main layer, the regions lighter)."""
-    fig = Figure(figsize=(7.5, 4.2), layout="constrained")
-    ax = fig.subplots()
+    (drawn as the main layer, the regions lighter).
+
+    Parameters
+    ----------
+    froude : xarray.Dataset
+        ``gaits.robust_froude_range`` of the regions.
+    symmetric : dict of float to pandas.DataFrame, optional
+        ``symmetric_gaits`` tables by energy [J].
+    symmetric_delta : float, optional
+        The Δα [deg] they were found at, for the legend.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw into, beside one's own panels; by default new axes on ``figure``.
+    figure : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure to draw into, to compose with one's own panels (one of
+        ``fig.subfigures(1, 2)``, say); by default a new one.
+    """
+    fig, ax = canvas_axes(ax, figure, (7.5, 4.2))
     energy = froude["energy"].values
     deltas = froude["delta_alpha"].values
     region_alpha = 1.0 if symmetric is None else REGION_ALPHA

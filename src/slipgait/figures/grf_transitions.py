@@ -3,14 +3,16 @@ direction (paper fig. GRFTransition, six panels)."""
 
 from __future__ import annotations
 
+from matplotlib.figure import FigureBase
 
 from ..codes import Gait
 from ..trajectory import LEGS
-from . import Figure
+from . import canvas
 from .style import LEG_COLOURS, shade_phases
 
 
-def grf_transitions_figure(results: dict, alpha_max: float = 90.0) -> Figure:
+def grf_transitions_figure(results: dict, alpha_max: float = 90.0,
+                           *, figure: FigureBase | None = None) -> FigureBase:
     """Panels of vertical GRF per leg for transitions.
 
     Parameters
@@ -21,11 +23,14 @@ def grf_transitions_figure(results: dict, alpha_max: float = 90.0) -> Figure:
     alpha_max : float
         End of the maps' angle axis [deg]: a panel whose transition lands a step there says
         so (its admissible interval may reach past the axis, unseen).
+    figure : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure to draw into, to compose with one's own panels (one of
+        ``fig.subfigures(1, 2)``, say); by default a new one.
     """
     from ..comparison import steps_at_axis_end
 
     strategies = list(dict.fromkeys(key[0] for key in results))
-    fig = Figure(figsize=(11, 2.8 * len(strategies)), layout="constrained")
+    fig = canvas(figure, (11, 2.8 * len(strategies)))
     axes = fig.subplots(len(strategies), 2, squeeze=False, sharey=True)
     for row, strategy in enumerate(strategies):
         for col, start in enumerate((Gait.WALK, Gait.RUN)):

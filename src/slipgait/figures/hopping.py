@@ -7,11 +7,12 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 import xarray as xr
+from matplotlib.figure import FigureBase
 from matplotlib.patches import Patch
 
 from ..codes import Gait
 from ..trajectory import LEGS
-from . import Figure
+from . import canvas
 from .region_plane import fill_mask
 from .style import GAIT_COLOURS, LABEL_BOX, LEG_COLOURS, axis_label, shade_phases
 
@@ -19,7 +20,8 @@ if TYPE_CHECKING:
     from ..transitions import HopCycle
 
 
-def hopping_figure(regions_one: xr.Dataset, cycle: HopCycle) -> Figure:
+def hopping_figure(regions_one: xr.Dataset, cycle: HopCycle,
+                   *, figure: FigureBase | None = None) -> FigureBase:
     """Regions with the cycle's states (a) and its vertical GRF per leg (b).
 
     Parameters
@@ -28,8 +30,11 @@ def hopping_figure(regions_one: xr.Dataset, cycle: HopCycle) -> Figure:
         ``compute_regions`` at the cycle's energy and Δα (one energy, one Δα).
     cycle : transitions.HopCycle
         The hopping cycle.
+    figure : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure to draw into, to compose with one's own panels (one of
+        ``fig.subfigures(1, 2)``, say); by default a new one.
     """
-    fig = Figure(figsize=(11, 5.0), layout="constrained")
+    fig = canvas(figure, (11, 5.0))
     plane, force = fig.subplots(1, 2, width_ratios=(1, 1.5))
     r, vy = regions_one["r"].values, regions_one["vy"].values
     fill_mask(plane, r, vy, regions_one["robust_run"].values, GAIT_COLOURS[Gait.RUN])

@@ -8,9 +8,10 @@ panel (a))."""
 import math
 
 import numpy as np
+from matplotlib.figure import FigureBase
 
 from ..analysis.phase import PhaseAnalysis
-from . import Figure
+from . import canvas
 from .style import LABEL_BOX
 
 COLOURS = ("#c2378f", "#3b7dd8")
@@ -21,10 +22,22 @@ after it the relative phase also ramps with the change of frequency, which over 
 recording would hide the jump again."""
 
 
-def phase_difference_figure(analysis: PhaseAnalysis, what: str = "") -> Figure:
+def phase_difference_figure(analysis: PhaseAnalysis, what: str = "",
+                            *, figure: FigureBase | None = None) -> FigureBase:
     """Phase of each gait and its linear fit (a), and both relative to the fit before the
-    transition (b), with the phase change in the title; ``what`` names the signal there."""
-    fig = Figure(figsize=(11.0, 4.2), layout="constrained")
+    transition (b), with the phase change in the title; ``what`` names the signal there.
+
+    Parameters
+    ----------
+    analysis : analysis.PhaseAnalysis
+        ``analyze_phase`` of a recorded or simulated transition.
+    what : str
+        The signal's name, for the title.
+    figure : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure to draw into, to compose with one's own panels (one of
+        ``fig.subfigures(1, 2)``, say); by default a new one.
+    """
+    fig = canvas(figure, (11.0, 4.2))
     absolute, relative = fig.subplots(1, 2)
     tau = analysis.t - analysis.transition_time
     slope_before, at_before = analysis.fit_before

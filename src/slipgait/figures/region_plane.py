@@ -15,13 +15,14 @@ import pandas as pd
 import xarray as xr
 from matplotlib.axes import Axes
 from matplotlib.colors import ListedColormap
+from matplotlib.figure import FigureBase
 from matplotlib.lines import Line2D
 from matplotlib.patches import Patch
 
 from ..codes import Gait
 from ..params import SLIPParams
 from ..section import apex, feasible_boundary
-from . import Figure
+from . import canvas
 from .style import GAIT_COLOURS, axis_label
 
 SYMMETRIC_STYLES = {True: {"color": "k", "lw": 2.6}, False: {"color": "0.55", "lw": 1.0}}
@@ -56,7 +57,8 @@ def fill_mask(ax: Axes, r: np.ndarray, vy: np.ndarray, mask: np.ndarray, colour:
 
 def region_plane_figure(regions: xr.Dataset, energies: Iterable[float], delta_alpha: float,
                         boundaries: dict | None = None, apexes: dict | None = None,
-                        symmetric: dict | None = None, letters: str = "") -> Figure:
+                        symmetric: dict | None = None, letters: str = "",
+                        *, figure: FigureBase | None = None) -> FigureBase:
     """Robust and transition regions in the (r, v_y) plane, one panel per energy.
 
     Parameters
@@ -77,6 +79,9 @@ def region_plane_figure(regions: xr.Dataset, energies: Iterable[float], delta_al
         Energy → symmetric-gait table (``gaits.symmetric_gaits``), drawn on v_y = 0.
     letters : str, optional
         Panel letters, one per energy (``"efg"`` in the paper).
+    figure : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure to draw into, to compose with one's own panels (one of
+        ``fig.subfigures(1, 2)``, say); by default a new one.
     """
     energies = list(energies)
     if boundaries is None or apexes is None:
@@ -85,7 +90,7 @@ def region_plane_figure(regions: xr.Dataset, energies: Iterable[float], delta_al
             boundaries = {E: feasible_boundary(E, params) for E in energies}
         if apexes is None:
             apexes = {E: apex(E, params)[:2] for E in energies}
-    fig = Figure(figsize=(4.2 * len(energies), 4.0), layout="constrained")
+    fig = canvas(figure, (4.2 * len(energies), 4.0))
     axes = np.atleast_1d(fig.subplots(1, len(energies), squeeze=False)[0])
     for index, (ax, E) in enumerate(zip(axes, energies)):
         one = regions.sel(energy=E).sel(delta_alpha=delta_alpha)

@@ -8,11 +8,12 @@ from collections.abc import Mapping
 
 import numpy as np
 import xarray as xr
+from matplotlib.figure import FigureBase
 from matplotlib.lines import Line2D
 
 from ..codes import Gait
 from ..trajectory import Trajectory
-from . import Figure
+from . import canvas
 from .robust_areas import GAIT_STYLES
 from .style import GAIT_COLOURS, axis_label, copper_colours
 
@@ -21,21 +22,25 @@ ENERGY_SPREAD = 0.8
 the rates on the axis."""
 
 
-def retracted_step_figure(steps: Mapping[float, Trajectory]) -> Figure:
+def retracted_step_figure(steps: Mapping[float, Trajectory],
+                          *, figure: FigureBase | None = None) -> FigureBase:
     """One step from the same state on S and angle of attack, one per retraction rate.
 
     Parameters
     ----------
     steps : mapping of float to Trajectory
         Retraction rate ω [deg/s] → a one-step trajectory (``simulate``) of that model.
+    figure : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure to draw into, to compose with one's own panels (one of
+        ``fig.subfigures(1, 2)``, say); by default a new one.
 
     Returns
     -------
-    matplotlib.figure.Figure
+    matplotlib.figure.Figure or SubFigure
         (a) the body's path from S to the next S and the new leg at its touchdown; (b) the
         swing leg's angle from the horizontal from S until it lands, α + ω·t.
     """
-    fig = Figure(figsize=(11.0, 4.6), layout="constrained")
+    fig = canvas(figure, (11.0, 4.6))
     path, angle = fig.subplots(1, 2, width_ratios=(1.0, 1.2))
     rates = sorted(steps)
     for rate, colour in zip(rates, copper_colours(len(rates))):
@@ -80,20 +85,28 @@ def _landing(traj: Trajectory):
     return float(first.t), float(first.x), float(first.y), float(traj.steps.landing_alpha.iloc[0])
 
 
-def retraction_figure(sweep: xr.Dataset) -> Figure:
+def retraction_figure(sweep: xr.Dataset, *, figure: FigureBase | None = None) -> FigureBase:
     """The robustness machinery against the retraction rate (a ``sweeps.sweep`` of
     ``"retraction_rate"``).
 
+    Parameters
+    ----------
+    sweep : xarray.Dataset
+        ``sweeps.sweep`` of ``"retraction_rate"``.
+    figure : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure to draw into, to compose with one's own panels (one of
+        ``fig.subfigures(1, 2)``, say); by default a new one.
+
     Returns
     -------
-    matplotlib.figure.Figure
+    matplotlib.figure.Figure or SubFigure
         (a)–(c) the robust areas of walking, grounded running and running against energy, one
         curve per ω; (d) the transition energy against ω; (e) the angles of attack on S of the
         self-stable symmetric running gaits against ω, one bar per energy (light = high
         energy); (f) how many self-stable symmetric gaits of each kind were found over all
         energies, against ω.
     """
-    fig = Figure(figsize=(14.0, 8.4), layout="constrained")
+    fig = canvas(figure, (14.0, 8.4))
     axes = fig.subplots(2, 3)
     rates = sweep["value"].values
     colours = copper_colours(rates.size)

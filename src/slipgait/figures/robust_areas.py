@@ -9,10 +9,11 @@ from __future__ import annotations
 from collections.abc import Sequence
 
 import xarray as xr
+from matplotlib.figure import FigureBase
 from matplotlib.lines import Line2D
 
 from ..codes import Gait
-from . import Figure
+from . import canvas
 from .style import axis_label, copper_colours
 
 GAIT_STYLES = {Gait.WALK: "-", Gait.RUN: "--", Gait.GROUNDED_RUN: "-."}
@@ -26,19 +27,22 @@ def delta_colours(deltas: Sequence[float]) -> list:
     return copper_colours(len(deltas))
 
 
-def robust_areas_figure(regions: xr.Dataset) -> Figure:
+def robust_areas_figure(regions: xr.Dataset, *, figure: FigureBase | None = None) -> FigureBase:
     """Panels (a)–(c) of the robust-region figure from ``compute_regions`` output.
 
     Parameters
     ----------
     regions : xarray.Dataset
         Regions over several energies and Δα.
+    figure : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure to draw into, to compose with one's own panels (one of
+        ``fig.subfigures(1, 2)``, say); by default a new one.
 
     Returns
     -------
-    matplotlib.figure.Figure
+    matplotlib.figure.Figure or SubFigure
     """
-    fig = Figure(figsize=(13, 5.0), layout="constrained")
+    fig = canvas(figure, (13, 5.0))
     axes = fig.subplots(1, 3, sharey=True)
     energy = regions["energy"].values
     deltas = regions["delta_alpha"].values

@@ -7,9 +7,10 @@ from __future__ import annotations
 
 import numpy as np
 
+from matplotlib.figure import FigureBase
 from matplotlib.patches import Patch
 
-from . import Figure
+from . import canvas
 from .style import LEG_COLOURS, PHASE_COLOURS, shade_phases
 
 EVENT_LABELS = {"touchdown": "touchdown", "rear_liftoff": "lift-off (rear leg)",
@@ -18,9 +19,13 @@ EVENT_LABELS = {"touchdown": "touchdown", "rear_liftoff": "lift-off (rear leg)",
 
 def _legs_at(ax, traj, event) -> None:
     """Draw each leg on the ground just before or just after ``event`` as a line from its foot
-    to the body (a foot stays put while it is on the ground)."""
-    samples = np.flatnonzero(np.abs(traj.t - event.t) <= 1e-12)
-    around = traj.foot_x[samples[0]:min(samples[-1] + 2, traj.t.size)]
+    to the body (a foot stays put while it is on the ground): from the samples at the event's
+    instant and the one after, or, on a uniform time base (``simulate(..., dt=...)``) that
+    holds no sample at the event, from the samples either side of it."""
+    first = int(np.searchsorted(traj.t, event.t, side="left"))
+    after = int(np.searchsorted(traj.t, event.t, side="right"))
+    first -= first == after  # no sample at the event: start from the one before it
+    around = traj.foot_x[max(first, 0):min(after + 1, traj.t.size)]
     for leg in (0, 1):
         feet = around[:, leg][np.isfinite(around[:, leg])]
         if feet.size:
@@ -28,15 +33,18 @@ def _legs_at(ax, traj, event) -> None:
                     alpha=0.8)
 
 
-def section_s_figure(trajectories: dict) -> Figure:
+def section_s_figure(trajectories: dict, *, figure: FigureBase | None = None) -> FigureBase:
     """One panel per trajectory: body path, legs at the events, phases and S labelled.
 
     Parameters
     ----------
     trajectories : dict
         ``{title: Trajectory}``, e.g. one symmetric walking and one running step.
+    figure : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure to draw into, to compose with one's own panels (one of
+        ``fig.subfigures(1, 2)``, say); by default a new one.
     """
-    fig = Figure(figsize=(4.8 * len(trajectories), 4.4), layout="constrained")
+    fig = canvas(figure, (4.8 * len(trajectories), 4.4))
     axes = fig.subplots(1, len(trajectories), squeeze=False)[0]
     for ax, (title, traj) in zip(axes, trajectories.items()):
         shade_phases(ax, traj.x, traj.phase)

@@ -9,9 +9,10 @@ from __future__ import annotations
 import numpy as np
 import pandas as pd
 import xarray as xr
+from matplotlib.figure import FigureBase
 
 from ..codes import EventKind
-from . import Figure
+from . import canvas
 from .style import copper_colours
 
 MAP_STYLES = {"min": ":", "mean": "-", "max": "--"}
@@ -32,7 +33,8 @@ PATH_WINDOW_M = 6.0
 """The stretch of their Fig. 2B and C, expanded from A [m]."""
 
 
-def apex_runs_figure(runs: pd.DataFrame, paths: dict) -> Figure:
+def apex_runs_figure(runs: pd.DataFrame, paths: dict,
+                     *, figure: FigureBase | None = None) -> FigureBase:
     """Their Fig. 2: the centre of mass's paths to steady state, retracting and held, with the
     legs at touchdown, and the apex heights step by step.
 
@@ -42,17 +44,20 @@ def apex_runs_figure(runs: pd.DataFrame, paths: dict) -> Figure:
         ``seyfarth.steady_state_runs`` (their monopod's rows are drawn).
     paths : dict of float to apex.ApexPath
         ``seyfarth.steady_state_paths``, by retraction rate [deg/s].
+    figure : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure to draw into, to compose with one's own panels (one of
+        ``fig.subfigures(1, 2)``, say); by default a new one.
 
     Returns
     -------
-    matplotlib.figure.Figure
+    matplotlib.figure.Figure or SubFigure
         (a) both paths y(x), a bar at each stance from the touchdown height to the take-off
         height (their bars); (b) held and (c) retracting, the first ``PATH_WINDOW_M`` m
         expanded, with the leg at each touchdown and, dotted red from each foot, the steady
         landing angle α0*; (d) the apex height before each step, the stable fixed point dotted
         and the first step in steady state ringed.
     """
-    fig = Figure(figsize=(12.0, 7.5), layout="constrained")
+    fig = canvas(figure, (12.0, 7.5))
     axes = fig.subplot_mosaic([["a", "a", "a"], ["b", "c", "d"]], height_ratios=[1.0, 1.1])
     monopod = _monopod(runs)
     colours = dict(zip(sorted(paths, reverse=True), copper_colours(2)))
@@ -128,7 +133,7 @@ def _apex_steps(ax, run: pd.DataFrame, colour) -> None:
 
 
 def apex_return_maps_figure(curves: pd.DataFrame, attraction: pd.DataFrame,
-                            speed: float) -> Figure:
+                            speed: float, *, figure: FigureBase | None = None) -> FigureBase:
     """Their Fig. 3 (5 m/s) or 4 (3 m/s): one panel per retraction speed with the three
     characteristic return maps, the identity, each map's stable fixed point and a tracing from
     its highest attracted apex.
@@ -141,11 +146,14 @@ def apex_return_maps_figure(curves: pd.DataFrame, attraction: pd.DataFrame,
         ``seyfarth.attraction_table``.
     speed : float
         The speed whose energy the panels are at [m/s].
+    figure : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure to draw into, to compose with one's own panels (one of
+        ``fig.subfigures(1, 2)``, say); by default a new one.
     """
     curves = _monopod(curves)[lambda frame: frame.speed == speed]
     points = _monopod(attraction)[lambda frame: frame.speed == speed]
     rates = sorted(set(_monopod(attraction).rate) | set(curves.rate) | {0.0, 25.0, 50.0})
-    fig = Figure(figsize=(4.0 * len(rates), 4.2), layout="constrained")
+    fig = canvas(figure, (4.0 * len(rates), 4.2))
     axes = np.atleast_1d(fig.subplots(1, len(rates), sharex=True, sharey=True))
     colours = dict(zip(("min", "mean", "max"), copper_colours(3)))
     top = 0.0
@@ -192,17 +200,26 @@ def _cobweb(y: np.ndarray, y_next: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return np.array(xs), np.array(ys)
 
 
-def stiffness_figure(stiffness: pd.DataFrame) -> Figure:
+def stiffness_figure(stiffness: pd.DataFrame, *, figure: FigureBase | None = None) -> FigureBase:
     """Their Fig. 5: per retraction speed, the leg stiffnesses with a periodic run from
     y0 = 1 m at 5 m/s, and the landing angle of that run against the stiffness.
 
+    Parameters
+    ----------
+    stiffness : pandas.DataFrame
+        ``seyfarth.stiffness_table``: per retraction speed, the stiffness range and the
+        periodic landing angles.
+    figure : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure to draw into, to compose with one's own panels (one of
+        ``fig.subfigures(1, 2)``, say); by default a new one.
+
     Returns
     -------
-    matplotlib.figure.Figure
+    matplotlib.figure.Figure or SubFigure
         (a) the range k_min–k_max of each retraction speed (bars; the scan's ends dashed);
         (b) the periodic run's landing angle α0* against k, one curve per speed.
     """
-    fig = Figure(figsize=(11.0, 4.2), layout="constrained")
+    fig = canvas(figure, (11.0, 4.2))
     bars, angles = fig.subplots(1, 2, width_ratios=(0.8, 1.2))
     monopod = _monopod(stiffness)
     groups = list(monopod.groupby("rate"))
@@ -228,18 +245,27 @@ def stiffness_figure(stiffness: pd.DataFrame) -> Figure:
     return fig
 
 
-def return_map_surface_figure(surface: xr.DataArray) -> Figure:
+def return_map_surface_figure(surface: xr.DataArray,
+                              *, figure: FigureBase | None = None) -> FigureBase:
     """Their Fig. 6: the next apex height over the apex height and the angle of attack of the
     held leg at 5 m/s, with the isolines of y_{i+1} = 1, 1.5, 2 m and the 68° map.
 
+    Parameters
+    ----------
+    surface : xarray.DataArray
+        ``seyfarth.return_map_surface``: the next apex height [m] over apex height and angle.
+    figure : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure to draw into, to compose with one's own panels (one of
+        ``fig.subfigures(1, 2)``, say); by default a new one.
+
     Returns
     -------
-    matplotlib.figure.Figure
+    matplotlib.figure.Figure or SubFigure
         (a) return maps y_{i+1}(y_i) at several angles of attack (68° red) and the identity;
         (b) the surface y_{i+1}(y_i, α0) in colour with the isolines (their 'optimal'
         control, the angle that sends every apex to one height).
     """
-    fig = Figure(figsize=(11.5, 4.6), layout="constrained")
+    fig = canvas(figure, (11.5, 4.6))
     slices, plane = fig.subplots(1, 2)
     y = surface.y.to_numpy()
     drawn = list(dict.fromkeys(float(surface.alpha0.sel(alpha0=alpha, method="nearest"))

@@ -7,8 +7,10 @@ from collections.abc import Sequence
 
 import numpy as np
 import xarray as xr
+from matplotlib.axes import Axes
+from matplotlib.figure import FigureBase
 
-from . import Figure
+from . import canvas, canvas_axes
 from .style import axis_label
 
 CLASS_STYLES = {"robust": ("#1a7f37", "-", "inside ρ"),
@@ -22,14 +24,23 @@ def _title(result: xr.Dataset) -> str:
             f"{a['policy']} policy")
 
 
-def survival_figure(results: xr.Dataset | Sequence[xr.Dataset]) -> Figure:
+def survival_figure(results: xr.Dataset | Sequence[xr.Dataset],
+                    *, figure: FigureBase | None = None) -> FigureBase:
     """Fraction of walkers still in their gait against steps, one curve per start class.
 
     ``results`` is one ``monte_carlo`` Dataset or a sequence of them (one panel each, e.g. one
     per energy or per policy).
+
+    Parameters
+    ----------
+    results : xarray.Dataset or sequence of xarray.Dataset
+        ``monte_carlo`` results, one panel each.
+    figure : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure to draw into, to compose with one's own panels (one of
+        ``fig.subfigures(1, 2)``, say); by default a new one.
     """
     results = [results] if isinstance(results, xr.Dataset) else list(results)
-    fig = Figure(figsize=(4.6 * len(results), 3.8), layout="constrained")
+    fig = canvas(figure, (4.6 * len(results), 3.8))
     axes = fig.subplots(1, len(results), squeeze=False)[0]
     for ax, result in zip(axes, results):
         for name, (colour, style, label) in CLASS_STYLES.items():
@@ -46,11 +57,22 @@ def survival_figure(results: xr.Dataset | Sequence[xr.Dataset]) -> Figure:
     return fig
 
 
-def survival_map_figure(result: xr.Dataset) -> Figure:
+def survival_map_figure(result: xr.Dataset,
+                        *, ax: Axes | None = None, figure: FigureBase | None = None) -> FigureBase:
     """Start states on S coloured by the steps each walker took, over the outlines of ρ and V
-    (the result's ``robust_region`` and ``viable_region``)."""
-    fig = Figure(figsize=(6.4, 4.6), layout="constrained")
-    ax = fig.subplots()
+    (the result's ``robust_region`` and ``viable_region``).
+
+    Parameters
+    ----------
+    result : xarray.Dataset
+        One ``monte_carlo`` result.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw into, beside one's own panels; by default new axes on ``figure``.
+    figure : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure to draw into, to compose with one's own panels (one of
+        ``fig.subfigures(1, 2)``, say); by default a new one.
+    """
+    fig, ax = canvas_axes(ax, figure, (6.4, 4.6))
     gait = result.attrs["gait"]
     r, vy = result["r"].values, result["vy"].values
     for kind, colour in (("viable", "#d4a017"), ("robust", "#1a7f37")):

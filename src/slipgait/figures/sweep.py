@@ -6,19 +6,29 @@ from __future__ import annotations
 import numpy as np
 import xarray as xr
 from matplotlib import colormaps
+from matplotlib.figure import FigureBase
 
 from ..codes import Gait
-from . import Figure
+from . import canvas
 from .style import axis_label
 
 GAIT_STYLES = {Gait.WALK: "--", Gait.RUN: "-"}
 """Line style per gait: walking dashed, running solid (as Fig. VxVblStbl d)."""
 
 
-def sweep_figure(ds: xr.Dataset) -> Figure:
+def sweep_figure(ds: xr.Dataset, *, figure: FigureBase | None = None) -> FigureBase:
     """Three panels: (a) transition energy vs the parameter (for an energy sweep, the fastest
-    robust speeds vs energy), (b) robust areas vs energy, (c) Froude range vs energy."""
-    fig = Figure(figsize=(14.0, 4.2), layout="constrained")
+    robust speeds vs energy), (b) robust areas vs energy, (c) Froude range vs energy.
+
+    Parameters
+    ----------
+    ds : xarray.Dataset
+        ``sweeps.sweep`` result.
+    figure : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure to draw into, to compose with one's own panels (one of
+        ``fig.subfigures(1, 2)``, say); by default a new one.
+    """
+    fig = canvas(figure, (14.0, 4.2))
     first, areas, froude = fig.subplots(1, 3)
     values = ds["value"].values
     name, unit = ds["value"].attrs["long_name"], ds["value"].attrs["units"]

@@ -1,26 +1,30 @@
 """Figure of one simulated trajectory: body path and vertical ground reaction force per leg."""
 
+from matplotlib.figure import FigureBase
 from matplotlib.patches import Patch
 
 from ..codes import Phase
 from ..trajectory import LEGS, Trajectory
-from . import Figure
+from . import canvas
 from .style import LEG_COLOURS, PHASE_COLOURS, shade_phases
 
 
-def trajectory_figure(traj: Trajectory) -> Figure:
+def trajectory_figure(traj: Trajectory, *, figure: FigureBase | None = None) -> FigureBase:
     """Body height along the path, and vertical GRF of each leg over time, phases shaded.
 
     Parameters
     ----------
     traj : Trajectory
         A simulation from ``slipgait.simulate``.
+    figure : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure to draw into, to compose with one's own panels (one of
+        ``fig.subfigures(1, 2)``, say); by default a new one.
 
     Returns
     -------
-    matplotlib.figure.Figure
+    matplotlib.figure.Figure or SubFigure
     """
-    fig = Figure(figsize=(9, 6), layout="constrained")
+    fig = canvas(figure, (9, 6))
     path, force = fig.subplots(2, 1)
     shade_phases(path, traj.x, traj.phase)
     path.plot(traj.x, traj.y, color="k", lw=1.5, label="centre of mass")

@@ -1,16 +1,31 @@
 """Appendix C figure: transition-point determination. Hip signal (left axis) and the
 instantaneous frequency (right axis) with an arrow at its highest peak (paper fig. TransPoint)."""
 
+from matplotlib.axes import Axes
+from matplotlib.figure import FigureBase
 
 from ..analysis.phase import PhaseAnalysis
-from . import Figure
+from . import canvas_axes
 
 
-def transition_point_figure(analysis: PhaseAnalysis, what: str = "") -> Figure:
+def transition_point_figure(analysis: PhaseAnalysis, what: str = "", *, ax: Axes | None = None,
+                            figure: FigureBase | None = None) -> FigureBase:
     """Detrended hip height and instantaneous frequency, the transition marked; ``what`` names
-    the signal in the title (e.g. the strategy of a simulated transition)."""
-    fig = Figure(figsize=(9, 3.8), layout="constrained")
-    ax = fig.subplots()
+    the signal in the title (e.g. the strategy of a simulated transition).
+
+    Parameters
+    ----------
+    analysis : analysis.PhaseAnalysis
+        ``analyze_phase`` of a recorded or simulated transition.
+    what : str
+        The signal's name, for the title.
+    ax : matplotlib.axes.Axes, optional
+        Axes to draw into, beside one's own panels; by default new axes on ``figure``.
+    figure : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure to draw into, to compose with one's own panels (one of
+        ``fig.subfigures(1, 2)``, say); by default a new one.
+    """
+    fig, ax = canvas_axes(ax, figure, (9, 3.8))
     ax.plot(analysis.t, 100 * analysis.signal, color="0.3", lw=1.0)
     ax.set(xlabel="time t [s]", ylabel="hip height, detrended [cm]",
            title="Transition point: peak of the instantaneous frequency"

@@ -11,10 +11,11 @@ from collections.abc import Iterable
 
 import numpy as np
 import xarray as xr
+from matplotlib.figure import FigureBase
 from matplotlib.patches import Patch
 
 from ..codes import Gait
-from . import Figure
+from . import canvas
 from .region_plane import fill_mask
 from .style import GAIT_COLOURS, LABEL_BOX, axis_label
 
@@ -62,7 +63,7 @@ def _in_sets(one: xr.Dataset, r: float, vy: float) -> bool:
 
 def transition_regions_figure(regions: xr.Dataset, energies: Iterable[float], delta_alpha: float,
                               examples: dict | None = None, example_energy: float | None = None
-                              ) -> Figure:
+                              , *, figure: FigureBase | None = None) -> FigureBase:
     """Transition regions at ``energies`` and, right, numbered example transitions.
 
     Parameters
@@ -79,10 +80,13 @@ def transition_regions_figure(regions: xr.Dataset, energies: Iterable[float], de
         its arrival at the symmetric target (``TransitionResult.path()``).
     example_energy : float, optional
         Energy [J] of the examples (default: the last of ``energies``).
+    figure : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure to draw into, to compose with one's own panels (one of
+        ``fig.subfigures(1, 2)``, say); by default a new one.
     """
     energies = list(energies)
     panels = len(energies) + bool(examples)
-    fig = Figure(figsize=(4.3 * panels, 4.4), layout="constrained")
+    fig = canvas(figure, (4.3 * panels, 4.4))
     axes = fig.subplots(1, panels, squeeze=False, sharey=True)[0]
     for ax, E in zip(axes, energies):
         _draw_sets(ax, regions.sel(energy=E, delta_alpha=delta_alpha))

@@ -12,17 +12,30 @@ from collections.abc import Iterable
 
 import numpy as np
 import xarray as xr
+from matplotlib.figure import FigureBase
 
 from ..codes import Gait
-from . import Figure
+from . import canvas
 from .robust_areas import delta_colours
 from .style import axis_label
 
 
-def viability_figure(regions: xr.Dataset, energies: Iterable[float]) -> Figure:
-    """Viable running and walking regions at each of ``energies`` [J], one shade per Δα."""
+def viability_figure(regions: xr.Dataset, energies: Iterable[float],
+                     *, figure: FigureBase | None = None) -> FigureBase:
+    """Viable running and walking regions at each of ``energies`` [J], one shade per Δα.
+
+    Parameters
+    ----------
+    regions : xarray.Dataset
+        ``compute_regions`` output.
+    energies : iterable of float
+        The energies [J] drawn, one row of panels each.
+    figure : matplotlib.figure.Figure or SubFigure, optional
+        An empty figure to draw into, to compose with one's own panels (one of
+        ``fig.subfigures(1, 2)``, say); by default a new one.
+    """
     energies = list(energies)
-    fig = Figure(figsize=(7.5, 2.6 * len(energies)), layout="constrained")
+    fig = canvas(figure, (7.5, 2.6 * len(energies)))
     axes = fig.subplots(len(energies), 2, squeeze=False)
     deltas = np.sort(regions["delta_alpha"].values)
     shades = delta_colours(deltas)

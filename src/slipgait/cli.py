@@ -245,6 +245,15 @@ CACHE_DIR = typer.Option(None, "--cache-dir", help="Cache folder of the maps (de
                                                     "$SLIPGAIT_CACHE_DIR or the user cache "
                                                     "folder).")
 """The ``--cache-dir`` option, the same on every command that computes maps."""
+DASK = typer.Option(False, "--dask", help="Compute the return maps with Dask: on the workers "
+                                          "of --scheduler, else on a LocalCluster of one "
+                                          "worker per core here (its dashboard's link "
+                                          "printed).")
+"""The ``--dask`` option, the same on every command that can send its maps to Dask."""
+SCHEDULER = typer.Option(None, "--scheduler", metavar="ADDRESS",
+                         help="Dask scheduler address (tcp://host:port): compute the return "
+                              "maps on its workers (--dask implied). Default: here.")
+"""The ``--scheduler`` option, the same on every command that can send its maps to Dask."""
 
 MODEL = None
 """Marks the ``params`` argument of a command: ``with_model_options`` replaces it by the model
@@ -478,6 +487,8 @@ def maps(
                              help="State/angle grid: 'paper' (121 x 121 states, alpha 45-90 "
                                   "deg every 0.1 deg) or 'quick' (31 x 31, every 0.5 deg)."),
     out: Path = typer.Option(None, "--out", "-o", help="Also write the maps to this .zarr store."),
+    scheduler: str = SCHEDULER,
+    dask: bool = DASK,
     threads: int = THREADS,
     cache_dir: Path = CACHE_DIR,
     params: SLIPParams = MODEL,
@@ -489,7 +500,7 @@ def maps(
     if out is not None:
         check_maps_target(out, "--out")
     ds = compute_maps(energies, _grid(grid), params, options, cache_dir=cache_dir, threads=threads,
-                      progress=True)
+                      progress=True, executor=_executor(dask), scheduler=scheduler)
     show(tables.fractions_table(outcome_fractions(ds)))
     if out is not None:
         _say_written(f"maps written to {write_maps(ds, out)}")
@@ -515,6 +526,8 @@ def regions(
     figure: Path = typer.Option(None, "--figure", "-f",
                                 help="Write the robust-region figure (areas vs energy per "
                                      "delta alpha); the suffix picks the format."),
+    scheduler: str = SCHEDULER,
+    dask: bool = DASK,
     threads: int = THREADS,
     cache_dir: Path = CACHE_DIR,
     params: SLIPParams = MODEL,
@@ -528,7 +541,8 @@ def regions(
     out = _file(out, "--out", NETCDF_SUFFIXES)
     figure = _file(figure, "--figure")
     maps_ds = compute_maps(energies, _grid_for(grid, deltas), params, options, cache_dir=cache_dir,
-                           threads=threads, progress=True)
+                           threads=threads, progress=True, executor=_executor(dask),
+                           scheduler=scheduler)
     reg = compute_regions(maps_ds, deltas, rule=rule)
     show(tables.areas_table(reg))
     from .figures.robust_areas import robust_areas_figure
@@ -824,12 +838,8 @@ def sweep(
     grid: str = choice("quick", "--grid", choices=GRIDS,
                        help="Grid of the maps: 'quick' (default for "
                                                      "sweeps) or 'paper'."),
-    scheduler: str = typer.Option(None, "--scheduler",
-                                  help="Dask scheduler address (tcp://host:port): run the maps "
-                                       "and gait searches on its workers. Default: local."),
-    dask: bool = typer.Option(False, "--dask",
-                              help="Use Dask without a scheduler: a LocalCluster on this "
-                                   "machine."),
+    scheduler: str = SCHEDULER,
+    dask: bool = DASK,
     out: Path = typer.Option(None, "--out", "-o", help="Write the sweep to a .nc file."),
     figure: Path = typer.Option(None, "--figure", "-f",
                                 help="Write the sweep figure (suffix picks the format)."),
@@ -857,7 +867,7 @@ def sweep(
                          "to start it, or fewer values or energies.")
     result = run(param, values, energies, delta_alpha, the_grid, params,
                  options, scale_energies=scale_energies,
-                 executor="dask" if dask else None, scheduler=scheduler,
+                 executor=_executor(dask), scheduler=scheduler,
                  cache_dir=cache_dir, threads=threads, progress=True)
     show(tables.sweep_table(result))
     from .figures.sweep import sweep_figure
@@ -881,11 +891,8 @@ def calibrate(
     out: Path = typer.Option(None, "--out", "-o", help="Write the calibration to a .nc file."),
     figure: Path = typer.Option(None, "--figure", "-f",
                                 help="Write the misfit of each claim against the parameter."),
-    scheduler: str = typer.Option(None, "--scheduler",
-                                  help="Dask scheduler address (tcp://host:port) for the maps. "
-                                       "Default: local."),
-    dask: bool = typer.Option(False, "--dask", help="Use Dask without a scheduler: a "
-                                                    "LocalCluster on this machine."),
+    scheduler: str = SCHEDULER,
+    dask: bool = DASK,
     threads: int = THREADS,
     cache_dir: Path = CACHE_DIR,
     params: SLIPParams = MODEL,
@@ -898,8 +905,7 @@ def calibrate(
 
     out = _file(out, "--out", NETCDF_SUFFIXES)
     figure = _file(figure, "--figure")
-    resources = Resources(cache_dir, threads, executor="dask" if dask else None,
-                          scheduler=scheduler)
+    resources = Resources(cache_dir, threads, executor=_executor(dask), scheduler=scheduler)
     result = run(values, param, _grid(grid), params, progress=True, resources=resources,
                  options=options)
     show(tables.calibration_table(result))
@@ -1038,6 +1044,8 @@ def reproduce(
                         help="Which paper: 'martinez-salazar' (this package's, default) or "
                              "'seyfarth2003' (Seyfarth, Geyer & Herr 2003, swing-leg "
                              "retraction, on the apex map: about 3 minutes, --quick 30 s)."),
+    scheduler: str = SCHEDULER,
+    dask: bool = DASK,
     threads: int = THREADS,
     cache_dir: Path = CACHE_DIR,
     params: dict = MODEL,
@@ -1061,7 +1069,8 @@ def reproduce(
     try:
         result = run(out, quick=quick, console=console, preset=preset, params=model,
                      cache_dir=cache_dir, threads=threads, beyond=True if beyond else None,
-                     finer=finer, paper=paper)
+                     finer=finer, paper=paper, executor=_executor(dask),
+                     scheduler=scheduler)
     except KeyboardInterrupt:
         error_console.print(Text("interrupted: the report holds the finished stages",
                                  style="bold red"))
@@ -1144,6 +1153,12 @@ def _grid_for(name: str, delta_alpha):
     grid = _grid(name)
     check_delta_alpha(delta_alpha, grid.alpha_span, grid.delta_alpha_floor)
     return grid
+
+
+def _executor(dask: bool) -> str | None:
+    """The ``executor`` of ``compute_maps`` for ``--dask``: "dask", else None (which is Dask
+    exactly when a scheduler is given)."""
+    return "dask" if dask else None
 
 
 def _grid(name: str):

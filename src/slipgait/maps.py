@@ -42,7 +42,7 @@ from .params import (
     check_number,
     parse_distinct,
 )
-from .progress import map_progress, say, wanted
+from .progress import map_progress, noticed, say, wanted
 from .section import check_energy, r_range, vy_limit
 from .step import (ALPHA_MIN_DEG, MAX_STRIDE, check_conserves_energy, check_fits_in_memory,
                    check_stride, check_threads, step_angles)
@@ -329,8 +329,8 @@ def dask_client(scheduler: str | None,
                 progress: bool | None = None) -> Iterator["distributed.Client"]:  # noqa: F821
     """A Dask client: to ``scheduler`` ("tcp://host:port") if given, else the current client,
     else a LocalCluster of one single-threaded worker process per core with its dashboard on
-    (``DASHBOARD_ADDRESS``), closed afterwards. Where a person watches (``progress``, as
-    ``progress.wanted`` reads it) the dashboard's link is printed."""
+    (``DASHBOARD_ADDRESS``), closed afterwards. The dashboard's link is printed unless
+    ``progress`` is False or, by default, under CI (``progress.noticed``): in a log too."""
     from distributed import Client, LocalCluster
 
     if scheduler is None:
@@ -356,8 +356,8 @@ def dask_client(scheduler: str | None,
 
 
 def _announced(client, progress: bool | None):
-    """``client``, after printing where its dashboard is (if it has one and a person watches)."""
-    if wanted(progress) and client.dashboard_link:
+    """``client``, after printing where its dashboard is (if it has one; ``noticed``)."""
+    if noticed(progress) and client.dashboard_link:
         say(f"Dask dashboard: {client.dashboard_link}")
     return client
 

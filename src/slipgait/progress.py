@@ -2,8 +2,9 @@
 with ipywidgets, a line redrawn in place without), plain lines in a log, or nothing.
 
 Every public function that may compute for long takes ``progress``: True, False, or None (the
-default), which shows progress where a person watches — a terminal or a Jupyter notebook — and
-not in a log, a pipe or CI (``watched``).
+default), which shows a bar where a person watches — a terminal or a Jupyter notebook
+(``watched``) — and, in a log or a pipe, plain lines for work that lasts longer than
+``LOG_INTERVAL_S`` (a short call stays silent); nothing under CI.
 """
 
 from __future__ import annotations
@@ -35,6 +36,13 @@ def wanted(progress: bool | None) -> bool:
     return watched() if progress is None else bool(progress)
 
 
+def noticed(progress: bool | None) -> bool:
+    """Whether a one-line notice of a long run (a Dask dashboard's link) is written: for
+    ``progress`` True, and for None (the default) anywhere but under CI — on a terminal, in a
+    notebook and in a log alike."""
+    return bool(progress) if progress is not None else not os.environ.get("CI")
+
+
 def say(line: str) -> None:
     """One line of information for the person watching, on standard error (as the bars)."""
     Console(stderr=True, highlight=False).print(line, markup=False, soft_wrap=True)
@@ -47,10 +55,15 @@ def map_progress(total: int, enabled: bool | None, description: str = "return ma
 
     On a terminal a rich bar is drawn; in a Jupyter notebook, where rich's live display needs
     ipywidgets and plain lines would fill a red stderr box, tqdm's (``_notebook_bar``). Elsewhere (a
-    pipe, a log file, CI) a bar cannot be redrawn, so plain lines go to stderr instead: one
-    every ``LOG_INTERVAL_S`` seconds, and a last one that says whether the work completed or
-    where it stopped.
+    pipe, a log file) a bar cannot be redrawn, so plain lines go to stderr instead: one every
+    ``LOG_INTERVAL_S`` seconds, and a last one that says whether the work completed or where
+    it stopped — by default (``enabled`` None) only for work that lasts longer than
+    ``LOG_INTERVAL_S``, so that a script's short calls leave its log alone; under CI, nothing.
     """
+    if enabled is None and noticed(None) and not watched():
+        with _log_progress(total, description, sys.stderr, only_if_long=True) as advance:
+            yield advance
+        return
     if not wanted(enabled):
         yield lambda n: None
         return
@@ -83,10 +96,17 @@ def _notebook_bar():
 
 
 @contextlib.contextmanager
-def _log_progress(total: int, description: str, stream, clock=time.monotonic):
-    """Plain-text progress lines on ``stream`` (see ``map_progress``)."""
+def _log_progress(total: int, description: str, stream, clock=None, only_if_long: bool = False):
+    """Plain-text progress lines on ``stream`` (see ``map_progress``), timed by ``clock``
+    (default ``time.monotonic``); ``only_if_long``: the last line only after a line between
+    (the work lasted ``LOG_INTERVAL_S`` or more)."""
+    clock = time.monotonic if clock is None else clock
     start = clock()
     state = {"done": 0, "logged": start}
+
+    def last(text: str) -> None:
+        if not only_if_long or state["logged"] > start:
+            _line(stream, text)
 
     def advance(n: int) -> None:
         state["done"] += n
@@ -98,11 +118,9 @@ def _log_progress(total: int, description: str, stream, clock=time.monotonic):
     try:
         yield advance
     except BaseException:
-        _line(stream, f"{description}: stopped at {state['done']}/{total} after "
-                      f"{_clock(clock() - start)}")
+        last(f"{description}: stopped at {state['done']}/{total} after {_clock(clock() - start)}")
         raise
-    _line(stream, f"{description}: {state['done']}/{total} completed in "
-                  f"{_clock(clock() - start)}")
+    last(f"{description}: {state['done']}/{total} completed in {_clock(clock() - start)}")
 
 
 def _line(stream, text: str) -> None:

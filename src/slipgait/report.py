@@ -263,7 +263,8 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
               console: Console | None = None, preset: str = "paper", *,
               params: SLIPParams | None = None, cache_dir: str | Path | None = None,
               threads: int | None = None, beyond: bool | None = None,
-              finer: bool = True, paper: str = "martinez-salazar") -> Reproduction:
+              finer: bool = True, paper: str = "martinez-salazar",
+              executor: str | None = None, scheduler: str | None = None) -> Reproduction:
     """Run the pipeline and write every figure, table and ``report.html`` to ``out``.
 
     Parameters
@@ -297,8 +298,15 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
     paper : {"martinez-salazar", "seyfarth2003"}
         Which paper (``PAPERS``): the paper of this package (default), or Seyfarth, Geyer &
         Herr (2003) on the apex map (``seyfarth_report.reproduce_seyfarth``, their model:
-        ``preset``, ``params``, ``cache_dir``, ``beyond`` and ``finer`` do not apply and are
-        refused; ``quick`` gives coarser scans).
+        ``preset``, ``params``, ``cache_dir``, ``beyond``, ``finer``, ``executor`` and
+        ``scheduler`` do not apply and are refused; ``quick`` gives coarser scans).
+    executor : {"local", "dask"}, optional
+        Where every stage's return maps are computed, as for ``compute_maps`` (default: here;
+        "dask" when a ``scheduler`` is given). The sweeps of the studies beyond the paper go
+        there too; the few maps of the Monte Carlo study are computed here.
+    scheduler : str, optional
+        A Dask scheduler's address ("tcp://host:port"); with "dask" and none, a LocalCluster
+        of one worker per core, its dashboard link printed.
 
     Returns
     -------
@@ -308,21 +316,23 @@ def reproduce(out: str | Path = "reproduction", quick: bool = False,
     Raises
     ------
     ValueError, TypeError
-        For an unknown preset, a bad ``params``, ``threads`` or output folder, before any
-        stage runs.
+        For an unknown preset, a bad ``params``, ``threads``, executor or output folder,
+        before any stage runs.
     KeyboardInterrupt
         After an interrupt, once the report of the finished stages is written.
     """
     if paper == "seyfarth2003":
         return _reproduce_seyfarth(out, quick, console, threads, preset=preset, params=params,
-                                   cache_dir=cache_dir, beyond=beyond, finer=finer)
+                                   cache_dir=cache_dir, beyond=beyond, finer=finer,
+                                   executor=executor, scheduler=scheduler)
     if paper not in PAPERS:
         raise ValueError(f"`paper` must be one of {list(PAPERS)}, got {paper!r}.")
     preset_params = SLIPParams.preset(preset)
     params = preset_params if params is None else check_instance(params, SLIPParams, "params")
     label = preset if params == preset_params else "custom"
     setting = Setting(Grid.quick() if quick else Grid.paper(), params,
-                      Resources(cache_dir, threads, progress=True),
+                      Resources(cache_dir, threads, progress=True, executor=executor,
+                                scheduler=scheduler),
                       beyond=quick if beyond is None else bool(beyond), finer=bool(finer),
                       commit=source_commit())  # the code loaded now, whatever lands meanwhile
     out = check_output_folder(out, "out")
@@ -605,7 +615,8 @@ def _retraction(pipeline, setting):
     result = sweep("retraction_rate", PAPER.retraction_rates, PAPER.energies,
                    PAPER.transition_delta, grid=setting.grid, params=setting.params,
                    cache_dir=setting.resources.cache_dir, threads=setting.threads,
-                   progress=True)
+                   progress=True, executor=setting.resources.executor,
+                   scheduler=setting.resources.scheduler)
     pipeline.figure("fig_beyond_retraction", retraction_figure(result))
     pipeline.table("table_retraction_answers", retraction_answers(result), ANSWER_COLUMNS)
     pipeline.table("table_retraction", sweep_frame(result), sweep_columns("retraction_rate"))

@@ -206,16 +206,47 @@ def test_sweep_command(tmp_path):
     assert bad.exit_code == 2 and "'g' is not one of m, k, r0, retraction_rate" in bad.output
 
 
-@pytest.mark.parametrize("command", [["sweep", "--param", "k", "--values", "20000"],
-                                     ["calibrate", "--values", "20000,25000"]])
+@pytest.mark.parametrize("command", [["sweep", "--param", "k", "--values", "20000",
+                                      "--energies", "800"],
+                                     ["calibrate", "--values", "20000,25000", "--grid", "quick"],
+                                     ["maps", "-E", "800", "--grid", "quick"],
+                                     ["regions", "-E", "800", "--grid", "quick"]])
 def test_a_scheduler_address_alone_sends_the_maps_to_dask(command, tmp_path, monkeypatch):
     import slipgait.maps
 
     monkeypatch.setattr(slipgait.maps, "SCHEDULER_TIMEOUT_S", 1)
-    result = runner.invoke(app, [*command, "--energies" if command[0] == "sweep" else "--grid",
-                                 "800" if command[0] == "sweep" else "quick", "--scheduler",
-                                 "tcp://127.0.0.1:9", "--cache-dir", str(tmp_path)])
+    result = runner.invoke(app, [*command, "--scheduler", "tcp://127.0.0.1:9", "--cache-dir",
+                                 str(tmp_path)])
     assert result.exit_code == 2 and "Cannot reach the Dask scheduler" in result.output
+
+
+@pytest.mark.parametrize("options, executor, scheduler", [
+    ([], None, None), (["--dask"], "dask", None),
+    (["--scheduler", "tcp://10.0.0.1:8786"], None, "tcp://10.0.0.1:8786")])
+def test_reproduce_sends_its_maps_where_dask_and_scheduler_say(options, executor, scheduler,
+                                                              tmp_path, monkeypatch):
+    """``reproduce --dask`` / ``--scheduler`` reach every stage's maps (``Resources``)."""
+    import slipgait.report
+
+    calls = []
+    monkeypatch.setattr(slipgait.report, "reproduce",
+                        lambda out, **kwargs: calls.append(kwargs) or
+                        slipgait.report.Reproduction(tmp_path / "report.html", []))
+    result = runner.invoke(app, ["reproduce", "--quick", "--out", str(tmp_path), *options])
+    assert result.exit_code == 0, result.output
+    assert (calls[0]["executor"], calls[0]["scheduler"]) == (executor, scheduler)
+
+
+def test_maps_on_a_local_dask_cluster_equal_the_maps_here(tmp_path, capsys):
+    """``slipgait maps --dask``: a LocalCluster computes the same maps, bit for bit."""
+    import xarray as xr
+
+    here, there = tmp_path / "here.zarr", tmp_path / "there.zarr"
+    for out, options in ((here, []), (there, ["--dask"])):
+        result = runner.invoke(app, ["maps", "-E", "800", "--grid", "quick", "--cache-dir",
+                                     str(tmp_path / out.stem), "--out", str(out), *options])
+        assert result.exit_code == 0, result.output
+    xr.testing.assert_identical(xr.open_zarr(here).load(), xr.open_zarr(there).load())
 
 
 SIMULATE = ["simulate", "-E", "820", "--r", "0.97", "--alpha", "69"]

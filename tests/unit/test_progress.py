@@ -98,3 +98,27 @@ def test_a_map_computation_says_first_how_much_work_it_is(tmp_path, capsys):
     assert "1 return map to compute on Grid.quick()" in capsys.readouterr().err
     sg.compute_maps([840.0], Grid.quick(), cache_dir=tmp_path, progress=True, threads=1)
     assert "to compute" not in capsys.readouterr().err  # cached: nothing to estimate
+
+
+@pytest.mark.parametrize("seconds, ci, lines", [
+    (10.0, None, []),
+    (70.0, None, ["return maps: 2/4 after 0:00:35", "return maps: 4/4 completed in 0:01:10"]),
+    (70.0, "true", [])])
+def test_by_default_a_log_gets_lines_for_work_that_lasts(monkeypatch, capsys, seconds, ci,
+                                                         lines):
+    """A script writing a log (``python study.py > log 2>&1``) had no progress at all by
+    default; now lines every 30 s for long work, nothing for a short call, nothing under CI."""
+    clock = Clock()
+    monkeypatch.setattr(progress.time, "monotonic", clock)
+    if ci is None:
+        monkeypatch.delenv("CI", raising=False)
+    else:
+        monkeypatch.setenv("CI", ci)
+    assert not progress.watched()  # pytest's captured stderr is not a terminal
+    with progress.map_progress(4, None) as advance:
+        for _ in range(4):
+            clock.now += seconds / 4
+            advance(1)
+    assert capsys.readouterr().err.splitlines() == lines
+    assert progress.noticed(None) is (ci is None)
+    assert progress.noticed(True) and not progress.noticed(False)

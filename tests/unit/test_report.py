@@ -313,7 +313,12 @@ def test_model_options_change_the_preset_and_reach_every_stage(tmp_path, monkeyp
 
 @pytest.mark.parametrize("kwargs, match", [({"threads": 0}, "threads"),
                                            ({"params": "paper"}, "params"),
-                                           ({"preset": "fast"}, "preset")])
+                                           ({"preset": "fast"}, "preset"),
+                                           ({"executor": "spark"}, "executor"),
+                                           ({"executor": "local", "scheduler": "tcp://h:1"},
+                                            "scheduler"),
+                                           ({"paper": "seyfarth2003", "executor": "dask"},
+                                            "`executor` do not apply")])
 def test_bad_input_to_reproduce_is_refused_before_any_stage(kwargs, match, tmp_path,
                                                               monkeypatch):
     import slipgait.report as report

@@ -775,11 +775,17 @@ at 840 J and about 0.73 at 780 J on the paper grid (``compare_map_kernel.py --fu
 side, 2026-12-18)."""
 
 
-def work_seconds(energies, grid: Grid, params: SLIPParams,
-                 threads: int | None) -> tuple[int, float, float]:
+COMPILE_S = (50.0, 100.0)
+"""Time [s] the step kernels take to compile before the first map of a fresh install (no
+compiled copy on disk): 78 s for a quick-grid map whose steps take 1 s, measured with an empty
+``NUMBA_CACHE_DIR`` (2026-12-23), 59–63 s under load before (issue #40)."""
+
+
+def work_seconds(energies, grid: Grid, params: SLIPParams, threads: int | None,
+                 compiling: bool = False) -> tuple[int, float, float]:
     """How much a map computation is: the feasible (state, angle) steps of ``energies`` [J]
     on ``grid``, and the least and most time [s] they take here (``STEP_COST_S`` over
-    ``threads``, all cores when None)."""
+    ``threads``, all cores when None; with ``compiling``, ``COMPILE_S`` first)."""
     import numba
 
     steps = 0
@@ -789,16 +795,19 @@ def work_seconds(energies, grid: Grid, params: SLIPParams,
                                                           params))) * grid.alpha.size
     cores = threads or numba.config.NUMBA_NUM_THREADS
     share = STRIDED_SHARE if grid.angle_stride > 1 else (1.0, 1.0)
-    low, high = (steps * cost * part / cores for cost, part in zip(STEP_COST_S, share))
+    low, high = (steps * cost * part / cores + (first if compiling else 0.0)
+                 for cost, part, first in zip(STEP_COST_S, share, COMPILE_S))
     return steps, low, high
 
 
-def work_estimate(energies, grid: Grid, params: SLIPParams, threads: int | None) -> str:
+def work_estimate(energies, grid: Grid, params: SLIPParams, threads: int | None,
+                  compiling: bool = False) -> str:
     """One line saying how much a map computation is and about how long it takes here
-    (``work_seconds``; with Dask pass None for ``threads`` and read it per worker)."""
+    (``work_seconds``; with Dask pass None for ``threads`` and read it per worker), the
+    compile of the step kernels included when they are ``compiling`` first."""
     import numba
 
-    steps, low, high = work_seconds(energies, grid, params, threads)
+    steps, low, high = work_seconds(energies, grid, params, threads, compiling)
     cores = threads or numba.config.NUMBA_NUM_THREADS
     name = ("Grid.paper()" if grid == Grid.paper() else "Grid.quick()" if grid == Grid.quick()
             else "this grid")
@@ -806,7 +815,23 @@ def work_estimate(energies, grid: Grid, params: SLIPParams, threads: int | None)
     return (f"{count} return map{'s' if count > 1 else ''} to compute on {name} "
             f"({grid.n_r} × {grid.n_vy} states × {grid.alpha.size} angles, {steps:,} feasible "
             f"steps): about {duration_span(low, high)} on {cores} "
-            f"thread{'s' if cores > 1 else ''} here; each is cached for next time.")
+            f"thread{'s' if cores > 1 else ''} here"
+            + (", compiling the step kernels first (once: later runs start at once)"
+               if compiling else "") + "; each is cached for next time.")
+
+
+def _say_work_estimate(missing, grid: Grid, params: SLIPParams, threads: int | None,
+                       on_dask: bool) -> None:
+    """Say ``work_estimate`` of the ``missing`` energies' maps, computed here on ``threads`` or
+    ``on_dask`` (whose workers compile apart); when the map kernel compiles here first, the
+    line says so and stands for the kernels' ``COMPILE_NOTE``."""
+    from .kernels.stepmap import step_map_angles_batch
+    from .step import compile_announced, compiles_first
+
+    compiling = not on_dask and compiles_first(step_map_angles_batch)
+    say(work_estimate(missing, grid, params, None if on_dask else threads, compiling))
+    if compiling:
+        compile_announced()
 
 
 def duration_span(low: float, high: float) -> str:
@@ -927,7 +952,7 @@ def compute_maps(energies: ArrayLike | str, grid: Grid | None = None,
             _fill(arrays, position[E], ds)
             advance(grid.n_r)
         if missing and wanted(progress):
-            say(work_estimate(missing, grid, params, None if executor == "dask" else threads))
+            _say_work_estimate(missing, grid, params, threads, on_dask=executor == "dask")
         if executor == "dask":
             computed = _compute_dask(missing, grid, params, options, threads, advance, scheduler,
                                      progress)

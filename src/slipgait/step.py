@@ -259,20 +259,31 @@ the first ``simulate`` and the first map each took about a minute, in silence.""
 _COMPILE_SAID: list[bool] = []
 
 
-def announce_compile(kernel) -> None:
-    """Say ``COMPILE_NOTE`` (once a process, on stderr) before the first call of the numba
-    ``kernel`` when its on-disk cache holds no index for it, so that it is about to compile.
-    Reads numba's cache index path (``_cache._cache_file._index_path``); a numba without it
-    says nothing, which costs no result."""
-    if _COMPILE_SAID or kernel.signatures:
-        return
+def compiles_first(kernel) -> bool:
+    """Whether the next call of the numba ``kernel`` compiles it: no compiled copy in this
+    process and no index for it in numba's on-disk cache (``_cache._cache_file._index_path``;
+    a numba without that path gives False, which leaves a line out and costs no result)."""
+    if kernel.signatures:
+        return False
     try:
         index = Path(kernel._cache._cache_file._index_path)
     except AttributeError:  # another numba: stay silent rather than guess
-        return
-    if not index.exists():
-        _COMPILE_SAID.append(True)
+        return False
+    return not index.exists()
+
+
+def announce_compile(kernel) -> None:
+    """Say ``COMPILE_NOTE`` (once a process, on stderr) before the first call of the numba
+    ``kernel`` when it is about to compile (``compiles_first``)."""
+    if not _COMPILE_SAID and compiles_first(kernel):
+        compile_announced()
         say(COMPILE_NOTE)
+
+
+def compile_announced() -> None:
+    """Record that this process has said that the kernels compile (a map's work estimate says
+    it in its line), so that ``COMPILE_NOTE`` is not said again."""
+    _COMPILE_SAID.append(True)
 
 
 def _run_kernel(r, vy, vx, alpha_rad, params, options, recorder):

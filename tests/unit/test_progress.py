@@ -122,3 +122,27 @@ def test_by_default_a_log_gets_lines_for_work_that_lasts(monkeypatch, capsys, se
     assert capsys.readouterr().err.splitlines() == lines
     assert progress.noticed(None) is (ci is None)
     assert progress.noticed(True) and not progress.noticed(False)
+
+
+def test_a_first_map_says_its_kernels_compile_in_the_estimate_and_only_there(tmp_path, capsys,
+                                                                             monkeypatch):
+    """A fresh install's first quick map said "about 1 s" and then took a minute compiling;
+    its estimate now holds the compile, and the compile note is not said twice."""
+    import importlib
+
+    import slipgait as sg
+    from slipgait.maps import COMPILE_S, Grid, work_seconds
+
+    step = importlib.import_module("slipgait.step")  # the module (``sg.step`` is a function)
+
+    monkeypatch.setattr(step, "_COMPILE_SAID", [])
+    monkeypatch.setattr(step, "compiles_first", lambda kernel: True)  # as with no disk cache
+    sg.compute_maps([840.0], Grid.quick(), cache_dir=tmp_path, progress=True, threads=1)
+    err = capsys.readouterr().err
+    assert "compiling the step kernels first (once" in err
+    assert step.COMPILE_NOTE not in err  # the estimate said it
+    steps, low, high = work_seconds([840.0], Grid.quick(), sg.SLIPParams(), 1, compiling=True)
+    warm = work_seconds([840.0], Grid.quick(), sg.SLIPParams(), 1)
+    assert (low - warm[1], high - warm[2]) == pytest.approx(COMPILE_S)
+    sg.step(840.0, 0.97, 0.0, 69.0)  # a kernel compiling later in the process: said once
+    assert step.COMPILE_NOTE not in capsys.readouterr().err

@@ -46,6 +46,7 @@ nav:
       - Gaits and observables: api/gaits.md
       - Transitions and hopping: api/transitions.md
       - Signal analysis: api/analysis.md
+      - Figures: api/figures.md
       - Reproducing the paper: api/report.md
 plugins:
   - search

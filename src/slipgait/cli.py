@@ -80,28 +80,52 @@ def fail_cleanly(command):
 
     @functools.wraps(command)
     def wrapper(*args, **kwargs):
+        interrupts = []
         try:
             # SIGTERM interrupts as Ctrl-C does, so a command a batch system stops ends as
             # cleanly
-            with interrupts_handled_by(signal.default_int_handler):
+            with interrupts_handled_by(functools.partial(_interrupt, interrupts)):
                 return command(*args, **kwargs)
         except KeyboardInterrupt:
-            error_console.print(Text("interrupted: ", style="bold red")
-                                + Text("stopped; the files written before it are whole, none is "
-                                       "half-written"), highlight=False, soft_wrap=True)
-            # a compile cut short leaves llvmlite objects whose finalizers fail at exit, each
-            # printing "Exception ignored in … Traceback": the one line above is the message
-            sys.unraisablehook = _quiet
-            raise typer.Exit(code=130) from None
+            _say_interrupted()
         except (ValueError, TypeError, OSError) as err:
+            if interrupts:
+                _say_interrupted()
             message = str(err) if not isinstance(err, OSError) or err.strerror is None else (
                 f"{err.filename}: {err.strerror}" if err.filename else err.strerror)
             message = typed_names(message, command)
             error_console.print(Text("error: ", style="bold red") + Text(message),
                                 highlight=False, soft_wrap=True)
             raise typer.Exit(code=2) from err
+        except Exception:
+            if interrupts:  # the interrupt landed where it was swallowed, and broke the work
+                _say_interrupted()
+            raise
 
     return wrapper
+
+
+def _interrupt(interrupts: list, signum, frame) -> None:
+    """The handler of an interrupt during a command: noted in ``interrupts``, then a
+    ``KeyboardInterrupt``. Raised inside a finalizer (numba's compile runs llvmlite's), it is
+    swallowed there, printed as "Exception ignored in …", and the compile fails later with
+    another error (seen once under load: "RuntimeError: no compiled object yet for <Library
+    'finish'>", exit code 1): the note lets ``fail_cleanly`` end such a run as interrupted, and
+    from the interrupt on nothing unraisable is printed."""
+    interrupts.append(signum)
+    sys.unraisablehook = _quiet
+    signal.default_int_handler(signum, frame)
+
+
+def _say_interrupted() -> None:
+    """End an interrupted command: one line, exit code 130 (nothing unraisable printed after:
+    a compile cut short leaves llvmlite objects whose finalizers fail at exit, each printing
+    "Exception ignored in … Traceback")."""
+    error_console.print(Text("interrupted: ", style="bold red")
+                        + Text("stopped; the files written before it are whole, none is "
+                               "half-written"), highlight=False, soft_wrap=True)
+    sys.unraisablehook = _quiet
+    raise typer.Exit(code=130) from None
 
 
 API_NAMES = {"E": "energy", "n_walkers": "walkers", "n_steps": "steps",

@@ -856,6 +856,43 @@ def test_an_interrupt_during_the_first_compile_ends_in_one_line(tmp_path):
         assert stderr.strip().splitlines()[-1].startswith("interrupted: "), stderr
 
 
+def test_an_interrupt_a_finalizer_swallowed_still_ends_in_one_line(monkeypatch):
+    """SIGINT landing in a finalizer during numba's compile is swallowed there, and the compile
+    then fails with another error: once under load, exit code 1 and "RuntimeError: no compiled
+    object yet for <Library 'finish'>" after "Exception ignored in …"."""
+    import sys
+
+    import typer
+
+    from slipgait.cli import fail_cleanly
+
+    monkeypatch.setattr(sys, "unraisablehook", sys.unraisablehook)  # restored after
+    heard = []
+
+    @fail_cleanly
+    def compiling(swallowed: bool):
+        try:
+            signal.raise_signal(signal.SIGINT)
+        except KeyboardInterrupt:
+            heard.append(sys.unraisablehook)  # as a finalizer that swallows it
+            if not swallowed:
+                raise
+        raise RuntimeError("no compiled object yet for <Library 'finish'>")
+
+    for swallowed in (True, False):
+        with pytest.raises(typer.Exit) as stopped:
+            compiling(swallowed)
+        assert stopped.value.exit_code == 130
+    assert all(hook.__name__ == "_quiet" for hook in heard)  # nothing 'ignored' printed
+
+    @fail_cleanly
+    def broken():
+        raise RuntimeError("a bug")
+
+    with pytest.raises(RuntimeError, match="a bug"):  # without an interrupt: as it was
+        broken()
+
+
 def test_a_sweep_of_thousands_of_maps_says_its_cost_and_needs_yes(tmp_path):
     """``sweep --param retraction_rate`` with 2001 values started silently."""
     args = ["sweep", "--param", "retraction_rate", "--values", "0:2000:1", "--cache-dir",

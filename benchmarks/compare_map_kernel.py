@@ -17,7 +17,9 @@ minutes here; works with checkouts back to release 0.1.0): the map as each check
 it by default (from the angle scan by bands on, ``Grid.angle_stride`` 4), which is what the
 speed goals of issue #28 compare. ``--full E W`` computes that map with a swing leg retracting
 at W deg/s (``SLIPParams.retraction_rate``; checkouts from issue #29 on), to measure what
-retraction costs against W = 0 run beside it.
+retraction costs against W = 0 run beside it; ``--full E W LAW`` with the swing-leg law LAW
+(``retract`` or ``retract-from-apex``; checkouts from issue #38 on), as docs/numerics.md's
+table of what a retracting map costs was measured.
 """
 
 from __future__ import annotations
@@ -46,19 +48,22 @@ def sample(grid, params, n_states: int = 150, seed: int = 5) -> dict:
     return states
 
 
-def full_map(label: str, out: str, E: float = 840.0, retraction_rate: float = 0.0) -> None:
+def full_map(label: str, out: str, E: float = 840.0, retraction_rate: float = 0.0,
+             swing_law: str | None = None) -> None:
     """Time and save the whole paper-grid map at E, computed on one thread (with a swing leg
-    retracting at ``retraction_rate`` [deg/s] if it is not 0)."""
+    retracting at ``retraction_rate`` [deg/s] if it is not 0, by ``swing_law`` if given)."""
     from slipgait.maps import compute_maps
 
-    params = sg.SLIPParams(retraction_rate=retraction_rate) if retraction_rate else None
+    law = {} if swing_law is None else {"swing_law": swing_law}
+    params = sg.SLIPParams(retraction_rate=retraction_rate, **law) if retraction_rate else None
     compute_maps([E], sg.Grid(n_r=3, n_vy=3, alpha_step=5.0), params, use_cache=False,
                  threads=1)
     start = time.perf_counter()
     ds = compute_maps([E], sg.Grid.paper(), params, use_cache=False, threads=1)
     seconds = time.perf_counter() - start
     np.savez(out, **{name: ds[name].values for name in ("outcome", "r_next", "vy_next")})
-    retracting = f", retraction {retraction_rate:g} deg/s" if retraction_rate else ""
+    retracting = (f", retraction {retraction_rate:g} deg/s {swing_law or ''}".rstrip()
+                  if retraction_rate else "")
     print(f"{label} ({sg.__file__}): map of Grid.paper() at {E:g} J{retracting}, one thread: "
           f"{seconds:.1f} s")
 
@@ -66,7 +71,7 @@ def full_map(label: str, out: str, E: float = 840.0, retraction_rate: float = 0.
 def main() -> None:
     label, out = sys.argv[1], sys.argv[2]
     if sys.argv[3:4] == ["--full"]:
-        return full_map(label, out, *map(float, sys.argv[4:6]))
+        return full_map(label, out, *map(float, sys.argv[4:6]), *sys.argv[6:7])
     grid, params = sg.Grid.paper(), sg.SLIPParams()
     states = sample(grid, params)
     sg.step_angles(840.0, states[840.0][0][:2], states[840.0][1][:2], grid.alpha[:3], threads=1)

@@ -88,19 +88,17 @@ def fail_cleanly(command):
                 return command(*args, **kwargs)
         except KeyboardInterrupt:
             _say_interrupted()
-        except (ValueError, TypeError, OSError) as err:
-            if interrupts:
+        except Exception as err:
+            if interrupts:  # the interrupt landed where it was swallowed, and broke the work
                 _say_interrupted()
+            if not isinstance(err, (ValueError, TypeError, OSError)):
+                raise
             message = str(err) if not isinstance(err, OSError) or err.strerror is None else (
                 f"{err.filename}: {err.strerror}" if err.filename else err.strerror)
             message = typed_names(message, command)
             error_console.print(Text("error: ", style="bold red") + Text(message),
                                 highlight=False, soft_wrap=True)
             raise typer.Exit(code=2) from err
-        except Exception:
-            if interrupts:  # the interrupt landed where it was swallowed, and broke the work
-                _say_interrupted()
-            raise
 
     return wrapper
 

@@ -37,9 +37,9 @@ def wanted(progress: bool | None) -> bool:
 
 
 def noticed(progress: bool | None) -> bool:
-    """Whether a one-line notice of a long run (a Dask dashboard's link) is written: for
-    ``progress`` True, and for None (the default) anywhere but under CI — on a terminal, in a
-    notebook and in a log alike."""
+    """Whether progress and one-line notices of a long run (a Dask dashboard's link) are
+    written: for ``progress`` True, and for None (the default) anywhere but under CI — on a
+    terminal, in a notebook and in a log alike (``map_progress`` draws what each can show)."""
     return bool(progress) if progress is not None else not os.environ.get("CI")
 
 
@@ -51,7 +51,7 @@ def say(line: str) -> None:
 @contextlib.contextmanager
 def map_progress(total: int, enabled: bool | None, description: str = "return maps"):
     """Yield ``advance(n)``, which moves the progress of ``total`` units on by n; ``enabled``
-    None shows it where a person watches (``wanted``).
+    None shows it anywhere but under CI (``noticed``), as each output can show it.
 
     On a terminal a rich bar is drawn; in a Jupyter notebook, where rich's live display needs
     ipywidgets and plain lines would fill a red stderr box, tqdm's (``_notebook_bar``). Elsewhere (a
@@ -60,11 +60,7 @@ def map_progress(total: int, enabled: bool | None, description: str = "return ma
     it stopped — by default (``enabled`` None) only for work that lasts longer than
     ``LOG_INTERVAL_S``, so that a script's short calls leave its log alone; under CI, nothing.
     """
-    if enabled is None and noticed(None) and not watched():
-        with _log_progress(total, description, sys.stderr, only_if_long=True) as advance:
-            yield advance
-        return
-    if not wanted(enabled):
+    if not noticed(enabled):
         yield lambda n: None
         return
     console = Console(stderr=True)
@@ -73,7 +69,8 @@ def map_progress(total: int, enabled: bool | None, description: str = "return ma
             yield bar.update
         return
     if not console.is_terminal:
-        with _log_progress(total, description, sys.stderr) as advance:
+        with _log_progress(total, description, sys.stderr,
+                           only_if_long=enabled is None) as advance:
             yield advance
         return
     columns = (TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),

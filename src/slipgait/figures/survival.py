@@ -28,13 +28,11 @@ def survival_figure(results: xr.Dataset | Sequence[xr.Dataset],
                     *, figure: FigureBase | None = None) -> FigureBase:
     """Fraction of walkers still in their gait against steps, one curve per start class.
 
-    ``results`` is one ``monte_carlo`` Dataset or a sequence of them (one panel each, e.g. one
-    per energy or per policy).
-
     Parameters
     ----------
     results : xarray.Dataset or sequence of xarray.Dataset
-        ``monte_carlo`` results, one panel each.
+        One ``monte_carlo`` result or several, one panel each (e.g. one per energy or per
+        policy).
     figure : matplotlib.figure.Figure or SubFigure, optional
         An empty figure to draw into, to compose with one's own panels (one of
         ``fig.subfigures(1, 2)``, say); by default a new one.

@@ -39,10 +39,14 @@ def froude_mean_speed(traj: Trajectory) -> float:
     return float((distance / (traj.t[-1] - traj.t[0])) ** 2 / (traj.params.g * traj.params.r0))
 
 
+def excursion_pp(y: ArrayLike) -> float:
+    """Peak-to-peak range of the body heights ``y`` [m]."""
+    return float(np.max(y) - np.min(y))
+
+
 def hip_excursion_pp(traj: Trajectory, step: int | None = None) -> float:
     """Peak-to-peak height of the body [m], over one step or the whole trajectory."""
-    y = traj.y if step is None else traj.y[traj.step == step]
-    return float(np.max(y) - np.min(y))
+    return excursion_pp(traj.y if step is None else traj.y[traj.step == step])
 
 
 def hip_amplitude(traj: Trajectory, step: int | None = None) -> float:
@@ -97,18 +101,24 @@ def duty_factor(traj: Trajectory, leg: int = 0) -> float:
     return float(sum(end - start for start, end in contact_intervals(traj, leg)) / total)
 
 
-def step_duty_factor(traj: Trajectory, step: int) -> float:
-    """Mean over both legs of the fraction of one step that each leg is on the ground [1].
+def step_duty_factors(traj: Trajectory) -> np.ndarray:
+    """Per step, the mean over both legs of the fraction of the step that each leg is on the
+    ground [1], shape (number of steps,).
 
-    Over a symmetric gait this equals the stride duty factor of ``duty_factor``.
+    Over a symmetric gait this equals the stride duty factor of ``duty_factor``. Each leg's
+    contacts are found once for all steps.
     """
-    times = traj.t[traj.step == step]
-    start, end = float(times[0]), float(times[-1])
-    contact = 0.0
-    for leg in LEGS:
-        for low, high in contact_intervals(traj, leg):
-            contact += max(0.0, min(high, end) - max(low, start))
-    return contact / (len(LEGS) * (end - start))
+    contacts = [contact_intervals(traj, leg) for leg in LEGS]
+    factors = []
+    for step in range(int(traj.step[-1]) + 1):
+        times = traj.t[traj.step == step]
+        start, end = float(times[0]), float(times[-1])
+        contact = 0.0
+        for intervals in contacts:
+            for low, high in intervals:
+                contact += max(0.0, min(high, end) - max(low, start))
+        factors.append(contact / (len(LEGS) * (end - start)))
+    return np.array(factors)
 
 
 def grf_peaks(traj: Trajectory) -> pd.DataFrame:

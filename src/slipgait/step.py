@@ -516,6 +516,29 @@ def simulate(E: float, r: float, vy: float, alphas: ArrayLike, params: SLIPParam
     return assemble_trajectory(E, records, params)
 
 
+def step_heights(E: float, r: float, vy: float, alpha: float, params: SLIPParams | None = None,
+                 options: SolverOptions | None = None) -> np.ndarray:
+    """Body height [m] at the samples ``simulate`` records over one step, without building
+    its ``Trajectory``.
+
+    For work that weighs many candidate steps by their hip excursion (the transition
+    planner): the trajectory's tables cost about 25 times the step itself. The parameters are
+    ``simulate``'s, with the one step's angle of attack ``alpha`` [deg] for ``alphas``.
+
+    Returns
+    -------
+    ndarray, shape (n,)
+        ``simulate(E, r, vy, [alpha], params, options).y`` [m], bit for bit.
+    """
+    params = check_instance(params, SLIPParams, "params")
+    E, r, vy = _validate_state(E, r, vy, params)
+    alpha_rad = float(alpha_to_radians(alpha))
+    vx = float(vx_from_energy(E, r, vy, params))
+    _, (_, samples, _, counts, _) = _record_step(r, vy, vx, alpha_rad, params, options,
+                                                 np.zeros(3))
+    return samples[: counts[0], 2].copy()  # column y of kernels.recording.SAMPLE_COLUMNS
+
+
 def physical_memory_bytes() -> int:
     """This machine's physical memory [bytes]."""
     return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES")

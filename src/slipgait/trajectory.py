@@ -330,6 +330,15 @@ def landing_angle(events: np.ndarray) -> float:
     return math.degrees(landed[0]) if landed else float("nan")
 
 
+def _events_table(blocks: list[tuple]) -> pd.DataFrame:
+    """``Trajectory.events`` from per-step column blocks in ``EVENT_FIELDS`` order, the kind as
+    the kernel's code; built column by column (a frame of row dicts cost most of a short
+    simulation)."""
+    columns = dict(zip(EVENT_FIELDS, (np.concatenate(parts) for parts in zip(*blocks))))
+    columns["kind"] = [EventKind(int(code)).name.lower() for code in columns["kind"]]
+    return pd.DataFrame(columns)
+
+
 def assemble_trajectory(E: float, records: list[tuple], params: SLIPParams) -> Trajectory:
     """Join per-step kernel recordings into one ``Trajectory``.
 
@@ -343,7 +352,7 @@ def assemble_trajectory(E: float, records: list[tuple], params: SLIPParams) -> T
     params : SLIPParams
         Model parameters.
     """
-    sample_blocks, event_rows, step_rows = [], [], []
+    sample_blocks, event_blocks, step_rows = [], [], []
     t_offset = x_offset = 0.0
     for index, (alpha, result, samples, events) in enumerate(records):
         stance_leg, swing_leg = index % 2, (index + 1) % 2
@@ -359,17 +368,12 @@ def assemble_trajectory(E: float, records: list[tuple], params: SLIPParams) -> T
         sample_blocks.append(ordered)
         start = events[0]
         # Each recording opens with its start on S, which is the previous step's last event.
-        for row in events[1 if index else 0:]:
-            event_rows.append({"step": index, "t": row[0] + t_offset,
-                               "kind": EventKind(int(row[1])).name.lower(),
-                               "x": row[2] + x_offset, "y": row[3], "vx": row[4], "vy": row[5]})
+        rows = events[1 if index else 0:]
+        event_blocks.append((np.full(len(rows), index), rows[:, 0] + t_offset, rows[:, 1],
+                             rows[:, 2] + x_offset, rows[:, 3], rows[:, 4], rows[:, 5]))
         code, r_next, vy_next, vx_next, duration = result
-        step_rows.append({"step": index, "alpha": alpha,
-                          "landing_alpha": landing_angle(events),
-                          "outcome": Outcome(code).label,
-                          "code": int(code),
-                          "r": start[3], "vy": start[5], "vx": start[4], "r_next": r_next,
-                          "vy_next": vy_next, "vx_next": vx_next, "duration": duration})
+        step_rows.append((index, alpha, landing_angle(events), Outcome(code).label, int(code),
+                          start[3], start[5], start[4], r_next, vy_next, vx_next, duration))
         t_offset += duration
         x_offset += events[-1][2]
     data = np.concatenate(sample_blocks)
@@ -377,6 +381,6 @@ def assemble_trajectory(E: float, records: list[tuple], params: SLIPParams) -> T
         E=E, params=params, t=data[:, 0], x=data[:, 1], y=data[:, 2], vx=data[:, 3],
         vy=data[:, 4], phase=data[:, 5].astype(np.int8), step=data[:, 6].astype(int),
         foot_x=data[:, 7:9], force_x=data[:, [9, 11]], force_y=data[:, [10, 12]],
-        events=pd.DataFrame(event_rows, columns=list(EVENT_FIELDS)),
+        events=_events_table(event_blocks),
         steps=pd.DataFrame(step_rows, columns=list(STEP_FIELDS)),
     )

@@ -22,11 +22,11 @@ from .codes import STRATEGIES, Gait, same_spelling
 from .gaits import symmetric_gaits
 from .gridsets import MembershipRule, contains, image_cells, in_runs, run_bounds, run_points
 from .maps import Grid, compute_maps, select
-from .observables import froude_at_section, hip_amplitude, hip_excursion_pp, step_duty_factor
+from .observables import excursion_pp, froude_at_section, hip_excursion_pp, step_duty_factors
 from .outputs import notebook_html
 from .params import SLIPParams, SolverOptions, check_instance
 from .regions import check_delta_alpha, compute_regions
-from .step import simulate, step_angles, step_batch
+from .step import simulate, step_angles, step_batch, step_heights
 from .trajectory import Trajectory
 
 BEFORE, BRIDGE, AFTER = 0, 1, 2
@@ -264,9 +264,9 @@ def _choose(setting, distance, phase, r, vy, target_state, hip_target=None, stri
     def key(candidate):
         if hip_target is None:
             return candidate[1]
-        step = simulate(setting.E, r, vy, [float(setting.alphas[candidate[2]])],
-                        setting.params, setting.options)
-        return (abs(hip_amplitude(step) - hip_target), candidate[1])
+        heights = step_heights(setting.E, r, vy, float(setting.alphas[candidate[2]]),
+                               setting.params, setting.options)
+        return (abs(0.5 * excursion_pp(heights) - hip_target), candidate[1])  # its amplitude
 
     _, _, a, good, gait, next_phase = min(shortest, key=key)
     low, high = run_bounds(good, a, setting.alphas)
@@ -662,7 +662,7 @@ def _observe(table: pd.DataFrame, traj: Trajectory, params: SLIPParams) -> pd.Da
     table["froude"] = froude_at_section(table["vx"], table["r"], params)
     table["hip_excursion_pp"] = [hip_excursion_pp(traj, step) for step in table["index"]]
     table["hip_amplitude"] = 0.5 * table["hip_excursion_pp"]
-    table["duty_factor"] = [step_duty_factor(traj, step) for step in table["index"]]
+    table["duty_factor"] = step_duty_factors(traj)[table["index"].to_numpy()]
     return table
 
 

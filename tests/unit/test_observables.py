@@ -7,7 +7,7 @@ import pytest
 from slipgait import SLIPParams, Trajectory
 from slipgait.observables import (contact_intervals, duty_factor, froude_at_section,
                                   froude_mean_speed, grf_peaks, hip_amplitude, hip_excursion_pp,
-                                  step_lengths)
+                                  step_duty_factors, step_lengths)
 
 P = SLIPParams()
 
@@ -43,6 +43,8 @@ def test_duty_factor_of_hand_built_contacts():
     assert contact_intervals(traj, 1) == [(0.3, 1.7)]
     assert duty_factor(traj, 0) == pytest.approx(0.7)
     assert duty_factor(traj, 1) == pytest.approx(0.7)
+    # each step: leg 0 stands 0.7 s of its 1 s, leg 1 0.7 s (0.3–1.0, then 1.0–1.7)
+    np.testing.assert_allclose(step_duty_factors(traj), [0.7, 0.7], atol=0.01)
 
 
 def test_hip_excursion_and_step_length():

@@ -299,3 +299,16 @@ def test_the_first_call_of_an_uncompiled_kernel_says_it_compiles(monkeypatch, tm
     step_module.announce_compile(kernel(tmp_path / "missing-too.nbi"))  # said once a process
     assert capsys.readouterr().err.count("compiling the step kernels once") == 1
     step_module.announce_compile(SimpleNamespace(signatures=[]))  # another numba: silent
+
+
+@pytest.mark.parametrize("swing", [{}, {"retraction_rate": 50.0}])
+def test_step_heights_are_the_simulated_steps_heights_bit_for_bit(swing):
+    from slipgait.step import step_heights
+
+    params = SLIPParams(**swing)
+    for E, r, vy, alpha in [(820.0, 0.97, 0.0, 69.0), (840.0, 0.99, 0.1, 80.0),
+                            (900.0, 0.95, -0.2, 60.0), (780.0, 0.98, 0.0, 85.0)]:
+        traj = sg.simulate(E, r, vy, [alpha], params)
+        np.testing.assert_array_equal(step_heights(E, r, vy, alpha, params), traj.y)
+    with pytest.raises(ValueError, match="alpha"):
+        step_heights(820.0, 0.97, 0.0, 95.0)

@@ -193,12 +193,12 @@ def _apex_values(E, y, alpha_rad, params, options, legs, threads):
     """The kernel's outcome and values (rows Y_NEXT … DURATION, each of the broadcast shape)
     for checked arrays of energies [J], apex heights [m] and angles [rad]."""
     shape = np.shape(y)
-    flat = [np.ascontiguousarray(a, dtype=float).ravel() for a in (E, y, alpha_rad)]
+    flat = [np.array(a, dtype=float).ravel() for a in (E, y, alpha_rad)]  # copies (step_batch)
     vx = np.sqrt(2.0 * (flat[0] - params.m * params.g * flat[1]) / params.m)
     model, rule, tol = _kernel_arguments(params, options)
     n = flat[1].size
     outcome, values = np.empty(n, dtype=np.int8), np.empty((4, n))
-    announce_compile(apex_map_batch)
+    announce_compile(apex_map_batch, model)
     with numba_threads(threads):
         apex_map_batch(flat[1], vx, flat[2], model, rule, tol, legs == "bipedal", outcome,
                        values)
@@ -383,7 +383,7 @@ def _recorded_apex_step(y, vx, alpha_rad, params, options, legs):
     and its recorder."""
     model, rule, tol = _kernel_arguments(params, options)
     rows = SAMPLE_ROWS_PER_STEP
-    announce_compile(apex_map)
+    announce_compile(apex_map, model)
     while True:
         recorder = Recorder(True, np.empty((rows, SAMPLE_COLUMNS)),
                             np.empty((EVENT_ROWS_PER_STEP, EVENT_COLUMNS)),

@@ -826,12 +826,13 @@ def _say_work_estimate(missing, grid: Grid, params: SLIPParams, threads: int | N
     ``on_dask`` (whose workers compile apart); when the map kernel compiles here first, the
     line says so and stands for the kernels' ``COMPILE_NOTE``."""
     from .kernels.stepmap import step_map_angles_batch
-    from .step import compile_announced, compiles_first
+    from .step import compile_announced, compiles_first, kernel_model
 
-    compiling = not on_dask and compiles_first(step_map_angles_batch)
+    model = kernel_model(params)
+    compiling = not on_dask and compiles_first(step_map_angles_batch, model)
     say(work_estimate(missing, grid, params, None if on_dask else threads, compiling))
     if compiling:
-        compile_announced()
+        compile_announced(model)
 
 
 def duration_span(low: float, high: float) -> str:

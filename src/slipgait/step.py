@@ -256,40 +256,49 @@ COMPILE_NOTE = ("compiling the step kernels once (about a minute on this machine
                 "start at once")
 """What the first call of a kernel entry point says when numba has no compiled copy on disk:
 the first ``simulate`` and the first map each took about a minute, in silence."""
-_COMPILE_SAID: list[bool] = []
+_COMPILE_SAID: set[str] = set()
 
 
-def compiles_first(kernel) -> bool:
-    """Whether the next call of the numba ``kernel`` compiles it: no compiled copy in this
-    process and no index for it in numba's on-disk cache (``_cache._cache_file._index_path``;
-    a numba without that path gives False, which leaves a line out and costs no result)."""
-    if kernel.signatures:
+def compiles_first(kernel, model) -> bool:
+    """Whether the next call of the numba ``kernel`` with a model record like ``model``
+    compiles it.
+
+    Each type of model record (``HeldModel``, ``Model``) is a compiled copy of its own, of
+    about a minute: True when neither this process nor numba's on-disk cache index holds one
+    for ``model``'s type (``_cache._cache_file._load_index``, whose keys open with the
+    argument types; an index of older kernel sources reads as empty). A numba without that
+    index gives False, which leaves a line out and costs no result.
+    """
+    model_type = numba.typeof(model)
+    if any(model_type in signature for signature in kernel.signatures):
         return False
     try:
-        index = Path(kernel._cache._cache_file._index_path)
+        index = kernel._cache._cache_file._load_index()
     except AttributeError:  # another numba: stay silent rather than guess
         return False
-    return not index.exists()
+    return not any(model_type in key[0] for key in index)
 
 
-def announce_compile(kernel) -> None:
-    """Say ``COMPILE_NOTE`` (once a process, on stderr) before the first call of the numba
-    ``kernel`` when it is about to compile (``compiles_first``)."""
-    if not _COMPILE_SAID and compiles_first(kernel):
-        compile_announced()
+def announce_compile(kernel, model) -> None:
+    """Say ``COMPILE_NOTE`` (on stderr, once a process for each type of model record) before
+    the first call of the numba ``kernel`` with ``model`` when it is about to compile
+    (``compiles_first``)."""
+    if type(model).__name__ not in _COMPILE_SAID and compiles_first(kernel, model):
+        compile_announced(model)
         say(COMPILE_NOTE)
 
 
-def compile_announced() -> None:
-    """Record that this process has said that the kernels compile (a map's work estimate says
-    it in its line), so that ``COMPILE_NOTE`` is not said again."""
-    _COMPILE_SAID.append(True)
+def compile_announced(model) -> None:
+    """Record that this process has said that the kernels compile for ``model``'s type of
+    record (a map's work estimate says it in its line), so that ``COMPILE_NOTE`` is not said
+    again for it."""
+    _COMPILE_SAID.add(type(model).__name__)
 
 
 def _run_kernel(r, vy, vx, alpha_rad, params, options, recorder):
     """Call the scalar kernel; with a ``Recorder`` it records (``None``: it does not)."""
-    announce_compile(step_map)
     model, rule, tol = _kernel_arguments(params, options)
+    announce_compile(step_map, model)
     recorder = no_recorder() if recorder is None else recorder
     return step_map(r, vy, vx, alpha_rad, model, rule, tol, recorder), recorder
 
@@ -352,12 +361,14 @@ def step_batch(E: ArrayLike, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
     alpha_rad = alpha_to_radians(alpha)
     E, r, vy, alpha_rad = np.broadcast_arrays(E, r, vy, alpha_rad)
     shape = r.shape
-    flat = [np.ascontiguousarray(a, dtype=float).ravel() for a in (E, r, vy, alpha_rad)]
+    # copies: a broadcast view passed to numba is read-only (numpy warns it will refuse it;
+    # np.ascontiguousarray keeps a view of one element)
+    flat = [np.array(a, dtype=float).ravel() for a in (E, r, vy, alpha_rad)]
     vx = vx_from_energy(flat[0], flat[1], flat[2], params)
     model, rule, tol = _kernel_arguments(params, options)
     n = flat[1].size
     outcome, values = np.empty(n, dtype=np.int8), np.empty((4, n))
-    announce_compile(step_map_batch)
+    announce_compile(step_map_batch, model)
     with numba_threads(threads):
         step_map_batch(flat[1], flat[2], vx, flat[3], model, rule, tol, outcome, values)
     return (outcome.reshape(shape), values[R_NEXT].reshape(shape),
@@ -445,7 +456,7 @@ def step_angles(E: float, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
     outcome, values = np.empty(n, dtype=np.int8), np.empty((n[0], 4, n[1]))
     # One state at a time to whichever thread is free: the states of a block cost from nothing
     # (infeasible) to tens of ms, so equal static halves leave a thread idle (measured ~4 %).
-    announce_compile(step_map_angles_batch)
+    announce_compile(step_map_angles_batch, model)
     with numba_threads(threads), numba.parallel_chunksize(1):
         step_map_angles_batch(r_flat, vy_flat, vx, alpha_rad, model, rule, tol,
                               AngleScan(capacity, stride), outcome, values)

@@ -225,16 +225,21 @@ def test_a_scheduler_address_alone_sends_the_maps_to_dask(command, tmp_path, mon
     (["--scheduler", "tcp://10.0.0.1:8786"], None, "tcp://10.0.0.1:8786")])
 def test_reproduce_sends_its_maps_where_dask_and_scheduler_say(options, executor, scheduler,
                                                               tmp_path, monkeypatch):
-    """``reproduce --dask`` / ``--scheduler`` reach every stage's maps (``Resources``)."""
+    """``reproduce --dask`` / ``--scheduler`` reach the stages' ``Resources``, whose ``maps``
+    keywords the map stages hand to ``compute_maps``; the sweep of the retraction study takes
+    them from there too. (That the stages use ``resources.maps`` is read in report.py; no test
+    runs a whole reproduction on Dask.)"""
     import slipgait.report
 
-    calls = []
-    monkeypatch.setattr(slipgait.report, "reproduce",
-                        lambda out, **kwargs: calls.append(kwargs) or
-                        slipgait.report.Reproduction(tmp_path / "report.html", []))
-    result = runner.invoke(app, ["reproduce", "--quick", "--out", str(tmp_path), *options])
+    seen = []
+    monkeypatch.setattr(slipgait.report, "stages",
+                        lambda pipeline, setting: seen.append(setting.resources))
+    result = runner.invoke(app, ["reproduce", "--quick", "--no-finer", "--out", str(tmp_path),
+                                 *options])
     assert result.exit_code == 0, result.output
-    assert (calls[0]["executor"], calls[0]["scheduler"]) == (executor, scheduler)
+    (resources,) = seen
+    assert (resources.executor, resources.scheduler) == (executor, scheduler)
+    assert (resources.maps["executor"], resources.maps["scheduler"]) == (executor, scheduler)
 
 
 def test_maps_on_a_local_dask_cluster_equal_the_maps_here(tmp_path, capsys):

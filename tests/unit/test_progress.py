@@ -135,8 +135,8 @@ def test_a_first_map_says_its_kernels_compile_in_the_estimate_and_only_there(tmp
 
     step = importlib.import_module("slipgait.step")  # the module (``sg.step`` is a function)
 
-    monkeypatch.setattr(step, "_COMPILE_SAID", [])
-    monkeypatch.setattr(step, "compiles_first", lambda kernel: True)  # as with no disk cache
+    monkeypatch.setattr(step, "_COMPILE_SAID", set())
+    monkeypatch.setattr(step, "compiles_first", lambda kernel, model: True)  # as with no disk cache
     sg.compute_maps([840.0], Grid.quick(), cache_dir=tmp_path, progress=True, threads=1)
     err = capsys.readouterr().err
     assert "compiling the step kernels first (once" in err

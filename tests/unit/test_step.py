@@ -278,27 +278,54 @@ def test_work_beyond_memory_is_refused_before_anything_is_allocated():
         sg.symmetric_gaits(840.0, n_r=10**8)
 
 
-def test_the_first_call_of_an_uncompiled_kernel_says_it_compiles(monkeypatch, tmp_path, capsys):
+def test_the_first_call_of_an_uncompiled_kernel_says_it_compiles(monkeypatch, capsys):
     """On a fresh install the first ``simulate`` and the first map each compiled for about a
-    minute and printed nothing."""
+    minute and printed nothing; a retracting leg's model compiles a copy of its own (a
+    minute more), which a held leg's compiled copy does not stand for."""
     import importlib
     from types import SimpleNamespace
 
+    import numba
+
     step_module = importlib.import_module("slipgait.step")  # sg.step is the function
+    held = step_module.kernel_model(SLIPParams())
+    retracting = step_module.kernel_model(SLIPParams(retraction_rate=50.0))
 
-    def kernel(index):
-        return SimpleNamespace(signatures=[], _cache=SimpleNamespace(
-            _cache_file=SimpleNamespace(_index_path=str(index))))
+    def kernel(*on_disk, in_process=()):
+        index = {((numba.float64, numba.typeof(model)), "magic", "hashes"): "file"
+                 for model in on_disk}
+        return SimpleNamespace(signatures=[(numba.typeof(model),) for model in in_process],
+                               _cache=SimpleNamespace(_cache_file=SimpleNamespace(
+                                   _load_index=lambda: index)))
 
-    monkeypatch.setattr(step_module, "_COMPILE_SAID", [])
-    cached = tmp_path / "kernel.nbi"
-    cached.write_text("")
-    step_module.announce_compile(kernel(cached))  # on disk: loads at once, nothing to say
+    monkeypatch.setattr(step_module, "_COMPILE_SAID", set())
+    assert not step_module.compiles_first(kernel(held), held)  # on disk: loads at once
+    assert not step_module.compiles_first(kernel(in_process=[held]), held)
+    assert step_module.compiles_first(kernel(held), retracting)
+    assert step_module.compiles_first(kernel(in_process=[held]), retracting)
+    step_module.announce_compile(kernel(held), held)
     assert capsys.readouterr().err == ""
-    step_module.announce_compile(kernel(tmp_path / "missing.nbi"))
-    step_module.announce_compile(kernel(tmp_path / "missing-too.nbi"))  # said once a process
+    step_module.announce_compile(kernel(), held)
+    step_module.announce_compile(kernel(), held)  # said once a process for each model type
     assert capsys.readouterr().err.count("compiling the step kernels once") == 1
-    step_module.announce_compile(SimpleNamespace(signatures=[]))  # another numba: silent
+    step_module.announce_compile(kernel(held), retracting)
+    assert capsys.readouterr().err.count("compiling the step kernels once") == 1
+    step_module.announce_compile(SimpleNamespace(signatures=[]), held)  # another numba: silent
+
+
+def test_which_model_types_are_compiled_is_read_off_numbas_own_index():
+    """``compiles_first`` reads numba's real cache index: a kernel that ran in this process
+    for the held leg holds that model's type on disk too."""
+    import importlib
+
+    step_module = importlib.import_module("slipgait.step")
+    from slipgait.kernels.stepmap import step_map_batch
+
+    sg.step_batch(840.0, [0.97], 0.0, 69.0)
+    held = step_module.kernel_model(SLIPParams())
+    assert not step_module.compiles_first(step_map_batch, held)
+    index = step_map_batch._cache._cache_file._load_index()
+    assert any(type(held).__name__ in str(key[0]) for key in index)
 
 
 @pytest.mark.parametrize("swing", [{}, {"retraction_rate": 50.0}])
@@ -312,3 +339,12 @@ def test_step_heights_are_the_simulated_steps_heights_bit_for_bit(swing):
         np.testing.assert_array_equal(step_heights(E, r, vy, alpha, params), traj.y)
     with pytest.raises(ValueError, match="alpha"):
         step_heights(820.0, 0.97, 0.0, 95.0)
+
+
+def test_a_batch_of_one_state_among_scalars_passes_numba_no_broadcast_view():
+    """``step_batch(E, [r], vy, alpha)`` broadcast to one element, which
+    ``np.ascontiguousarray`` kept as a view: numba warned (FutureWarning) that it would
+    refuse it; the apex map's batch likewise. The suite turns warnings into errors."""
+    codes, r1, _ = sg.step_batch(840.0, [0.97], 0.0, 69.0)
+    assert codes.shape == r1.shape == (1,)
+    assert np.shape(sg.apex_step(840.0, [0.95], 70.0).outcome) == (1,)

@@ -773,6 +773,10 @@ STRIDED_SHARE = (0.6, 0.8)
 """Time of a map scanned by bands (``Grid.angle_stride`` > 1) over that of the full scan: 0.65
 at 840 J and about 0.73 at 780 J on the paper grid (``compare_map_kernel.py --full``, side by
 side, 2026-12-18)."""
+MOVING_LEG_SHARE = (1.2, 1.9)
+"""Time of a map with a swing leg that moves (``SLIPParams.swing_law_name`` not ``held``) over
+the held leg's: 1.21–1.87× for both retraction laws at 50 deg/s, paper grid, 780 and 840 J
+(docs/numerics.md, 'Why a retracting map costs more', 2026-12-23)."""
 
 
 COMPILE_S = (50.0, 100.0)
@@ -785,7 +789,8 @@ def work_seconds(energies, grid: Grid, params: SLIPParams, threads: int | None,
                  compiling: bool = False) -> tuple[int, float, float]:
     """How much a map computation is: the feasible (state, angle) steps of ``energies`` [J]
     on ``grid``, and the least and most time [s] they take here (``STEP_COST_S`` over
-    ``threads``, all cores when None; with ``compiling``, ``COMPILE_S`` first)."""
+    ``threads``, all cores when None, ``MOVING_LEG_SHARE`` more for a swing leg that moves;
+    with ``compiling``, ``COMPILE_S`` first)."""
     import numba
 
     steps = 0
@@ -795,8 +800,9 @@ def work_seconds(energies, grid: Grid, params: SLIPParams, threads: int | None,
                                                           params))) * grid.alpha.size
     cores = threads or numba.config.NUMBA_NUM_THREADS
     share = STRIDED_SHARE if grid.angle_stride > 1 else (1.0, 1.0)
-    low, high = (steps * cost * part / cores + (first if compiling else 0.0)
-                 for cost, part, first in zip(STEP_COST_S, share, COMPILE_S))
+    law = MOVING_LEG_SHARE if params.swing_law_name != "held" else (1.0, 1.0)
+    low, high = (steps * cost * part * moving / cores + (first if compiling else 0.0)
+                 for cost, part, moving, first in zip(STEP_COST_S, share, law, COMPILE_S))
     return steps, low, high
 
 

@@ -146,3 +146,19 @@ def test_a_first_map_says_its_kernels_compile_in_the_estimate_and_only_there(tmp
     assert (low - warm[1], high - warm[2]) == pytest.approx(COMPILE_S)
     sg.step(840.0, 0.97, 0.0, 69.0)  # a kernel compiling later in the process: said once
     assert step.COMPILE_NOTE not in capsys.readouterr().err
+
+
+def test_a_moving_swing_legs_map_is_estimated_at_what_retraction_costs():
+    """A retracting leg's map took 1.2–1.9× the held leg's (docs/numerics.md); its estimate
+    said the held leg's time (61 s measured against 'about 22–63 s')."""
+    import slipgait as sg
+    from slipgait.maps import MOVING_LEG_SHARE, Grid, work_seconds
+
+    held = work_seconds([840.0], Grid.quick(), sg.SLIPParams(), 1)
+    for params in (sg.SLIPParams(retraction_rate=50.0),
+                   sg.SLIPParams(retraction_rate=50.0, swing_law="retract-from-apex")):
+        steps, low, high = work_seconds([840.0], Grid.quick(), params, 1)
+        assert steps == held[0]
+        assert (low / held[1], high / held[2]) == pytest.approx(MOVING_LEG_SHARE)
+    # a law whose coefficient is 0 never moves the leg: the held leg's estimate
+    assert work_seconds([840.0], Grid.quick(), sg.SLIPParams(swing_law="retract"), 1) == held

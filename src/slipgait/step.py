@@ -257,6 +257,7 @@ COMPILE_NOTE = ("compiling the step kernels once (about a minute on this machine
 """What the first call of a kernel entry point says when numba has no compiled copy on disk:
 the first ``simulate`` and the first map each took about a minute, in silence."""
 _COMPILE_SAID: set[str] = set()
+_COMPILE_CHECKED: set[tuple[int, type]] = set()
 
 
 def compiles_first(kernel, model) -> bool:
@@ -282,7 +283,11 @@ def compiles_first(kernel, model) -> bool:
 def announce_compile(kernel, model) -> None:
     """Say ``COMPILE_NOTE`` (on stderr, once a process for each type of model record) before
     the first call of the numba ``kernel`` with ``model`` when it is about to compile
-    (``compiles_first``)."""
+    (``compiles_first``, asked once for each kernel and type: 22 µs, 7 % of a ``step``)."""
+    checked = (id(kernel), type(model))  # the kernels are module-level: ids stay theirs
+    if checked in _COMPILE_CHECKED:
+        return
+    _COMPILE_CHECKED.add(checked)
     if type(model).__name__ not in _COMPILE_SAID and compiles_first(kernel, model):
         compile_announced(model)
         say(COMPILE_NOTE)

@@ -291,26 +291,32 @@ def test_the_first_call_of_an_uncompiled_kernel_says_it_compiles(monkeypatch, ca
     held = step_module.kernel_model(SLIPParams())
     retracting = step_module.kernel_model(SLIPParams(retraction_rate=50.0))
 
+    reads = []
+
     def kernel(*on_disk, in_process=()):
         index = {((numba.float64, numba.typeof(model)), "magic", "hashes"): "file"
                  for model in on_disk}
         return SimpleNamespace(signatures=[(numba.typeof(model),) for model in in_process],
                                _cache=SimpleNamespace(_cache_file=SimpleNamespace(
-                                   _load_index=lambda: index)))
+                                   _load_index=lambda: reads.append(1) or index)))
 
     monkeypatch.setattr(step_module, "_COMPILE_SAID", set())
+    monkeypatch.setattr(step_module, "_COMPILE_CHECKED", set())
     assert not step_module.compiles_first(kernel(held), held)  # on disk: loads at once
     assert not step_module.compiles_first(kernel(in_process=[held]), held)
     assert step_module.compiles_first(kernel(held), retracting)
     assert step_module.compiles_first(kernel(in_process=[held]), retracting)
-    step_module.announce_compile(kernel(held), held)
-    assert capsys.readouterr().err == ""
-    step_module.announce_compile(kernel(), held)
-    step_module.announce_compile(kernel(), held)  # said once a process for each model type
+    kernels = [kernel(held), kernel(), kernel(), kernel(held), SimpleNamespace(signatures=[])]
+    step_module.announce_compile(kernels[4], held)  # another numba: silent rather than guess
+    before = len(reads)
+    step_module.announce_compile(kernels[0], held)
+    step_module.announce_compile(kernels[0], held)  # one kernel and type: its index read once
+    assert capsys.readouterr().err == "" and len(reads) == before + 1
+    step_module.announce_compile(kernels[1], held)
+    step_module.announce_compile(kernels[2], held)  # said once a process for each model type
     assert capsys.readouterr().err.count("compiling the step kernels once") == 1
-    step_module.announce_compile(kernel(held), retracting)
+    step_module.announce_compile(kernels[3], retracting)
     assert capsys.readouterr().err.count("compiling the step kernels once") == 1
-    step_module.announce_compile(SimpleNamespace(signatures=[]), held)  # another numba: silent
 
 
 def test_which_model_types_are_compiled_is_read_off_numbas_own_index():

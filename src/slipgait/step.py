@@ -7,6 +7,7 @@ unpacks parameters into floats, calls ``kernels.stepmap`` and wraps the result. 
 from __future__ import annotations
 
 import contextlib
+import functools
 import math
 import os
 from collections.abc import Iterator
@@ -127,10 +128,13 @@ def _check_finite(name: str, value, unit: str) -> np.ndarray:
     return array
 
 
+@functools.lru_cache(maxsize=256)
 def kernel_model(params: SLIPParams) -> Model:
     """The model record of the kernels (``kernels.model.Model``) from the parameters: each
     field with a kernel slot (``params.parameter``) as a float in SI units, the swing-leg law
-    as its code with its coefficient in radians (deg/s → rad/s, deg per m/s → rad per m/s)."""
+    as its code with its coefficient in radians (deg/s → rad/s, deg per m/s → rad per m/s).
+    Kept for each parameter set (both are immutable): building it took a third of a
+    ``step``'s time outside the kernel."""
     slots = {spec.metadata["kernel"]: float(getattr(params, spec.name))
              for spec in fields(params) if spec.metadata["kernel"]}
     law, coefficient = SwingLaw.from_spelling(params.swing_law_name), params.swing_coefficient

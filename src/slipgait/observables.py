@@ -44,16 +44,27 @@ def excursion_pp(y: ArrayLike) -> float:
     return float(np.max(y) - np.min(y))
 
 
+def height_amplitude(y: ArrayLike) -> float:
+    """Amplitude of the vertical oscillation of the body heights ``y`` [m]: half their
+    peak-to-peak range (``excursion_pp``)."""
+    return 0.5 * excursion_pp(y)
+
+
+def _heights(traj: Trajectory, step: int | None) -> np.ndarray:
+    """The body heights [m] of one step of ``traj``, or of all of it for None."""
+    return traj.y if step is None else traj.y[traj.step == step]
+
+
 def hip_excursion_pp(traj: Trajectory, step: int | None = None) -> float:
     """Peak-to-peak height of the body [m], over one step or the whole trajectory."""
-    return excursion_pp(traj.y if step is None else traj.y[traj.step == step])
+    return excursion_pp(_heights(traj, step))
 
 
 def hip_amplitude(traj: Trajectory, step: int | None = None) -> float:
     """Amplitude of the vertical oscillation of the hip [m]: half its peak-to-peak height
-    (``hip_excursion_pp``). This is the paper's "hip excursion" ("the amplitude of the vertical
+    (``height_amplitude``). This is the paper's "hip excursion" ("the amplitude of the vertical
     oscillations of the hip", §3.3)."""
-    return 0.5 * hip_excursion_pp(traj, step)
+    return height_amplitude(_heights(traj, step))
 
 
 def step_lengths(traj: Trajectory) -> np.ndarray:

@@ -22,7 +22,7 @@ from .kernels.codes import Outcome, TouchdownRule
 from .kernels.integrator import Tolerances
 from .codes import SwingLaw
 from .kernels.model import HeldModel, Model
-from .kernels.recording import EVENT_COLUMNS, SAMPLE_COLUMNS, Recorder, no_recorder
+from .kernels.recording import CLOCK_SIZE, EVENT_COLUMNS, SAMPLE_COLUMNS, Recorder, no_recorder
 from .kernels.stepmap import (R_NEXT, VY_NEXT, AngleScan, step_map, step_map_angles_batch,
                               step_map_batch)
 from .params import SLIPParams, SolverOptions, as_real_array, check_instance
@@ -260,7 +260,7 @@ COMPILE_NOTE = ("compiling the step kernels once (about a minute on this machine
                 "start at once")
 """What the first call of a kernel entry point says when numba has no compiled copy on disk:
 the first ``simulate`` and the first map each took about a minute, in silence."""
-_COMPILE_SAID: set[str] = set()
+_COMPILE_SAID: set[type] = set()
 _COMPILE_CHECKED: set[tuple[int, type]] = set()
 
 
@@ -292,7 +292,7 @@ def announce_compile(kernel, model) -> None:
     if checked in _COMPILE_CHECKED:
         return
     _COMPILE_CHECKED.add(checked)
-    if type(model).__name__ not in _COMPILE_SAID and compiles_first(kernel, model):
+    if type(model) not in _COMPILE_SAID and compiles_first(kernel, model):
         compile_announced(model)
         say(COMPILE_NOTE)
 
@@ -301,7 +301,7 @@ def compile_announced(model) -> None:
     """Record that this process has said that the kernels compile for ``model``'s type of
     record (a map's work estimate says it in its line), so that ``COMPILE_NOTE`` is not said
     again for it."""
-    _COMPILE_SAID.add(type(model).__name__)
+    _COMPILE_SAID.add(type(model))
 
 
 def _run_kernel(r, vy, vx, alpha_rad, params, options, recorder):
@@ -555,7 +555,7 @@ def step_heights(E: float, r: float, vy: float, alpha: float, params: SLIPParams
     alpha_rad = float(alpha_to_radians(alpha))
     vx = float(vx_from_energy(E, r, vy, params))
     _, (_, samples, _, counts, _) = _record_step(r, vy, vx, alpha_rad, params, options,
-                                                 np.zeros(3))
+                                                 np.zeros(CLOCK_SIZE))  # on the nodes
     return samples[: counts[0], 2].copy()  # column y of kernels.recording.SAMPLE_COLUMNS
 
 

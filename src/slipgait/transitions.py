@@ -22,7 +22,7 @@ from .codes import STRATEGIES, Gait, same_spelling
 from .gaits import symmetric_gaits
 from .gridsets import MembershipRule, contains, image_cells, in_runs, run_bounds, run_points
 from .maps import Grid, compute_maps, select
-from .observables import excursion_pp, froude_at_section, hip_excursion_pp, step_duty_factors
+from .observables import froude_at_section, height_amplitude, hip_excursion_pp, step_duty_factors
 from .outputs import notebook_html
 from .params import SLIPParams, SolverOptions, check_instance
 from .regions import check_delta_alpha, compute_regions
@@ -266,7 +266,7 @@ def _choose(setting, distance, phase, r, vy, target_state, hip_target=None, stri
             return candidate[1]
         heights = step_heights(setting.E, r, vy, float(setting.alphas[candidate[2]]),
                                setting.params, setting.options)
-        return (abs(0.5 * excursion_pp(heights) - hip_target), candidate[1])  # its amplitude
+        return (abs(height_amplitude(heights) - hip_target), candidate[1])
 
     _, _, a, good, gait, next_phase = min(shortest, key=key)
     low, high = run_bounds(good, a, setting.alphas)

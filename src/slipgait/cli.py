@@ -9,7 +9,6 @@ import dataclasses
 import functools
 import inspect
 import re
-import signal
 import sys
 from pathlib import Path
 
@@ -23,7 +22,7 @@ from . import tables
 from ._version import __version__
 from .outputs import (NETCDF_SUFFIXES, TABLE_SUFFIXES, check_companion_file, check_output_file,
                       check_table_file, columns_path, figure_suffixes, figure_writer,
-                      interrupts_handled_by, is_slipgait_figure, phase_figure_path,
+                      interrupts_raised, is_slipgait_figure, phase_figure_path,
                       table_csv_text, table_json_text, units_line, write_figure,
                       write_files_atomically, write_netcdf, write_table_csv)
 from .codes import (CALIBRATION_PARAMETERS, PAPERS, POLICIES, STRATEGIES, Gait,
@@ -82,10 +81,8 @@ def fail_cleanly(command):
     def wrapper(*args, **kwargs):
         interrupts = []
         try:
-            # SIGTERM interrupts as Ctrl-C does, so a command a batch system stops ends as
-            # cleanly
-            with interrupts_handled_by(functools.partial(_interrupt, interrupts)):
-                return command(*args, **kwargs)
+            with interrupts_raised(interrupts.append):
+                result = command(*args, **kwargs)
         except KeyboardInterrupt:
             _say_interrupted()
         except Exception as err:
@@ -99,20 +96,11 @@ def fail_cleanly(command):
             error_console.print(Text("error: ", style="bold red") + Text(message),
                                 highlight=False, soft_wrap=True)
             raise typer.Exit(code=2) from err
+        if interrupts:  # swallowed where it landed, and the work ran on to its end
+            _say_interrupted()
+        return result
 
     return wrapper
-
-
-def _interrupt(interrupts: list, signum, frame) -> None:
-    """The handler of an interrupt during a command: noted in ``interrupts``, then a
-    ``KeyboardInterrupt``. Raised inside a finalizer (numba's compile runs llvmlite's), it is
-    swallowed there, printed as "Exception ignored in …", and the compile fails later with
-    another error (seen once under load: "RuntimeError: no compiled object yet for <Library
-    'finish'>", exit code 1): the note lets ``fail_cleanly`` end such a run as interrupted, and
-    from the interrupt on nothing unraisable is printed."""
-    interrupts.append(signum)
-    sys.unraisablehook = _quiet
-    signal.default_int_handler(signum, frame)
 
 
 def _say_interrupted() -> None:

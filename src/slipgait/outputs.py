@@ -5,10 +5,13 @@ computation), and tables written as CSV that any reader parses as numbers.
 
 from __future__ import annotations
 
+import _thread
 import contextlib
 import contextvars
+import functools
 import os
 import signal
+import sys
 import threading
 from collections.abc import Callable, Mapping
 from enum import IntEnum
@@ -154,6 +157,50 @@ def interrupts_handled_by(handler):
     finally:
         for number, before in previous.items():
             signal.signal(number, before)
+
+
+@contextlib.contextmanager
+def interrupts_raised(noted: Callable[[int], None]):
+    """Within the block, an interrupt (``INTERRUPTS``: Ctrl-C, and SIGTERM, so that a run a
+    batch system stops ends as cleanly) calls ``noted(signum)``, then raises
+    ``KeyboardInterrupt`` as Ctrl-C does.
+
+    Raised inside a finalizer (numba's compile runs llvmlite's), the ``KeyboardInterrupt`` is
+    swallowed there, printed as "Exception ignored in …", and the work either fails later with
+    another error (seen once under load: "RuntimeError: no compiled object yet for <Library
+    'finish'>") or goes on (seen in the suite: a SIGTERM 1.2 s into a first ``simulate``,
+    which then ran to its end and exited 0). So from the first interrupt to the end of the
+    block, a swallowed interrupt is signalled again (``_interrupt_again``) and nothing
+    unraisable is printed; ``sys.unraisablehook`` is restored when the block ends. ``noted``
+    lets the caller end the run as interrupted whatever the work did after."""
+    hook = sys.unraisablehook
+
+    def handler(signum, frame):
+        noted(signum)
+        sys.unraisablehook = functools.partial(_interrupt_again, signum)
+        raise KeyboardInterrupt
+
+    try:
+        with interrupts_handled_by(handler):
+            yield
+    finally:
+        sys.unraisablehook = hook
+
+
+def _interrupt_again(signum: int, unraisable) -> None:
+    """An ``sys.unraisablehook`` after an interrupt: prints nothing, and if what a finalizer
+    swallowed is the interrupt's ``KeyboardInterrupt``, signals ``signum`` to the main thread
+    once more ``REDELIVERY`` seconds later, from a timer thread (signalled now, the handler
+    would raise inside this hook and be swallowed again), so the work stops then rather than
+    at its end; one swallowed again is sent again."""
+    if issubclass(unraisable.exc_type, KeyboardInterrupt):
+        timer = threading.Timer(REDELIVERY, _thread.interrupt_main, (signum,))
+        timer.daemon = True
+        timer.start()
+
+
+REDELIVERY = 0.01
+"""Delay [s] before a swallowed interrupt is signalled again (``_interrupt_again``)."""
 
 
 @contextlib.contextmanager

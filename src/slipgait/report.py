@@ -50,7 +50,7 @@ from .gaits import robust_froude_range, symmetric_gaits_by_energy, transition_en
 from .maps import Grid, compute_maps
 from .montecarlo import DEFAULT_SEED, monte_carlo
 from .outputs import (Columns, check_output_folder, column_descriptions, columns_path,
-                      interrupts_handled_by, real_columns, recording_writes,
+                      interrupts_handled_by, interrupts_raised, real_columns, recording_writes,
                       write_atomically, write_figure, write_netcdf, write_table_csv)
 from .params import TOUCHDOWN_RULES, SLIPParams, SolverOptions, check_instance
 from .regions import REFINEMENT_COLUMNS, REFINEMENTS, compute_regions, refine_max_interval
@@ -222,12 +222,8 @@ class Reproduction:
 
 def _remember_interrupts(pipeline: Pipeline):
     """Set ``pipeline.interrupted`` on SIGINT or SIGTERM, then raise ``KeyboardInterrupt`` as
-    SIGINT does."""
-    def handler(signum, frame):
-        pipeline.interrupted = True
-        raise KeyboardInterrupt
-
-    return interrupts_handled_by(handler)
+    SIGINT does (``outputs.interrupts_raised``: one a finalizer swallows is raised again)."""
+    return interrupts_raised(lambda signum: setattr(pipeline, "interrupted", True))
 
 
 def _interrupts_deferred(console):

@@ -888,7 +888,22 @@ def test_an_interrupt_a_finalizer_swallowed_still_ends_in_one_line(monkeypatch):
         with pytest.raises(typer.Exit) as stopped:
             compiling(swallowed)
         assert stopped.value.exit_code == 130
-    assert all(hook.__name__ == "_quiet" for hook in heard)  # nothing 'ignored' printed
+    assert all(hook.func.__name__ == "_interrupt_again" for hook in heard)
+    assert sys.unraisablehook.__name__ == "_quiet"  # nothing 'ignored' printed at exit
+
+    @fail_cleanly
+    def compiled_on():
+        """The compile survived the swallowed interrupt, and the command ran to its end (a
+        SIGTERM 1.2 s into a first ``simulate`` exited 0 in the suite)."""
+        try:
+            signal.raise_signal(signal.SIGTERM)
+        except KeyboardInterrupt:
+            pass
+        return "done"
+
+    with pytest.raises(typer.Exit) as stopped:
+        compiled_on()
+    assert stopped.value.exit_code == 130
 
     @fail_cleanly
     def broken():
@@ -896,6 +911,35 @@ def test_an_interrupt_a_finalizer_swallowed_still_ends_in_one_line(monkeypatch):
 
     with pytest.raises(RuntimeError, match="a bug"):  # without an interrupt: as it was
         broken()
+
+
+def test_an_interrupt_a_finalizer_swallowed_is_sent_again_and_stops_the_work(monkeypatch):
+    """The swallowed ``KeyboardInterrupt`` reaches ``sys.unraisablehook`` (as a finalizer's
+    error does); the hook signals again, and the command stops before its next step."""
+    import sys
+
+    import typer
+
+    from slipgait.cli import fail_cleanly
+
+    monkeypatch.setattr(sys, "unraisablehook", sys.unraisablehook)  # restored after
+    steps = []
+
+    class Finalized:
+        def __del__(self):
+            signal.raise_signal(signal.SIGINT)  # lands in the finalizer: swallowed there
+
+    @fail_cleanly
+    def compiling():
+        Finalized()  # collected at once
+        for step in range(300):  # 3 s of work
+            steps.append(step)
+            time.sleep(0.01)
+
+    with pytest.raises(typer.Exit) as stopped:
+        compiling()
+    assert stopped.value.exit_code == 130
+    assert len(steps) < 100, len(steps)  # stopped within a second, not at the end
 
 
 def test_a_sweep_of_thousands_of_maps_says_its_cost_and_needs_yes(tmp_path):

@@ -199,3 +199,23 @@ def test_an_interrupt_during_held_renames_acts_after_them():
         assert signal.getsignal(signal.SIGINT) is signal.default_int_handler  # interrupt
     finally:
         signal.signal(signal.SIGINT, before)
+
+
+def test_raised_interrupts_are_noted_and_the_unraisable_hook_is_restored_after(monkeypatch):
+    """Within ``interrupts_raised`` a SIGTERM is noted and raised as Ctrl-C is; the hook that
+    silences and re-sends swallowed interrupts lasts only as long as the block (the Python API's
+    ``reproduce`` in a notebook must leave the session's hook as it found it)."""
+    import signal
+    import sys
+
+    from slipgait.outputs import interrupts_raised
+
+    monkeypatch.setattr(sys, "unraisablehook", sys.unraisablehook)  # restored after
+    before, handler, noted = sys.unraisablehook, signal.getsignal(signal.SIGTERM), []
+    with pytest.raises(KeyboardInterrupt):
+        with interrupts_raised(noted.append):
+            assert sys.unraisablehook is before  # no interrupt yet: untouched
+            signal.raise_signal(signal.SIGTERM)
+    assert noted == [signal.SIGTERM]
+    assert sys.unraisablehook is before
+    assert signal.getsignal(signal.SIGTERM) is handler

@@ -358,12 +358,72 @@ def refine_max_interval(maps: xr.Dataset, regions: xr.Dataset, params: SLIPParam
                           da / factor)
         rr, vv = np.meshgrid(r, vy, indexing="ij")
         feasible = is_feasible(E, rr, vv, params)
-        codes, _, _ = step_angles(E, rr[feasible], vv[feasible], alpha, params, options,
-                                  threads=threads)
-        length, _ = longest_runs((codes == Gait(gait).outcome)[:, None, :])
-        best = int(np.argmax(length[:, 0]))
+        patch = rr[feasible], vv[feasible]
+        best, points = longest_run_of_patch(
+            lambda states, angles: step_angles(E, *(axis[states] for axis in patch), angles,
+                                               params, options, threads=threads)[0],
+            feasible.sum(), alpha, Gait(gait).outcome, factor)
         rows.append({"factor": factor, "angle_step": da / factor, "r_step": dr / factor,
                      "vy_step": dvy / factor, "gait": gait, "energy": E,
-                     "interval": (int(length[best, 0]) - 1) * da / factor,
-                     "r": float(rr[feasible][best]), "vy": float(vv[feasible][best])})
+                     "interval": (points - 1) * da / factor,
+                     "r": float(patch[0][best]), "vy": float(patch[1][best])})
     return pd.DataFrame(rows)
+
+
+PATCH_BATCH = 64
+"""States ``longest_run_of_patch`` steps at once over the whole angle axis (enough to keep
+the threads of ``step_angles`` busy; a batch is also where it checks whether to stop)."""
+
+
+def longest_run_of_patch(outcomes, n_states: int, alpha: np.ndarray, outcome: int,
+                         coarse: int) -> tuple[int, int]:
+    """The state with the longest run of ``outcome`` over the angles ``alpha``, exactly as if
+    every state were stepped at every angle, while stepping most of them at few angles.
+
+    Every state is first stepped at every ``coarse``-th angle (``alpha[::coarse]``: angles of
+    ``alpha``, so the same outcomes). A run on the whole axis contains a run of L of those
+    angles (L ≥ 0), so it holds at most (L + 1)·``coarse`` angles: the longest run of the
+    first scan bounds the state's. The states are then stepped at every angle, the highest
+    bound first, in batches of ``PATCH_BATCH``, until no state left can reach the longest run
+    found. Those skipped fall short of it, so the state returned is the one ``argmax`` over
+    every state's run gives (the first of a tie). Measured on the quick grid's patch at
+    factor 10 (1681 states, 451 angles): 158 states reach the bound, so about a fifth of the
+    steps.
+
+    Parameters
+    ----------
+    outcomes : callable
+        ``outcomes(states, angles)``: the ``Outcome`` codes (len(states), len(angles)) of the
+        states at indices ``states`` stepped at ``angles`` [deg].
+    n_states : int
+        Number of states.
+    alpha : ndarray, 1-D
+        The angle axis [deg].
+    outcome : int
+        The ``Outcome`` code whose runs are measured.
+    coarse : int
+        Step of the first scan, in angles of ``alpha`` (1: every state at every angle).
+
+    Returns
+    -------
+    (int, int)
+        Index of the state and the length of its run, in angles (0 when none has one).
+    """
+    def runs(codes):
+        return longest_runs((codes == outcome)[:, None, :])[0][:, 0]
+
+    everyone = np.arange(n_states)
+    if coarse == 1:
+        length = runs(outcomes(everyone, alpha))
+    else:
+        bound = (runs(outcomes(everyone, alpha[::coarse])) + 1) * coarse
+        length = np.full(n_states, -1)
+        order = np.argsort(-bound, kind="stable")
+        for start in range(0, n_states, PATCH_BATCH):
+            batch = order[start:start + PATCH_BATCH]
+            batch = batch[bound[batch] >= length.max(initial=0)]
+            if batch.size == 0:  # the bounds fall from here on
+                break
+            length[batch] = runs(outcomes(batch, alpha))
+    best = int(np.argmax(length))
+    return best, int(length[best])

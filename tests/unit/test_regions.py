@@ -3,6 +3,8 @@
 import numpy as np
 import pytest
 import xarray as xr
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from slipgait import Outcome
 from slipgait.maps import Grid, compute_maps
@@ -158,3 +160,52 @@ def test_steps_into_counts_single_angles_and_admissible_runs_apart():
         np.testing.assert_array_equal(result["admissible"][:, 1], admissible)
     assert not steps_into(maps, reg, 800.0, 2.0, "walk", "feasible", "walk_at_two")[
         "any_angle"][3:, 1].any()  # states 3 and 4 walk only to 4 and off the grid
+
+
+@settings(max_examples=200, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), n_states=st.integers(1, 300),
+       n_angles=st.integers(1, 120), coarse=st.integers(1, 12),
+       share=st.floats(0.05, 0.95))
+def test_the_patchs_longest_run_is_argmax_over_every_state_while_stepping_fewer(
+        seed, n_states, n_angles, coarse, share):
+    """``longest_run_of_patch`` skips states whose first scan bounds their run below the best
+    found: its answer must be brute force's (first state of a tie included)."""
+    from slipgait.gridsets import longest_runs
+    from slipgait.regions import longest_run_of_patch
+
+    rng = np.random.default_rng(seed)
+    # runs of WALK of random lengths, as a map's angles give them, among falls
+    codes = np.where(rng.random((n_states, n_angles)) < share, int(Outcome.WALK),
+                     int(Outcome.FALL)).astype(np.int8)
+    codes = np.sort(codes, axis=1) if seed % 3 == 0 else codes  # one long run each, too
+    asked = []
+
+    def outcomes(states, angles):
+        columns = np.searchsorted(alpha, angles)
+        asked.append(len(states) * len(angles))
+        return codes[np.ix_(states, columns)]
+
+    alpha = np.linspace(60.0, 80.0, n_angles)
+    length = longest_runs((codes == Outcome.WALK)[:, None, :])[0][:, 0]
+    best, points = longest_run_of_patch(outcomes, n_states, alpha, int(Outcome.WALK), coarse)
+    assert (best, points) == (int(np.argmax(length)), int(length.max()))
+    first_scan = n_states * len(alpha[::coarse]) if coarse > 1 else 0
+    assert sum(asked) <= codes.size + first_scan  # at worst brute force and the first scan
+
+
+def test_the_patchs_states_that_cannot_reach_the_best_run_are_not_stepped_at_every_angle():
+    from slipgait.regions import PATCH_BATCH, longest_run_of_patch
+
+    n_states, n_angles, coarse = 10 * PATCH_BATCH, 200, 10
+    codes = np.full((n_states, n_angles), int(Outcome.FALL), dtype=np.int8)
+    codes[:, 50:100] = Outcome.WALK  # every state: 50 angles
+    codes[123, 20:180] = Outcome.WALK  # one state: 160
+    asked = []
+
+    def outcomes(states, angles):
+        asked.append((len(states), len(angles)))
+        return codes[np.ix_(states, np.searchsorted(alpha, angles))]
+
+    alpha = np.arange(n_angles, dtype=float)
+    assert longest_run_of_patch(outcomes, n_states, alpha, int(Outcome.WALK), coarse) == (123, 160)
+    assert asked == [(n_states, n_angles // coarse), (PATCH_BATCH, n_angles)]

@@ -249,13 +249,14 @@ def paper_transitions(E: float = 840.0, delta_alpha: float = 1.0,
     The run→walk direction of the ratio strategy uses the inverse ratio. ``kwargs`` go to
     ``transitions.plan_transition`` (params, grid, maps, ...).
     """
-    from .transitions import plan_transition
+    from .transitions import plan_transition, shared_preparations
 
-    return {paper: tuple(plan_transition(E, delta_alpha, start, paper.strategy,
-                                         _direction_ratio(paper.walk_to_run_ratio, start),
-                                         **kwargs)
-                         for start in (Gait.WALK, Gait.RUN))
-            for paper in PaperStrategy}
+    with shared_preparations():
+        return {paper: tuple(plan_transition(E, delta_alpha, start, paper.strategy,
+                                             _direction_ratio(paper.walk_to_run_ratio, start),
+                                             **kwargs)
+                             for start in (Gait.WALK, Gait.RUN))
+                for paper in PaperStrategy}
 
 
 def _direction_ratio(ratio: float | None, start: Gait) -> float | None:
@@ -295,30 +296,31 @@ def paper_transition_lengths(E: float = 840.0, delta_alpha: float = 1.0,
     which reaches long lengths by idling on the start gait). One row each, with ``made`` (the
     lengths, a list), ``shortest``, ``longest`` and ``tried``. ``kwargs`` as for
     ``paper_transitions``."""
-    from .transitions import fewest_transition_steps, transition_lengths
+    from .transitions import fewest_transition_steps, shared_preparations, transition_lengths
 
-    rows = []
-    for start, direction in ((Gait.WALK, "W→R"), (Gait.RUN, "R→W")):
-        pairs = fewest_transition_steps(E, delta_alpha, start, **kwargs)
-        planned = sorted({int(n) for n in pairs.steps.dropna()})
-        steps = sorted({int(n) for n in pairs.executed_steps.dropna()})
-        rows.append({"strategy": FEWEST, "direction": direction, "made": steps,
-                     "shortest": min(steps, default=np.nan),
-                     "longest": max(steps, default=np.nan),
-                     "tried": f"{len(pairs)} pairs, {int(pairs.steps.notna().sum())} joined in "
-                              f"{', '.join(map(str, planned)) or 'none'} steps on the move "
-                              "graph"})
-    for paper in PaperStrategy:
+    with shared_preparations():  # 8 plannings, 2 preparations
+        rows = []
         for start, direction in ((Gait.WALK, "W→R"), (Gait.RUN, "R→W")):
-            made = transition_lengths(E, delta_alpha, start, paper.strategy,
-                                      _direction_ratio(paper.walk_to_run_ratio, start), lengths,
-                                      **kwargs)
-            steps = [n for n, result in made.items() if result is not None]
-            rows.append({"strategy": str(paper), "direction": direction, "made": steps,
+            pairs = fewest_transition_steps(E, delta_alpha, start, **kwargs)
+            planned = sorted({int(n) for n in pairs.steps.dropna()})
+            steps = sorted({int(n) for n in pairs.executed_steps.dropna()})
+            rows.append({"strategy": FEWEST, "direction": direction, "made": steps,
                          "shortest": min(steps, default=np.nan),
                          "longest": max(steps, default=np.nan),
-                         "tried": f"{min(lengths)}–{max(lengths)}"})
-    return pd.DataFrame(rows)
+                         "tried": f"{len(pairs)} pairs, {int(pairs.steps.notna().sum())} "
+                                  f"joined in {', '.join(map(str, planned)) or 'none'} steps "
+                                  "on the move graph"})
+        for paper in PaperStrategy:
+            for start, direction in ((Gait.WALK, "W→R"), (Gait.RUN, "R→W")):
+                made = transition_lengths(E, delta_alpha, start, paper.strategy,
+                                          _direction_ratio(paper.walk_to_run_ratio, start),
+                                          lengths, **kwargs)
+                steps = [n for n, result in made.items() if result is not None]
+                rows.append({"strategy": str(paper), "direction": direction, "made": steps,
+                             "shortest": min(steps, default=np.nan),
+                             "longest": max(steps, default=np.nan),
+                             "tried": f"{min(lengths)}–{max(lengths)}"})
+        return pd.DataFrame(rows)
 
 
 def _arrow(values: list[float]) -> str:

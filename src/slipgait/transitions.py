@@ -9,6 +9,8 @@ actual state.
 
 from __future__ import annotations
 
+import contextlib
+import contextvars
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -537,9 +539,49 @@ class _Prepared:
         return known[:n_steps + 1]
 
 
+_SHARED_PREPARATIONS: contextvars.ContextVar[dict | None] = contextvars.ContextVar(
+    "shared_preparations", default=None)
+
+
+@contextlib.contextmanager
+def shared_preparations():
+    """Within the block, the plans made at one energy, Δα, start gait, model, grid and maps
+    object share one preparation (the regions, the symmetric gaits, the move graph, and the
+    searches of it: ``_Prepared``) instead of each making its own, as the lengths of one
+    ``transition_lengths`` call already do. For callers that plan many transitions from maps
+    they hold, unchanged, for the whole block (``comparison.paper_transitions`` and
+    ``paper_transition_lengths``: 14 preparations of 2 kinds at 840 J). The plans are the ones
+    made without it (every search of the graph is a function of the graph and its target
+    alone). Blocks nest: an inner one shares the outer one's."""
+    token = _SHARED_PREPARATIONS.set({}) if _SHARED_PREPARATIONS.get() is None else None
+    try:
+        yield
+    finally:
+        if token is not None:
+            _SHARED_PREPARATIONS.reset(token)
+
+
 def _prepare(E, delta_alpha, start, params, options, grid, maps, compute) -> _Prepared:
     """The planner's setting, the symmetric gaits and the move graph at E (maps computed with
-    ``compute`` = cache_dir, threads, progress when not given)."""
+    ``compute`` = cache_dir, threads, progress when not given): the one made before in a
+    ``shared_preparations`` block for the same arguments (the same maps object), if any."""
+    shared = _SHARED_PREPARATIONS.get()
+    key = (E, delta_alpha, start, params, options, grid, id(maps), compute.get("cache_dir"),
+           compute.get("threads"))
+    try:
+        made = None if shared is None else shared.get(key)
+    except TypeError:  # an argument that is no key (an array): not shared, checked anew
+        shared = made = None
+    if made is not None and made[0] is maps:
+        return made[1]
+    prepared = _prepared_anew(E, delta_alpha, start, params, options, grid, maps, compute)
+    if shared is not None:
+        shared[key] = (maps, prepared)  # holding maps keeps its id from being reused
+    return prepared
+
+
+def _prepared_anew(E, delta_alpha, start, params, options, grid, maps, compute) -> _Prepared:
+    """``_prepare`` without sharing."""
     params = check_instance(params, SLIPParams, "params")
     grid = check_instance(grid, Grid, "grid")
     check_delta_alpha([delta_alpha], grid.alpha_span, grid.delta_alpha_floor)

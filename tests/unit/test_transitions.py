@@ -1,4 +1,5 @@
 import numpy as np
+import pandas as pd
 import pytest
 
 import slipgait as sg
@@ -204,6 +205,35 @@ def test_exact_reach_extended_equals_reach_computed_at_once(maps):
     np.testing.assert_array_equal(prepared.reach(goal, 2), short)
     np.testing.assert_array_equal(prepared.reach(goal, 6), whole)  # extended in place
     assert whole[0].sum() == 1 and whole[3:].any()  # the goal, then the nodes that reach it
+
+
+def test_plans_in_a_shared_preparations_block_prepare_once_and_are_the_plans_without(
+        maps, monkeypatch):
+    from slipgait import transitions
+    from slipgait.transitions import shared_preparations, transition_lengths
+
+    def plans():
+        return [plan_transition(E, 1.0, "walk", strategy, grid=GRID, maps=maps)
+                for strategy in ("froude", "hip")] \
+            + list(transition_lengths(E, 1.0, "walk", "froude", lengths=[3, 4], grid=GRID,
+                                      maps=maps).values())
+
+    alone = plans()
+    made = []
+    anew = transitions._prepared_anew
+    monkeypatch.setattr(transitions, "_prepared_anew", lambda *a: made.append(a) or anew(*a))
+    with shared_preparations():
+        with shared_preparations():  # nested: the outer block's
+            shared = plans()
+        plan_transition(E, 1.0, "run", "froude", grid=GRID, maps=maps)  # another start
+        plan_transition(E, 1.0, "walk", "froude", grid=GRID, maps=maps.copy())  # other maps
+    assert len(made) == 3
+    plans()  # outside a block: each plan its own preparation
+    assert len(made) == 6
+    for one, other in zip(alone, shared, strict=True):
+        assert one is not None and one.mechanism == other.mechanism
+        pd.testing.assert_frame_equal(one.steps, other.steps)
+        pd.testing.assert_series_equal(one.target, other.target)
 
 
 def test_every_pair_has_its_fewest_steps_and_each_length_is_executed_once():

@@ -173,30 +173,38 @@ def interrupts_raised(noted: Callable[[int], None]):
     block, a swallowed interrupt is signalled again (``_interrupt_again``) and nothing
     unraisable is printed; ``sys.unraisablehook`` is restored when the block ends. ``noted``
     lets the caller end the run as interrupted whatever the work did after."""
-    hook = sys.unraisablehook
+    hook, ended = sys.unraisablehook, threading.Event()
 
     def handler(signum, frame):
         noted(signum)
-        sys.unraisablehook = functools.partial(_interrupt_again, signum)
+        sys.unraisablehook = functools.partial(_interrupt_again, signum, ended)
         raise KeyboardInterrupt
 
     try:
         with interrupts_handled_by(handler):
             yield
     finally:
+        ended.set()
         sys.unraisablehook = hook
 
 
-def _interrupt_again(signum: int, unraisable) -> None:
+def _interrupt_again(signum: int, ended: threading.Event, unraisable) -> None:
     """An ``sys.unraisablehook`` after an interrupt: prints nothing, and if what a finalizer
     swallowed is the interrupt's ``KeyboardInterrupt``, signals ``signum`` to the main thread
     once more ``REDELIVERY`` seconds later, from a timer thread (signalled now, the handler
     would raise inside this hook and be swallowed again), so the work stops then rather than
-    at its end; one swallowed again is sent again."""
+    at its end; one swallowed again is sent again. Not once the block has ``ended``: its
+    handler is gone by then, and Python's own would raise a bare ``KeyboardInterrupt``."""
     if issubclass(unraisable.exc_type, KeyboardInterrupt):
-        timer = threading.Timer(REDELIVERY, _thread.interrupt_main, (signum,))
+        timer = threading.Timer(REDELIVERY, _interrupt_unless, (signum, ended))
         timer.daemon = True
         timer.start()
+
+
+def _interrupt_unless(signum: int, ended: threading.Event) -> None:
+    """Signal ``signum`` to the main thread unless the block has ``ended``."""
+    if not ended.is_set():
+        _thread.interrupt_main(signum)
 
 
 REDELIVERY = 0.01

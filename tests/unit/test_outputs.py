@@ -219,3 +219,25 @@ def test_raised_interrupts_are_noted_and_the_unraisable_hook_is_restored_after(m
     assert noted == [signal.SIGTERM]
     assert sys.unraisablehook is before
     assert signal.getsignal(signal.SIGTERM) is handler
+
+
+def test_a_swallowed_interrupt_is_not_sent_again_once_the_block_has_ended(monkeypatch):
+    """Re-sent after the block, Python's own SIGINT handler would raise a bare
+    ``KeyboardInterrupt`` wherever the main thread then is (a traceback at exit)."""
+    import signal
+    import sys
+    import time
+    import types
+
+    from slipgait import outputs
+    from slipgait.outputs import interrupts_raised
+
+    monkeypatch.setattr(sys, "unraisablehook", sys.unraisablehook)  # restored after
+    monkeypatch.setattr(outputs, "REDELIVERY", 0.05)
+    with interrupts_raised(lambda signum: None):
+        try:
+            signal.raise_signal(signal.SIGINT)
+        except KeyboardInterrupt:
+            swallowing = sys.unraisablehook  # what a finalizer's error would reach
+    swallowing(types.SimpleNamespace(exc_type=KeyboardInterrupt))  # after the block's end
+    time.sleep(0.2)  # a KeyboardInterrupt sent now fails this test

@@ -2,7 +2,8 @@
 'Gaits, observables and claims').
 
 A symmetric gait is a state (r, 0) and an angle α with P_α(r, 0) = (r, 0). Uses the step map
-(``step``), the observables (``observables``) and, for the robust flag, region masks.
+(``step_angles``, ``angle_stepper``), the observables (``observables``) and, for the robust
+flag, region masks.
 """
 
 from __future__ import annotations
@@ -21,8 +22,8 @@ from .observables import (duty_factor, froude_at_section, froude_mean_speed, hip
                           hip_excursion_pp, step_lengths)
 from .params import SLIPParams, SolverOptions, check_instance
 from .section import check_energy, r_range, vx_from_energy
-from .step import (BATCH_BYTES_PER_STEP, check_fits_in_memory, simulate, step, step_angles,
-                   step_batch)
+from .step import (BATCH_BYTES_PER_STEP, angle_stepper, check_fits_in_memory, simulate,
+                   step_angles, step_batch)
 
 VY_TOLERANCE = 1e-10
 """|v_y'| [m/s] to which the angle of a symmetric gait is refined."""
@@ -74,15 +75,17 @@ def symmetric_angles(E: float, r: float, outcome: Outcome, alphas: np.ndarray,
     """
     found = []
     same = (codes[:-1] == outcome) & (codes[1:] == outcome)
-    for a in np.nonzero(same & (np.sign(vy_next[:-1]) != np.sign(vy_next[1:])))[0]:
-        def vy_after(angle):
-            return step(E, r, 0.0, angle, params, options).vy
-
+    brackets = np.nonzero(same & (np.sign(vy_next[:-1]) != np.sign(vy_next[1:])))[0]
+    if brackets.size == 0:
+        return found
+    stepper = angle_stepper(E, r, 0.0, params, options)
+    for a in brackets:
         try:
-            alpha = brentq(vy_after, alphas[a], alphas[a + 1], xtol=1e-13, rtol=1e-15)
+            alpha = brentq(lambda angle: stepper(angle).vy, alphas[a], alphas[a + 1],
+                           xtol=1e-13, rtol=1e-15)
         except ValueError:  # the gait changed inside the bracket (nan)
             continue
-        res = step(E, r, 0.0, alpha, params, options)
+        res = stepper(alpha)
         if res.outcome == outcome and abs(res.vy) < VY_TOLERANCE \
                 and abs(res.r - r) < FIXED_POINT_TOLERANCE:
             found.append(alpha)

@@ -354,3 +354,23 @@ def test_a_batch_of_one_state_among_scalars_passes_numba_no_broadcast_view():
     codes, r1, _ = sg.step_batch(840.0, [0.97], 0.0, 69.0)
     assert codes.shape == r1.shape == (1,)
     assert np.shape(sg.apex_step(840.0, [0.95], 70.0).outcome) == (1,)
+
+
+def test_an_angle_stepper_steps_as_step_does_at_every_angle():
+    """``angle_stepper`` checks the state once; each of its steps is ``step``'s, bit for bit
+    (the symmetric gaits' Brent searches call it), and a bad state or angle is refused."""
+    from slipgait.step import angle_stepper
+
+    retracting = dataclasses.replace(P, retraction_rate=50.0)
+    outcomes = set()
+    for (E, r, vy, _), params in zip(random_states(12, seed=7), [P, retracting] * 6):
+        stepper = angle_stepper(E, r, vy, params)
+        for alpha in np.linspace(55.0, 88.0, 7):
+            np.testing.assert_equal(dataclasses.astuple(stepper(alpha)),
+                                    dataclasses.astuple(sg.step(E, r, vy, alpha, params)))
+            outcomes.add(stepper(alpha).outcome)
+    assert {Outcome.WALK, Outcome.RUN} <= outcomes  # completed steps compared, not only nan
+    with pytest.raises(ValueError, match="outside the feasible region"):
+        angle_stepper(820.0, 0.5, 0.0)
+    with pytest.raises(ValueError, match="`alpha` must lie in"):
+        angle_stepper(820.0, 0.97, 0.0)(95.0)

@@ -69,8 +69,8 @@ def hip_amplitude(traj: Trajectory, step: int | None = None) -> float:
 
 def step_lengths(traj: Trajectory) -> np.ndarray:
     """Distance travelled from midstance to midstance in each completed step [m]."""
-    midstance = traj.events[traj.events.kind == "midstance"]
-    return np.diff(midstance["x"].to_numpy())
+    events = traj.events
+    return np.diff(events["x"].to_numpy()[events["kind"].to_numpy() == "midstance"])
 
 
 def contact_intervals(traj: Trajectory, leg: int) -> list[tuple[float, float]]:

@@ -142,6 +142,8 @@ class _Setting:
     params: SLIPParams
     options: SolverOptions | None
     threads: int | None
+    steps: dict = field(default_factory=dict, compare=False, repr=False)
+    """``_step_every_angle``'s steps, by state."""
 
 
 def _moves(setting: _Setting):
@@ -215,9 +217,19 @@ def _phase_set(phase: int) -> str:
 
 
 def _step_every_angle(setting: _Setting, r: float, vy: float):
-    """Outcome and image of the step from (r, vy) at every angle of the grid's axis."""
-    return step_angles(setting.E, r, vy, setting.alphas, setting.params, setting.options,
-                       threads=setting.threads)
+    """Outcome and image of the step from (r, vy) at every angle of the grid's axis
+    (read-only arrays), stepped once per state for every plan made from ``setting``: the
+    executions of one preparation's plans come back to the same continuous states (at 840 J
+    on the quick grid, 441 distinct states in the 2754 steps of the strategies and the
+    transition lengths)."""
+    key = (float(r), float(vy))
+    if key not in setting.steps:
+        stepped = step_angles(setting.E, r, vy, setting.alphas, setting.params,
+                              setting.options, threads=setting.threads)
+        for array in stepped:
+            array.flags.writeable = False
+        setting.steps[key] = stepped
+    return setting.steps[key]
 
 
 def _lands_as(setting: _Setting, step, gait: str, destination: str) -> np.ndarray:

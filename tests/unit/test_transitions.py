@@ -236,6 +236,29 @@ def test_plans_in_a_shared_preparations_block_prepare_once_and_are_the_plans_wit
         pd.testing.assert_series_equal(one.target, other.target)
 
 
+def test_a_preparations_plans_step_each_continuous_state_once(maps, monkeypatch):
+    """The executions of one preparation's plans come back to the same states: each is
+    stepped at every angle once, and the steps kept are read-only (shared by the plans)."""
+    from slipgait import transitions
+    from slipgait.transitions import transition_lengths
+
+    states, kept = [], []
+    stepping = transitions.step_angles
+
+    def counted(E, r, vy, *args, **kwargs):
+        states.append((float(r), float(vy)))
+        kept.append(stepping(E, r, vy, *args, **kwargs))
+        return kept[-1]
+
+    monkeypatch.setattr(transitions, "step_angles", counted)
+    made = transition_lengths(E, 1.0, "walk", "froude", lengths=[2, 3, 4, 5], grid=GRID,
+                              maps=maps)
+    assert sum(result is not None for result in made.values()) >= 2
+    assert len(states) > 10 and len(set(states)) == len(states)  # none stepped twice
+    with pytest.raises(ValueError, match="read-only"):
+        kept[0][1][0] = 0.0
+
+
 def test_every_pair_has_its_fewest_steps_and_each_length_is_executed_once():
     """'the variety of transitions': each pair of symmetric robust gaits by its shortest
     transition on the move graph; a length is shown executed on the continuous state in

@@ -144,6 +144,8 @@ class _Setting:
     threads: int | None
     steps: dict = field(default_factory=dict, compare=False, repr=False)
     """``_step_every_angle``'s steps, by state."""
+    amplitudes: dict = field(default_factory=dict, compare=False, repr=False)
+    """``_hip_amplitude_of_step``'s amplitudes, by state and angle index."""
 
 
 def _moves(setting: _Setting):
@@ -278,9 +280,8 @@ def _choose(setting, distance, phase, r, vy, target_state, hip_target=None, stri
     def key(candidate):
         if hip_target is None:
             return candidate[1]
-        heights = step_heights(setting.E, r, vy, float(setting.alphas[candidate[2]]),
-                               setting.params, setting.options)
-        return (abs(height_amplitude(heights) - hip_target), candidate[1])
+        return (abs(_hip_amplitude_of_step(setting, r, vy, candidate[2]) - hip_target),
+                candidate[1])
 
     _, _, a, good, gait, next_phase = min(shortest, key=key)
     low, high = run_bounds(good, a, setting.alphas)
@@ -697,6 +698,17 @@ def _execute(setting, distance, first, second, strategy, exact=None) -> Transiti
                     setting.options)
     return TransitionResult(_observe(table, traj, setting.params), traj, first, second,
                             mechanism, strategy)
+
+
+def _hip_amplitude_of_step(setting: _Setting, r: float, vy: float, a: int) -> float:
+    """Hip amplitude [m] of the step from (r, vy) at the axis' angle ``a``, found once per
+    state and angle for every plan made from ``setting`` (the constant-hip strategy weighs
+    the same candidate steps again: 578 distinct in 4022 at 840 J on the quick grid)."""
+    key = (float(r), float(vy), int(a))
+    if key not in setting.amplitudes:
+        setting.amplitudes[key] = height_amplitude(step_heights(
+            setting.E, r, vy, float(setting.alphas[a]), setting.params, setting.options))
+    return setting.amplitudes[key]
 
 
 def _interval_at(setting, r, vy, alpha) -> tuple[float, float]:

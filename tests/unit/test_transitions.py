@@ -259,6 +259,23 @@ def test_a_preparations_plans_step_each_continuous_state_once(maps, monkeypatch)
         kept[0][1][0] = 0.0
 
 
+def test_the_constant_hip_strategy_weighs_each_candidate_step_once(maps, monkeypatch):
+    from slipgait import transitions
+    from slipgait.transitions import transition_lengths
+
+    weighed = []
+    heights = transitions.step_heights
+
+    def counted(E, r, vy, alpha, *args):
+        weighed.append((float(r), float(vy), float(alpha)))
+        return heights(E, r, vy, alpha, *args)
+
+    monkeypatch.setattr(transitions, "step_heights", counted)
+    made = transition_lengths(E, 1.0, "walk", "hip", lengths=[2, 3, 4], grid=GRID, maps=maps)
+    assert any(result is not None for result in made.values())
+    assert len(weighed) > 10 and len(set(weighed)) == len(weighed)
+
+
 def test_every_pair_has_its_fewest_steps_and_each_length_is_executed_once():
     """'the variety of transitions': each pair of symmetric robust gaits by its shortest
     transition on the move graph; a length is shown executed on the continuous state in

@@ -535,6 +535,18 @@ class _Prepared:
     delta_alpha: float
     distances: dict = field(default_factory=dict)
     reaches: dict = field(default_factory=dict)
+    pair_orders: dict = field(default_factory=dict)
+
+    def pairs(self, strategy: str, ratio, start_froude) -> list:
+        """``_pairs`` of the preparation's gaits, ordered once for each strategy, ratio and
+        start Froude number (a plan of each length orders the same pairs again: 66 orders,
+        43 ms each, of 8 kinds in the transition lengths at 840 J on the finer quick grid).
+        The pairs are shared: a plan's result holds copies."""
+        key = (strategy, ratio, start_froude)
+        if key not in self.pair_orders:
+            self.pair_orders[key] = _pairs(self.gaits, self.setting.start, self.setting.target,
+                                           strategy, ratio, start_froude)
+        return self.pair_orders[key]
 
     def distance(self, goal: tuple[int, int]) -> np.ndarray:
         """``_distance_to`` the target grid point ``goal``."""
@@ -625,8 +637,7 @@ def _plan(prepared: _Prepared, strategy, ratio, start_froude, n_steps) -> Transi
     setting = prepared.setting
     start, target = setting.start, setting.target
     tried = {}
-    for first, second, _ in _pairs(prepared.gaits, start, target, strategy, ratio,
-                                   start_froude):
+    for first, second, _ in prepared.pairs(strategy, ratio, start_froude):
         tried[first.r] = tried.get(first.r, 0) + 1
         if tried[first.r] > PAIRS_TRIED:
             continue  # this start's best targets are all unreachable: the next start
@@ -696,8 +707,8 @@ def _execute(setting, distance, first, second, strategy, exact=None) -> Transiti
     table = pd.DataFrame(rows)
     traj = simulate(setting.E, float(first.r), 0.0, list(table["alpha"]), setting.params,
                     setting.options)
-    return TransitionResult(_observe(table, traj, setting.params), traj, first, second,
-                            mechanism, strategy)
+    return TransitionResult(_observe(table, traj, setting.params), traj, first.copy(),
+                            second.copy(), mechanism, strategy)
 
 
 def _hip_amplitude_of_step(setting: _Setting, r: float, vy: float, a: int) -> float:

@@ -276,6 +276,24 @@ def test_the_constant_hip_strategy_weighs_each_candidate_step_once(maps, monkeyp
     assert len(weighed) > 10 and len(set(weighed)) == len(weighed)
 
 
+def test_a_preparation_orders_its_pairs_once_per_strategy_and_each_plan_holds_copies(
+        maps, monkeypatch):
+    from slipgait import transitions
+    from slipgait.transitions import transition_lengths
+
+    orders = []
+    ordering = transitions._pairs
+    monkeypatch.setattr(transitions, "_pairs", lambda *a: orders.append(a[3]) or ordering(*a))
+    made = [m for m in transition_lengths(E, 1.0, "walk", "froude", lengths=[3, 4, 5],
+                                          grid=GRID, maps=maps).values() if m is not None]
+    assert orders == ["froude"] and len(made) >= 2
+    with transitions.shared_preparations():  # the same pair planned twice
+        one, other = (plan_transition(E, 1.0, "walk", "froude", grid=GRID, maps=maps)
+                      for _ in range(2))
+    one.start["r"] = -1.0  # a user's edit of one result
+    assert other.start["r"] > 0
+
+
 def test_every_pair_has_its_fewest_steps_and_each_length_is_executed_once():
     """'the variety of transitions': each pair of symmetric robust gaits by its shortest
     transition on the move graph; a length is shown executed on the continuous state in

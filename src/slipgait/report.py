@@ -555,13 +555,9 @@ def _finer_grid_study(setting) -> StudyResults:
     found = {"maps": maps, "regions": regions, "gaits": gaits,
              "refinement": refine_max_interval(maps, regions, params, threads=threads)}
     try:
-        with shared_preparations():
-            pairs = paper_transitions(E, delta, params=params, grid=grid, maps=maps,
-                                      threads=threads)
-            found["transitions"] = TransitionStudy(
-                pairs, strategy_table(pairs, grid.alpha_max),
-                paper_transition_lengths(E, delta, params=params, grid=grid, maps=maps,
-                                         threads=threads))
+        pairs, lengths = _strategies_and_lengths(maps, grid, params, threads)
+        found["transitions"] = TransitionStudy(pairs, strategy_table(pairs, grid.alpha_max),
+                                               lengths)
     except NoTransition:
         pass  # the transition claims are then not evaluated on the finer grid
     try:
@@ -678,46 +674,52 @@ def _gait_figures(pipeline, regions, gaits, params):
 
 
 def _transitions(pipeline, maps, regions, gaits, setting) -> TransitionStudy:
-    """The strategies' transitions, their tables and figures and the lengths table, the
-    plans sharing their preparations (``transitions.shared_preparations``)."""
+    """The strategies' transitions, their tables and figures, and the lengths table."""
+    E, delta = PAPER.transition_energy, PAPER.transition_delta
+    pairs, lengths = _strategies_and_lengths(maps, setting.grid, setting.params,
+                                             setting.threads)
+    table = strategy_table(pairs, setting.grid.alpha_max)
+    pipeline.table("table_StrategiesComp",
+                   table.drop(columns=[c for c in table.columns if c.startswith("phase_")]),
+                   STRATEGY_COLUMNS)
+    pipeline.table("table_SummPhaseDiff", phase_table(table), PHASE_COLUMNS)
+    panels = {(strategy, start): pair[k] for strategy, pair in pairs.items()
+              for k, start in enumerate((Gait.WALK, Gait.RUN))}
+    pipeline.figure("fig_GRFTransition", grf_transitions_figure(panels, setting.grid.alpha_max))
+    hip, froude = pairs[PaperStrategy.CONSTANT_HIP], pairs[PaperStrategy.CONSTANT_FROUDE]
+    pipeline.figure("fig_DFE", dfe_figure({"(a) constant hip excursion": hip[0],
+                                           "(b) constant Froude number": froude[0]}))
+    pipeline.figure("fig_angleW2R", angle_sequence_figure(
+        {f"walk → run, {strategy}": pair[0] for strategy, pair in pairs.items()}))
+    pipeline.figure("fig_angleR2W", angle_sequence_figure(
+        {f"run → walk, {strategy}": pair[1] for strategy, pair in pairs.items()}))
+    pipeline.figure("fig_TrnstionRegion_a", transition_regions_figure(
+        regions, PAPER.transition_region_energies, delta,
+        examples={f"walk → run, constant hip excursion (mechanism {hip[0].mechanism})":
+                  hip[0].path(),
+                  f"run → walk, constant hip excursion (mechanism {hip[1].mechanism})":
+                  hip[1].path()},
+        example_energy=E))
+    arrows = {"constant hip excursion": hip[0], "constant Froude number": froude[0],
+              "fitted to the experiment": pairs[PaperStrategy.FITTING_EXPERIMENT][0]}
+    pipeline.figure("fig_TrnstionRegion_b", froude_hip_figure(
+        gaits[E], E, arrows={name: (result.start, result.target)
+                             for name, result in arrows.items()}))
+    pipeline.table("table_transition_lengths",
+                   lengths.assign(made=[", ".join(map(str, m)) for m in lengths.made]),
+                   LENGTH_COLUMNS)
+    return TransitionStudy(pairs, table, lengths)
+
+
+def _strategies_and_lengths(maps, grid, params, threads):
+    """The paper's strategies in both directions and the transition lengths at the transition
+    energy and Δα on ``maps``, their plans sharing preparations
+    (``transitions.shared_preparations``)."""
+    E, delta = PAPER.transition_energy, PAPER.transition_delta
+    inputs = {"params": params, "grid": grid, "maps": maps, "threads": threads}
     with shared_preparations():
-        E, delta = PAPER.transition_energy, PAPER.transition_delta
-        pairs = paper_transitions(E, delta, params=setting.params, grid=setting.grid, maps=maps,
-                                  threads=setting.threads)
-        table = strategy_table(pairs, setting.grid.alpha_max)
-        pipeline.table("table_StrategiesComp",
-                       table.drop(columns=[c for c in table.columns if c.startswith("phase_")]),
-                       STRATEGY_COLUMNS)
-        pipeline.table("table_SummPhaseDiff", phase_table(table), PHASE_COLUMNS)
-        panels = {(strategy, start): pair[k] for strategy, pair in pairs.items()
-                  for k, start in enumerate((Gait.WALK, Gait.RUN))}
-        pipeline.figure("fig_GRFTransition",
-                        grf_transitions_figure(panels, setting.grid.alpha_max))
-        hip, froude = pairs[PaperStrategy.CONSTANT_HIP], pairs[PaperStrategy.CONSTANT_FROUDE]
-        pipeline.figure("fig_DFE", dfe_figure({"(a) constant hip excursion": hip[0],
-                                               "(b) constant Froude number": froude[0]}))
-        pipeline.figure("fig_angleW2R", angle_sequence_figure(
-            {f"walk → run, {strategy}": pair[0] for strategy, pair in pairs.items()}))
-        pipeline.figure("fig_angleR2W", angle_sequence_figure(
-            {f"run → walk, {strategy}": pair[1] for strategy, pair in pairs.items()}))
-        pipeline.figure("fig_TrnstionRegion_a", transition_regions_figure(
-            regions, PAPER.transition_region_energies, delta,
-            examples={f"walk → run, constant hip excursion (mechanism {hip[0].mechanism})":
-                      hip[0].path(),
-                      f"run → walk, constant hip excursion (mechanism {hip[1].mechanism})":
-                      hip[1].path()},
-            example_energy=E))
-        arrows = {"constant hip excursion": hip[0], "constant Froude number": froude[0],
-                  "fitted to the experiment": pairs[PaperStrategy.FITTING_EXPERIMENT][0]}
-        pipeline.figure("fig_TrnstionRegion_b", froude_hip_figure(
-            gaits[E], E, arrows={name: (result.start, result.target)
-                                 for name, result in arrows.items()}))
-        lengths = paper_transition_lengths(E, delta, params=setting.params, grid=setting.grid,
-                                           maps=maps, threads=setting.threads)
-        pipeline.table("table_transition_lengths",
-                       lengths.assign(made=[", ".join(map(str, m)) for m in lengths.made]),
-                       LENGTH_COLUMNS)
-        return TransitionStudy(pairs, table, lengths)
+        return (paper_transitions(E, delta, **inputs),
+                paper_transition_lengths(E, delta, **inputs))
 
 
 def _hopping(pipeline, maps, regions, setting):

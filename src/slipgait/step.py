@@ -252,8 +252,7 @@ def angle_stepper(E: float, r: float, vy: float, params: SLIPParams | None = Non
         ``stepper(alpha)`` → ``StepResult``, α [deg] checked at each call as by ``step``.
     """
     params = check_instance(params, SLIPParams, "params")
-    E, r, vy = _validate_state(E, r, vy, params)
-    vx = float(vx_from_energy(E, r, vy, params))
+    E, r, vy, vx = _validate_state(E, r, vy, params)
 
     def stepper(alpha: float) -> StepResult:
         alpha_rad = float(alpha_to_radians(alpha))
@@ -266,7 +265,7 @@ def angle_stepper(E: float, r: float, vy: float, params: SLIPParams | None = Non
 
 
 def _validate_state(E, r, vy, params: SLIPParams):
-    """Check one state on S; return (E, r, vy) as floats."""
+    """Check one state on S; return (E, r, vy) as floats and its forward speed v_x [m/s]."""
     for name, value in (("E", E), ("r", r), ("vy", vy)):
         if np.ndim(value) != 0:
             raise TypeError(f"`{name}` must be a scalar for `step`; use `step_batch` for arrays.")
@@ -279,7 +278,7 @@ def _validate_state(E, r, vy, params: SLIPParams):
             f"E={E!r} J (need 0 < r <= r0 and ½k(r0-r)² + ½m·vy² + m·g·r <= E); see "
             "`slipgait.section.feasible_boundary`."
         )
-    return E, r, vy
+    return E, r, vy, float(vx_from_energy(E, r, vy, params))
 
 
 COMPILE_NOTE = ("compiling the step kernels once (about a minute on this machine); later runs "
@@ -540,13 +539,12 @@ def simulate(E: float, r: float, vy: float, alphas: ArrayLike, params: SLIPParam
     ['walk', 'walk']
     """
     params = check_instance(params, SLIPParams, "params")
-    E, r, vy = _validate_state(E, r, vy, params)
+    E, r, vy, vx = _validate_state(E, r, vy, params)
     alphas_rad = np.atleast_1d(alpha_to_radians(alphas))
     if alphas_rad.ndim != 1 or not 1 <= alphas_rad.size <= MAX_SIMULATED_STEPS:
         raise ValueError(f"`alphas` must be a sequence of 1 to {MAX_SIMULATED_STEPS} angles "
                          f"[deg] (one per step), got {alphas_rad.size}.")
     clock = np.array([_check_sample_interval(dt), 0.0, 0.0])
-    vx = float(vx_from_energy(E, r, vy, params))
     records = []
     for alpha_rad in alphas_rad:
         result, (_, samples, events, counts, clock) = _record_step(r, vy, vx, float(alpha_rad),
@@ -577,9 +575,8 @@ def step_heights(E: float, r: float, vy: float, alpha: float, params: SLIPParams
         ``simulate(E, r, vy, [alpha], params, options).y`` [m], bit for bit.
     """
     params = check_instance(params, SLIPParams, "params")
-    E, r, vy = _validate_state(E, r, vy, params)
+    E, r, vy, vx = _validate_state(E, r, vy, params)
     alpha_rad = float(alpha_to_radians(alpha))
-    vx = float(vx_from_energy(E, r, vy, params))
     _, (_, samples, _, counts, _) = _record_step(r, vy, vx, alpha_rad, params, options,
                                                  np.zeros(CLOCK_SIZE))  # on the nodes
     return samples[: counts[0], 2].copy()  # column y of kernels.recording.SAMPLE_COLUMNS

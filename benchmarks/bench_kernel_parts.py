@@ -18,7 +18,8 @@ import numpy as np
 from numba import njit
 
 import slipgait as sg
-from slipgait.kernels.dynamics import STATE_SIZE, Model, rhs
+from slipgait.kernels.dynamics import STATE_SIZE, rhs
+from slipgait.kernels.model import Model
 from slipgait.kernels.integrator import (N_STAGES_EXTENDED, WORKSPACE_ROWS, dense_coefficients,
                                          error_norm, rk_step)
 from slipgait.kernels.tableau import INTERPOLATOR_POWER

@@ -6,8 +6,9 @@ Two mixes of steps, each reported: random feasible states (E 780–900 J, α 60�
 completed steps) and random (state, angle) pairs of ``Grid.paper()`` (its feasible states at
 780–900 J with its angles, 45–90°: mostly failures, as in a map). For each, prints steps per
 second per core of ``step_batch`` (1 and 2 threads) at default tolerances, the same for
-scipy's RK45 (same method family and tolerances) and DOP853 on the first ``--n-scipy`` of
-them, each with its worst error against DOP853 at 1e-12, and the ratios. Not a test: timings
+scipy's RK45 (same method family and tolerances) and DOP853 (rtol 1e-10, 1e-11, 1e-12) on
+the first ``--n-scipy`` of them, each with its worst error against DOP853 at 1e-12, and the
+ratios. Not a test: timings
 depend on the machine.
 """
 
@@ -26,7 +27,8 @@ import slipgait as sg  # noqa: E402
 from tests.conftest import random_states  # noqa: E402
 from tests.reference.scipy_reference import reference_step  # noqa: E402
 
-SCIPY_SOLVERS = [("RK45", 1e-10, 1e-12), ("DOP853", 1e-10, 1e-12), ("DOP853", 1e-12, 1e-12)]
+SCIPY_SOLVERS = [("RK45", 1e-10, 1e-12), ("DOP853", 1e-10, 1e-12), ("DOP853", 1e-11, 1e-12),
+                 ("DOP853", 1e-12, 1e-12)]
 
 
 def time_batch(states, threads):

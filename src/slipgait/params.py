@@ -6,6 +6,7 @@ its own. Knows nothing of kernels (only the codes, ``codes.py``), grids or files
 
 from __future__ import annotations
 
+import functools
 import math
 import numbers
 from dataclasses import InitVar, asdict, dataclass, field, fields, replace
@@ -167,17 +168,26 @@ def parse_distinct(values: ArrayLike | str, name: str, unit: str) -> np.ndarray:
 
 
 def check_instance(value: object, kind: type, name: str, default: object = None) -> Any:
-    """``value`` if it is a ``kind``; ``default()`` (or ``kind()``) for None; else ``TypeError``.
+    """``value`` if it is a ``kind``; ``default()`` (or the default ``kind()``,
+    ``default_instance``) for None; else ``TypeError``.
 
     The one check of the parameter objects (``SLIPParams``, ``SolverOptions``, ``Grid``) that
     public functions take, so that ``params="paper"`` is a clear error, not an AttributeError.
     """
     if value is None:
-        return (default or kind)()
+        return default() if default else default_instance(kind)
     if not isinstance(value, kind):
         raise TypeError(f"`{name}` must be a {kind.__name__} (or None for the default), got "
                         f"{value!r}.")
     return value
+
+
+@functools.cache
+def default_instance(kind: type) -> Any:
+    """``kind()``, built once per type: the parameter objects are frozen dataclasses, so one
+    default serves every call. Building ``SLIPParams()`` checks each field (about 45 µs), a
+    fifth of a ``step`` that did it on every call with the default model."""
+    return kind()
 
 
 def parameter(default: Any, words: str, unit: str, help: str, *, high: float = math.inf,

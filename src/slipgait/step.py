@@ -237,9 +237,10 @@ def angle_stepper(E: float, r: float, vy: float, params: SLIPParams | None = Non
                   options: SolverOptions | None = None):
     """One state's step as a function of the angle alone: ``angle_stepper(E, r, vy, params,
     options)(alpha)`` is ``step(E, r, vy, alpha, params, options)``, with the state checked
-    and its v_x found once. For root searches over α from one state (the symmetric gaits'
-    Brent searches call it about ten times per root): 59 µs of a ``step``'s 138 µs are those
-    checks (measured with ``timeit``, the kernel's share 35 µs).
+    and its v_x found and the kernel's arguments made once. For root searches over α from one
+    state (the symmetric gaits' Brent searches call it about ten times per root): a call
+    takes 45–48 µs against a ``step``'s 114–132 µs, the kernel's share about 30 µs
+    (``timeit``, 2026-12-24).
 
     Parameters
     ----------
@@ -253,11 +254,12 @@ def angle_stepper(E: float, r: float, vy: float, params: SLIPParams | None = Non
     """
     params = check_instance(params, SLIPParams, "params")
     E, r, vy, vx = _validate_state(E, r, vy, params)
+    arguments = _kernel_arguments(params, options)
+    quiet = _quiet_recorder()
 
     def stepper(alpha: float) -> StepResult:
         alpha_rad = float(alpha_to_radians(alpha))
-        code, r1, vy1, vx1, duration = _run_kernel(r, vy, vx, alpha_rad, params, options,
-                                                   None)[0]
+        code, r1, vy1, vx1, duration = _run_kernel(r, vy, vx, alpha_rad, arguments, quiet)
         return StepResult(Outcome(code), r1, vy1, vx1, duration,
                           float(total_energy(r1, vy1, vx1, params)) - E)
 
@@ -329,12 +331,20 @@ def compile_announced(model) -> None:
     _COMPILE_SAID.add(type(model))
 
 
-def _run_kernel(r, vy, vx, alpha_rad, params, options, recorder):
-    """Call the scalar kernel; with a ``Recorder`` it records (``None``: it does not)."""
-    model, rule, tol = _kernel_arguments(params, options)
+def _run_kernel(r, vy, vx, alpha_rad, arguments, recorder):
+    """Call the scalar kernel with ``arguments`` (``_kernel_arguments``: model, rule,
+    tolerances) and a ``Recorder`` (``_quiet_recorder()`` records nothing)."""
+    model, rule, tol = arguments
     announce_compile(step_map, model)
-    recorder = no_recorder() if recorder is None else recorder
-    return step_map(r, vy, vx, alpha_rad, model, rule, tol, recorder), recorder
+    return step_map(r, vy, vx, alpha_rad, model, rule, tol, recorder)
+
+
+@functools.cache
+def _quiet_recorder():
+    """``recording.no_recorder()``, made once: its placeholders are never written, so every
+    quiet step may share them (making them is a compiled call that returns four arrays,
+    about a third of a step's time outside the kernel)."""
+    return no_recorder()
 
 
 def step_batch(E: ArrayLike, r: ArrayLike, vy: ArrayLike, alpha: ArrayLike,
@@ -545,10 +555,11 @@ def simulate(E: float, r: float, vy: float, alphas: ArrayLike, params: SLIPParam
         raise ValueError(f"`alphas` must be a sequence of 1 to {MAX_SIMULATED_STEPS} angles "
                          f"[deg] (one per step), got {alphas_rad.size}.")
     clock = np.array([_check_sample_interval(dt), 0.0, 0.0])
+    arguments = _kernel_arguments(params, options)
     records = []
     for alpha_rad in alphas_rad:
         result, (_, samples, events, counts, clock) = _record_step(r, vy, vx, float(alpha_rad),
-                                                                params, options, clock)
+                                                                arguments, clock)
         records.append((math.degrees(alpha_rad), result, samples[: counts[0]],
                         events[: counts[1]]))
         if len(records) == 1:
@@ -577,7 +588,8 @@ def step_heights(E: float, r: float, vy: float, alpha: float, params: SLIPParams
     params = check_instance(params, SLIPParams, "params")
     E, r, vy, vx = _validate_state(E, r, vy, params)
     alpha_rad = float(alpha_to_radians(alpha))
-    _, (_, samples, _, counts, _) = _record_step(r, vy, vx, alpha_rad, params, options,
+    _, (_, samples, _, counts, _) = _record_step(r, vy, vx, alpha_rad,
+                                                 _kernel_arguments(params, options),
                                                  np.zeros(CLOCK_SIZE))  # on the nodes
     return samples[: counts[0], 2].copy()  # column y of kernels.recording.SAMPLE_COLUMNS
 
@@ -638,15 +650,16 @@ def _check_sample_interval(dt) -> float:
     return float(value)
 
 
-def _record_step(r, vy, vx, alpha_rad, params, options, clock):
-    """Run one recorded step, growing the sample buffer until it fits. Returns the result and
-    the recorder arrays (the clock moved past the step's samples)."""
+def _record_step(r, vy, vx, alpha_rad, arguments, clock):
+    """Run one recorded step with the kernel ``arguments`` (``_kernel_arguments``), growing the
+    sample buffer until it fits. Returns the result and the recorder arrays (the clock moved
+    past the step's samples)."""
     rows = SAMPLE_ROWS_PER_STEP
     while True:
         recorder = Recorder(True, np.empty((rows, SAMPLE_COLUMNS)),
                             np.empty((EVENT_ROWS_PER_STEP, EVENT_COLUMNS)),
                             np.zeros(2, dtype=np.int64), clock.copy())
-        result, recorder = _run_kernel(r, vy, vx, alpha_rad, params, options, recorder)
+        result = _run_kernel(r, vy, vx, alpha_rad, arguments, recorder)
         if recorder.counts[0] <= rows:
             return result, recorder
         rows = int(recorder.counts[0]) + 16

@@ -13,6 +13,23 @@ def test_paper_preset():
     assert p == SLIPParams()
 
 
+def test_a_default_parameter_object_is_built_once_and_is_the_default():
+    """Every function given None for its parameters shares one default of each kind (building
+    ``SLIPParams()`` was a fifth of a ``step``); it is the default, and asking for another
+    kind or passing one's own object gives that."""
+    from slipgait import Grid
+    from slipgait.params import check_instance
+
+    for kind in (SLIPParams, SolverOptions, Grid):
+        shared = check_instance(None, kind, "x")
+        assert shared is check_instance(None, kind, "x") and shared == kind()
+    own = SLIPParams(k=25_000.0)
+    assert check_instance(own, SLIPParams, "params") is own
+    assert check_instance(None, Grid, "grid", Grid.quick) == Grid.quick()
+    with pytest.raises(TypeError, match="`params` must be a SLIPParams"):
+        check_instance("paper", SLIPParams, "params")
+
+
 def test_minimum_energy_is_rest_on_compressed_leg():
     p = SLIPParams()
     weight = p.m * p.g

@@ -356,6 +356,26 @@ def test_a_batch_of_one_state_among_scalars_passes_numba_no_broadcast_view():
     assert np.shape(sg.apex_step(840.0, [0.95], 70.0).outcome) == (1,)
 
 
+def test_quiet_steps_share_one_recorder_that_none_of_them_writes():
+    """``step`` and ``angle_stepper`` share one placeholder recorder (making it was a third of
+    a step's time outside the kernel): after walks, runs and failures of both swing-leg
+    models it still holds nothing, so no step can see another's records."""
+    import importlib
+
+    stepping = importlib.import_module("slipgait.step")
+    quiet = stepping._quiet_recorder()
+    before = [array.copy() for array in quiet[1:]]
+    retracting = dataclasses.replace(P, retraction_rate=50.0)
+    outcomes = {sg.step(E, r, vy, alpha, params).outcome
+                for (E, r, vy, alpha), params in zip(random_states(40, seed=11),
+                                                     [P, retracting] * 20)}
+    assert {Outcome.WALK, Outcome.RUN} <= outcomes and len(outcomes) >= 4
+    assert stepping._quiet_recorder() is quiet and not quiet.record
+    for array, old in zip(quiet[1:], before):
+        np.testing.assert_array_equal(array, old)
+    np.testing.assert_array_equal(quiet.counts, [0, 0])
+
+
 def test_an_angle_stepper_steps_as_step_does_at_every_angle():
     """``angle_stepper`` checks the state once; each of its steps is ``step``'s, bit for bit
     (the symmetric gaits' Brent searches call it), and a bad state or angle is refused."""

@@ -255,6 +255,12 @@ CACHE_DIR = typer.Option(None, "--cache-dir", help="Cache folder of the maps (de
                                                     "$SLIPGAIT_CACHE_DIR or the user cache "
                                                     "folder).")
 """The ``--cache-dir`` option, the same on every command that computes maps."""
+PLANNING_ENERGY = typer.Option(840.0, "--energy", "-E", help="Total energy E [J].")
+"""The ``--energy`` option of the commands that plan at one energy (``transition``, ``hop``,
+``strategies``): the paper's 840 J by default."""
+DELTA_ALPHA = typer.Option(1.0, "--delta-alpha", "-d",
+                           help="Smallest admissible angle interval [deg].")
+"""The ``--delta-alpha`` option of the commands that take one Δα, 1° by default."""
 DASK = typer.Option(False, "--dask", help="Compute the return maps with Dask: on the workers "
                                           "of --scheduler, else on a LocalCluster of one "
                                           "worker per core here (its dashboard's link "
@@ -567,8 +573,7 @@ def plane(
     energies: str = typer.Option("800,830,840", "--energies", "-E",
                                  help="Energies [J], one panel each: 'start:stop:step' "
                                       "(inclusive) or a comma-separated list (at most 6)."),
-    delta_alpha: float = typer.Option(1.0, "--delta-alpha", "-d",
-                                      help="Smallest admissible angle interval [deg]."),
+    delta_alpha: float = DELTA_ALPHA,
     figure: Path = typer.Option(Path("regions_plane.png"), "--figure", "-f",
                                 help="Figure file; the suffix picks the format."),
     out: Path = typer.Option(None, "--out", "-o", help="Also write the regions drawn to a .nc "
@@ -713,7 +718,7 @@ def analyze(
 @with_table_format
 @with_model_options
 def transition(
-    energy: float = typer.Option(840.0, "--energy", "-E", help="Total energy E [J]."),
+    energy: float = PLANNING_ENERGY,
     delta_alpha: float = typer.Option(1.0, "--delta-alpha", "-d",
                                       help="Smallest admissible angle interval of every step "
                                            "[deg]."),
@@ -751,10 +756,7 @@ def transition(
                       f"{gait.duty_factor:.3f}")
     console.print(f"mechanism {result.mechanism}, {len(result.steps)} steps")
     show(tables.transition_table(result, energy, delta_alpha), (result.steps, STEP_COLUMNS))
-    if out is not None:
-        _write_table(result.steps, out, STEP_COLUMNS)
-    if figure is not None:
-        save_trajectory_figure(result.trajectory, figure)
+    _write_plan(result.steps, result.trajectory, out, figure, STEP_COLUMNS)
 
 
 @app.command()
@@ -762,9 +764,8 @@ def transition(
 @with_table_format
 @with_model_options
 def hop(
-    energy: float = typer.Option(840.0, "--energy", "-E", help="Total energy E [J]."),
-    delta_alpha: float = typer.Option(1.0, "--delta-alpha", "-d",
-                                      help="Smallest admissible angle interval [deg]."),
+    energy: float = PLANNING_ENERGY,
+    delta_alpha: float = DELTA_ALPHA,
     grid: str = choice("paper", "--grid", choices=GRIDS, help="Grid: 'paper' or 'quick'."),
     out: Path = typer.Option(None, "--out", "-o", help="Write the cycle's table to this CSV "
                                                        "file."),
@@ -784,10 +785,16 @@ def hop(
     cycle = find_hopping(energy, delta_alpha, params, options, grid=_grid_for(grid, delta_alpha),
                          cache_dir=cache_dir, threads=threads, progress=True)
     show(tables.hop_table(cycle, energy, delta_alpha), (cycle.steps, HOP_COLUMNS))
+    _write_plan(cycle.steps, cycle.trajectory, out, figure, HOP_COLUMNS)
+
+
+def _write_plan(steps, trajectory, out, figure, columns) -> None:
+    """Write a plan's table of ``steps`` (described by ``columns``) to ``out`` and the figure of
+    its ``trajectory`` to ``figure``, each when asked for (not None)."""
     if out is not None:
-        _write_table(cycle.steps, out, HOP_COLUMNS)
+        _write_table(steps, out, columns)
     if figure is not None:
-        save_trajectory_figure(cycle.trajectory, figure)
+        save_trajectory_figure(trajectory, figure)
 
 
 @app.command()
@@ -795,9 +802,8 @@ def hop(
 @with_table_format
 @with_model_options
 def strategies(
-    energy: float = typer.Option(840.0, "--energy", "-E", help="Total energy E [J]."),
-    delta_alpha: float = typer.Option(1.0, "--delta-alpha", "-d",
-                                      help="Smallest admissible angle interval [deg]."),
+    energy: float = PLANNING_ENERGY,
+    delta_alpha: float = DELTA_ALPHA,
     grid: str = choice("paper", "--grid", choices=GRIDS, help="Grid: 'paper' or 'quick'."),
     out: Path = typer.Option(None, "--out", "-o", "--csv",
                              help="Write the comparison table to this CSV file (--csv: the old "
@@ -843,8 +849,7 @@ def sweep(
                                       "to the paper preset unless --no-scale-energies)."),
     scale_energies: bool = typer.Option(True, "--scale-energies/--no-scale-energies",
                                         help="Keep E/(m g r0) as for the paper preset."),
-    delta_alpha: float = typer.Option(1.0, "--delta-alpha", "-d",
-                                      help="Smallest admissible angle interval [deg]."),
+    delta_alpha: float = DELTA_ALPHA,
     grid: str = choice("quick", "--grid", choices=GRIDS,
                        help="Grid of the maps: 'quick' (default for "
                                                      "sweeps) or 'paper'."),

@@ -24,7 +24,8 @@ from .codes import STRATEGIES, Gait, same_spelling
 from .gaits import symmetric_gaits
 from .gridsets import MembershipRule, contains, image_cells, in_runs, run_bounds, run_points
 from .maps import Grid, compute_maps, select
-from .observables import froude_at_section, height_amplitude, hip_excursion_pp, step_duty_factors
+from .observables import (froude_at_section, height_amplitude, hip_amplitude, hip_excursion_pp,
+                          step_duty_factors)
 from .outputs import notebook_html
 from .params import SLIPParams, SolverOptions, check_instance
 from .regions import check_delta_alpha, compute_regions
@@ -738,7 +739,7 @@ def _observe(table: pd.DataFrame, traj: Trajectory, params: SLIPParams) -> pd.Da
     table["vx"] = traj.steps["vx"].to_numpy()
     table["froude"] = froude_at_section(table["vx"], table["r"], params)
     table["hip_excursion_pp"] = [hip_excursion_pp(traj, step) for step in table["index"]]
-    table["hip_amplitude"] = 0.5 * table["hip_excursion_pp"]
+    table["hip_amplitude"] = [hip_amplitude(traj, step) for step in table["index"]]
     table["duty_factor"] = step_duty_factors(traj)[table["index"].to_numpy()]
     return table
 
